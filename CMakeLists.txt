@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(wheeltwin VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(WHEELTWIN_BUILD_TESTS "Build the test suite" ON)
+option(WHEELTWIN_BUILD_BENCH "Build the benchmarks" ON)
+
+# warnings for the twin's own targets
+set(WHEELTWIN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-sign-conversion)
+
+# the chair's library first: it must build without anything below
+set(WHEELTWIN_CONTROLLERS_TESTS ${WHEELTWIN_BUILD_TESTS} CACHE BOOL "" FORCE)
+add_subdirectory(controllers)
+
+find_package(mujoco 2.2 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+
+# the source folder the executables find models and scenarios in by default
+set(WHEELTWIN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(src)
+if(WHEELTWIN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(WHEELTWIN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,78 @@
+/* C ABI of the wheeltwin controller library: create / reset / step / destroy over plain
+ * structs, so that any runtime or language can link the same build. Wheel pairs are
+ * [right, left]; all quantities SI. No function allocates after wt_controller_create(),
+ * and none throws. */
+#ifndef WHEELTWIN_CONTROL_C_API_H_
+#define WHEELTWIN_CONTROL_C_API_H_
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Platform parameters, the dissertation's symbols (see types.hpp for meanings). */
+typedef struct wt_platform {
+  double m_kg, m_w_kg, I_kgm2, I_w_kgm2, R_m, r_m, d_m, g_mps2;
+} wt_platform;
+
+/* Controller configuration. gain_names/gain_values hold n_gains entries; names are copied. */
+typedef struct wt_config {
+  wt_platform platform;
+  double rate_hz;
+  double torque_limit_Nm;
+  double torque_rate_limit_Nmps;
+  double max_input_age_s;
+  int use_oracle;  /* 0: encoder + AHRS estimate, 1: oracle states */
+  const char* law; /* e.g. "kanayama" */
+  int n_gains;
+  const char* const* gain_names;
+  const double* gain_values;
+} wt_config;
+
+typedef struct wt_measurements {
+  double t_s;
+  double wheel_angle_rad[2];
+  double wheel_speed_radps[2];
+  double accel_body_mps2[3];
+  double gyro_body_radps[3];
+  double rpy_rad[3];
+  double range_m[4];
+} wt_measurements;
+
+typedef struct wt_oracle {
+  double pose_P[3];
+  double eta[2];
+  double bristle_m[2];
+  double normal_load_N[2];
+  double theta[2];
+} wt_oracle;
+
+typedef struct wt_reference {
+  double pose[3];
+  double eta[2];
+  double eta_dot[2];
+  double eta_ddot[2];
+} wt_reference;
+
+typedef struct wt_command {
+  double torque_Nm[2];
+  int status; /* wheeltwin::control::Status; negative means zero torque */
+} wt_command;
+
+typedef struct wt_controller wt_controller;
+
+/* Creates a controller; returns NULL and writes a negative status to *status on failure. */
+wt_controller* wt_controller_create(const wt_config* config, int* status);
+/* Resets the estimator to start pose (x, y, th of the axle midpoint) at time t_s. */
+int wt_controller_reset(wt_controller* c, const double start_pose_P[3], double t_s);
+/* One control period; oracle may be NULL unless use_oracle is set. */
+wt_command wt_controller_step(wt_controller* c, const wt_measurements* meas,
+                              const wt_oracle* oracle, const wt_reference* ref);
+/* Short name of a status code. */
+const char* wt_status_string(int status);
+void wt_controller_destroy(wt_controller* c);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* WHEELTWIN_CONTROL_C_API_H_ */

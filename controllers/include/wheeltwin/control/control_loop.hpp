@@ -1,0 +1,60 @@
+// The deployable control unit: input checks, state estimation, a tracking law, torque and
+// rate limits, and a status. The twin and the chair's runtime both call exactly this.
+#pragma once
+
+#include <memory>
+#include <string_view>
+
+#include "wheeltwin/control/gains.hpp"
+#include "wheeltwin/control/odometry.hpp"
+#include "wheeltwin/control/tracking_law.hpp"
+#include "wheeltwin/control/types.hpp"
+
+namespace wheeltwin::control {
+
+/// Where the law takes its plant state from.
+enum class StateSource {
+  kEstimated,  ///< Encoders + AHRS odometry (what the chair has).
+  kOracle,     ///< The twin's ground truth (studies and tests only).
+};
+
+/// Constant configuration of a ControlLoop.
+struct LoopConfig {
+  PlatformParams platform{};
+  double rate_hz = 200.0;                  ///< Control rate [Hz]; sets the law's dt.
+  double torque_limit_Nm = 60.0;           ///< Symmetric per-wheel torque limit [N m].
+  double torque_rate_limit_Nmps = 4000.0;  ///< Per-wheel torque slew limit [N m/s].
+  double max_input_age_s = 0.05;  ///< A measurement older than this (vs the last one) is stale [s].
+  StateSource state_source = StateSource::kEstimated;
+};
+
+/// One controller instance. configure() allocates; reset() and step() do not, and never throw.
+class ControlLoop {
+ public:
+  /// Validates config, creates the law called law_name and configures it with gains.
+  /// Returns kUnknownLaw, kInvalidParameter or kOk.
+  Status configure(const LoopConfig& config, std::string_view law_name, const GainSet& gains);
+  /// Resets the estimator to start pose_P (x, y, th of P) at t_s and clears the law's state.
+  Status reset(const Eigen::Vector3d& start_pose_P, double t_s) noexcept;
+  /// One control period. oracle may be null unless the state source is kOracle. A non-finite
+  /// or stale input gives zero torque and an error status; the torque is always finite.
+  Command step(const Measurements& meas, const Oracle* oracle, const Reference& ref) noexcept;
+
+  const PlantState& state() const noexcept { return state_; }
+  const TrackingLaw* law() const noexcept { return law_.get(); }
+  const LoopConfig& config() const noexcept { return config_; }
+
+ private:
+  Command stop(Status why) noexcept;
+
+  LoopConfig config_{};
+  std::unique_ptr<TrackingLaw> law_;
+  Odometry odometry_;
+  PlantState state_{};
+  Eigen::Vector2d last_torque_Nm_ = Eigen::Vector2d::Zero();
+  double last_t_s_ = 0.0;
+  bool ready_ = false;
+  bool have_last_ = false;
+};
+
+}  // namespace wheeltwin::control

@@ -1,0 +1,46 @@
+// Kinematic tracking law of Kanayama et al. (1990), dissertation eq. 4.3, feeding one
+// speed PI servo per wheel with anti-windup (the wheel-speed servo of seed 002).
+#pragma once
+
+#include <array>
+
+#include "wheeltwin/control/tracking_law.hpp"
+
+namespace wheeltwin::control {
+
+/// alpha = [v_r cos e_th + k_x e_x ; w_r + v_r (k_y e_y + k_th sin e_th)] gives the commanded
+/// body speeds; each wheel's speed (alpha_1 +- R alpha_2)/r is held by a PI servo. When the
+/// loop clips the torque, the integrator is back-calculated so that it never winds up.
+class KanayamaLaw final : public TrackingLaw {
+ public:
+  static constexpr const char* kName = "kanayama";
+  static const std::array<GainSpec, 6> kGains;
+
+  const char* name() const noexcept override { return kName; }
+  std::span<const GainSpec> gain_specs() const noexcept override { return kGains; }
+  Status configure(const PlatformParams& platform, const GainSet& gains) override;
+  void reset() noexcept override;
+  Status compute(const PlantState& state, const Reference& ref, double dt_s,
+                 Eigen::Vector2d* torque_Nm) noexcept override;
+  void on_applied(const Eigen::Vector2d& applied_Nm) noexcept override;
+  double lyapunov() const noexcept override { return lyapunov_; }
+
+  /// Commanded body speeds [v, w] of the last compute().
+  const Eigen::Vector2d& alpha() const noexcept { return alpha_; }
+
+ private:
+  PlatformParams p_{};
+  double k_x_ = 0, k_y_ = 0, k_th_ = 0;                 // kinematic gains [1/s], [1/m^2], [1/m]
+  double kp_ = 0, ki_ = 0;                              // servo gains [N m s/rad], [N m/rad]
+  double v_ff_ = 0;                                     // friction/inertia feedforward share [-]
+  Eigen::Vector2d integral_ = Eigen::Vector2d::Zero();  // servo integrator states [rad]
+  Eigen::Vector2d speed_error_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d feedforward_Nm_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d alpha_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d last_alpha_ = Eigen::Vector2d::Zero();
+  bool have_last_alpha_ = false;
+  double dt_s_ = 0.0;
+  double lyapunov_ = 0.0;
+};
+
+}  // namespace wheeltwin::control

@@ -1,0 +1,28 @@
+// Dead reckoning of the axle midpoint P from the wheel encoders and the AHRS yaw, as the
+// chair's main controller does it (reference section 7).
+#pragma once
+
+#include "wheeltwin/control/types.hpp"
+
+namespace wheeltwin::control {
+
+/// Integrates the pose of P: speeds from the encoders, heading from the AHRS yaw (relative
+/// to the start heading) added to the known start heading.
+class Odometry {
+ public:
+  /// Sets the geometry used to turn wheel speeds into body speeds.
+  void configure(const PlatformParams& platform) noexcept { platform_ = platform; }
+  /// Starts integrating from pose_P (x [m], y [m], th [rad]) at time t_s [s].
+  void reset(const Eigen::Vector3d& pose_P, double t_s) noexcept;
+  /// Advances to the measurement's time and returns the estimate. Never allocates.
+  const PlantState& update(const Measurements& meas) noexcept;
+  const PlantState& state() const noexcept { return state_; }
+
+ private:
+  PlatformParams platform_{};
+  PlantState state_{};
+  double start_heading_rad_ = 0.0;
+  double last_t_s_ = 0.0;
+};
+
+}  // namespace wheeltwin::control

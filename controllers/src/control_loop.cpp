@@ -1,0 +1,117 @@
+#include "wheeltwin/control/control_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wheeltwin::control {
+namespace {
+
+template <typename Derived>
+bool finite(const Eigen::MatrixBase<Derived>& v) noexcept {
+  return v.allFinite();
+}
+
+bool finite(const Measurements& m) noexcept {
+  return std::isfinite(m.t_s) && finite(m.wheel_angle_rad) && finite(m.wheel_speed_radps) &&
+         finite(m.accel_body_mps2) && finite(m.gyro_body_radps) && finite(m.rpy_rad);
+}
+
+bool finite(const Reference& r) noexcept {
+  return finite(r.pose) && finite(r.eta) && finite(r.eta_dot) && finite(r.eta_ddot);
+}
+
+bool finite(const Oracle& o) noexcept {
+  return finite(o.pose_P) && finite(o.eta) && finite(o.bristle_m) && finite(o.normal_load_N) &&
+         finite(o.theta);
+}
+
+bool positive(double x) noexcept {
+  return std::isfinite(x) && x > 0.0;
+}
+
+}  // namespace
+
+Status ControlLoop::configure(const LoopConfig& config, std::string_view law_name,
+                              const GainSet& gains) {
+  ready_ = false;
+  const PlatformParams& p = config.platform;
+  if (!positive(p.m_kg) || !positive(p.m_w_kg) || !positive(p.I_kgm2) || !positive(p.I_w_kgm2) ||
+      !positive(p.R_m) || !positive(p.r_m) || !std::isfinite(p.d_m) || !positive(config.rate_hz) ||
+      !positive(config.torque_limit_Nm) || !positive(config.torque_rate_limit_Nmps) ||
+      !positive(config.max_input_age_s)) {
+    return Status::kInvalidParameter;
+  }
+  law_ = make_law(law_name);
+  if (!law_) return Status::kUnknownLaw;
+  config_ = config;
+  odometry_.configure(p);
+  return law_->configure(p, gains);
+}
+
+Status ControlLoop::reset(const Eigen::Vector3d& start_pose_P, double t_s) noexcept {
+  if (!law_ || !finite(start_pose_P) || !std::isfinite(t_s)) return Status::kInvalidParameter;
+  odometry_.reset(start_pose_P, t_s);
+  law_->reset();
+  state_ = odometry_.state();
+  last_torque_Nm_.setZero();
+  last_t_s_ = t_s;
+  have_last_ = false;
+  ready_ = true;
+  return Status::kOk;
+}
+
+Command ControlLoop::stop(Status why) noexcept {
+  last_torque_Nm_.setZero();
+  return Command{Eigen::Vector2d::Zero(), why};
+}
+
+Command ControlLoop::step(const Measurements& meas, const Oracle* oracle,
+                          const Reference& ref) noexcept {
+  if (!ready_) return stop(Status::kNotReady);
+
+  // input checks: finite, oracle present when asked for, time advancing and fresh
+  const bool use_oracle = config_.state_source == StateSource::kOracle;
+  if (!finite(meas) || !finite(ref) || (use_oracle && oracle && !finite(*oracle))) {
+    return stop(Status::kNonFiniteInput);
+  }
+  if (use_oracle && !oracle) return stop(Status::kMissingOracle);
+  const double age = meas.t_s - last_t_s_;
+  if ((have_last_ && age <= 0.0) || age < 0.0 || age > config_.max_input_age_s) {
+    return stop(Status::kStaleInput);
+  }
+  last_t_s_ = meas.t_s;
+  have_last_ = true;
+
+  // state: odometry, or the twin's ground truth
+  state_ = odometry_.update(meas);
+  if (use_oracle) {
+    state_.pose_P = oracle->pose_P;
+    state_.eta = oracle->eta;
+    state_.bristle_m = oracle->bristle_m;
+    state_.normal_load_N = oracle->normal_load_N;
+    state_.theta = oracle->theta;
+  }
+
+  // law
+  const double dt = 1.0 / config_.rate_hz;
+  Eigen::Vector2d tau = Eigen::Vector2d::Zero();
+  const Status law_status = law_->compute(state_, ref, dt, &tau);
+  if (!is_usable(law_status)) return stop(law_status);
+  if (!tau.allFinite()) return stop(Status::kNumericalFailure);
+
+  // limits: slew rate, then magnitude
+  const double max_step = config_.torque_rate_limit_Nmps * dt;
+  const double lim = config_.torque_limit_Nm;
+  Eigen::Vector2d applied;
+  for (int i = 0; i < 2; ++i) {
+    const double slewed =
+        std::clamp(tau[i], last_torque_Nm_[i] - max_step, last_torque_Nm_[i] + max_step);
+    applied[i] = std::clamp(slewed, -lim, lim);
+  }
+  law_->on_applied(applied);
+  last_torque_Nm_ = applied;
+  const bool clipped = (applied - tau).cwiseAbs().maxCoeff() > 1e-12;
+  return Command{applied, clipped ? Status::kSaturated : law_status};
+}
+
+}  // namespace wheeltwin::control

@@ -1,0 +1,35 @@
+#include "wheeltwin/control/odometry.hpp"
+
+#include <cmath>
+
+#include "wheeltwin/control/tracking_error.hpp"
+
+namespace wheeltwin::control {
+
+void Odometry::reset(const Eigen::Vector3d& pose_P, double t_s) noexcept {
+  state_ = PlantState{};
+  state_.pose_P = pose_P;
+  start_heading_rad_ = pose_P.z();
+  last_t_s_ = t_s;
+}
+
+const PlantState& Odometry::update(const Measurements& meas) noexcept {
+  const double dt = meas.t_s - last_t_s_;
+  last_t_s_ = meas.t_s;
+  const Eigen::Vector2d& w = meas.wheel_speed_radps;
+  const double v = 0.5 * platform_.r_m * (w.x() + w.y());
+  const double yaw_rate = 0.5 * platform_.r_m * (w.x() - w.y()) / platform_.R_m;
+
+  // position: midpoint heading over the period, heading itself from the AHRS
+  const double th_prev = state_.pose_P.z();
+  const double th_now = start_heading_rad_ + meas.rpy_rad.z();
+  const double th_mid = th_prev + 0.5 * wrap_angle(th_now - th_prev);
+  state_.pose_P.x() += v * dt * std::cos(th_mid);
+  state_.pose_P.y() += v * dt * std::sin(th_mid);
+  state_.pose_P.z() = th_prev + wrap_angle(th_now - th_prev);
+  state_.eta = {v, yaw_rate};
+  state_.wheel_speed_radps = w;
+  return state_;
+}
+
+}  // namespace wheeltwin::control
