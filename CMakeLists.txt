@@ -12,6 +12,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(WHEELTWIN_BUILD_TESTS "Build the test suite" ON)
 option(WHEELTWIN_BUILD_BENCH "Build the benchmarks" ON)
+# layers of src/ (and their tests) to build; a subset helps work on one layer alone
+set(WHEELTWIN_LAYERS "scenario;contact;sim;run;batch;tune;render;mesh;runtime;cli" CACHE STRING
+  "Layers of src/ to build")
 
 # warnings for the twin's own targets
 set(WHEELTWIN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-sign-conversion)
@@ -35,6 +38,6 @@ if(WHEELTWIN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(WHEELTWIN_BUILD_BENCH)
+if(WHEELTWIN_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
