@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config clang-format
-  libmujoco-dev libeigen3-dev libosmesa6-dev libassimp-dev
+  libmujoco-dev libqhull-dev libeigen3-dev libosmesa6-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libsodium-dev
   ffmpeg gnuplot-nox

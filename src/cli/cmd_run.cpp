@@ -1,0 +1,60 @@
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "run/run_outputs.hpp"
+#include "run/run_scenario.hpp"
+#include "scenario/scenario_error.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace wheeltwin::cli {
+
+Action add_run(CLI::App& app) {
+  struct Options {
+    std::string scenario;
+    std::string out;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("run", "Run one scenario and write its outputs to a folder");
+  cmd->add_option("SCENARIO", o->scenario, "Scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "Output folder (created)")->required();
+  cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
+  return [o] {
+    scenario::Scenario s;
+    try {
+      s = scenario::load_scenario(o->scenario);
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << '\n';
+      return kExitInvalidInput;
+    }
+    try {
+      const run::RunResult r = run::run_scenario(s);
+      run::write_run_outputs(o->out, s, r);
+      if (!o->quiet) {
+        const run::Metrics& m = r.metrics;
+        std::printf(
+            "%s: %s%s%s | rms pos err %.4f m, max heading err %.2f deg, final %.4f m, "
+            "settled (<0.1 m) at %.2f s, energy %.1f J, peak torque %.1f N m, %.0fx real time\n",
+            s.name.c_str(), run::to_string(r.status), r.cause.empty() ? "" : ": ", r.cause.c_str(),
+            m.rms_position_error_m, m.max_heading_error_rad * 57.29577951, m.final_position_error_m,
+            m.settle_time_0p1m_s, m.control_energy_J, m.peak_torque_Nm,
+            r.wall_time_s > 0 ? r.t_end_s / r.wall_time_s : 0.0);
+        for (const run::Check& c : r.checks) {
+          std::printf("  expect %-24s from %.1f s: measured %.4g, bound %.4g: %s\n", c.name.c_str(),
+                      s.expect.from_s, c.measured, c.bound, c.pass ? "pass" : "FAIL");
+        }
+        std::printf("  outputs in %s\n", o->out.c_str());
+      }
+      return r.status == run::RunStatus::kOk ? kExitOk : kExitRunFailed;
+    } catch (const std::exception& e) {
+      std::cerr << o->scenario << ": " << e.what() << '\n';
+      return kExitInternal;
+    }
+  };
+}
+
+}  // namespace wheeltwin::cli

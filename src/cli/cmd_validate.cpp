@@ -1,0 +1,34 @@
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "scenario/scenario_error.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace wheeltwin::cli {
+
+Action add_validate(CLI::App& app) {
+  auto* cmd = app.add_subcommand("validate", "Check scenario files without running them");
+  auto files = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("FILE", *files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+  return [files] {
+    int code = kExitOk;
+    for (const std::string& f : *files) {
+      try {
+        scenario::load_scenario(f);
+        std::cout << f << ": ok\n";
+      } catch (const scenario::ValidationError& e) {
+        std::cerr << e.what() << '\n';
+        code = kExitInvalidInput;
+      } catch (const std::exception& e) {
+        std::cerr << e.what() << '\n';
+        code = kExitInvalidInput;
+      }
+    }
+    return code;
+  };
+}
+
+}  // namespace wheeltwin::cli

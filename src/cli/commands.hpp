@@ -1,0 +1,15 @@
+// The `wheeltwin` subcommands. Each add_* registers its options on the app and returns the
+// code to run once parsing succeeded. Exit codes: see exit_codes.hpp.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace wheeltwin::cli {
+
+using Action = std::function<int()>;
+
+Action add_run(CLI::App& app);
+Action add_validate(CLI::App& app);
+
+}  // namespace wheeltwin::cli

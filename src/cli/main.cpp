@@ -1,0 +1,32 @@
+// wheeltwin: the digital twin's command line. Subcommands are thin: they parse options and
+// call the library layers.
+#include <iostream>
+#include <map>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+
+int main(int argc, char** argv) {
+  using namespace wheeltwin::cli;
+  CLI::App app{"wheeltwin: digital twin of a power wheelchair (MuJoCo + LuGre tyres)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "wheeltwin 0.1.0");
+  std::map<std::string, Action> actions;
+  actions["run"] = add_run(app);
+  actions["validate"] = add_validate(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitInvalidInput;
+  }
+  for (CLI::App* sub : app.get_subcommands()) {
+    try {
+      return actions.at(sub->get_name())();
+    } catch (const std::exception& e) {
+      std::cerr << "wheeltwin " << sub->get_name() << ": " << e.what() << '\n';
+      return kExitInternal;
+    }
+  }
+  return kExitInvalidInput;
+}

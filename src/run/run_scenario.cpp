@@ -1,0 +1,136 @@
+#include "run/run_scenario.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "contact/contact_factory.hpp"
+#include "sim/simulation.hpp"
+#include "sim/twin_loop.hpp"
+#include "wheeltwin/control/control_loop.hpp"
+
+namespace wheeltwin::run {
+
+namespace control = wheeltwin::control;
+
+const char* to_string(RunStatus s) noexcept {
+  switch (s) {
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kDiverged:
+      return "diverged";
+    case RunStatus::kError:
+      return "error";
+  }
+  return "error";
+}
+
+sim::PlantChanges plant_changes(const scenario::Scenario& s) {
+  sim::PlantChanges c;
+  c.occupant_kg = s.plant.occupant_kg.value_or(-1.0);
+  c.mass_scale = s.plant.mass_scale;
+  c.floor_friction = s.road.friction;
+  c.nuserdata = contact::contact_state_size(s.road);
+  c.timestep_s = s.physics.timestep_s;
+  c.integrator = s.physics.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
+  return c;
+}
+
+std::unique_ptr<control::ReferenceTrajectory> make_reference(const scenario::Scenario& s) {
+  const scenario::ReferenceSpec& r = s.reference;
+  if (r.type == "constant") {
+    const scenario::Pose2 p = r.start.value_or(s.initial_pose);
+    return std::make_unique<control::ConstantSpeedTrajectory>(
+        Eigen::Vector3d(p.x_m, p.y_m, p.heading_rad), r.v_mps, r.w_radps);
+  }
+  if (r.type == "circle") {
+    return std::make_unique<control::LissajousTrajectory>(control::LissajousTrajectory::circle(
+        r.center_x_m, r.center_y_m, r.radius_m, r.v_mps, r.phase_rad, r.ccw));
+  }
+  if (r.type == "lissajous") {
+    control::LissajousTrajectory::Params p;
+    p.x0_m = r.x0_m;
+    p.y0_m = r.y0_m;
+    p.A_m = r.A_m;
+    p.a_radps = r.a_radps;
+    p.p_rad = r.p_rad;
+    p.B_m = r.B_m;
+    p.b_radps = r.b_radps;
+    p.q_rad = r.q_rad;
+    return std::make_unique<control::LissajousTrajectory>(p);
+  }
+  if (r.type == "hold") {
+    return std::make_unique<control::HoldPoseTrajectory>(
+        Eigen::Vector3d(r.pose.x_m, r.pose.y_m, r.pose.heading_rad));
+  }
+  throw std::runtime_error("unknown reference type '" + r.type + "'");
+}
+
+RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
+                       const control::PlatformParams& nominal) {
+  RunResult out;
+  out.model_path = plant.path.string();
+  out.nominal = nominal;
+
+  // controller: the chair's ControlLoop configured from the scenario
+  control::LoopConfig lc;
+  lc.platform = nominal;
+  lc.rate_hz = s.controller.rate_hz;
+  lc.torque_limit_Nm = s.controller.torque_limit_Nm;
+  lc.torque_rate_limit_Nmps = s.controller.torque_rate_limit_Nmps;
+  lc.state_source = s.controller.state_source == "oracle" ? control::StateSource::kOracle
+                                                          : control::StateSource::kEstimated;
+  control::GainSet gains;
+  for (const auto& [name, value] : s.controller.gains) gains.set(name, value);
+  control::ControlLoop controller;
+  const control::Status cs = controller.configure(lc, s.controller.type, gains);
+  if (cs != control::Status::kOk) {
+    out.status = RunStatus::kError;
+    out.cause = std::string("controller configuration failed: ") + control::to_string(cs);
+    return out;
+  }
+
+  // physics and contact
+  auto contact = contact::make_contact_model(s.road, plant);
+  out.contact_model = contact->name();
+  sim::Simulation sim(plant, std::move(contact), sim::PhysicsSettings{});
+  const auto reference = make_reference(s);
+  const sim::TwinSchedule schedule{s.duration_s, s.controller.rate_hz, s.log.rate_hz};
+  const double log_dt = std::max(
+      plant.model->opt.timestep,
+      std::round(1.0 / (s.log.rate_hz * plant.model->opt.timestep)) * plant.model->opt.timestep);
+  out.recorder.reserve(static_cast<std::size_t>(s.duration_s / log_dt) + 2, plant.model->nq);
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  const sim::StepCheck settled =
+      sim.reset(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad);
+  sim::TwinResult tr;
+  if (settled.ok) {
+    tr = sim::run_twin(sim, controller, *reference, schedule, out.recorder);
+  } else {
+    tr.diverged = true;
+    tr.cause = settled.cause;
+  }
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  out.t_end_s = tr.t_end_s;
+  out.control_errors = tr.control_errors;
+  if (tr.diverged) {
+    out.status = RunStatus::kDiverged;
+    out.cause = std::string(tr.cause ? tr.cause : "diverged") +
+                " at t = " + std::to_string(tr.t_end_s) + " s" +
+                (settled.ok ? "" : " (while settling)");
+  }
+  out.metrics = compute_metrics(out.recorder.rows());
+  if (out.status == RunStatus::kOk)
+    out.checks = evaluate_expectations(s.expect, out.recorder.rows());
+  return out;
+}
+
+RunResult run_scenario(const scenario::Scenario& s) {
+  const sim::ChairModel nominal = sim::load_chair_model(s.model);
+  const sim::ChairModel plant = sim::load_chair_model(s.model, plant_changes(s));
+  return run_scenario(s, plant, nominal.platform);
+}
+
+}  // namespace wheeltwin::run

@@ -1,0 +1,52 @@
+// One run of a scenario: model, contact, controller and reference from the scenario, the
+// twin loop, then metrics and the files of the run directory.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "run/metrics.hpp"
+#include "run/recorder.hpp"
+#include "scenario/scenario.hpp"
+#include "sim/chair_model.hpp"
+#include "wheeltwin/control/trajectory/reference_trajectory.hpp"
+
+namespace wheeltwin::run {
+
+/// How a run ended.
+enum class RunStatus { kOk, kDiverged, kError };
+const char* to_string(RunStatus s) noexcept;
+
+/// Everything a run produced, in memory.
+struct RunResult {
+  RunStatus status = RunStatus::kOk;
+  std::string cause;         ///< Empty when ok.
+  double t_end_s = 0.0;      ///< Simulated time reached [s].
+  double wall_time_s = 0.0;  ///< Wall-clock time of the loop [s].
+  Metrics metrics;
+  std::vector<Check> checks;
+  long control_errors = 0;
+  Recorder recorder;
+  std::string model_path;
+  std::string contact_model;
+  control::PlatformParams nominal;  ///< Parameters the controller was configured with.
+};
+
+/// Plant changes the scenario asks for (the key of a distinct shared model).
+sim::PlantChanges plant_changes(const scenario::Scenario& s);
+
+/// The reference trajectory the scenario describes.
+std::unique_ptr<control::ReferenceTrajectory> make_reference(const scenario::Scenario& s);
+
+/// Runs scenario s on plant (loaded with plant_changes(s)); nominal is the controller's
+/// model of the chair (the unmodified model's platform). Never throws for numerical
+/// problems: those end the run with status diverged.
+RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
+                       const control::PlatformParams& nominal);
+
+/// Loads the models and runs s (convenience for one run).
+RunResult run_scenario(const scenario::Scenario& s);
+
+}  // namespace wheeltwin::run

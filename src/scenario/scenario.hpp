@@ -1,0 +1,95 @@
+// A resolved scenario: every value a run needs, with its default filled in and validated.
+// Loaded from YAML by load_scenario(); consumed by the simulation and the run outputs.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario/road_spec.hpp"
+
+namespace wheeltwin::scenario {
+
+/// A planar pose [m, m, rad].
+struct Pose2 {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double heading_rad = 0.0;
+};
+
+/// Physics settings.
+struct PhysicsSpec {
+  double timestep_s = 0.001;         ///< MuJoCo timestep [s].
+  std::string integrator = "Euler";  ///< "Euler" or "implicit" (RK4 is not usable with mj_step1/2).
+};
+
+/// The reference trajectory of the axle midpoint P_r.
+struct ReferenceSpec {
+  std::string type = "constant";  ///< constant | circle | lissajous | hold
+  // constant: body speeds from `start` (default: the initial pose)
+  double v_mps = 0.0;          ///< Reference speed [m/s] (constant, circle).
+  double w_radps = 0.0;        ///< Reference yaw rate [rad/s] (constant).
+  std::optional<Pose2> start;  ///< Start pose of the reference (constant).
+  // circle
+  double center_x_m = 0.0, center_y_m = 0.0, radius_m = 1.0, phase_rad = 0.0;
+  bool ccw = true;
+  // lissajous: x = x0 + A sin(a t + p), y = y0 + B sin(b t + q)
+  double x0_m = 0.0, y0_m = 0.0, A_m = 0.0, a_radps = 0.0, p_rad = 0.0, B_m = 0.0, b_radps = 0.0,
+         q_rad = 0.0;
+  // hold
+  Pose2 pose{};  ///< Pose to hold (hold).
+};
+
+/// The controller and its limits.
+struct ControllerSpec {
+  std::string type = "kanayama";           ///< Law name (wheeltwin::control::law_names()).
+  double rate_hz = 200.0;                  ///< Control rate [Hz].
+  std::map<std::string, double> gains;     ///< Gains by GainSpec name; others take defaults.
+  double torque_limit_Nm = 60.0;           ///< Per-wheel torque limit [N m].
+  double torque_rate_limit_Nmps = 4000.0;  ///< Per-wheel torque slew limit [N m/s].
+  std::string state_source = "estimated";  ///< "estimated" (encoders + AHRS) or "oracle".
+};
+
+/// Differences between the simulated chair and the controller's nominal model.
+struct PlantSpec {
+  std::optional<double> occupant_kg;  ///< Occupant mass of the plant [kg] (default: the model's).
+  double mass_scale = 1.0;            ///< Factor on every body mass and inertia of the plant [-].
+};
+
+/// What to check a run against (the dissertation's reported behaviour).
+struct ExpectSpec {
+  double from_s = 0.0;                            ///< Checks apply from this time on [s].
+  std::optional<double> position_error_below_m;   ///< Bound on |C - C_r| [m].
+  std::optional<double> heading_error_below_rad;  ///< Bound on |e_th| [rad].
+  std::optional<double> speed_error_below_mps;    ///< Bound on |v - v_r| [m/s].
+};
+
+/// Logging.
+struct LogSpec {
+  double rate_hz = 100.0;  ///< Rows per second of simulated time in timeseries.csv [Hz].
+};
+
+/// A whole scenario.
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string reported;         ///< What the dissertation reported for this case.
+  std::filesystem::path file;   ///< The YAML file it came from (may be empty).
+  std::string source_sha256;    ///< Hash of the file's bytes (hex).
+  std::filesystem::path model;  ///< Absolute path of the MJCF.
+  double duration_s = 10.0;
+  PhysicsSpec physics;
+  Pose2 initial_pose;
+  ReferenceSpec reference;
+  ControllerSpec controller;
+  RoadSpec road;
+  PlantSpec plant;
+  ExpectSpec expect;
+  std::uint64_t seed = 0;
+  LogSpec log;
+};
+
+}  // namespace wheeltwin::scenario

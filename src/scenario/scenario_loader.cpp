@@ -1,0 +1,212 @@
+#include "scenario/scenario_loader.hpp"
+
+#include <sodium.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "scenario/road_loader.hpp"
+#include "scenario/yaml_reader.hpp"
+#include "wheeltwin/control/tracking_law.hpp"
+
+namespace wheeltwin::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+namespace control = wheeltwin::control;
+
+std::string sha256_hex(const std::string& bytes) {
+  unsigned char out[crypto_hash_sha256_BYTES];
+  crypto_hash_sha256(out, reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
+  static const char* hex = "0123456789abcdef";
+  std::string s;
+  for (unsigned char c : out) {
+    s += hex[c >> 4];
+    s += hex[c & 15];
+  }
+  return s;
+}
+
+Pose2 read_pose(MapReader& r, bool heading_required) {
+  Pose2 p;
+  p.x_m = r.required_number("x_m", any_finite());
+  p.y_m = r.required_number("y_m", any_finite());
+  p.heading_rad = r.angle("heading", heading_required).value_or(0.0);
+  return p;
+}
+
+Pose2 read_pose_node(MapReader& parent, const std::string& key) {
+  MapReader r(parent.node(key), parent.child_path(key), parent.log());
+  Pose2 p = read_pose(r, true);
+  r.done();
+  return p;
+}
+
+ReferenceSpec read_reference(MapReader& parent) {
+  ReferenceSpec ref;
+  if (!parent.has("reference")) {
+    parent.missing("reference");
+    parent.node("reference");
+    return ref;
+  }
+  MapReader r(parent.node("reference"), "reference", parent.log());
+  ref.type = r.required_string("type", {"constant", "circle", "lissajous", "hold"});
+  if (ref.type == "constant") {
+    ref.v_mps = r.number("v_mps", 0.0, in_range(-3.0, 3.0));
+    ref.w_radps = r.number("w_radps", 0.0, in_range(-6.0, 6.0));
+    if (r.has("start")) ref.start = read_pose_node(r, "start");
+  } else if (ref.type == "circle") {
+    ref.center_x_m = r.number("center_x_m", 0.0, any_finite());
+    ref.center_y_m = r.number("center_y_m", 0.0, any_finite());
+    ref.radius_m = r.required_number("radius_m", greater_than(0.0));
+    ref.v_mps = r.required_number("v_mps", in_range(0.0, 3.0));
+    ref.phase_rad = r.angle("phase", false).value_or(0.0);
+    ref.ccw = r.boolean("ccw", true);
+  } else if (ref.type == "lissajous") {
+    ref.x0_m = r.number("x0_m", 0.0, any_finite());
+    ref.y0_m = r.number("y0_m", 0.0, any_finite());
+    ref.A_m = r.required_number("A_m", any_finite());
+    ref.a_radps = r.required_number("a_radps", any_finite());
+    ref.p_rad = r.number("p_rad", 0.0, any_finite());
+    ref.B_m = r.required_number("B_m", any_finite());
+    ref.b_radps = r.required_number("b_radps", any_finite());
+    ref.q_rad = r.number("q_rad", 0.0, any_finite());
+  } else if (ref.type == "hold") {
+    ref.pose = read_pose_node(r, "pose");
+  }
+  r.done();
+  return ref;
+}
+
+ControllerSpec read_controller(MapReader& parent) {
+  ControllerSpec c;
+  MapReader r(parent.node("controller"), "controller", parent.log());
+  std::vector<std::string> names(control::law_names().begin(), control::law_names().end());
+  c.type = r.string("type", c.type, names);
+  c.rate_hz = r.number("rate_hz", c.rate_hz, in_range(10.0, 2000.0));
+  c.torque_limit_Nm = r.number("torque_limit_Nm", c.torque_limit_Nm, in_range(1e-3, 5000.0));
+  c.torque_rate_limit_Nmps =
+      r.number("torque_rate_limit_Nmps", c.torque_rate_limit_Nmps, greater_than(0.0));
+  c.state_source = r.string("state_source", c.state_source, {"estimated", "oracle"});
+
+  // gains: checked against the law's own table of names and ranges
+  YAML::Node g = r.node("gains");
+  if (g.IsDefined() && !g.IsNull()) {
+    const auto law = control::make_law(c.type);
+    MapReader gr(g, "controller.gains", parent.log());
+    if (law && g.IsMap()) {
+      for (const control::GainSpec& spec : law->gain_specs()) {
+        if (!gr.has(spec.name)) continue;
+        const auto v = gr.optional_number(spec.name, in_range(spec.min_value, spec.max_value));
+        if (v) c.gains[spec.name] = *v;
+      }
+    }
+    gr.done();
+  }
+  r.done();
+  return c;
+}
+
+}  // namespace
+
+fs::path default_model_path() {
+  if (const char* dir = std::getenv("WHEELTWIN_MODEL_DIR")) return fs::path(dir) / "wheelchair.xml";
+  return fs::path(WHEELTWIN_MODEL_DIR) / "wheelchair.xml";
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& file_label,
+                        const fs::path& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    IssueLog log(file_label);
+    log.add_at(e.mark, "<document>", "", "YAML syntax error: " + e.msg);
+    log.throw_if_any();
+  }
+  IssueLog log(file_label);
+  Scenario s;
+  s.file = file_label;
+  s.source_sha256 = sha256_hex(text);
+  if (!root.IsDefined() || root.IsNull()) {
+    log.add_at(YAML::Mark(), "<document>", "",
+               "is empty: a scenario needs at least name, "
+               "duration_s, initial_pose and reference");
+    log.throw_if_any();
+  }
+  MapReader r(root, "", log);
+  s.name = r.required_string("name");
+  s.description = r.string("description", "");
+  s.reported = r.string("reported", "");
+  s.duration_s = r.required_number("duration_s", in_range(1e-3, 3600.0));
+  s.seed = r.unsigned_integer("seed", 0);
+
+  // model: relative to the scenario file, default the bundled chair
+  const std::string model = r.string("model", "");
+  s.model = model.empty() ? default_model_path() : fs::absolute(base_dir / model);
+  if (!model.empty() && !fs::exists(s.model)) {
+    log.add(root["model"], "model", "file not found (" + s.model.string() + ")");
+  }
+
+  {
+    MapReader p(r.node("physics"), "physics", log);
+    s.physics.timestep_s = p.number("timestep_s", s.physics.timestep_s, in_range(1e-5, 0.05));
+    s.physics.integrator = p.string("integrator", s.physics.integrator, {"Euler", "implicit"});
+    p.done();
+  }
+  if (r.has("initial_pose")) {
+    s.initial_pose = read_pose_node(r, "initial_pose");
+  } else {
+    r.missing("initial_pose");
+    r.node("initial_pose");
+  }
+  s.reference = read_reference(r);
+  s.controller = read_controller(r);
+  s.road = read_road(r);
+  {
+    MapReader p(r.node("plant"), "plant", log);
+    s.plant.occupant_kg = p.optional_number("occupant_kg", in_range(0.0, 250.0));
+    s.plant.mass_scale = p.number("mass_scale", 1.0, in_range(0.1, 10.0));
+    p.done();
+  }
+  {
+    MapReader p(r.node("expect"), "expect", log);
+    s.expect.from_s = p.number("from_s", 0.0, at_least(0.0));
+    s.expect.position_error_below_m =
+        p.optional_number("position_error_below_m", greater_than(0.0));
+    if (auto a = p.angle("heading_error_below", false)) s.expect.heading_error_below_rad = a;
+    s.expect.speed_error_below_mps = p.optional_number("speed_error_below_mps", greater_than(0.0));
+    p.done();
+  }
+  {
+    MapReader p(r.node("log"), "log", log);
+    s.log.rate_hz = p.number("rate_hz", s.log.rate_hz, in_range(1.0, 10000.0));
+    p.done();
+  }
+  r.done();
+
+  // rules across keys: rates must be whole multiples of the physics step
+  const double steps_per_control = 1.0 / (s.controller.rate_hz * s.physics.timestep_s);
+  if (log.empty() && std::abs(steps_per_control - std::round(steps_per_control)) > 1e-6) {
+    log.add(root["controller"]["rate_hz"].IsDefined() ? root["controller"]["rate_hz"] : root,
+            "controller.rate_hz",
+            "the control period must be a whole number of physics steps (timestep_s = " +
+                std::to_string(s.physics.timestep_s) + ")");
+  }
+  if (log.empty() && s.log.rate_hz > 1.0 / s.physics.timestep_s + 1e-9) {
+    log.add(root["log"]["rate_hz"], "log.rate_hz", "must not exceed the physics rate");
+  }
+  log.throw_if_any();
+  return s;
+}
+
+Scenario load_scenario(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path.string(), path.parent_path());
+}
+
+}  // namespace wheeltwin::scenario

@@ -1,0 +1,25 @@
+// Loading scenario files: YAML -> validated Scenario. Every violation is reported with
+// file, line, column, key path, value and rule before anything runs.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "scenario/scenario.hpp"
+
+namespace wheeltwin::scenario {
+
+/// Reads and validates the scenario file at path. Relative paths inside it (model) resolve
+/// against the file's folder. Throws ValidationError (all issues found) or
+/// std::runtime_error (unreadable file, YAML syntax error, with file and line).
+Scenario load_scenario(const std::filesystem::path& path);
+
+/// Validates scenario text; file_label names it in messages, base_dir resolves relative paths.
+Scenario parse_scenario(const std::string& text, const std::string& file_label,
+                        const std::filesystem::path& base_dir);
+
+/// The bundled chair model, WHEELTWIN_MODEL_DIR/wheelchair.xml unless the environment
+/// variable WHEELTWIN_MODEL_DIR names another folder.
+std::filesystem::path default_model_path();
+
+}  // namespace wheeltwin::scenario

@@ -1,0 +1,71 @@
+// The compiled chair: a shared, read-only mjModel, the indices the twin needs into it, and
+// the platform parameters derived from it (the dissertation's m, m_w, I, I_w, R, r, d).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "wheeltwin/control/types.hpp"
+
+namespace wheeltwin::sim {
+
+/// Indices into the chair's mjModel, resolved once by name (see models/README.md).
+struct ChairIds {
+  int chassis_body = -1;         ///< Body "chassis"; its frame origin is the axle midpoint P.
+  int root_qpos = -1;            ///< qpos address of the free joint "root" (x y z qw qx qy qz).
+  int root_qvel = -1;            ///< qvel address of the free joint.
+  int wheel_body[2] = {-1, -1};  ///< "wheel_right", "wheel_left".
+  int wheel_qpos[2] = {-1, -1};  ///< qpos addresses of the wheel hinges.
+  int wheel_dof[2] = {-1, -1};   ///< dof addresses of the wheel hinges.
+  int wheel_geom[2] = {-1,
+                       -1};  ///< Collision spheres "wheel_right_collision", "wheel_left_collision".
+  int motor[2] = {-1, -1};   ///< Actuators "motor_right", "motor_left".
+  int floor_geom = -1;       ///< Plane geom "floor".
+  int occupant_body = -1;    ///< Body "occupant" (plant mismatch).
+  // sensor addresses into sensordata
+  int enc_pos[2] = {-1, -1};
+  int enc_vel[2] = {-1, -1};
+  int imu_accel = -1, imu_gyro = -1, imu_quat = -1;
+  int range[4] = {-1, -1, -1, -1};
+};
+
+/// Frees an mjModel.
+struct ModelDeleter {
+  void operator()(mjModel* m) const noexcept { mj_deleteModel(m); }
+};
+
+/// A loaded chair model. Copies share the same read-only mjModel.
+struct ChairModel {
+  std::shared_ptr<const mjModel> model;  ///< Shared by every run on this model.
+  ChairIds ids;
+  control::PlatformParams platform;  ///< Derived from the compiled model.
+  std::filesystem::path path;        ///< The MJCF it came from.
+  int userdata_size = 0;             ///< mjData.userdata slots reserved for contact state.
+};
+
+/// Changes applied to the plant (not to the controller's nominal model).
+struct PlantChanges {
+  double occupant_kg = -1.0;   ///< New occupant mass [kg]; negative keeps the model's.
+  double mass_scale = 1.0;     ///< Factor on all body masses and inertias [-].
+  double floor_friction = -1;  ///< Sliding friction of floor and drive wheels; negative keeps.
+  int nuserdata = 0;           ///< userdata slots for contact state.
+  double timestep_s = -1.0;    ///< Physics timestep [s]; negative keeps the model's.
+  int integrator = -1;         ///< mjtIntegrator; negative keeps the model's.
+};
+
+/// Loads an MJCF file and resolves every required name. Throws std::runtime_error naming
+/// the file and the MuJoCo error, or the missing element.
+ChairModel load_chair_model(const std::filesystem::path& path, const PlantChanges& changes = {});
+
+/// Derives the dissertation's platform parameters from a compiled chair at its reference
+/// configuration: masses from body_mass, inertias rotated into the chassis frame, R and d
+/// from body positions, r from the drive-wheel collision sphere, I_w including armature.
+control::PlatformParams derive_platform(const mjModel* m, const ChairIds& ids);
+
+/// Resolves the names of ChairIds; throws std::runtime_error naming the missing element.
+ChairIds resolve_ids(const mjModel* m, const std::string& file);
+
+}  // namespace wheeltwin::sim

@@ -1,0 +1,65 @@
+// One run's physics: an mjData on a shared chair model, the drive-wheel contact model, and
+// the step that divides mj_step into step1 -> actuation -> contact forces -> step2 with
+// divergence detection.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+
+#include "contact/contact_model.hpp"
+#include "sim/chair_model.hpp"
+
+namespace wheeltwin::sim {
+
+/// Why a step could not be taken.
+struct StepCheck {
+  bool ok = true;
+  const char* cause = nullptr;  ///< Static text: "mjWARN_BADQACC", "non-finite qpos", ...
+};
+
+/// Per-run settings (the timestep and integrator belong to the model: see PlantChanges).
+struct PhysicsSettings {
+  double settle_s = 0.3;  ///< Zero-torque settling before t = 0 so contacts are loaded [s].
+};
+
+/// An mjData and a contact model on a shared ChairModel.
+class Simulation {
+ public:
+  /// Makes the run's data. The chair (and its mjModel) must outlive the Simulation.
+  Simulation(const ChairModel& chair, std::unique_ptr<contact::ContactModel> contact,
+             const PhysicsSettings& settings);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Places P at start_pose (x, y, heading), at rest, settles it with zero torque, and sets
+  /// the time to 0. Returns a failed check when settling already diverges.
+  StepCheck reset(double x_m, double y_m, double heading_rad) noexcept;
+  /// One physics step holding torque [right, left] [N m] on the motors. Never allocates.
+  StepCheck step(double tau_r_Nm, double tau_l_Nm) noexcept;
+
+  const mjModel* model() const noexcept { return m_; }
+  mjData* data() noexcept { return d_; }
+  const mjData* data() const noexcept { return d_; }
+  const ChairModel& chair() const noexcept { return chair_; }
+  const contact::ContactModel& contact() const noexcept { return *contact_; }
+  /// Simulated time since reset [s] (kept by the twin: MuJoCo's own clock includes settling).
+  double time_s() const noexcept { return t_s_; }
+  /// Heading at reset [rad]: the AHRS reports yaw relative to it.
+  double start_heading_rad() const noexcept { return start_heading_rad_; }
+
+ private:
+  const ChairModel& chair_;
+  const mjModel* m_;
+  mjData* d_;
+  std::unique_ptr<contact::ContactModel> contact_;
+  PhysicsSettings settings_;
+  double t_s_ = 0.0;
+  double start_heading_rad_ = 0.0;
+  long step_count_ = 0;
+  int warnings_seen_[mjNWARNING] = {};
+};
+
+}  // namespace wheeltwin::sim

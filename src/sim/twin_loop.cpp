@@ -1,0 +1,111 @@
+#include "sim/twin_loop.hpp"
+
+#include <cmath>
+
+#include "sim/chassis_state.hpp"
+#include "sim/sensors.hpp"
+#include "wheeltwin/control/tracking_error.hpp"
+
+namespace wheeltwin::sim {
+namespace {
+
+Eigen::Vector3d ahead(const Eigen::Vector3d& pose_P, double d_m) {
+  return {pose_P.x() + d_m * std::cos(pose_P.z()), pose_P.y() + d_m * std::sin(pose_P.z()),
+          pose_P.z()};
+}
+
+}  // namespace
+
+control::Oracle make_oracle(const Simulation& sim) noexcept {
+  const ChassisState s = chassis_state(sim.model(), sim.data(), sim.chair().ids);
+  const contact::WheelContact w = sim.contact().wheels(sim.model(), sim.data());
+  control::Oracle o;
+  o.pose_P = {s.x_m, s.y_m, s.heading_rad};
+  o.eta = {s.v_mps, s.w_radps};
+  o.bristle_m = {w.bristle_m[0], w.bristle_m[1]};
+  o.normal_load_N = {w.normal_load_N[0], w.normal_load_N[1]};
+  o.theta = {w.theta[0], w.theta[1]};
+  return o;
+}
+
+TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
+                    const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
+                    SampleSink& sink) noexcept {
+  TwinResult result;
+  const mjModel* m = sim.model();
+  const ChairIds& ids = sim.chair().ids;
+  const double dt = m->opt.timestep;
+  const double d_m = sim.chair().platform.d_m;
+  const long n_steps = std::lround(schedule.duration_s / dt);
+  const long control_every = std::max(1L, std::lround(1.0 / (schedule.control_rate_hz * dt)));
+  const long log_every = std::max(1L, std::lround(1.0 / (schedule.log_rate_hz * dt)));
+
+  // the controller starts from the pose the chair was placed at
+  control::Oracle truth = make_oracle(sim);
+  controller.reset(truth.pose_P, 0.0);
+  control::Command cmd{};
+  control::Reference ref = reference.at(0.0);
+  control::Measurements meas{};
+
+  for (long k = 0; k <= n_steps; ++k) {
+    const double t = static_cast<double>(k) * dt;
+
+    // control at its rate, zero-order hold in between
+    if (k % control_every == 0) {
+      meas = read_measurements(m, sim.data(), ids, t, sim.start_heading_rad());
+      truth = make_oracle(sim);
+      ref = reference.at(t);
+      cmd = controller.step(meas, &truth, ref);
+      ++result.control_steps;
+      if (!control::is_usable(cmd.status)) {
+        if (result.control_errors++ == 0) {
+          result.first_error_status = static_cast<int>(cmd.status);
+          result.first_error_t_s = t;
+        }
+      }
+    }
+
+    // log the state at t with the torque held from t on
+    if (k % log_every == 0) {
+      truth = make_oracle(sim);
+      const contact::WheelContact wc = sim.contact().wheels(m, sim.data());
+      const control::Reference r = reference.at(t);
+      Sample s;
+      s.t_s = t;
+      s.ref = r;
+      s.ref_C = ahead(r.pose, d_m);
+      s.pose_P = truth.pose_P;
+      s.pose_C = ahead(truth.pose_P, d_m);
+      s.eta = truth.eta;
+      s.error = control::tracking_error(truth.pose_P, r.pose);
+      s.pos_err_m = (s.pose_C.head<2>() - s.ref_C.head<2>()).norm();
+      for (int i = 0; i < 2; ++i) {
+        s.wheel_speed_radps[i] = sim.data()->qvel[ids.wheel_dof[i]];
+        s.normal_load_N[i] = wc.normal_load_N[i];
+        s.slip_mps[i] = wc.slip_mps[i];
+        s.theta[i] = wc.theta[i];
+        s.bristle_m[i] = wc.bristle_m[i];
+      }
+      s.torque_Nm = cmd.torque_Nm;
+      for (int j = 0; j < 3; ++j) s.accel_body_mps2[j] = sim.data()->sensordata[ids.imu_accel + j];
+      s.ctrl_status = static_cast<int>(cmd.status);
+      s.qpos = sim.data()->qpos;
+      s.nq = m->nq;
+      sink.record(s);
+    }
+    if (k == n_steps) break;
+
+    const StepCheck c = sim.step(cmd.torque_Nm.x(), cmd.torque_Nm.y());
+    result.t_end_s = t + dt;
+    if (!c.ok) {
+      result.diverged = true;
+      result.cause = c.cause;
+      result.t_end_s = t;
+      return result;
+    }
+  }
+  result.t_end_s = static_cast<double>(n_steps) * dt;
+  return result;
+}
+
+}  // namespace wheeltwin::sim
