@@ -9,7 +9,7 @@ packages=(
   libmujoco-dev libqhull-dev libeigen3-dev libosmesa6-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libsodium-dev
-  ffmpeg gnuplot-nox
+  ffmpeg gnuplot-nox libpng-dev
 )
 
 missing=()

@@ -186,16 +186,25 @@ Scenario parse_scenario(const std::string& text, const std::string& file_label,
   }
   r.done();
 
-  // rules across keys: rates must be whole multiples of the physics step
+  // rules across keys: rates must fit the physics step; located at whichever key was given
+  auto located = [&root](const char* block, const char* key) {
+    const YAML::Node b = root[block];
+    if (b.IsMap() && b[key].IsDefined()) return std::make_pair(YAML::Node(b[key]), true);
+    const YAML::Node p = root["physics"];
+    if (p.IsMap() && p["timestep_s"].IsDefined()) return std::make_pair(YAML::Node(p["timestep_s"]), false);
+    return std::make_pair(YAML::Node(root), false);
+  };
   const double steps_per_control = 1.0 / (s.controller.rate_hz * s.physics.timestep_s);
   if (log.empty() && std::abs(steps_per_control - std::round(steps_per_control)) > 1e-6) {
-    log.add(root["controller"]["rate_hz"].IsDefined() ? root["controller"]["rate_hz"] : root,
-            "controller.rate_hz",
-            "the control period must be a whole number of physics steps (timestep_s = " +
-                std::to_string(s.physics.timestep_s) + ")");
+    const auto [node, given] = located("controller", "rate_hz");
+    log.add_at(node.Mark(), "controller.rate_hz", std::to_string(s.controller.rate_hz) + (given ? "" : " (default)"),
+               "the control period must be a whole number of physics steps (physics.timestep_s = " +
+                   std::to_string(s.physics.timestep_s) + ")");
   }
   if (log.empty() && s.log.rate_hz > 1.0 / s.physics.timestep_s + 1e-9) {
-    log.add(root["log"]["rate_hz"], "log.rate_hz", "must not exceed the physics rate");
+    const auto [node, given] = located("log", "rate_hz");
+    log.add_at(node.Mark(), "log.rate_hz", std::to_string(s.log.rate_hz) + (given ? "" : " (default)"),
+               "must not exceed the physics rate 1/physics.timestep_s");
   }
   log.throw_if_any();
   return s;

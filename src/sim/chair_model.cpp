@@ -1,6 +1,11 @@
 #include "sim/chair_model.hpp"
 
+#include <unistd.h>
+
 #include <array>
+#include <atomic>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -51,6 +56,33 @@ bool in_subtree(const mjModel* m, int b, int root) {
     b = m->body_parentid[b];
   }
   return false;
+}
+
+// the model text with extra elements before its last </worldbody>, written next to the
+// original (so relative asset paths still resolve), loaded, and removed again
+mjModel* load_with_world_elements(const std::filesystem::path& path, const std::string& extra,
+                                  char* error, int error_size) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open model file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const std::size_t at = xml.rfind("</worldbody>");
+  if (at == std::string::npos) throw std::runtime_error(path.string() + ": no </worldbody>");
+  xml.insert(at, extra);
+  static std::atomic<long> counter{0};
+  const std::filesystem::path tmp =
+      path.parent_path() / (".wheeltwin-" + std::to_string(::getpid()) + "-" +
+                            std::to_string(counter++) + "-" + path.filename().string());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << xml;
+    if (!out) throw std::runtime_error(tmp.string() + ": cannot write composed model");
+  }
+  mjModel* m = mj_loadXML(tmp.string().c_str(), nullptr, error, error_size);
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);
+  return m;
 }
 
 }  // namespace
@@ -153,7 +185,12 @@ control::PlatformParams derive_platform(const mjModel* m, const ChairIds& ids) {
 ChairModel load_chair_model(const std::filesystem::path& path, const PlantChanges& changes) {
   install_quiet_warnings();
   char error[1000] = "";
-  mjModel* raw = mj_loadXML(path.string().c_str(), nullptr, error, sizeof(error));
+  mjModel* raw = nullptr;
+  if (changes.extra_world_xml.empty()) {
+    raw = mj_loadXML(path.string().c_str(), nullptr, error, sizeof(error));
+  } else {
+    raw = load_with_world_elements(path, changes.extra_world_xml, error, sizeof(error));
+  }
   if (!raw) throw std::runtime_error(path.string() + ": cannot load model: " + error);
   std::unique_ptr<mjModel, ModelDeleter> m(raw);
   ChairModel out;

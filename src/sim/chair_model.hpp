@@ -54,6 +54,7 @@ struct PlantChanges {
   int nuserdata = 0;           ///< userdata slots for contact state.
   double timestep_s = -1.0;    ///< Physics timestep [s]; negative keeps the model's.
   int integrator = -1;         ///< mjtIntegrator; negative keeps the model's.
+  std::string extra_world_xml; ///< MJCF elements added to <worldbody> (ramps, obstacles).
 };
 
 /// Loads an MJCF file and resolves every required name. Throws std::runtime_error naming

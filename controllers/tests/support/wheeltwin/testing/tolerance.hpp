@@ -42,7 +42,8 @@ inline ::testing::AssertionResult within(double actual, double expected, Toleran
 
 }  // namespace wheeltwin::testing
 
-#define EXPECT_WITHIN(actual, expected, tol) \
-  EXPECT_TRUE(::wheeltwin::testing::within((actual), (expected), (tol), #actual))
-#define ASSERT_WITHIN(actual, expected, tol) \
-  ASSERT_TRUE(::wheeltwin::testing::within((actual), (expected), (tol), #actual))
+// the tolerance is the variadic tail so that a braced Tolerance{a, r} needs no parentheses
+#define EXPECT_WITHIN(actual, expected, ...) \
+  EXPECT_TRUE(::wheeltwin::testing::within((actual), (expected), (__VA_ARGS__), #actual))
+#define ASSERT_WITHIN(actual, expected, ...) \
+  ASSERT_TRUE(::wheeltwin::testing::within((actual), (expected), (__VA_ARGS__), #actual))

@@ -1,0 +1,6 @@
+if(TARGET wheeltwin_run)
+  add_executable(bench_twin bench_twin.cpp)
+  target_link_libraries(bench_twin PRIVATE wheeltwin_run)
+  target_compile_definitions(bench_twin PRIVATE WHEELTWIN_SOURCE_DIR="${WHEELTWIN_SOURCE_DIR}")
+  target_compile_options(bench_twin PRIVATE ${WHEELTWIN_WARNINGS})
+endif()

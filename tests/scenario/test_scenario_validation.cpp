@@ -1,0 +1,143 @@
+// Scenario validation: every malformed file is rejected before anything runs, with the file,
+// line, column, key path, value and the rule it breaks.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "scenario/scenario_error.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace scenario = wheeltwin::scenario;
+
+// a valid scenario; each case below replaces one line of it
+const std::string kValid =
+    "name: ok\n"                                                  // 1
+    "duration_s: 5\n"                                             // 2
+    "initial_pose: {x_m: 0, y_m: 0, heading_deg: 0}\n"            // 3
+    "reference: {type: constant, v_mps: 0.5, w_radps: 0.1}\n"     // 4
+    "controller:\n"                                               // 5
+    "  type: kanayama\n"                                          // 6
+    "  rate_hz: 200\n"                                            // 7
+    "  gains: {k_x: 1.0}\n"                                       // 8
+    "road: {friction: 1.0}\n"                                     // 9
+    "physics: {timestep_s: 0.001}\n";                             // 10
+
+std::string with_line(int line, const std::string& text) {
+  std::string out;
+  int n = 1;
+  std::size_t start = 0;
+  while (start < kValid.size()) {
+    const std::size_t end = kValid.find('\n', start);
+    out += (n == line) ? text : kValid.substr(start, end - start);
+    out += '\n';
+    start = end + 1;
+    ++n;
+  }
+  return out;
+}
+
+struct Case {
+  const char* what;
+  std::string text;
+  int line;
+  const char* key_path;
+  const char* rule_part;
+};
+
+class MalformedScenario : public ::testing::TestWithParam<Case> {};
+
+TEST_P(MalformedScenario, IsRejectedWithLineKeyAndRule) {
+  const Case& c = GetParam();
+  try {
+    scenario::parse_scenario(c.text, "case.yaml", fs::current_path());
+    FAIL() << c.what << ": accepted";
+  } catch (const scenario::ValidationError& e) {
+    ASSERT_FALSE(e.issues().empty());
+    const scenario::Issue& i = e.issues().front();
+    EXPECT_EQ(i.file, "case.yaml");
+    EXPECT_EQ(i.line, c.line) << e.what();
+    EXPECT_EQ(i.key_path, c.key_path) << e.what();
+    EXPECT_NE(i.rule.find(c.rule_part), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("case.yaml:" + std::to_string(c.line) + ":", 0), 0u)
+        << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rules, MalformedScenario,
+    ::testing::Values(
+        Case{"negative duration", with_line(2, "duration_s: -5"), 2, "duration_s", "must be in"},
+        Case{"duration not a number", with_line(2, "duration_s: long"), 2, "duration_s",
+             "must be a finite number"},
+        Case{"unknown top-level key", with_line(9, "raod: {friction: 1.0}"), 9, "raod",
+             "unknown key"},
+        Case{"unknown controller", with_line(6, "  type: pid_magic"), 6, "controller.type",
+             "must be one of"},
+        Case{"gain out of range", with_line(8, "  gains: {k_x: -1}"), 8, "controller.gains.k_x",
+             "must be in"},
+        Case{"gain the law does not have", with_line(8, "  gains: {k_q: 1}"), 8,
+             "controller.gains.k_q", "unknown key"},
+        Case{"heading given twice", with_line(3, "initial_pose: {x_m: 0, y_m: 0, heading_deg: 0, heading_rad: 0}"),
+             3, "initial_pose.heading_rad", "not both"},
+        Case{"heading missing", with_line(3, "initial_pose: {x_m: 0, y_m: 0}"), 3,
+             "initial_pose.heading_deg", "is required"},
+        Case{"unknown reference type", with_line(4, "reference: {type: spiral}"), 4,
+             "reference.type", "must be one of"},
+        Case{"infinite speed", with_line(4, "reference: {type: constant, v_mps: .inf}"), 4,
+             "reference.v_mps", "finite"},
+        Case{"control period not a whole number of steps", with_line(7, "  rate_hz: 300"), 7,
+             "controller.rate_hz", "whole number of physics steps"},
+        Case{"timestep too large", with_line(10, "physics: {timestep_s: 0.5}"), 10,
+             "physics.timestep_s", "must be in"},
+        Case{"integrator RK4 (unusable with step1/step2)", with_line(10, "physics: {integrator: RK4}"),
+             10, "physics.integrator", "must be one of"},
+        Case{"friction negative", with_line(9, "road: {friction: -0.3}"), 9, "road.friction",
+             "must be in"},
+        Case{"controller not a mapping",
+             kValid.substr(0, kValid.find("controller:")) + "controller: kanayama\n", 5,
+             "controller", "must be a mapping"},
+        Case{"YAML syntax error", with_line(4, "reference: {type: constant, v_mps: 0.5"), 5,
+             "<document>", "YAML syntax error"},
+        Case{"missing name", with_line(1, "# no name"), 2, "name", "is required"}),
+    [](const ::testing::TestParamInfo<Case>& p) {
+      std::string n = p.param.what;
+      for (char& ch : n) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      return n;
+    });
+
+TEST(ScenarioLoader, ValidScenarioLoadsWithDefaultsFilled) {
+  const scenario::Scenario s = scenario::parse_scenario(kValid, "ok.yaml", fs::current_path());
+  EXPECT_EQ(s.name, "ok");
+  EXPECT_EQ(s.controller.type, "kanayama");
+  EXPECT_DOUBLE_EQ(s.controller.gains.at("k_x"), 1.0);
+  EXPECT_DOUBLE_EQ(s.log.rate_hz, 100.0);
+  EXPECT_EQ(s.source_sha256.size(), 64u);
+}
+
+TEST(ScenarioLoader, AllIssuesOfAFileAreReportedTogether) {
+  std::string text = with_line(2, "duration_s: -1");
+  text = text.substr(0, text.find("road:")) + "road: {friction: -1}\n";
+  try {
+    scenario::parse_scenario(text, "two.yaml", fs::current_path());
+    FAIL();
+  } catch (const scenario::ValidationError& e) {
+    EXPECT_EQ(e.issues().size(), 2u) << e.what();
+  }
+}
+
+TEST(ScenarioLoader, EveryBundledScenarioIsValid) {
+  int n = 0;
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().string().find("/tuning/") != std::string::npos) continue;
+    EXPECT_NO_THROW(scenario::load_scenario(entry.path())) << entry.path();
+    ++n;
+  }
+  EXPECT_GE(n, 4);
+}
+
+}  // namespace
