@@ -62,3 +62,12 @@ if(WHEELTWIN_CONTROLLERS_TESTS)
   include(GoogleTest)
   gtest_discover_tests(test_controllers DISCOVERY_MODE PRE_TEST PROPERTIES LABELS controllers)
 endif()
+
+# the same library cross-built for aarch64, its tests under qemu-user, and a recorded input
+# trace replayed on both builds (heavy: on demand with `ctest -L aarch64`)
+if(WHEELTWIN_CONTROLLERS_TESTS)
+  add_test(NAME aarch64_cross_build_tests_and_replay
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/cross_aarch64.sh ${CMAKE_BINARY_DIR}/aarch64)
+  set_tests_properties(aarch64_cross_build_tests_and_replay PROPERTIES LABELS "aarch64;long"
+    TIMEOUT 3600)
+endif()

@@ -37,4 +37,15 @@ const GainSpec* find_gain(std::span<const GainSpec> specs, std::string_view name
   return nullptr;
 }
 
+bool read_gains(std::span<const GainSpec> specs, const GainSet& gains,
+                std::span<double> values) noexcept {
+  if (values.size() < specs.size()) return false;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const double v = gains.get(specs[i].name, specs[i].default_value);
+    if (!(v >= specs[i].min_value && v <= specs[i].max_value)) return false;
+    values[i] = v;
+  }
+  return true;
+}
+
 }  // namespace wheeltwin::control

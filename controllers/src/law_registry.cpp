@@ -1,7 +1,13 @@
 #include <array>
 
+#include "wheeltwin/control/backstepping.hpp"
+#include "wheeltwin/control/backstepping_robust.hpp"
+#include "wheeltwin/control/backstepping_slip.hpp"
 #include "wheeltwin/control/kanayama.hpp"
+#include "wheeltwin/control/sliding_mode.hpp"
+#include "wheeltwin/control/switching_endgame.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
+#include "wheeltwin/control/velocity_loops.hpp"
 
 namespace wheeltwin::control {
 namespace {
@@ -19,6 +25,13 @@ std::unique_ptr<TrackingLaw> make_one() {
 
 constexpr std::array kLaws{
     LawEntry{KanayamaLaw::kName, &make_one<KanayamaLaw>},
+    LawEntry{BacksteppingLaw::kName, &make_one<BacksteppingLaw>},
+    LawEntry{BacksteppingRobustLaw::kName, &make_one<BacksteppingRobustLaw>},
+    LawEntry{BacksteppingSlipLaw::kName, &make_one<BacksteppingSlipLaw>},
+    LawEntry{SlidingModeLaw::kName, &make_one<SlidingModeLaw>},
+    LawEntry{SlidingModeRobustLaw::kName, &make_one<SlidingModeRobustLaw>},
+    LawEntry{SwitchingEndgameLaw::kName, &make_one<SwitchingEndgameLaw>},
+    LawEntry{VelocityLoopsLaw::kName, &make_one<VelocityLoopsLaw>},
 };
 
 constexpr auto kNames = [] {

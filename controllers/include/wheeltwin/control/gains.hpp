@@ -44,4 +44,10 @@ class GainSet {
 /// Finds the spec called name in specs; nullptr when absent.
 const GainSpec* find_gain(std::span<const GainSpec> specs, std::string_view name) noexcept;
 
+/// Reads every gain of specs from gains (defaults where absent) into values, in the order of
+/// specs (values.size() >= specs.size()). Returns false, leaving values partly written, when a
+/// value lies outside its [min_value, max_value] or is not finite.
+bool read_gains(std::span<const GainSpec> specs, const GainSet& gains,
+                std::span<double> values) noexcept;
+
 }  // namespace wheeltwin::control

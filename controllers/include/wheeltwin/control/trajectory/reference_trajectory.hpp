@@ -2,6 +2,8 @@
 // trajectory is built once at set-up and evaluated without allocation.
 #pragma once
 
+#include <limits>
+
 #include "wheeltwin/control/types.hpp"
 
 namespace wheeltwin::control {
@@ -12,6 +14,8 @@ class ReferenceTrajectory {
   virtual ~ReferenceTrajectory() = default;
   /// The reference at t_s [s] (t_s >= 0). Never allocates, never throws.
   virtual Reference at(double t_s) const noexcept = 0;
+  /// Time after which the reference rests for good [s]; infinity for endless references.
+  virtual double duration_s() const noexcept { return std::numeric_limits<double>::infinity(); }
 };
 
 /// Constant body speeds from a start pose: a straight line (w = 0), a circle, or a turn on
