@@ -1,19 +1,56 @@
 #include "contact/contact_factory.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
+#include "contact/lugre_tyre.hpp"
 #include "contact/native_friction.hpp"
+#include "contact/relaxation_tyre.hpp"
 
 namespace wheeltwin::contact {
+namespace {
+
+bool is_tyre_model(const scenario::RoadSpec& road) {
+  return road.contact == "lugre" || road.contact == "relaxation";
+}
+
+}  // namespace
 
 int contact_state_size(const scenario::RoadSpec& road) {
-  (void)road;
-  return 0;
+  return is_tyre_model(road) ? 2 * PatchContact::kSlotsPerWheel : 0;
+}
+
+sim::ChairModel prepare_chair(const sim::ChairModel& chair, const scenario::RoadSpec& road) {
+  mjModel* m = mj_copyModel(nullptr, chair.model.get());
+  if (!m) throw std::runtime_error("prepare_chair: mj_copyModel failed");
+  if (is_tyre_model(road)) {
+    // normal-only drive-wheel contact: MuJoCo the load, the tyre model every tangential force
+    for (int g : chair.ids.wheel_geom) {
+      m->geom_condim[g] = 1;
+      m->geom_priority[g] = 1;
+    }
+  }
+  if (road.slope_rad != 0.0) {
+    const double g = std::sqrt(mju_dot3(m->opt.gravity, m->opt.gravity));
+    m->opt.gravity[0] = -g * std::sin(road.slope_rad) * std::cos(road.slope_heading_rad);
+    m->opt.gravity[1] = -g * std::sin(road.slope_rad) * std::sin(road.slope_heading_rad);
+    m->opt.gravity[2] = -g * std::cos(road.slope_rad);
+  }
+  m->nuserdata = std::max(m->nuserdata, contact_state_size(road));
+  sim::ChairModel out = chair;
+  out.userdata_size = m->nuserdata;
+  out.model = std::shared_ptr<const mjModel>(m, sim::ModelDeleter{});
+  return out;
 }
 
 std::unique_ptr<ContactModel> make_contact_model(const scenario::RoadSpec& road,
                                                  const sim::ChairModel& chair) {
   if (road.contact == "mujoco") return std::make_unique<NativeFriction>(chair);
+  const TyreWheels wheels = TyreWheels::of_chair(chair.ids);
+  if (road.contact == "lugre") return std::make_unique<LugreTyre>(wheels, RoadMap(road), road.tyre);
+  if (road.contact == "relaxation")
+    return std::make_unique<RelaxationTyre>(wheels, RoadMap(road), road.tyre);
   throw std::runtime_error("unknown contact model '" + road.contact + "'");
 }
 

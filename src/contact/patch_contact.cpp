@@ -1,0 +1,229 @@
+#include "contact/patch_contact.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace wheeltwin::contact {
+namespace {
+
+// userdata slots of one wheel (after the law's kLawSlots)
+constexpr int kLoad = 3, kForce = 4, kSlip = 7, kTheta = 10, kActive = 11;
+constexpr int kMaxRows = 6;
+
+using RowMatrix = Eigen::Matrix<double, kMaxRows, kMaxRows>;
+using RowVector = Eigen::Matrix<double, kMaxRows, 1>;
+
+void cross(const double a[3], const double b[3], double out[3]) noexcept {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+bool normalize(double v[3]) noexcept {
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (n < 1e-9) return false;
+  for (int k = 0; k < 3; ++k) v[k] /= n;
+  return true;
+}
+
+double dot_nv(const mjtNum* a, const mjtNum* b, int n) noexcept {
+  double s = 0.0;
+  for (int k = 0; k < n; ++k) s += a[k] * b[k];
+  return s;
+}
+
+}  // namespace
+
+TyreWheels TyreWheels::of_chair(const sim::ChairIds& ids) noexcept {
+  TyreWheels w;
+  w.count = 2;
+  for (int i = 0; i < 2; ++i) {
+    w.body[i] = ids.wheel_body[i];
+    w.geom[i] = ids.wheel_geom[i];
+    w.dof[i] = ids.wheel_dof[i];
+  }
+  return w;
+}
+
+PatchContact::PatchContact(const TyreWheels& wheels, const RoadMap& road, double bore_radius_m)
+    : wheels_(wheels), road_(road), bore_radius_m_(bore_radius_m) {}
+
+const double* PatchContact::applied_force_N(const mjData* d, int i) const noexcept {
+  return d->userdata + kSlotsPerWheel * i + kForce;
+}
+
+const double* PatchContact::law_state(const mjData* d, int i) const noexcept {
+  return d->userdata + kSlotsPerWheel * i;
+}
+
+bool PatchContact::patch_rows(const mjModel* m, mjData* d, int i, mjtNum* rows, double slip_mps[3],
+                              double* ground_speed_mps, double p_W[3]) const noexcept {
+  const int nv = m->nv;
+  const int g = wheels_.geom[i];
+  // the deepest contact of the wheel's geom with anything
+  int c = -1;
+  for (int k = 0; k < d->ncon; ++k) {
+    const mjContact& con = d->contact[k];
+    if (con.geom1 != g && con.geom2 != g) continue;
+    if (c < 0 || con.dist < d->contact[c].dist) c = k;
+  }
+  if (c < 0) return false;
+  const mjContact& con = d->contact[c];
+
+  // contact frame: normal up from the ground, forward = axle x normal, lateral = normal x forward
+  double n[3] = {con.frame[0], con.frame[1], con.frame[2]};
+  if (con.geom1 == g) {
+    for (double& v : n) v = -v;
+  }
+  const int jnt = m->dof_jntid[wheels_.dof[i]];
+  const double axle[3] = {d->xaxis[3 * jnt], d->xaxis[3 * jnt + 1], d->xaxis[3 * jnt + 2]};
+  double fwd[3], lat[3];
+  cross(axle, n, fwd);
+  if (!normalize(fwd)) return false;
+  cross(n, fwd, lat);
+  for (int k = 0; k < 3; ++k) p_W[k] = con.pos[k];
+
+  // rows of the contact-space Jacobian: forward and lateral point velocity, r_b x spin
+  const int mark = d->pstack;
+  mjtNum* jacp = mj_stackAlloc(d, 3 * nv);
+  mjtNum* jacr = mj_stackAlloc(d, 3 * nv);
+  mj_jac(m, d, jacp, jacr, con.pos, wheels_.body[i]);
+  for (int k = 0; k < nv; ++k) {
+    rows[k] = fwd[0] * jacp[k] + fwd[1] * jacp[nv + k] + fwd[2] * jacp[2 * nv + k];
+    rows[nv + k] = lat[0] * jacp[k] + lat[1] * jacp[nv + k] + lat[2] * jacp[2 * nv + k];
+    rows[2 * nv + k] =
+        bore_radius_m_ * (n[0] * jacr[k] + n[1] * jacr[nv + k] + n[2] * jacr[2 * nv + k]);
+  }
+  // slip: the ground (static) pushes against the patch's velocity
+  for (int r = 0; r < 3; ++r) slip_mps[r] = -dot_nv(rows + r * nv, d->qvel, nv);
+
+  // ground speed of the wheel centre along the forward direction, for laws that use it
+  double v_c = 0.0;
+  if (needs_ground_speed()) {
+    mj_jac(m, d, jacp, nullptr, d->xpos + 3 * wheels_.body[i], wheels_.body[i]);
+    for (int k = 0; k < nv; ++k)
+      v_c += (fwd[0] * jacp[k] + fwd[1] * jacp[nv + k] + fwd[2] * jacp[2 * nv + k]) * d->qvel[k];
+  }
+  *ground_speed_mps = v_c;
+  d->pstack = mark;
+  return true;
+}
+
+void PatchContact::cache_loads(const mjModel* m, mjData* d) const noexcept {
+  for (int i = 0; i < wheels_.count; ++i) {
+    d->userdata[kSlotsPerWheel * i + kLoad] = geom_normal_force(m, d, wheels_.geom[i]);
+  }
+}
+
+void PatchContact::reset(const mjModel* m, mjData* d) const noexcept {
+  for (int k = 0; k < state_size(); ++k) d->userdata[k] = 0.0;
+  for (int i = 0; i < wheels_.count; ++i) d->userdata[kSlotsPerWheel * i + kTheta] = 1.0;
+  cache_loads(m, d);
+}
+
+void PatchContact::apply(const mjModel* m, mjData* d) const noexcept {
+  const int nv = m->nv;
+  const int rows = 3 * wheels_.count;
+  const double dt = m->opt.timestep;
+  const int mark = d->pstack;
+  mjtNum* J = mj_stackAlloc(d, rows * nv);
+  mjtNum* MinvJ = mj_stackAlloc(d, rows * nv);
+  mjtNum* qfrc = mj_stackAlloc(d, nv);
+  mjtNum* qacc = mj_stackAlloc(d, nv);
+
+  // per-wheel frames, slips and the law's start-of-step force and slope
+  RowVector F0 = RowVector::Zero(), C = RowVector::Zero();
+  bool active[2] = {false, false};
+  for (int i = 0; i < wheels_.count; ++i) {
+    double* u = d->userdata + kSlotsPerWheel * i;
+    double slip[3], v_ground = 0.0, p_W[3];
+    mjtNum* Ji = J + 3 * i * nv;
+    active[i] = patch_rows(m, d, i, Ji, slip, &v_ground, p_W);
+    u[kActive] = active[i] ? 1.0 : 0.0;
+    if (!active[i]) {
+      mju_zero(Ji, 3 * nv);
+      for (int k = 0; k < kLawSlots; ++k) u[k] = 0.0;  // bristles unload in the air
+      continue;
+    }
+    const double theta = road_.theta_at(p_W[0], p_W[1]);
+    u[kTheta] = theta;
+    double next[kLawSlots];
+    PatchLawStep s;
+    law_step(u, slip, theta, u[kLoad], v_ground, dt, next, s);
+    for (int r = 0; r < 3; ++r) {
+      F0[3 * i + r] = s.force_N[r];
+      C[3 * i + r] = std::max(s.slope_Ns_per_m[r], 0.0);  // a falling curve stays explicit
+      u[kSlip + r] = slip[r];
+    }
+  }
+
+  // contact-space inverse inertia A = J M^-1 J^T and smooth acceleration a = J M^-1 f_smooth
+  mj_solveM(m, d, MinvJ, J, rows);
+  mj_fwdActuation(m, d);
+  for (int k = 0; k < nv; ++k)
+    qfrc[k] = d->qfrc_passive[k] - d->qfrc_bias[k] + d->qfrc_actuator[k] + d->qfrc_applied[k];
+  mj_solveM(m, d, qacc, qfrc, 1);
+  RowMatrix A = RowMatrix::Zero();
+  RowVector a = RowVector::Zero();
+  for (int r = 0; r < rows; ++r) {
+    a[r] = dot_nv(J + r * nv, qacc, nv);
+    for (int q = 0; q < rows; ++q) A(r, q) = dot_nv(J + r * nv, MinvJ + q * nv, nv);
+  }
+
+  // implicit damping: F = F0 + C (v_end - v), v_end = v - dt (a + A F)
+  const RowMatrix lhs = RowMatrix::Identity() + dt * C.asDiagonal() * A;
+  const RowVector rhs = F0 - dt * C.cwiseProduct(a);
+  const RowVector F = lhs.partialPivLu().solve(rhs);
+
+  // generalised forces J^T F
+  for (int i = 0; i < wheels_.count; ++i) {
+    double* u = d->userdata + kSlotsPerWheel * i;
+    for (int r = 0; r < 3; ++r) {
+      const double f = active[i] ? F[3 * i + r] : 0.0;
+      u[kForce + r] = f;
+      const mjtNum* Jr = J + (3 * i + r) * nv;
+      for (int k = 0; k < nv; ++k) d->qfrc_applied[k] += Jr[k] * f;
+    }
+  }
+  d->pstack = mark;
+}
+
+void PatchContact::after_step(const mjModel* m, mjData* d) const noexcept {
+  // bristle state: advanced once, with the slip the step actually reached
+  const int mark = d->pstack;
+  mjtNum* Ji = mj_stackAlloc(d, 3 * m->nv);
+  for (int i = 0; i < wheels_.count; ++i) {
+    double* u = d->userdata + kSlotsPerWheel * i;
+    if (u[kActive] == 0.0) continue;
+    double slip[3], v_ground = 0.0, p_W[3];
+    if (!patch_rows(m, d, i, Ji, slip, &v_ground, p_W)) continue;
+    // slip over the step: the midpoint of the start and end slips (second order in dt)
+    double mid[3];
+    for (int r = 0; r < 3; ++r) mid[r] = 0.5 * (u[kSlip + r] + slip[r]);
+    double next[kLawSlots];
+    PatchLawStep s;
+    law_step(u, mid, u[kTheta], u[kLoad], v_ground, m->opt.timestep, next, s);
+    for (int k = 0; k < kLawSlots; ++k) u[k] = next[k];
+    for (int r = 0; r < 3; ++r) u[kSlip + r] = slip[r];
+  }
+  d->pstack = mark;
+  // normal loads for the next step
+  cache_loads(m, d);
+}
+
+WheelContact PatchContact::wheels(const mjModel* m, const mjData* d) const noexcept {
+  (void)m;
+  WheelContact out;
+  for (int i = 0; i < wheels_.count; ++i) {
+    const double* u = d->userdata + kSlotsPerWheel * i;
+    out.normal_load_N[i] = u[kLoad];
+    out.slip_mps[i] = u[kSlip];
+    out.bristle_m[i] = u[0];
+    out.theta[i] = u[kTheta];
+    out.friction_N[i] = u[kForce];
+  }
+  return out;
+}
+
+}  // namespace wheeltwin::contact

@@ -1,0 +1,143 @@
+#include "contact/road_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace wheeltwin::contact {
+namespace {
+
+// smoothstep on [0, 1]
+double smoothstep(double t) noexcept {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+// the world quaternion text of a yaw then a pitch about the new y axis
+std::string quat_text(double yaw_rad, double pitch_rad) {
+  const double cy = std::cos(0.5 * yaw_rad), sy = std::sin(0.5 * yaw_rad);
+  const double cp = std::cos(0.5 * pitch_rad), sp = std::sin(0.5 * pitch_rad);
+  // q = q_yaw * q_pitch
+  return num(cy * cp) + " " + num(-sy * sp) + " " + num(cy * sp) + " " + num(sy * cp);
+}
+
+const char* kGroundAttrs = R"( contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001")";
+
+}  // namespace
+
+double signed_distance(const scenario::RoadPatch& patch, double x_m, double y_m) noexcept {
+  const auto& v = patch.vertices_m;
+  const std::size_t n = v.size();
+  if (n < 3) return -std::numeric_limits<double>::infinity();
+  bool inside = false;
+  double d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const double xi = v[i][0], yi = v[i][1], xj = v[j][0], yj = v[j][1];
+    // crossing test for the inside, closest point on the edge for the distance
+    if ((yi > y_m) != (yj > y_m) && x_m < (xj - xi) * (y_m - yi) / (yj - yi) + xi) inside = !inside;
+    const double ex = xj - xi, ey = yj - yi;
+    const double len2 = ex * ex + ey * ey;
+    const double t =
+        len2 > 0.0 ? std::clamp(((x_m - xi) * ex + (y_m - yi) * ey) / len2, 0.0, 1.0) : 0.0;
+    const double dx = x_m - (xi + t * ex), dy = y_m - (yi + t * ey);
+    d2 = std::min(d2, dx * dx + dy * dy);
+  }
+  const double d = std::sqrt(d2);
+  return inside ? d : -d;
+}
+
+RoadMap::RoadMap(double theta) {
+  road_.theta = theta;
+}
+
+RoadMap::RoadMap(const scenario::RoadSpec& road) : road_(road) {}
+
+double RoadMap::theta_at(double x_m, double y_m) const noexcept {
+  double theta = road_.theta;
+  for (const scenario::RoadPatch& p : road_.patches) {
+    const double sd = signed_distance(p, x_m, y_m);
+    const double w = std::max(p.transition_m, 0.0);
+    const double k = w > 0.0 ? smoothstep(0.5 + sd / w) : (sd >= 0.0 ? 1.0 : 0.0);
+    theta += (p.theta - theta) * k;
+  }
+  return theta;
+}
+
+std::string road_world_xml(const scenario::RoadSpec& road) {
+  std::ostringstream x;
+  int k = 0;
+  for (const scenario::RampSpec& r : road.ramps) {
+    // the slope: a slab whose top face rises from the floor at the foot, its bulk below
+    const double t = 0.05;  // slab half-thickness [m]
+    const double c = std::cos(r.heading_rad), s = std::sin(r.heading_rad);
+    const double ca = std::cos(r.angle_rad), sa = std::sin(r.angle_rad);
+    const double along = 0.5 * r.length_m * ca + t * sa, up = 0.5 * r.length_m * sa - t * ca;
+    x << "<geom name=\"ramp_" << k << "\" type=\"box\" size=\"" << num(0.5 * r.length_m) << " "
+      << num(0.5 * r.width_m) << " " << num(t) << "\" pos=\"" << num(r.x_m + c * along) << " "
+      << num(r.y_m + s * along) << " " << num(up) << "\" quat=\""
+      << quat_text(r.heading_rad, -r.angle_rad) << "\"" << kGroundAttrs
+      << " rgba=\"0.55 0.5 0.42 1\"/>\n";
+    if (r.top_length_m > 0.0) {
+      // the flat top: a box from the floor up to the slope's top edge
+      const double h = r.length_m * sa, run = r.length_m * ca + 0.5 * r.top_length_m;
+      x << "<geom name=\"ramp_" << k << "_top\" type=\"box\" size=\"" << num(0.5 * r.top_length_m)
+        << " " << num(0.5 * r.width_m) << " " << num(0.5 * h) << "\" pos=\"" << num(r.x_m + c * run)
+        << " " << num(r.y_m + s * run) << " " << num(0.5 * h) << "\" quat=\""
+        << quat_text(r.heading_rad, 0.0) << "\"" << kGroundAttrs << " rgba=\"0.55 0.5 0.42 1\"/>\n";
+    }
+    ++k;
+  }
+  k = 0;
+  for (const scenario::ObstacleSpec& o : road.obstacles) {
+    x << "<geom name=\"obstacle_" << k++ << "\" type=\"box\" size=\"" << num(0.5 * o.size_x_m)
+      << " " << num(0.5 * o.size_y_m) << " " << num(0.5 * o.height_m) << "\" pos=\"" << num(o.x_m)
+      << " " << num(o.y_m) << " " << num(0.5 * o.height_m) << "\" quat=\""
+      << quat_text(o.heading_rad, 0.0) << "\"" << kGroundAttrs << " rgba=\"0.7 0.3 0.2 1\"/>\n";
+  }
+  return x.str();
+}
+
+std::string road_json(const scenario::RoadSpec& road) {
+  std::ostringstream j;
+  j << "{\n  \"contact\": \"" << road.contact << "\",\n  \"tyre\": \"" << road.tyre.name
+    << "\",\n  \"theta\": " << num(road.theta)
+    << ",\n  \"transition_m\": " << num(road.transition_m)
+    << ",\n  \"slope_rad\": " << num(road.slope_rad)
+    << ",\n  \"slope_heading_rad\": " << num(road.slope_heading_rad) << ",\n  \"patches\": [";
+  for (std::size_t i = 0; i < road.patches.size(); ++i) {
+    const scenario::RoadPatch& p = road.patches[i];
+    j << (i ? "," : "") << "\n    {\"name\": \"" << p.name << "\", \"theta\": " << num(p.theta)
+      << ", \"transition_m\": " << num(p.transition_m) << ", \"vertices_m\": [";
+    for (std::size_t v = 0; v < p.vertices_m.size(); ++v)
+      j << (v ? ", " : "") << "[" << num(p.vertices_m[v][0]) << ", " << num(p.vertices_m[v][1])
+        << "]";
+    j << "]}";
+  }
+  j << "\n  ],\n  \"ramps\": [";
+  for (std::size_t i = 0; i < road.ramps.size(); ++i) {
+    const scenario::RampSpec& r = road.ramps[i];
+    j << (i ? "," : "") << "\n    {\"x_m\": " << num(r.x_m) << ", \"y_m\": " << num(r.y_m)
+      << ", \"heading_rad\": " << num(r.heading_rad) << ", \"angle_rad\": " << num(r.angle_rad)
+      << ", \"length_m\": " << num(r.length_m) << ", \"width_m\": " << num(r.width_m)
+      << ", \"top_length_m\": " << num(r.top_length_m) << "}";
+  }
+  j << "\n  ],\n  \"obstacles\": [";
+  for (std::size_t i = 0; i < road.obstacles.size(); ++i) {
+    const scenario::ObstacleSpec& o = road.obstacles[i];
+    j << (i ? "," : "") << "\n    {\"x_m\": " << num(o.x_m) << ", \"y_m\": " << num(o.y_m)
+      << ", \"heading_rad\": " << num(o.heading_rad) << ", \"size_x_m\": " << num(o.size_x_m)
+      << ", \"size_y_m\": " << num(o.size_y_m) << ", \"height_m\": " << num(o.height_m) << "}";
+  }
+  j << "\n  ]\n}\n";
+  return j.str();
+}
+
+}  // namespace wheeltwin::contact

@@ -1,0 +1,51 @@
+// The whole chair (models/wheelchair.xml) on a road, with the road's contact model, for the
+// contact tests.
+#pragma once
+
+#include <memory>
+
+#include "contact/contact_factory.hpp"
+#include "contact/road_map.hpp"
+#include "scenario/road_loader.hpp"
+#include "sim/chassis_state.hpp"
+#include "sim/simulation.hpp"
+
+namespace wheeltwin::contact::testing {
+
+/// A road with the given contact model and the twin's default tyre file.
+inline scenario::RoadSpec road_with(const std::string& contact, double theta = 1.0) {
+  scenario::RoadSpec road;
+  road.contact = contact;
+  road.theta = theta;
+  road.tyre = scenario::load_tyre(scenario::tyre_file("wheelchair_pneumatic_indoor"));
+  return road;
+}
+
+/// The chair, prepared for road, and one run on it.
+struct ChairRig {
+  ChairRig(const scenario::RoadSpec& road, double timestep_s, bool energy = false) {
+    sim::PlantChanges c;
+    c.nuserdata = contact_state_size(road);
+    c.timestep_s = timestep_s;
+    c.extra_world_xml = road_world_xml(road);
+    base = sim::load_chair_model(WHEELTWIN_TEST_MODEL, c);
+    plant = prepare_chair(base, road);
+    if (energy) {
+      mjModel* m = mj_copyModel(nullptr, plant.model.get());
+      m->opt.enableflags |= mjENBL_ENERGY;
+      plant.model = std::shared_ptr<const mjModel>(m, sim::ModelDeleter{});
+    }
+    run = std::make_unique<sim::Simulation>(plant, make_contact_model(road, plant),
+                                            sim::PhysicsSettings{});
+  }
+  sim::ChassisState state() const {
+    return sim::chassis_state(run->model(), run->data(), plant.ids);
+  }
+  double wheel_angle_rad(int i) const { return run->data()->qpos[plant.ids.wheel_qpos[i]]; }
+  double wheel_rate_radps(int i) const { return run->data()->qvel[plant.ids.wheel_dof[i]]; }
+
+  sim::ChairModel base, plant;
+  std::unique_ptr<sim::Simulation> run;
+};
+
+}  // namespace wheeltwin::contact::testing
