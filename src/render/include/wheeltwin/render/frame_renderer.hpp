@@ -1,0 +1,63 @@
+// Renders frames of one or more runs off-screen (OSMesa, no X, no GPU) with MuJoCo's
+// renderer: the chair from replay.csv, the reference ghost, traces, road patches, HUD and an
+// inset plot of the tracking errors.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "wheeltwin/render/render_options.hpp"
+#include "wheeltwin/render/run_record.hpp"
+
+namespace wheeltwin::render {
+
+/// The top-down camera of a tile, for projecting world points into the image: a pinhole at
+/// height distance_m above (lookat_x_m, lookat_y_m, 0) looking down, +x to the right and +y up
+/// in the image, vertical field of view fovy_deg.
+struct TopView {
+  double lookat_x_m = 0.0;
+  double lookat_y_m = 0.0;
+  double distance_m = 1.0;
+  double fovy_deg = 45.0;
+};
+
+/// Off-screen renderer of frames. It owns an OSMesa context made current in the constructing
+/// thread: build one per rendering thread and use it only there. Frames are RGBA, rows bottom
+/// first (OpenGL order), width x height x 4 bytes, valid until the next render() call.
+class FrameRenderer {
+ public:
+  FrameRenderer();
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  /// Sets up contexts, models, scenes and cameras for `runs` (which must outlive this object).
+  /// Returns false with an error (bad size, MJCF that fails to load, replay width that does
+  /// not match the model's nq, overlay of different models, OSMesa failure).
+  bool init(std::span<const RunRecord> runs, const RenderOptions& options, std::string& error);
+
+  /// First and last time the runs cover [s] (union over the runs, clamped by the options).
+  double t_begin_s() const;
+  double t_end_s() const;
+  /// Number of video frames: one per 1/fps from t_begin_s() to t_end_s() inclusive.
+  int frame_count() const;
+  /// Time shown by frame k [s].
+  double frame_time_s(int k) const;
+
+  /// Renders the frame at time t_s and returns its RGBA pixels, rows bottom first.
+  std::span<const std::uint8_t> render(double t_s);
+
+  /// The top-down view of tile `tile` (valid for CameraMode::top_down after init()).
+  TopView top_view(int tile) const;
+
+  int width() const;
+  int height() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wheeltwin::render
