@@ -1,0 +1,6 @@
+if(TARGET wheeltwin_batch)
+  add_executable(bench_batch bench_batch.cpp)
+  target_link_libraries(bench_batch PRIVATE wheeltwin_batch)
+  target_compile_definitions(bench_batch PRIVATE WHEELTWIN_SOURCE_DIR="${WHEELTWIN_SOURCE_DIR}")
+  target_compile_options(bench_batch PRIVATE ${WHEELTWIN_WARNINGS})
+endif()

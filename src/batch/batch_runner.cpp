@@ -1,0 +1,100 @@
+#include "batch/batch_runner.hpp"
+
+#include <fstream>
+#include <mutex>
+#include <stdexcept>
+
+#include "batch/executor.hpp"
+#include "batch/progress.hpp"
+#include "run/run_outputs.hpp"
+
+namespace wheeltwin::batch {
+
+namespace fs = std::filesystem;
+
+std::optional<nlohmann::json> read_complete_run(const fs::path& run_dir) {
+  std::ifstream in(run_dir / "summary.json");
+  if (!in) return std::nullopt;
+  try {
+    nlohmann::json j = nlohmann::json::parse(in);
+    if (!j.is_object() || !j.contains("status")) return std::nullopt;
+    return j;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
+BatchOutcome run_batch(const RunPlan& plan, const BatchOptions& opt) {
+  BatchOutcome out;
+  const fs::path runs_dir = opt.out_dir / "runs";
+  fs::create_directories(runs_dir);
+  const std::vector<std::size_t> share = shard_indices(plan.runs.size(), opt.shard);
+  out.in_shard = share.size();
+
+  // what is left: runs without a complete summary (half-written ones are cleared)
+  std::vector<const RunSpec*> todo;
+  for (std::size_t i : share) {
+    const RunSpec& r = plan.runs[i];
+    if (read_complete_run(runs_dir / r.id)) {
+      ++out.already_done;
+      continue;
+    }
+    fs::remove_all(runs_dir / r.id);
+    todo.push_back(&r);
+  }
+
+  // models up-front, then the workers
+  ModelCache models;
+  std::vector<const scenario::Scenario*> scenarios;
+  for (const RunSpec* r : todo) scenarios.push_back(&r->scenario);
+  models.prepare(scenarios);
+  Progress progress(todo.size(), opt.quiet);
+  std::atomic<std::size_t> ran{0};
+  std::atomic<bool> stop{false};
+  std::mutex error_mutex;
+  std::string io_error;
+  parallel_for(
+      todo.size(), opt.jobs,
+      [&](std::size_t k) {
+        const RunSpec& spec = *todo[k];
+        const run::RunResult r = models.run(spec.scenario);
+        try {
+          run::write_run_outputs(runs_dir / spec.id, spec.scenario, r);
+        } catch (const std::exception& e) {
+          // an output that cannot be written stops the batch (the disk is the problem)
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (io_error.empty()) io_error = e.what();
+          stop = true;
+          return;
+        }
+        ran.fetch_add(1);
+        progress.finished(r.status != run::RunStatus::kOk);
+        if (opt.stop && opt.stop->load()) stop = true;
+      },
+      &stop);
+  progress.close();
+  out.ran = ran.load();
+  if (!io_error.empty()) throw std::runtime_error(io_error);
+
+  // the results of the share, read back from every complete run
+  ResultsSet set;
+  set.shard_index = opt.shard.index;
+  set.shard_count = opt.shard.count;
+  for (const RunSpec& r : plan.runs) set.plan.push_back(r.id);
+  for (std::size_t i : share) {
+    const RunSpec& r = plan.runs[i];
+    const auto summary = read_complete_run(runs_dir / r.id);
+    if (!summary) {
+      out.interrupted = true;
+      continue;
+    }
+    set.rows.push_back(row_from_summary(r, *summary));
+    if (set.rows.back().status != "ok") ++out.failed;
+  }
+  const std::string stem = results_stem(opt.shard);
+  write_results(opt.out_dir, stem, set);
+  out.results_json = opt.out_dir / (stem + ".json");
+  return out;
+}
+
+}  // namespace wheeltwin::batch

@@ -1,0 +1,93 @@
+#include "batch/executor.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <thread>
+
+namespace wheeltwin::batch {
+
+std::string plant_key(const scenario::Scenario& s) {
+  const sim::PlantChanges c = run::plant_changes(s);
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "|%.17g|%.17g|%.17g|%d|%.17g|%d|", c.occupant_kg, c.mass_scale,
+                c.floor_friction, c.nuserdata, c.timestep_s, c.integrator);
+  return s.model.string() + buf + s.road.contact + "|" + std::to_string(s.road.slope_rad) + "|" +
+         std::to_string(s.road.slope_heading_rad) + "|" + c.extra_world_xml;
+}
+
+void ModelCache::prepare(const std::vector<const scenario::Scenario*>& scenarios) {
+  for (const scenario::Scenario* s : scenarios) {
+    // one load per distinct key, in the calling thread
+    auto load = [](std::map<std::string, Entry>& into, const std::string& key,
+                   const std::filesystem::path& path, const sim::PlantChanges& changes) {
+      if (into.count(key)) return;
+      Entry e;
+      try {
+        e.model = sim::load_chair_model(path, changes);
+      } catch (const std::exception& ex) {
+        e.error = ex.what();
+      }
+      into.emplace(key, std::move(e));
+    };
+    load(nominal_, s->model.string(), s->model, sim::PlantChanges{});
+    if (!plants_.count(plant_key(*s))) {
+      Entry e;
+      try {
+        e.model = run::load_plant(*s);
+      } catch (const std::exception& ex) {
+        e.error = ex.what();
+      }
+      plants_.emplace(plant_key(*s), std::move(e));
+    }
+  }
+}
+
+run::RunResult ModelCache::run(const scenario::Scenario& s) const noexcept {
+  run::RunResult r;
+  try {
+    const auto plant = plants_.find(plant_key(s));
+    const auto nominal = nominal_.find(s.model.string());
+    if (plant == plants_.end() || nominal == nominal_.end()) {
+      r.status = run::RunStatus::kError;
+      r.cause = "internal: model not prepared";
+    } else if (!plant->second.error.empty() || !nominal->second.error.empty()) {
+      r.status = run::RunStatus::kError;
+      r.cause =
+          "model: " + (plant->second.error.empty() ? nominal->second.error : plant->second.error);
+    } else {
+      r = run::run_scenario(s, plant->second.model, nominal->second.model.platform);
+    }
+  } catch (const std::exception& e) {
+    r = run::RunResult{};
+    r.status = run::RunStatus::kError;
+    r.cause = e.what();
+  } catch (...) {
+    r = run::RunResult{};
+    r.status = run::RunStatus::kError;
+    r.cause = "unknown exception";
+  }
+  return r;
+}
+
+void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& work,
+                  const std::atomic<bool>* stop) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (;;) {
+      if (stop && stop->load()) return;
+      const std::size_t i = next.fetch_add(1);
+      if (i >= count) return;
+      work(i);
+    }
+  };
+  if (jobs <= 1) {
+    worker();
+    return;
+  }
+  std::vector<std::thread> pool;
+  const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(jobs), count);
+  for (std::size_t t = 0; t < n; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+}
+
+}  // namespace wheeltwin::batch

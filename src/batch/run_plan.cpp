@@ -1,0 +1,454 @@
+#include "batch/run_plan.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "batch/key_path.hpp"
+#include "batch/sampler.hpp"
+#include "scenario/scenario_error.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "scenario/yaml_reader.hpp"
+
+namespace wheeltwin::batch {
+namespace {
+
+namespace fs = std::filesystem;
+using scenario::IssueLog;
+
+constexpr std::size_t kMaxRunsPerFile = 1000000;
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+// one swept key: its values and where it was written
+struct AxisKey {
+  std::string path;
+  std::vector<std::string> values;
+  YAML::Mark mark;
+};
+
+// an axis of the product: one key, or a zipped group advancing together
+struct Axis {
+  std::vector<AxisKey> keys;
+  std::size_t size() const { return keys.empty() ? 0 : keys.front().values.size(); }
+};
+
+// a Monte Carlo distribution of one key
+struct Distribution {
+  std::string path;
+  std::string kind;  // uniform | normal | choice
+  double a = 0, b = 0;
+  bool clamp = false;
+  double lo = 0, hi = 0;
+  std::vector<std::string> choices;
+  YAML::Mark mark;
+};
+
+struct MonteCarlo {
+  bool present = false;
+  std::uint64_t seed = 0;
+  int count = 0;
+  std::vector<Distribution> vary;
+};
+
+bool read_number(const YAML::Node& n, double& out) {
+  if (!n.IsScalar()) return false;
+  try {
+    out = n.as<double>();
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+  return std::isfinite(out);
+}
+
+// values of one key: a list of scalars, or a range {from, to, step|count}
+bool read_values(const YAML::Node& n, const std::string& path, IssueLog& log,
+                 std::vector<std::string>& out) {
+  if (n.IsSequence()) {
+    if (n.size() == 0) {
+      log.add(n, path, "needs at least one value");
+      return false;
+    }
+    for (const YAML::Node& v : n) {
+      if (!v.IsScalar()) {
+        log.add(v, path, "sweep values must be scalars");
+        return false;
+      }
+      out.push_back(v.Scalar());
+    }
+    return true;
+  }
+  if (n.IsMap()) {
+    double from = 0, to = 0, step = 0, count = 0;
+    const bool has_step = n["step"].IsDefined(), has_count = n["count"].IsDefined();
+    for (const auto& kv : n) {
+      const std::string k = kv.first.Scalar();
+      if (k != "from" && k != "to" && k != "step" && k != "count") {
+        log.add(kv.first, path + "." + k, "unknown key (a range has from, to and step or count)");
+        return false;
+      }
+    }
+    if (!read_number(n["from"], from) || !read_number(n["to"], to) || has_step == has_count) {
+      log.add(n, path, "a range needs numbers from, to and exactly one of step or count");
+      return false;
+    }
+    if (has_step) {
+      if (!read_number(n["step"], step) || step == 0 || (to - from) / step < 0) {
+        log.add(n["step"], path + ".step", "must be a number that leads from `from` to `to`");
+        return false;
+      }
+      const double span = (to - from) / step;
+      if (span > static_cast<double>(kMaxRunsPerFile)) {
+        log.add(n["step"], path + ".step", "gives too many values");
+        return false;
+      }
+      const auto k_max = static_cast<long>(std::floor(span + 1e-9));
+      for (long k = 0; k <= k_max; ++k)
+        out.push_back(number_text(from + static_cast<double>(k) * step));
+      return true;
+    }
+    if (!read_number(n["count"], count) || count < 1 || count != std::floor(count) ||
+        count > static_cast<double>(kMaxRunsPerFile)) {
+      log.add(n["count"], path + ".count", "must be a whole number >= 1");
+      return false;
+    }
+    const auto c = static_cast<long>(count);
+    for (long k = 0; k < c; ++k) {
+      const double f = c == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(c - 1);
+      out.push_back(number_text(k + 1 == c ? to : from + f * (to - from)));
+    }
+    return true;
+  }
+  log.add(n, path, "must be a list of values or a range {from, to, step | count}");
+  return false;
+}
+
+std::vector<Axis> read_sweep(const YAML::Node& sweep, IssueLog& log) {
+  std::vector<Axis> axes;
+  if (!sweep.IsMap()) {
+    log.add(sweep, "sweep", "must be a mapping of key paths to values");
+    return axes;
+  }
+  for (const auto& kv : sweep) {
+    const std::string key = kv.first.Scalar();
+    if (key == "zip") {
+      if (!kv.second.IsSequence()) {
+        log.add(kv.second, "sweep.zip",
+                "must be a list of groups (mappings of key paths to lists)");
+        continue;
+      }
+      for (std::size_t g = 0; g < kv.second.size(); ++g) {
+        const YAML::Node group = kv.second[g];
+        const std::string gpath = "sweep.zip[" + std::to_string(g) + "]";
+        if (!group.IsMap() || group.size() == 0) {
+          log.add(group, gpath, "must be a mapping of key paths to equally long lists");
+          continue;
+        }
+        Axis axis;
+        for (const auto& member : group) {
+          AxisKey ak{member.first.Scalar(), {}, member.second.Mark()};
+          if (!valid_key_path(ak.path)) {
+            log.add(member.first, gpath + "." + ak.path, "is not a key path");
+            continue;
+          }
+          if (!read_values(member.second, gpath + "." + ak.path, log, ak.values)) continue;
+          if (!axis.keys.empty() && ak.values.size() != axis.size()) {
+            log.add(member.second, gpath + "." + ak.path,
+                    "has " + std::to_string(ak.values.size()) + " values, the group's first key " +
+                        std::to_string(axis.size()) + ": zipped lists must be equally long");
+            continue;
+          }
+          axis.keys.push_back(std::move(ak));
+        }
+        if (!axis.keys.empty()) axes.push_back(std::move(axis));
+      }
+      continue;
+    }
+    AxisKey ak{key, {}, kv.second.Mark()};
+    if (!valid_key_path(key)) {
+      log.add(kv.first, "sweep." + key, "is not a key path (keys joined by '.', like road.theta)");
+      continue;
+    }
+    if (read_values(kv.second, "sweep." + key, log, ak.values))
+      axes.push_back(Axis{{std::move(ak)}});
+  }
+  return axes;
+}
+
+MonteCarlo read_monte_carlo(const YAML::Node& mc_node, IssueLog& log) {
+  MonteCarlo mc;
+  mc.present = true;
+  scenario::MapReader r(mc_node, "monte_carlo", log);
+  mc.seed = r.unsigned_integer("seed", 0);
+  mc.count = static_cast<int>(r.required_number("count", scenario::in_range(1, 1e6)));
+  const YAML::Node vary = r.node("vary");
+  r.done();
+  if (!vary.IsMap() || vary.size() == 0) {
+    log.add(vary, "monte_carlo.vary", "must map key paths to distributions");
+    return mc;
+  }
+  for (const auto& kv : vary) {
+    Distribution d;
+    d.path = kv.first.Scalar();
+    d.mark = kv.second.Mark();
+    const std::string where = "monte_carlo.vary." + d.path;
+    if (!valid_key_path(d.path)) {
+      log.add(kv.first, where, "is not a key path");
+      continue;
+    }
+    const YAML::Node spec = kv.second;
+    const char* rule =
+        "must be {uniform: [min, max]}, {normal: [mean, std], clamp: [lo, hi]} or "
+        "{choice: [values...]}";
+    if (!spec.IsMap()) {
+      log.add(spec, where, rule);
+      continue;
+    }
+    bool ok = true;
+    for (const auto& e : spec) {
+      const std::string k = e.first.Scalar();
+      if (k == "uniform" || k == "normal" || k == "choice") {
+        if (!d.kind.empty()) ok = false;
+        d.kind = k;
+      } else if (k != "clamp") {
+        ok = false;
+      }
+    }
+    if (!ok || d.kind.empty()) {
+      log.add(spec, where, rule);
+      continue;
+    }
+    const YAML::Node args = spec[d.kind];
+    if (d.kind == "choice") {
+      if (!read_values(args, where + ".choice", log, d.choices)) continue;
+    } else if (!args.IsSequence() || args.size() != 2 || !read_number(args[0], d.a) ||
+               !read_number(args[1], d.b) || (d.kind == "uniform" ? d.b < d.a : d.b < 0)) {
+      log.add(args, where + "." + d.kind,
+              d.kind == "uniform" ? "must be [min, max] with min <= max"
+                                  : "must be [mean, std] with std >= 0");
+      continue;
+    }
+    if (spec["clamp"].IsDefined()) {
+      const YAML::Node c = spec["clamp"];
+      if (d.kind != "normal" || !c.IsSequence() || c.size() != 2 || !read_number(c[0], d.lo) ||
+          !read_number(c[1], d.hi) || d.hi < d.lo) {
+        log.add(c, where + ".clamp", "must be [lo, hi] with lo <= hi (normal only)");
+        continue;
+      }
+      d.clamp = true;
+    }
+    mc.vary.push_back(std::move(d));
+  }
+  return mc;
+}
+
+// the values of sample k: one draw per key in file order
+Values draw(const MonteCarlo& mc, int k) {
+  Values out;
+  Sampler rng(mc.seed, static_cast<std::uint64_t>(k));
+  for (const Distribution& d : mc.vary) {
+    if (d.kind == "choice") {
+      const auto i =
+          static_cast<std::size_t>(rng.uniform01() * static_cast<double>(d.choices.size()));
+      out.emplace_back(d.path, d.choices[std::min(i, d.choices.size() - 1)]);
+    } else if (d.kind == "uniform") {
+      out.emplace_back(d.path, number_text(d.a + (d.b - d.a) * rng.uniform01()));
+    } else {
+      double v = d.a + d.b * rng.normal();
+      if (d.clamp) v = std::clamp(v, d.lo, d.hi);
+      out.emplace_back(d.path, number_text(v));
+    }
+  }
+  return out;
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+YAML::Node load_yaml(const std::string& text, const std::string& label) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    IssueLog log(label);
+    log.add_at(e.mark, "<document>", "", "YAML syntax error: " + e.msg);
+    log.throw_if_any();
+  }
+  return {};
+}
+
+std::string id_of(const scenario::Scenario& s) {
+  std::string name;
+  for (char c : s.name) {
+    const bool keep =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+    name += keep ? c : '_';
+  }
+  if (name.empty()) name = "run";
+  return name + "-" + s.source_sha256.substr(0, 12);
+}
+
+}  // namespace
+
+std::string describe(const Values& values) {
+  std::string out;
+  for (const auto& [k, v] : values) out += (out.empty() ? "" : ", ") + k + "=" + v;
+  return out;
+}
+
+std::vector<fs::path> collect_scenario_files(const std::vector<fs::path>& inputs) {
+  std::vector<fs::path> files;
+  for (const fs::path& in : inputs) {
+    if (fs::is_directory(in)) {
+      std::vector<fs::path> found;
+      for (const auto& e : fs::directory_iterator(in)) {
+        const auto ext = e.path().extension();
+        if (e.is_regular_file() && (ext == ".yaml" || ext == ".yml")) found.push_back(e.path());
+      }
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    } else if (fs::is_regular_file(in)) {
+      files.push_back(in);
+    } else {
+      throw std::runtime_error(in.string() + ": no such scenario file or folder");
+    }
+  }
+  return files;
+}
+
+std::vector<RunSpec> expand_file(const fs::path& file) {
+  const std::string label = file.string();
+  const std::string text = read_text(file);
+  const YAML::Node root = load_yaml(text, label);
+
+  // the families: sweep axes and Monte Carlo distributions
+  IssueLog log(label);
+  std::vector<Axis> axes;
+  MonteCarlo mc;
+  if (root.IsMap()) {
+    if (root["sweep"].IsDefined()) axes = read_sweep(root["sweep"], log);
+    if (root["monte_carlo"].IsDefined()) mc = read_monte_carlo(root["monte_carlo"], log);
+  }
+  log.throw_if_any();
+  std::size_t n_points = 1;
+  for (const Axis& a : axes) {
+    n_points *= a.size();
+    if (n_points > kMaxRunsPerFile) {
+      log.add_at(root["sweep"].Mark(), "sweep", "", "expands to more than 1000000 points");
+      log.throw_if_any();
+    }
+  }
+  const int n_samples = mc.present ? mc.count : 1;
+
+  // every (point, sample): a fresh parse of the text keeps the original marks
+  std::vector<RunSpec> runs;
+  std::vector<scenario::Issue> issues;
+  for (std::size_t p = 0; p < n_points; ++p) {
+    Values point;
+    std::map<std::string, YAML::Mark> marks;
+    // decode p into one index per axis (first axis outermost)
+    std::vector<std::size_t> idx(axes.size());
+    std::size_t rest = p;
+    for (std::size_t a = axes.size(); a-- > 0;) {
+      idx[a] = rest % axes[a].size();
+      rest /= axes[a].size();
+    }
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      for (const AxisKey& k : axes[a].keys) {
+        point.emplace_back(k.path, k.values[idx[a]]);
+        marks[k.path] = k.mark;
+      }
+    }
+    for (const Distribution& d : mc.vary) marks[d.path] = d.mark;
+
+    for (int k = 0; k < n_samples; ++k) {
+      RunSpec spec;
+      spec.file = label;
+      spec.point = static_cast<int>(p);
+      spec.sample = mc.present ? k : -1;
+      spec.sweep_values = point;
+      if (mc.present) spec.sample_values = draw(mc, k);
+      YAML::Node doc = YAML::Load(text);
+      if (doc.IsMap()) {
+        doc.remove("sweep");
+        doc.remove("monte_carlo");
+      }
+      const std::string where =
+          " (sweep point " + std::to_string(p) +
+          (mc.present ? ", sample " + std::to_string(k) : "") + ": " + describe(spec.sweep_values) +
+          (spec.sample_values.empty()
+               ? ""
+               : (spec.sweep_values.empty() ? "" : ", ") + describe(spec.sample_values)) +
+          ")";
+      IssueLog set_log(label);
+      for (const Values* vals : {&spec.sweep_values, &spec.sample_values}) {
+        for (const auto& [key, value] : *vals) {
+          const std::string why = set_scalar(doc, key, value);
+          if (!why.empty()) set_log.add_at(marks[key], key, value, why + where);
+        }
+      }
+      try {
+        set_log.throw_if_any();
+        spec.scenario =
+            scenario::parse_scenario_node(doc, label, file.parent_path(), YAML::Dump(doc));
+      } catch (const scenario::ValidationError& e) {
+        // issues at values that did not exist in the file: locate them at the sweep entry
+        for (scenario::Issue i : e.issues()) {
+          const auto m = marks.find(i.key_path);
+          if (i.line == 0 && m != marks.end()) {
+            i.line = m->second.line + 1;
+            i.column = m->second.column + 1;
+          }
+          if (n_points > 1 || mc.present) i.rule += where;
+          issues.push_back(std::move(i));
+        }
+        if (issues.size() > 50) throw scenario::ValidationError(issues);
+        continue;
+      }
+      spec.id = id_of(spec.scenario);
+      runs.push_back(std::move(spec));
+    }
+  }
+  if (!issues.empty()) throw scenario::ValidationError(issues);
+  return runs;
+}
+
+RunPlan make_plan(const std::vector<fs::path>& inputs) {
+  RunPlan plan;
+  std::set<std::string> seen;
+  std::vector<scenario::Issue> issues;
+  for (const fs::path& f : collect_scenario_files(inputs)) {
+    std::vector<RunSpec> runs;
+    try {
+      runs = expand_file(f);
+    } catch (const scenario::ValidationError& e) {
+      issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+      continue;
+    }
+    for (RunSpec& r : runs) {
+      if (!seen.insert(r.id).second) {
+        plan.duplicates.push_back(r.id);
+        continue;
+      }
+      plan.runs.push_back(std::move(r));
+    }
+  }
+  if (!issues.empty()) throw scenario::ValidationError(issues);
+  return plan;
+}
+
+}  // namespace wheeltwin::batch

@@ -1,0 +1,52 @@
+// The tuning objective: a set of runs evaluated with given gains, in parallel, each run's
+// cost the weighted sum of its metrics plus a penalty when it diverged or failed.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "batch/executor.hpp"
+#include "batch/run_plan.hpp"
+#include "run/run_scenario.hpp"
+#include "tune/tune_spec.hpp"
+
+namespace wheeltwin::tune {
+
+/// Means over a set's runs of the metrics the objective uses.
+struct SetScore {
+  double objective = 0;  ///< Mean run cost.
+  std::size_t runs = 0;
+  std::size_t failed = 0;  ///< Runs not ok (diverged or error).
+  double rms_position_error_m = 0;
+  double rms_heading_error_rad = 0;
+  double control_energy_J = 0;
+  double torque_sign_changes_per_s = 0;
+  double torque_saturation_time_s = 0;
+  double peak_slip_ratio = 0;  ///< Mean of the larger wheel's peak slip ratio [-].
+};
+
+/// Cost of one run: weights . (rms position, rms heading, energy, chattering, saturation
+/// time), NaN metrics counting as 0, plus weights.divergence unless the run is ok.
+double run_cost(const run::RunResult& r, const ObjectiveWeights& weights);
+
+/// Evaluates one run set with gain overrides; the models are loaded once at construction.
+class Evaluator {
+ public:
+  /// plan: the runs; names: the tuned gains, in the order of every gains vector; jobs:
+  /// worker threads per evaluation.
+  Evaluator(const batch::RunPlan& plan, std::vector<std::string> names, ObjectiveWeights weights,
+            int jobs);
+  /// Runs every scenario with gains (names[i] = gains[i]); an empty vector keeps each
+  /// scenario's own gains. Deterministic whatever jobs is.
+  SetScore evaluate(const std::vector<double>& gains) const;
+
+ private:
+  const batch::RunPlan& plan_;
+  std::vector<std::string> names_;
+  ObjectiveWeights weights_;
+  int jobs_;
+  batch::ModelCache models_;
+};
+
+}  // namespace wheeltwin::tune

@@ -1,0 +1,184 @@
+// Sweep and Monte Carlo expansion: counts, order, values, stable ids, located errors.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "batch/run_plan.hpp"
+#include "scenario/scenario_error.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "test_support.hpp"
+#include "wheeltwin/testing/tolerance.hpp"
+
+namespace wheeltwin::batch {
+namespace {
+
+using testing::fresh_dir;
+using testing::straight_scenario;
+using testing::write_file;
+using wheeltwin::testing::absolute;
+
+TEST(RunPlan, SweepIsTheCartesianProductFirstKeyOutermost) {
+  const auto dir = fresh_dir("product");
+  const auto f =
+      write_file(dir, "s.yaml",
+                 straight_scenario("sweep:\n  reference.v_mps: [0.1, 0.2]\n"
+                                   "  controller.gains.k_x: {from: 1, to: 3, step: 1}\n"));
+  const auto runs = expand_file(f);
+  ASSERT_EQ(runs.size(), 6u);
+  const double v[] = {0.1, 0.1, 0.1, 0.2, 0.2, 0.2};
+  const double kx[] = {1, 2, 3, 1, 2, 3};
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_EQ(runs[i].point, static_cast<int>(i));
+    EXPECT_EQ(runs[i].sample, -1);
+    EXPECT_DOUBLE_EQ(runs[i].scenario.reference.v_mps, v[i]);
+    EXPECT_DOUBLE_EQ(runs[i].scenario.controller.gains.at("k_x"), kx[i]);
+    ASSERT_EQ(runs[i].sweep_values.size(), 2u);
+    EXPECT_EQ(runs[i].sweep_values[0].first, "reference.v_mps");
+  }
+}
+
+TEST(RunPlan, ZippedGroupsAdvanceTogetherAndRangesByCountIncludeBothEnds) {
+  const auto dir = fresh_dir("zip");
+  const auto f = write_file(
+      dir, "s.yaml",
+      straight_scenario(
+          "sweep:\n  zip:\n    - {initial_pose.x_m: [0, 1, 2], initial_pose.y_m: [5, 6, 7]}\n"
+          "  plant.occupant_kg: {from: 60, to: 100, count: 3}\n"));
+  const auto runs = expand_file(f);
+  ASSERT_EQ(runs.size(), 9u);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const double x = static_cast<double>(i / 3);
+    EXPECT_DOUBLE_EQ(runs[i].scenario.initial_pose.x_m, x);
+    EXPECT_DOUBLE_EQ(runs[i].scenario.initial_pose.y_m, x + 5);
+    EXPECT_DOUBLE_EQ(*runs[i].scenario.plant.occupant_kg, 60.0 + 20.0 * static_cast<double>(i % 3));
+  }
+}
+
+TEST(RunPlan, IdsAreStableUniqueAndFollowTheResolvedContent) {
+  const auto dir = fresh_dir("ids");
+  const std::string text = straight_scenario("sweep:\n  reference.v_mps: [0.1, 0.2, 0.3]\n");
+  const auto a = expand_file(write_file(dir, "a.yaml", text));
+  const auto b = expand_file(write_file(dir, "b.yaml", text));
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, b[i].id);  // same content, other file name
+    ids.insert(a[i].id);
+    EXPECT_EQ(a[i].id.rfind("straight-", 0), 0u);
+  }
+  EXPECT_EQ(ids.size(), 3u);
+  // the same run listed twice is planned once
+  const RunPlan plan = make_plan({dir / "a.yaml", dir / "b.yaml"});
+  EXPECT_EQ(plan.runs.size(), 3u);
+  EXPECT_EQ(plan.duplicates.size(), 3u);
+}
+
+TEST(RunPlan, AnInvalidSweepValueIsReportedAtItsLineInTheOriginalFile) {
+  const auto dir = fresh_dir("bad_value");
+  // line 11: the sweep entry of duration_s; line 2: duration_s itself
+  const auto f = write_file(dir, "s.yaml", straight_scenario("sweep:\n  duration_s: [1, -2]\n"));
+  try {
+    expand_file(f);
+    FAIL() << "expected a validation error";
+  } catch (const scenario::ValidationError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    const scenario::Issue& i = e.issues()[0];
+    EXPECT_EQ(i.key_path, "duration_s");
+    EXPECT_EQ(i.value, "-2");
+    EXPECT_EQ(i.line, 2);
+    EXPECT_NE(i.rule.find("sweep point 1"), std::string::npos) << i.rule;
+  }
+}
+
+TEST(RunPlan, AnUnknownSweptKeyIsReportedAtTheSweepEntry) {
+  const auto dir = fresh_dir("bad_key");
+  const auto f = write_file(dir, "s.yaml", straight_scenario("sweep:\n  road.thetta: [1, 2]\n"));
+  try {
+    expand_file(f);
+    FAIL() << "expected a validation error";
+  } catch (const scenario::ValidationError& e) {
+    ASSERT_FALSE(e.issues().empty());
+    EXPECT_EQ(e.issues()[0].key_path, "road.thetta");
+    EXPECT_EQ(e.issues()[0].line, 11);
+  }
+}
+
+TEST(RunPlan, ThePlainLoaderSendsSweepsToBatch) {
+  try {
+    scenario::parse_scenario(straight_scenario("sweep:\n  reference.v_mps: [0.1]\n"), "x.yaml",
+                             ".");
+    FAIL() << "expected a validation error";
+  } catch (const scenario::ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("use wheeltwin batch"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunPlan, MonteCarloSamplesAreReproducibleFromTheSeedAndFollowTheirDistributions) {
+  const auto dir = fresh_dir("mc");
+  auto text = [](int seed) {
+    return straight_scenario("monte_carlo:\n  seed: " + std::to_string(seed) +
+                             "\n  count: 400\n  vary:\n"
+                             "    plant.occupant_kg: {uniform: [60, 100]}\n"
+                             "    initial_pose.x_m: {normal: [1.0, 0.5], clamp: [0, 2]}\n"
+                             "    controller.state_source: {choice: [oracle, estimated]}\n");
+  };
+  const auto a = expand_file(write_file(dir, "a.yaml", text(3)));
+  const auto b = expand_file(write_file(dir, "b.yaml", text(3)));
+  const auto c = expand_file(write_file(dir, "c.yaml", text(4)));
+  ASSERT_EQ(a.size(), 400u);
+  double sum_m = 0, sum_x = 0, sum_x2 = 0;
+  int oracle = 0, differs = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].sample_values, b[i].sample_values);
+    differs += a[i].sample_values != c[i].sample_values;
+    const double m = *a[i].scenario.plant.occupant_kg, x = a[i].scenario.initial_pose.x_m;
+    EXPECT_GE(m, 60.0);
+    EXPECT_LT(m, 100.0);
+    EXPECT_GE(x, 0.0);
+    EXPECT_LE(x, 2.0);
+    sum_m += m;
+    sum_x += x;
+    sum_x2 += (x - 1.0) * (x - 1.0);
+    oracle += a[i].scenario.controller.state_source == "oracle";
+  }
+  EXPECT_EQ(differs, 400);
+  // sample statistics: 400 samples give standard errors of 0.6 kg, 0.025 m and 10 draws
+  EXPECT_WITHIN(sum_m / 400, 80.0, absolute(3.0));
+  EXPECT_WITHIN(sum_x / 400, 1.0, absolute(0.1));
+  EXPECT_WITHIN(std::sqrt(sum_x2 / 400), 0.5, absolute(0.1));  // clamping at 2 sigma trims a little
+  EXPECT_WITHIN(oracle, 200, absolute(50));
+}
+
+TEST(RunPlan, SweepPointsEachGetTheSameMonteCarloSamples) {
+  const auto dir = fresh_dir("mc_sweep");
+  const auto f = write_file(dir, "s.yaml",
+                            straight_scenario("sweep:\n  reference.v_mps: [0.1, 0.2]\n"
+                                              "monte_carlo:\n  seed: 1\n  count: 3\n  vary:\n"
+                                              "    plant.occupant_kg: {uniform: [60, 100]}\n"));
+  const auto runs = expand_file(f);
+  ASSERT_EQ(runs.size(), 6u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(runs[k].point, 0);
+    EXPECT_EQ(runs[3 + k].point, 1);
+    EXPECT_EQ(runs[k].sample, k);
+    EXPECT_EQ(runs[k].sample_values, runs[3 + k].sample_values);
+  }
+}
+
+TEST(RunPlan, MalformedFamiliesAreLocatedErrors) {
+  const auto dir = fresh_dir("malformed");
+  for (const char* extra :
+       {"sweep:\n  reference.v_mps: []\n", "sweep:\n  reference.v_mps: {from: 1, to: 0, step: 1}\n",
+        "sweep:\n  zip:\n    - {initial_pose.x_m: [0, 1], initial_pose.y_m: [0]}\n",
+        "monte_carlo:\n  count: 2\n  vary:\n    road.friction: {gamma: [1, 2]}\n"}) {
+    const auto f = write_file(dir, "s.yaml", straight_scenario(extra));
+    try {
+      expand_file(f);
+      ADD_FAILURE() << "expected a validation error for " << extra;
+    } catch (const scenario::ValidationError& e) {
+      EXPECT_GE(e.issues().front().line, 10) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace wheeltwin::batch
