@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets in fuzz/ with clang under ASan and UBSan and runs each for a
+# bounded time. Installs clang and its runtime from Debian when missing.
+#   scripts/fuzz.sh [seconds per target (default 60)] [build dir (default build-fuzz)]
+set -euo pipefail
+
+seconds="${1:-60}"
+root="$(cd "$(dirname "$0")/.." && pwd)"
+out="${2:-$root/build-fuzz}"
+
+# compiler: Debian's clang with the compiler-rt fuzzer and sanitizer runtimes
+if ! command -v clang++ >/dev/null || ! dpkg-query -W -f='${Status}' libclang-rt-dev 2>/dev/null |
+    grep -q "install ok installed"; then
+  sudo_cmd=()
+  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  echo "fuzz: installing clang libclang-rt-dev" >&2
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
+    clang libclang-rt-dev >/dev/null
+fi
+
+mkdir -p "$out"
+flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=undefined -I"$root/src/runtime/include" -I"$root/src/runtime"
+  -I"$root/controllers/include" -I/usr/include/eigen3)
+runtime_src="$root/src/runtime"
+mapfile -t control_src < <(find "$root/controllers/src" -name '*.cpp' | sort)
+
+# one binary per target
+clang++ "${flags[@]}" -o "$out/fuzz_frame" "$root/fuzz/fuzz_frame.cpp" \
+  "$runtime_src/frame.cpp" "$runtime_src/payloads.cpp" "$runtime_src/link_session.cpp" -lsodium
+clang++ "${flags[@]}" -o "$out/fuzz_config" "$root/fuzz/fuzz_config.cpp" \
+  "$runtime_src/runtime_config.cpp" "$runtime_src/safety_supervisor.cpp" "${control_src[@]}" \
+  -lyaml-cpp
+
+# bounded runs, each on a scratch copy of its seed corpus
+status=0
+for target in fuzz_frame fuzz_config; do
+  corpus="$out/corpus_${target#fuzz_}"
+  mkdir -p "$corpus"
+  cp -n "$root/fuzz/corpus/${target#fuzz_}/"* "$corpus/" 2>/dev/null || true
+  echo "fuzz: $target for ${seconds} s" >&2
+  if ! "$out/$target" -max_total_time="$seconds" -max_len=4096 -print_final_stats=1 \
+      -artifact_prefix="$out/$target-" "$corpus" 2>"$out/$target.log"; then
+    echo "fuzz: $target FAILED, see $out/$target.log" >&2
+    status=1
+  fi
+  grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb)|^#[0-9]+ +DONE" "$out/$target.log" >&2 || true
+done
+exit $status

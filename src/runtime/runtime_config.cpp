@@ -1,0 +1,292 @@
+#include "wheeltwin/runtime/runtime_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+namespace wheeltwin::runtime {
+namespace {
+
+// reads one YAML document, turning every problem into "file:line:column: key = value: rule"
+class Reader {
+ public:
+  explicit Reader(std::string name) : name_(std::move(name)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
+                         const std::string& rule) const {
+    const YAML::Mark m = node.Mark();
+    std::ostringstream s;
+    s << name_ << ":" << (m.line >= 0 ? m.line + 1 : 0) << ":" << (m.column >= 0 ? m.column + 1 : 0)
+      << ": " << path << " = " << text(node) << ": " << rule;
+    throw ConfigError(s.str());
+  }
+
+  // a mapping whose keys are all in allowed
+  void mapping(const YAML::Node& node, const std::string& path,
+               std::initializer_list<const char*> allowed) const {
+    if (!node.IsMap()) fail(node, path, "must be a mapping");
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || key == a;
+      if (!ok) fail(kv.first, join(path, key), "unknown key");
+    }
+  }
+
+  // a number in [lo, hi] when present
+  void number(const YAML::Node& parent, const std::string& path, const char* key, double lo,
+              double hi, double* out) const {
+    const YAML::Node n = parent[key];
+    if (!n) return;
+    const std::string p = join(path, key);
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(n, p, "must be a number");
+    if (!std::isfinite(v)) fail(n, p, "must be finite");
+    if (v < lo || v > hi) {
+      std::ostringstream r;
+      r << "must be in [" << lo << ", " << hi << "]";
+      fail(n, p, r.str());
+    }
+    *out = v;
+  }
+
+  void string(const YAML::Node& parent, const std::string& path, const char* key,
+              std::string* out) const {
+    const YAML::Node n = parent[key];
+    if (!n) return;
+    if (!n.IsScalar()) fail(n, join(path, key), "must be a string");
+    *out = n.as<std::string>();
+  }
+
+  void port(const YAML::Node& parent, const std::string& path, const char* key,
+            std::uint16_t* out) const {
+    double v = *out;
+    number(parent, path, key, 0, 65535, &v);
+    if (v != std::floor(v)) fail(parent[key], join(path, key), "must be an integer");
+    *out = static_cast<std::uint16_t>(v);
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  static std::string text(const YAML::Node& n) {
+    if (!n || n.IsNull()) return "null";
+    if (n.IsScalar()) return n.Scalar();
+    return n.IsMap() ? "{...}" : "[...]";
+  }
+
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+};
+
+// gains: each key must be a gain of the law, each value in its range
+void read_gains(const Reader& r, const YAML::Node& node, const std::string& path,
+                const std::string& law, control::GainSet* gains) {
+  const auto made = control::make_law(law);
+  if (!node.IsMap()) r.fail(node, path, "must be a mapping of gain name to number");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    const control::GainSpec* spec = control::find_gain(made->gain_specs(), key);
+    if (spec == nullptr)
+      r.fail(kv.first, Reader::join(path, key), "not a gain of law '" + law + "'");
+    double v = 0.0;
+    r.number(node, path, spec->name, spec->min_value, spec->max_value, &v);
+    if (!gains->set(spec->name, v)) r.fail(kv.second, Reader::join(path, key), "too many gains");
+  }
+}
+
+void read_endpoint(const Reader& r, const YAML::Node& node, const std::string& path,
+                   EndpointConfig* e) {
+  if (!node) return;
+  r.mapping(node, path, {"bind_host", "bind_port", "peer_host", "peer_port"});
+  r.string(node, path, "bind_host", &e->bind_host);
+  r.port(node, path, "bind_port", &e->bind_port);
+  r.string(node, path, "peer_host", &e->peer_host);
+  r.port(node, path, "peer_port", &e->peer_port);
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    std::ostringstream s;
+    s << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+      << ": (document) = ?: " << e.msg;
+    throw ConfigError(s.str());
+  }
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw ConfigError(path + ":0:0: (file) = " + path + ": cannot be read");
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// yaml-cpp's own exceptions (bad conversions, odd keys) become positioned ConfigErrors
+template <typename Fn>
+auto positioned(const std::string& name, Fn&& fn) {
+  try {
+    return fn();
+  } catch (const YAML::Exception& e) {
+    std::ostringstream s;
+    s << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+      << ": (document) = ?: " << e.msg;
+    throw ConfigError(s.str());
+  }
+}
+
+RuntimeConfig parse_config_unguarded(const std::string& text, const std::string& name) {
+  const Reader r(name);
+  const YAML::Node root = parse_yaml(text, name);
+  RuntimeConfig c;
+  c.host_link.bind_port = 47810;
+  c.host_link.peer_port = 47811;
+  c.chair_link.bind_port = 47812;
+  c.chair_link.peer_port = 47813;
+  control::PlatformParams& p = c.loop.platform;
+  p = {150.0, 5.0, 15.0, 0.15, 0.28, 0.17, 0.2, 9.81};
+  if (!root || root.IsNull()) return c;
+  r.mapping(root, "",
+            {"controller", "gains", "platform", "loop", "motor", "safety", "hardware", "link"});
+
+  // controller: type first, gains checked against that law
+  if (const YAML::Node ctl = root["controller"]) {
+    r.mapping(ctl, "controller", {"type", "gains"});
+    r.string(ctl, "controller", "type", &c.law);
+    if (!control::make_law(c.law)) r.fail(ctl["type"], "controller.type", "unknown law");
+    if (ctl["gains"]) read_gains(r, ctl["gains"], "controller.gains", c.law, &c.gains);
+  }
+  if (root["gains"]) read_gains(r, root["gains"], "gains", c.law, &c.gains);
+
+  // platform (defaults: a rear-wheel-drive chair with occupant) and loop
+  if (const YAML::Node n = root["platform"]) {
+    r.mapping(n, "platform", {"m_kg", "m_w_kg", "I_kgm2", "I_w_kgm2", "R_m", "r_m", "d_m"});
+    r.number(n, "platform", "m_kg", 1e-3, 1e4, &p.m_kg);
+    r.number(n, "platform", "m_w_kg", 1e-3, 1e3, &p.m_w_kg);
+    r.number(n, "platform", "I_kgm2", 1e-4, 1e4, &p.I_kgm2);
+    r.number(n, "platform", "I_w_kgm2", 1e-6, 1e2, &p.I_w_kgm2);
+    r.number(n, "platform", "R_m", 1e-3, 5.0, &p.R_m);
+    r.number(n, "platform", "r_m", 1e-3, 2.0, &p.r_m);
+    r.number(n, "platform", "d_m", -2.0, 2.0, &p.d_m);
+  }
+  if (const YAML::Node n = root["loop"]) {
+    r.mapping(n, "loop",
+              {"rate_hz", "torque_limit_Nm", "torque_rate_limit_Nmps", "max_input_age_s"});
+    r.number(n, "loop", "rate_hz", 10.0, 2000.0, &c.loop.rate_hz);
+    r.number(n, "loop", "torque_limit_Nm", 1e-3, 1e4, &c.loop.torque_limit_Nm);
+    r.number(n, "loop", "torque_rate_limit_Nmps", 1e-3, 1e7, &c.loop.torque_rate_limit_Nmps);
+    r.number(n, "loop", "max_input_age_s", 1e-4, 1.0, &c.loop.max_input_age_s);
+  }
+
+  // motor model
+  if (const YAML::Node n = root["motor"]) {
+    r.mapping(n, "motor",
+              {"supply_V", "torque_constant_NmpA", "back_emf_Vsprad", "resistance_ohm",
+               "current_limit_A"});
+    r.number(n, "motor", "supply_V", 1.0, 100.0, &c.motor.supply_V);
+    r.number(n, "motor", "torque_constant_NmpA", 1e-4, 1e3, &c.motor.torque_constant_NmpA);
+    r.number(n, "motor", "back_emf_Vsprad", 0.0, 1e3, &c.motor.back_emf_Vsprad);
+    r.number(n, "motor", "resistance_ohm", 1e-4, 1e3, &c.motor.resistance_ohm);
+    r.number(n, "motor", "current_limit_A", 1e-3, 1e3, &c.motor.current_limit_A);
+  }
+
+  // safety limits, each in range, then checked together
+  if (const YAML::Node n = root["safety"]) {
+    SafetyLimits& s = c.safety;
+    r.mapping(n, "safety",
+              {"obstacle_stop_m", "over_temperature_C", "temperature_hysteresis_C",
+               "accel_limit_mps2", "emergency_decel_mps2", "speed_limit_mps",
+               "yaw_rate_limit_radps", "yaw_accel_limit_radps2", "yaw_emergency_decel_radps2",
+               "command_timeout_s", "watchdog_stop_s", "loop_overrun_s", "joystick_neutral"});
+    r.number(n, "safety", "obstacle_stop_m", 0.2, 6.0, &s.obstacle_stop_m);
+    r.number(n, "safety", "over_temperature_C", 60.0, 70.0, &s.over_temperature_C);
+    r.number(n, "safety", "temperature_hysteresis_C", 0.0, 29.0, &s.temperature_hysteresis_C);
+    r.number(n, "safety", "accel_limit_mps2", 0.05, 1.0, &s.accel_limit_mps2);
+    r.number(n, "safety", "emergency_decel_mps2", 0.05, 3.0, &s.emergency_decel_mps2);
+    r.number(n, "safety", "speed_limit_mps", 0.01, 3.0, &s.speed_limit_mps);
+    r.number(n, "safety", "yaw_rate_limit_radps", 0.01, 5.0, &s.yaw_rate_limit_radps);
+    r.number(n, "safety", "yaw_accel_limit_radps2", 0.01, 20.0, &s.yaw_accel_limit_radps2);
+    r.number(n, "safety", "yaw_emergency_decel_radps2", 0.01, 40.0, &s.yaw_emergency_decel_radps2);
+    r.number(n, "safety", "command_timeout_s", 0.005, 0.49, &s.command_timeout_s);
+    r.number(n, "safety", "watchdog_stop_s", 0.01, 0.5, &s.watchdog_stop_s);
+    r.number(n, "safety", "loop_overrun_s", 0.01, 0.05, &s.loop_overrun_s);
+    r.number(n, "safety", "joystick_neutral", 0.001, 0.49, &s.joystick_neutral);
+    if (const char* rule = validate(s)) r.fail(n, "safety", rule);
+  }
+
+  // hardware backend
+  if (const YAML::Node n = root["hardware"]) {
+    r.mapping(n, "hardware", {"backend"});
+    std::string b = "sim";
+    r.string(n, "hardware", "backend", &b);
+    if (b == "sim") {
+      c.backend = Backend::kSim;
+    } else if (b == "link") {
+      c.backend = Backend::kLink;
+    } else {
+      r.fail(n["backend"], "hardware.backend", "must be sim or link");
+    }
+  }
+
+  // link: key, frame age, endpoints
+  if (const YAML::Node n = root["link"]) {
+    r.mapping(n, "link", {"key_file", "key_id", "max_age_s", "host", "chair"});
+    r.string(n, "link", "key_file", &c.key_file);
+    double key_id = c.host_link.session.key_id;
+    r.number(n, "link", "key_id", 0, 65535, &key_id);
+    double max_age = c.host_link.session.max_age_s;
+    r.number(n, "link", "max_age_s", 0.001, 0.1, &max_age);
+    for (EndpointConfig* e : {&c.host_link, &c.chair_link}) {
+      e->session.key_id = static_cast<std::uint16_t>(key_id);
+      e->session.max_age_s = max_age;
+    }
+    read_endpoint(r, n["host"], "link.host", &c.host_link);
+    read_endpoint(r, n["chair"], "link.chair", &c.chair_link);
+  }
+  if (c.backend == Backend::kLink && c.key_file.empty()) {
+    r.fail(root["hardware"]["backend"], "link.key_file", "required by the link backend");
+  }
+
+  // the library's own checks, as a last line
+  control::ControlLoop probe;
+  if (probe.configure(c.loop, c.law, c.gains) != control::Status::kOk) {
+    r.fail(root, "(controller)", "rejected by control::ControlLoop::configure");
+  }
+  return c;
+}
+
+void apply_gains_text(const std::string& text, const std::string& path, RuntimeConfig* config) {
+  const Reader r(path);
+  const YAML::Node root = parse_yaml(text, path);
+  // other keys a tuner may add (objective, provenance) are ignored; gains are checked
+  if (!root.IsMap() || !root["gains"]) r.fail(root, "gains", "missing");
+  read_gains(r, root["gains"], "gains", config->law, &config->gains);
+}
+
+}  // namespace
+
+RuntimeConfig parse_config(const std::string& text, const std::string& name) {
+  return positioned(name, [&] { return parse_config_unguarded(text, name); });
+}
+
+RuntimeConfig load_config(const std::string& path) {
+  return parse_config(read_file(path), path);
+}
+
+void apply_gains_file(const std::string& path, RuntimeConfig* config) {
+  const std::string text = read_file(path);
+  positioned(path, [&] {
+    apply_gains_text(text, path, config);
+    return 0;
+  });
+}
+
+}  // namespace wheeltwin::runtime

@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+
+#include "wheeltwin/runtime/runtime_config.hpp"
+#include "wheeltwin/testing/tolerance.hpp"
+
+namespace wheeltwin::runtime {
+namespace {
+
+using wheeltwin::testing::absolute;
+
+// the message of the ConfigError that parsing text throws ("" when none)
+std::string error_of(const std::string& text) {
+  try {
+    parse_config(text, "chair.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RuntimeConfig, TheExampleConfigurationLoadsWithItsValues) {
+  const RuntimeConfig c = load_config(WHEELTWIN_CONFIG_DIR "/chair.yaml");
+  EXPECT_EQ(c.law, "kanayama");
+  EXPECT_WITHIN(c.gains.get("k_x", 0.0), 1.5, absolute(0.0));
+  EXPECT_WITHIN(c.loop.rate_hz, 200.0, absolute(0.0));
+  EXPECT_WITHIN(c.motor.supply_V, 24.0, absolute(0.0));
+  EXPECT_WITHIN(c.safety.over_temperature_C, 65.0, absolute(0.0));
+  EXPECT_EQ(c.backend, Backend::kSim);
+  EXPECT_EQ(c.host_link.bind_host, "127.0.0.1");
+  EXPECT_EQ(c.chair_link.peer_port, 47813);
+}
+
+TEST(RuntimeConfig, ErrorsNameFileLineColumnKeyValueAndRule) {
+  const std::string text =
+      "controller:\n"
+      "  type: kanayama\n"
+      "  gains:\n"
+      "    k_x: -3\n";
+  EXPECT_EQ(error_of(text), "chair.yaml:4:10: controller.gains.k_x = -3: must be in [0, 100]");
+  EXPECT_EQ(error_of("safety:\n  over_temperature_C: 90\n"),
+            "chair.yaml:2:23: safety.over_temperature_C = 90: must be in [60, 70]");
+  EXPECT_EQ(error_of("motor:\n  supply_V: high\n"),
+            "chair.yaml:2:13: motor.supply_V = high: must be a number");
+}
+
+TEST(RuntimeConfig, UnknownKeysAndGainsOfAnotherLawAreErrors) {
+  EXPECT_EQ(error_of("loop:\n  rate: 200\n"), "chair.yaml:2:3: loop.rate = rate: unknown key");
+  EXPECT_EQ(error_of("gains:\n  k_q: 1\n"),
+            "chair.yaml:2:3: gains.k_q = k_q: not a gain of law 'kanayama'");
+  EXPECT_NE(
+      error_of("controller:\n  type: nonsense\n").find("controller.type = nonsense: unknown law"),
+      std::string::npos);
+}
+
+TEST(RuntimeConfig, InconsistentSafetyLimitsAreRejectedWithTheRule) {
+  const std::string e = error_of("safety:\n  speed_limit_mps: 1.5\n");
+  EXPECT_NE(e.find("chair.yaml:2:3: safety = {...}: speed limits must be stoppable"),
+            std::string::npos)
+      << e;
+}
+
+TEST(RuntimeConfig, LinkBackendNeedsAKeyFile) {
+  const std::string e = error_of("hardware:\n  backend: link\n");
+  EXPECT_NE(e.find("chair.yaml:2:12: link.key_file = link: required by the link backend"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(error_of("hardware:\n  backend: can\n").find("must be sim or link"), std::string::npos);
+}
+
+TEST(RuntimeConfig, SyntaxErrorsCarryTheirPosition) {
+  const std::string e = error_of("loop: {rate_hz: 200\n");
+  EXPECT_TRUE(std::regex_search(e, std::regex("^chair\\.yaml:[0-9]+:[0-9]+: "))) << e;
+}
+
+TEST(RuntimeConfig, AGainsFileAsTuneWritesItOverridesTheConfiguration) {
+  const std::string path = ::testing::TempDir() + "wheeltwin_best_gains.yaml";
+  {
+    std::ofstream f(path);
+    f << "gains:\n  k_x: 2.5\n  servo_kp: 80\n";
+  }
+  RuntimeConfig c = parse_config("", "defaults");
+  apply_gains_file(path, &c);
+  EXPECT_WITHIN(c.gains.get("k_x", 0.0), 2.5, absolute(0.0));
+  EXPECT_WITHIN(c.gains.get("servo_kp", 0.0), 80.0, absolute(0.0));
+  {
+    std::ofstream f(path, std::ios::trunc);
+    f << "gains:\n  k_x: 500\n";
+  }
+  try {
+    apply_gains_file(path, &c);
+    ADD_FAILURE() << "out-of-range gain accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ":2:8: gains.k_x = 500: must be in [0, 100]");
+  }
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace wheeltwin::runtime
