@@ -29,7 +29,7 @@ demo() {
 run_tests() {
   build
   # the default suite; heavy suites are behind labels (see README: Tests)
-  ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE 'long' "$@"
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE 'long|realtime' "$@"
 }
 
 bench() {

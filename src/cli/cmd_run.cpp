@@ -1,12 +1,16 @@
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/video_options.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_scenario.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "wheeltwin/render/figures.hpp"
+#include "wheeltwin/render/render_runs.hpp"
 
 namespace wheeltwin::cli {
 
@@ -15,6 +19,9 @@ Action add_run(CLI::App& app) {
     std::string scenario;
     std::string out;
     bool quiet = false;
+    bool video = false;
+    bool figures = false;
+    VideoOptions video_options;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("run", "Run one scenario and write its outputs to a folder");
@@ -23,7 +30,16 @@ Action add_run(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Output folder (created)")->required();
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
+  cmd->add_flag("--video", o->video, "Also render DIR/video.mp4 (options below)");
+  cmd->add_flag("--figures", o->figures, "Also write the PNG figures into DIR");
+  add_video_options(cmd, o->video_options);
   return [o] {
+    render::RenderOptions ro;
+    std::string option_error;
+    if (o->video && !to_render_options(o->video_options, ro, option_error)) {
+      std::cerr << "run: " << option_error << '\n';
+      return kExitInvalidInput;
+    }
     scenario::Scenario s;
     try {
       s = scenario::load_scenario(o->scenario);
@@ -49,7 +65,27 @@ Action add_run(CLI::App& app) {
         }
         std::printf("  outputs in %s\n", o->out.c_str());
       }
-      return r.status == run::RunStatus::kOk ? kExitOk : kExitRunFailed;
+      // figures and video from the files just written (a diverged run still gets them)
+      int code = r.status == run::RunStatus::kOk ? kExitOk : kExitRunFailed;
+      if (o->figures) {
+        const render::Result f = render::render_figures(o->out);
+        if (!f) {
+          std::cerr << "run: figures: " << f.error << '\n';
+          code = kExitInternal;
+        }
+      }
+      if (o->video) {
+        const std::vector<std::filesystem::path> dirs{o->out};
+        const render::Result v =
+            render::render_runs(dirs, std::filesystem::path(o->out) / "video.mp4", ro);
+        if (!v) {
+          std::cerr << "run: video: " << v.error << '\n';
+          code = kExitInternal;
+        } else if (!o->quiet) {
+          for (const auto& file : v.files) std::printf("  wrote %s\n", file.c_str());
+        }
+      }
+      return code;
     } catch (const std::exception& e) {
       std::cerr << o->scenario << ": " << e.what() << '\n';
       return kExitInternal;

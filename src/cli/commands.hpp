@@ -11,5 +11,13 @@ using Action = std::function<int()>;
 
 Action add_run(CLI::App& app);
 Action add_validate(CLI::App& app);
+Action add_batch(CLI::App& app);
+Action add_merge(CLI::App& app);
+Action add_compare(CLI::App& app);
+Action add_tune(CLI::App& app);
+Action add_controllers(CLI::App& app);
+Action add_render(CLI::App& app);
+Action add_mesh(CLI::App& app);
+Action add_plan(CLI::App& app);
 
 }  // namespace wheeltwin::cli

@@ -14,6 +14,14 @@ int main(int argc, char** argv) {
   std::map<std::string, Action> actions;
   actions["run"] = add_run(app);
   actions["validate"] = add_validate(app);
+  actions["batch"] = add_batch(app);
+  actions["merge"] = add_merge(app);
+  actions["compare"] = add_compare(app);
+  actions["tune"] = add_tune(app);
+  actions["controllers"] = add_controllers(app);
+  actions["render"] = add_render(app);
+  actions["mesh"] = add_mesh(app);
+  actions["plan"] = add_plan(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,8 +6,99 @@
 
 namespace wheeltwin::run {
 
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// slip ratio of one wheel: slip speed over the larger of wheel and patch speed (floored)
+double slip_ratio(double slip_mps, double wheel_speed_radps, double r_m) {
+  const double rim_mps = r_m * wheel_speed_radps;
+  const double patch_mps = rim_mps - slip_mps;
+  return slip_mps / std::max({std::abs(rim_mps), std::abs(patch_mps), 0.1});
+}
+
+// slip, chattering, comfort, stopping and saturation metrics over the log
+void add_limit_metrics(const std::vector<Row>& rows, const MetricLimits& lim, Metrics& m) {
+  const bool slip = lim.wheel_radius_m > 0;
+  const bool sat = lim.torque_limit_Nm > 0;
+  m.peak_slip_ratio_r = m.peak_slip_ratio_l = slip ? 0.0 : kNaN;
+  m.slip_time_above_r_s = m.slip_time_above_l_s = slip ? 0.0 : kNaN;
+  m.torque_saturation_time_s = sat ? 0.0 : kNaN;
+  int last_sign[2] = {0, 0};
+  long sign_changes = 0;
+  double a_prev[2] = {0.0, 0.0};
+  // last row at which the reference still moved (the stop is the row after it)
+  long last_moving = -1;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    if (std::abs(r.ref.eta.x()) > 1e-6 || std::abs(r.ref.eta.y()) > 1e-6)
+      last_moving = static_cast<long>(i);
+    for (int w = 0; w < 2; ++w) {
+      const double tau = r.torque_Nm[w];
+      const int sign = tau > lim.torque_deadband_Nm ? 1 : tau < -lim.torque_deadband_Nm ? -1 : 0;
+      if (sign != 0) {
+        if (last_sign[w] != 0 && sign != last_sign[w]) ++sign_changes;
+        last_sign[w] = sign;
+      }
+    }
+    if (i + 1 >= rows.size()) break;
+    // interval quantities: rectangle rule over the log interval
+    const Row& n = rows[i + 1];
+    const double dt = n.t_s - r.t_s;
+    if (dt <= 0) continue;
+    if (slip) {
+      const double k_r =
+          std::abs(slip_ratio(r.slip_mps.x(), r.wheel_speed_radps.x(), lim.wheel_radius_m));
+      const double k_l =
+          std::abs(slip_ratio(r.slip_mps.y(), r.wheel_speed_radps.y(), lim.wheel_radius_m));
+      m.peak_slip_ratio_r = std::max(m.peak_slip_ratio_r, k_r);
+      m.peak_slip_ratio_l = std::max(m.peak_slip_ratio_l, k_l);
+      if (k_r > lim.slip_ratio_threshold) m.slip_time_above_r_s += dt;
+      if (k_l > lim.slip_ratio_threshold) m.slip_time_above_l_s += dt;
+    }
+    if (sat && r.torque_Nm.cwiseAbs().maxCoeff() >= 0.999 * lim.torque_limit_Nm)
+      m.torque_saturation_time_s += dt;
+    // comfort: finite differences of the chassis speeds
+    const double a[2] = {(n.eta.x() - r.eta.x()) / dt, n.eta.x() * n.eta.y()};
+    m.peak_longitudinal_accel_mps2 = std::max(m.peak_longitudinal_accel_mps2, std::abs(a[0]));
+    m.peak_lateral_accel_mps2 = std::max(m.peak_lateral_accel_mps2, std::abs(a[1]));
+    if (i > 0) {
+      m.peak_jerk_mps3 =
+          std::max(m.peak_jerk_mps3, std::hypot(a[0] - a_prev[0], a[1] - a_prev[1]) / dt);
+    }
+    a_prev[0] = a[0];
+    a_prev[1] = a[1];
+  }
+  const double duration_s = rows.back().t_s - rows.front().t_s;
+  m.torque_sign_changes_per_s = duration_s > 0 ? static_cast<double>(sign_changes) / duration_s : 0;
+  // stopping distance: path of C from the reference's stop to the end
+  const long n_rows = static_cast<long>(rows.size());
+  if (last_moving < 0 || last_moving + 1 >= n_rows) {
+    m.stopping_distance_m = kNaN;
+  } else {
+    m.stopping_distance_m = 0;
+    for (long i = last_moving + 1; i + 1 < n_rows; ++i) {
+      const auto& a = rows[static_cast<std::size_t>(i)].pose_C;
+      const auto& b = rows[static_cast<std::size_t>(i + 1)].pose_C;
+      m.stopping_distance_m += std::hypot(b.x() - a.x(), b.y() - a.y());
+    }
+  }
+}
+
+}  // namespace
+
+Metrics compute_metrics(const std::vector<Row>& rows, const MetricLimits& limits) {
+  Metrics m = compute_metrics(rows);
+  if (!rows.empty()) add_limit_metrics(rows, limits, m);
+  return m;
+}
+
 Metrics compute_metrics(const std::vector<Row>& rows) {
   Metrics m;
+  m.peak_slip_ratio_r = m.peak_slip_ratio_l = kNaN;
+  m.slip_time_above_r_s = m.slip_time_above_l_s = kNaN;
+  m.torque_saturation_time_s = kNaN;
+  m.stopping_distance_m = kNaN;
   if (rows.empty()) return m;
   double sum_pos2 = 0, sum_th2 = 0;
   long last_outside = -1;  // last row with |C - C_r| >= 0.1 m

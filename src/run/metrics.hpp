@@ -22,6 +22,30 @@ struct Metrics {
   double control_energy_J = 0;  ///< integral of |tau_r w_r| + |tau_l w_l| dt [J].
   double peak_torque_Nm = 0;
   double sim_time_s = 0;
+  // slip, chattering, comfort and constraints (NaN where the limits needed are not given)
+  /// Peak |slip ratio| per wheel (right, left): (r w - v_patch) / max(|r w|, |v_patch|, 0.1 m/s).
+  double peak_slip_ratio_r = 0, peak_slip_ratio_l = 0;
+  /// Time with |slip ratio| above MetricLimits::slip_ratio_threshold per wheel [s].
+  double slip_time_above_r_s = 0, slip_time_above_l_s = 0;
+  /// Sign changes of the wheel torques (both wheels, ignoring |tau| below the deadband) per
+  /// second of simulated time, at the log rate [1/s].
+  double torque_sign_changes_per_s = 0;
+  double peak_longitudinal_accel_mps2 = 0;  ///< max |dv/dt| of the chassis [m/s^2].
+  double peak_lateral_accel_mps2 = 0;       ///< max |v w| of the chassis [m/s^2].
+  double peak_jerk_mps3 = 0;                ///< max |d(a_long, a_lat)/dt| [m/s^3].
+  /// Distance the centre of mass travels after the reference comes to rest for good (NaN
+  /// when the reference never stops after moving) [m].
+  double stopping_distance_m = 0;
+  /// Time any wheel torque sits at the torque limit (within 0.1 %) [s].
+  double torque_saturation_time_s = 0;
+};
+
+/// What the slip, chattering and constraint metrics need beyond the rows.
+struct MetricLimits {
+  double wheel_radius_m = 0;          ///< Drive wheel radius r [m]; <= 0: no slip ratio.
+  double torque_limit_Nm = 0;         ///< Per-wheel torque limit [N m]; <= 0: no saturation.
+  double slip_ratio_threshold = 0.1;  ///< |slip ratio| above this counts as slipping [-].
+  double torque_deadband_Nm = 0.5;    ///< |tau| below this does not count as a sign [N m].
 };
 
 /// Result of one expectation of the scenario, measured from expect.from_s on.
@@ -32,8 +56,12 @@ struct Check {
   bool pass = false;
 };
 
-/// Computes the metrics of rows (at least one row).
+/// Computes the metrics of rows (at least one row); the slip ratio and saturation metrics
+/// are NaN (no limits given).
 Metrics compute_metrics(const std::vector<Row>& rows);
+
+/// Computes every metric of rows with the wheel radius and limits of the run.
+Metrics compute_metrics(const std::vector<Row>& rows, const MetricLimits& limits);
 
 /// Evaluates the scenario's expect block on rows.
 std::vector<Check> evaluate_expectations(const scenario::ExpectSpec& expect,

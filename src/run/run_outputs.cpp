@@ -7,6 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "contact/road_map.hpp"
+
 namespace wheeltwin::run {
 
 namespace fs = std::filesystem;
@@ -163,7 +165,17 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
                   {"sim_time_s", num(r.t_end_s)},
                   {"wall_time_s", num(r.wall_time_s)},
                   {"real_time_factor", num(r.wall_time_s > 0 ? r.t_end_s / r.wall_time_s : NAN)},
-                  {"control_errors", r.control_errors}};
+                  {"control_errors", r.control_errors},
+                  {"peak_slip_ratio_r", num(m.peak_slip_ratio_r)},
+                  {"peak_slip_ratio_l", num(m.peak_slip_ratio_l)},
+                  {"slip_time_above_r_s", num(m.slip_time_above_r_s)},
+                  {"slip_time_above_l_s", num(m.slip_time_above_l_s)},
+                  {"torque_sign_changes_per_s", num(m.torque_sign_changes_per_s)},
+                  {"peak_longitudinal_accel_mps2", num(m.peak_longitudinal_accel_mps2)},
+                  {"peak_lateral_accel_mps2", num(m.peak_lateral_accel_mps2)},
+                  {"peak_jerk_mps3", num(m.peak_jerk_mps3)},
+                  {"stopping_distance_m", num(m.stopping_distance_m)},
+                  {"torque_saturation_time_s", num(m.torque_saturation_time_s)}};
   nlohmann::json checks = nlohmann::json::array();
   bool all = true;
   for (const Check& c : r.checks) {
@@ -189,6 +201,7 @@ void write_run_outputs(const fs::path& dir, const scenario::Scenario& s, const R
   if (ec) throw std::runtime_error(dir.string() + ": cannot create directory: " + ec.message());
   write_file_atomic(dir / "timeseries.csv", timeseries_csv(r.recorder));
   write_file_atomic(dir / "replay.csv", replay_csv(r.recorder));
+  write_file_atomic(dir / "road.json", contact::road_json(s.road) + "\n");
   write_file_atomic(dir / "summary.json", summary_json(s, r).dump(2) + "\n");
 }
 

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "contact/contact_factory.hpp"
+#include "contact/road_map.hpp"
+#include "scenario/reference_builder.hpp"
 #include "sim/simulation.hpp"
 #include "sim/twin_loop.hpp"
 #include "wheeltwin/control/control_loop.hpp"
@@ -19,6 +21,8 @@ const char* to_string(RunStatus s) noexcept {
       return "ok";
     case RunStatus::kDiverged:
       return "diverged";
+    case RunStatus::kTipped:
+      return "tipped";
     case RunStatus::kError:
       return "error";
   }
@@ -31,39 +35,16 @@ sim::PlantChanges plant_changes(const scenario::Scenario& s) {
   c.mass_scale = s.plant.mass_scale;
   c.floor_friction = s.road.friction;
   c.nuserdata = contact::contact_state_size(s.road);
+  c.extra_world_xml = contact::road_world_xml(s.road);
   c.timestep_s = s.physics.timestep_s;
   c.integrator = s.physics.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
   return c;
 }
 
 std::unique_ptr<control::ReferenceTrajectory> make_reference(const scenario::Scenario& s) {
-  const scenario::ReferenceSpec& r = s.reference;
-  if (r.type == "constant") {
-    const scenario::Pose2 p = r.start.value_or(s.initial_pose);
-    return std::make_unique<control::ConstantSpeedTrajectory>(
-        Eigen::Vector3d(p.x_m, p.y_m, p.heading_rad), r.v_mps, r.w_radps);
-  }
-  if (r.type == "circle") {
-    return std::make_unique<control::LissajousTrajectory>(control::LissajousTrajectory::circle(
-        r.center_x_m, r.center_y_m, r.radius_m, r.v_mps, r.phase_rad, r.ccw));
-  }
-  if (r.type == "lissajous") {
-    control::LissajousTrajectory::Params p;
-    p.x0_m = r.x0_m;
-    p.y0_m = r.y0_m;
-    p.A_m = r.A_m;
-    p.a_radps = r.a_radps;
-    p.p_rad = r.p_rad;
-    p.B_m = r.B_m;
-    p.b_radps = r.b_radps;
-    p.q_rad = r.q_rad;
-    return std::make_unique<control::LissajousTrajectory>(p);
-  }
-  if (r.type == "hold") {
-    return std::make_unique<control::HoldPoseTrajectory>(
-        Eigen::Vector3d(r.pose.x_m, r.pose.y_m, r.pose.heading_rad));
-  }
-  throw std::runtime_error("unknown reference type '" + r.type + "'");
+  auto built = scenario::build_reference(s.reference, s.initial_pose);
+  if (!built.ok()) throw std::runtime_error("reference: " + built.error().message());
+  return std::move(built).value();
 }
 
 RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
@@ -115,22 +96,31 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
 
   out.t_end_s = tr.t_end_s;
   out.control_errors = tr.control_errors;
+  if (tr.tipped) {
+    out.status = RunStatus::kTipped;
+    out.cause = std::string(tr.cause) + " at t = " + std::to_string(tr.t_end_s) + " s";
+  }
   if (tr.diverged) {
     out.status = RunStatus::kDiverged;
     out.cause = std::string(tr.cause ? tr.cause : "diverged") +
                 " at t = " + std::to_string(tr.t_end_s) + " s" +
                 (settled.ok ? "" : " (while settling)");
   }
-  out.metrics = compute_metrics(out.recorder.rows());
+  out.metrics = compute_metrics(
+      out.recorder.rows(),
+      MetricLimits{.wheel_radius_m = nominal.r_m, .torque_limit_Nm = s.controller.torque_limit_Nm});
   if (out.status == RunStatus::kOk)
     out.checks = evaluate_expectations(s.expect, out.recorder.rows());
   return out;
 }
 
+sim::ChairModel load_plant(const scenario::Scenario& s) {
+  return contact::prepare_chair(sim::load_chair_model(s.model, plant_changes(s)), s.road);
+}
+
 RunResult run_scenario(const scenario::Scenario& s) {
   const sim::ChairModel nominal = sim::load_chair_model(s.model);
-  const sim::ChairModel plant = sim::load_chair_model(s.model, plant_changes(s));
-  return run_scenario(s, plant, nominal.platform);
+  return run_scenario(s, load_plant(s), nominal.platform);
 }
 
 }  // namespace wheeltwin::run

@@ -16,7 +16,9 @@
 namespace wheeltwin::run {
 
 /// How a run ended.
-enum class RunStatus { kOk, kDiverged, kError };
+/// ok; diverged (numerical: NaN, MuJoCo bad qpos/qvel/qacc); tipped (the chair went over,
+/// a physical outcome); error (the run could not be set up).
+enum class RunStatus { kOk, kDiverged, kTipped, kError };
 const char* to_string(RunStatus s) noexcept;
 
 /// Everything a run produced, in memory.
@@ -36,6 +38,11 @@ struct RunResult {
 
 /// Plant changes the scenario asks for (the key of a distinct shared model).
 sim::PlantChanges plant_changes(const scenario::Scenario& s);
+
+/// Loads the plant the scenario runs on: the model with plant_changes(s), prepared for the
+/// road's contact model (normal-only drive-wheel contact for tyre models, slope). Throws
+/// std::runtime_error naming the file on failure.
+sim::ChairModel load_plant(const scenario::Scenario& s);
 
 /// The reference trajectory the scenario describes.
 std::unique_ptr<control::ReferenceTrajectory> make_reference(const scenario::Scenario& s);

@@ -9,38 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "scenario/reference_spec.hpp"
 #include "scenario/road_spec.hpp"
 
 namespace wheeltwin::scenario {
-
-/// A planar pose [m, m, rad].
-struct Pose2 {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double heading_rad = 0.0;
-};
 
 /// Physics settings.
 struct PhysicsSpec {
   double timestep_s = 0.001;         ///< MuJoCo timestep [s].
   std::string integrator = "Euler";  ///< "Euler" or "implicit" (RK4 is not usable with mj_step1/2).
-};
-
-/// The reference trajectory of the axle midpoint P_r.
-struct ReferenceSpec {
-  std::string type = "constant";  ///< constant | circle | lissajous | hold
-  // constant: body speeds from `start` (default: the initial pose)
-  double v_mps = 0.0;          ///< Reference speed [m/s] (constant, circle).
-  double w_radps = 0.0;        ///< Reference yaw rate [rad/s] (constant).
-  std::optional<Pose2> start;  ///< Start pose of the reference (constant).
-  // circle
-  double center_x_m = 0.0, center_y_m = 0.0, radius_m = 1.0, phase_rad = 0.0;
-  bool ccw = true;
-  // lissajous: x = x0 + A sin(a t + p), y = y0 + B sin(b t + q)
-  double x0_m = 0.0, y0_m = 0.0, A_m = 0.0, a_radps = 0.0, p_rad = 0.0, B_m = 0.0, b_radps = 0.0,
-         q_rad = 0.0;
-  // hold
-  Pose2 pose{};  ///< Pose to hold (hold).
 };
 
 /// The controller and its limits.

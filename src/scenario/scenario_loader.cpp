@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scenario/reference_loader.hpp"
 #include "scenario/road_loader.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
@@ -26,57 +27,6 @@ std::string sha256_hex(const std::string& bytes) {
     s += hex[c & 15];
   }
   return s;
-}
-
-Pose2 read_pose(MapReader& r, bool heading_required) {
-  Pose2 p;
-  p.x_m = r.required_number("x_m", any_finite());
-  p.y_m = r.required_number("y_m", any_finite());
-  p.heading_rad = r.angle("heading", heading_required).value_or(0.0);
-  return p;
-}
-
-Pose2 read_pose_node(MapReader& parent, const std::string& key) {
-  MapReader r(parent.node(key), parent.child_path(key), parent.log());
-  Pose2 p = read_pose(r, true);
-  r.done();
-  return p;
-}
-
-ReferenceSpec read_reference(MapReader& parent) {
-  ReferenceSpec ref;
-  if (!parent.has("reference")) {
-    parent.missing("reference");
-    parent.node("reference");
-    return ref;
-  }
-  MapReader r(parent.node("reference"), "reference", parent.log());
-  ref.type = r.required_string("type", {"constant", "circle", "lissajous", "hold"});
-  if (ref.type == "constant") {
-    ref.v_mps = r.number("v_mps", 0.0, in_range(-3.0, 3.0));
-    ref.w_radps = r.number("w_radps", 0.0, in_range(-6.0, 6.0));
-    if (r.has("start")) ref.start = read_pose_node(r, "start");
-  } else if (ref.type == "circle") {
-    ref.center_x_m = r.number("center_x_m", 0.0, any_finite());
-    ref.center_y_m = r.number("center_y_m", 0.0, any_finite());
-    ref.radius_m = r.required_number("radius_m", greater_than(0.0));
-    ref.v_mps = r.required_number("v_mps", in_range(0.0, 3.0));
-    ref.phase_rad = r.angle("phase", false).value_or(0.0);
-    ref.ccw = r.boolean("ccw", true);
-  } else if (ref.type == "lissajous") {
-    ref.x0_m = r.number("x0_m", 0.0, any_finite());
-    ref.y0_m = r.number("y0_m", 0.0, any_finite());
-    ref.A_m = r.required_number("A_m", any_finite());
-    ref.a_radps = r.required_number("a_radps", any_finite());
-    ref.p_rad = r.number("p_rad", 0.0, any_finite());
-    ref.B_m = r.required_number("B_m", any_finite());
-    ref.b_radps = r.required_number("b_radps", any_finite());
-    ref.q_rad = r.number("q_rad", 0.0, any_finite());
-  } else if (ref.type == "hold") {
-    ref.pose = read_pose_node(r, "pose");
-  }
-  r.done();
-  return ref;
 }
 
 ControllerSpec read_controller(MapReader& parent) {
@@ -125,10 +75,15 @@ Scenario parse_scenario(const std::string& text, const std::string& file_label,
     log.add_at(e.mark, "<document>", "", "YAML syntax error: " + e.msg);
     log.throw_if_any();
   }
+  return parse_scenario_node(root, file_label, base_dir, text);
+}
+
+Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_label,
+                             const fs::path& base_dir, const std::string& hash_text) {
   IssueLog log(file_label);
   Scenario s;
   s.file = file_label;
-  s.source_sha256 = sha256_hex(text);
+  s.source_sha256 = sha256_hex(hash_text);
   if (!root.IsDefined() || root.IsNull()) {
     log.add_at(YAML::Mark(), "<document>", "",
                "is empty: a scenario needs at least name, "
@@ -136,6 +91,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file_label,
     log.throw_if_any();
   }
   MapReader r(root, "", log);
+  // run families: expanded by the batch layer before a single scenario is validated
+  for (const char* family : {"sweep", "monte_carlo"}) {
+    if (r.has(family)) {
+      log.add_at(r.node(family).Mark(), family, "<map>",
+                 "expands to several runs: use wheeltwin batch (run and validate take one "
+                 "scenario)");
+    }
+  }
   s.name = r.required_string("name");
   s.description = r.string("description", "");
   s.reported = r.string("reported", "");
@@ -161,7 +124,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file_label,
     r.missing("initial_pose");
     r.node("initial_pose");
   }
-  s.reference = read_reference(r);
+  s.reference = read_reference(r, s.initial_pose);
   s.controller = read_controller(r);
   s.road = read_road(r);
   {
@@ -191,19 +154,22 @@ Scenario parse_scenario(const std::string& text, const std::string& file_label,
     const YAML::Node b = root[block];
     if (b.IsMap() && b[key].IsDefined()) return std::make_pair(YAML::Node(b[key]), true);
     const YAML::Node p = root["physics"];
-    if (p.IsMap() && p["timestep_s"].IsDefined()) return std::make_pair(YAML::Node(p["timestep_s"]), false);
+    if (p.IsMap() && p["timestep_s"].IsDefined())
+      return std::make_pair(YAML::Node(p["timestep_s"]), false);
     return std::make_pair(YAML::Node(root), false);
   };
   const double steps_per_control = 1.0 / (s.controller.rate_hz * s.physics.timestep_s);
   if (log.empty() && std::abs(steps_per_control - std::round(steps_per_control)) > 1e-6) {
     const auto [node, given] = located("controller", "rate_hz");
-    log.add_at(node.Mark(), "controller.rate_hz", std::to_string(s.controller.rate_hz) + (given ? "" : " (default)"),
+    log.add_at(node.Mark(), "controller.rate_hz",
+               std::to_string(s.controller.rate_hz) + (given ? "" : " (default)"),
                "the control period must be a whole number of physics steps (physics.timestep_s = " +
                    std::to_string(s.physics.timestep_s) + ")");
   }
   if (log.empty() && s.log.rate_hz > 1.0 / s.physics.timestep_s + 1e-9) {
     const auto [node, given] = located("log", "rate_hz");
-    log.add_at(node.Mark(), "log.rate_hz", std::to_string(s.log.rate_hz) + (given ? "" : " (default)"),
+    log.add_at(node.Mark(), "log.rate_hz",
+               std::to_string(s.log.rate_hz) + (given ? "" : " (default)"),
                "must not exceed the physics rate 1/physics.timestep_s");
   }
   log.throw_if_any();

@@ -2,6 +2,8 @@
 // file, line, column, key path, value and rule before anything runs.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <string>
 
@@ -17,6 +19,13 @@ Scenario load_scenario(const std::filesystem::path& path);
 /// Validates scenario text; file_label names it in messages, base_dir resolves relative paths.
 Scenario parse_scenario(const std::string& text, const std::string& file_label,
                         const std::filesystem::path& base_dir);
+
+/// Validates an already parsed document root (marks give the lines in messages); file_label
+/// names it, base_dir resolves relative paths, hash_text is hashed into source_sha256. Keys
+/// `sweep` and `monte_carlo` are rejected here: the batch layer expands and strips them.
+/// Throws ValidationError listing every issue.
+Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_label,
+                             const std::filesystem::path& base_dir, const std::string& hash_text);
 
 /// The bundled chair model, WHEELTWIN_MODEL_DIR/wheelchair.xml unless the environment
 /// variable WHEELTWIN_MODEL_DIR names another folder.

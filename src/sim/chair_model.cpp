@@ -4,10 +4,10 @@
 
 #include <array>
 #include <atomic>
-#include <fstream>
-#include <sstream>
 #include <cmath>
+#include <fstream>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 

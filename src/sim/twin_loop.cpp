@@ -103,6 +103,18 @@ TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
       result.t_end_s = t;
       return result;
     }
+    // a physical end: the chair went over (no anti-tip wheels touch the ground in the model)
+    if (k % log_every == 0) {
+      const ChassisState cs = chassis_state(m, sim.data(), ids);
+      if (std::abs(cs.roll_rad) > kTipAngle_rad || std::abs(cs.pitch_rad) > kTipAngle_rad) {
+        result.tipped = true;
+        result.cause = std::abs(cs.roll_rad) > kTipAngle_rad
+                           ? "chair tipped over (roll beyond 45 deg)"
+                           : "chair tipped over (pitch beyond 45 deg)";
+        result.t_end_s = t + dt;
+        return result;
+      }
+    }
   }
   result.t_end_s = static_cast<double>(n_steps) * dt;
   return result;

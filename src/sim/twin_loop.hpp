@@ -20,6 +20,7 @@ struct TwinSchedule {
 /// How a run ended.
 struct TwinResult {
   bool diverged = false;
+  bool tipped = false;          ///< The chair rolled or pitched past kTipAngle_rad.
   double t_end_s = 0.0;         ///< Last simulated time reached [s].
   const char* cause = nullptr;  ///< Divergence cause (static text), else nullptr.
   long control_steps = 0;
@@ -27,6 +28,9 @@ struct TwinResult {
   int first_error_status = 0;  ///< First error status seen (control::Status as int).
   double first_error_t_s = -1.0;
 };
+
+/// Roll or pitch beyond which the chair counts as tipped over and the run ends [rad].
+inline constexpr double kTipAngle_rad = 45.0 * 3.14159265358979323846 / 180.0;
 
 /// The oracle channel: ground truth for studies and tests.
 control::Oracle make_oracle(const Simulation& sim) noexcept;

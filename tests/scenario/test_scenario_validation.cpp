@@ -14,16 +14,16 @@ namespace scenario = wheeltwin::scenario;
 
 // a valid scenario; each case below replaces one line of it
 const std::string kValid =
-    "name: ok\n"                                                  // 1
-    "duration_s: 5\n"                                             // 2
-    "initial_pose: {x_m: 0, y_m: 0, heading_deg: 0}\n"            // 3
-    "reference: {type: constant, v_mps: 0.5, w_radps: 0.1}\n"     // 4
-    "controller:\n"                                               // 5
-    "  type: kanayama\n"                                          // 6
-    "  rate_hz: 200\n"                                            // 7
-    "  gains: {k_x: 1.0}\n"                                       // 8
-    "road: {friction: 1.0}\n"                                     // 9
-    "physics: {timestep_s: 0.001}\n";                             // 10
+    "name: ok\n"                                               // 1
+    "duration_s: 5\n"                                          // 2
+    "initial_pose: {x_m: 0, y_m: 0, heading_deg: 0}\n"         // 3
+    "reference: {type: constant, v_mps: 0.5, w_radps: 0.1}\n"  // 4
+    "controller:\n"                                            // 5
+    "  type: kanayama\n"                                       // 6
+    "  rate_hz: 200\n"                                         // 7
+    "  gains: {k_x: 1.0}\n"                                    // 8
+    "road: {friction: 1.0}\n"                                  // 9
+    "physics: {timestep_s: 0.001}\n";                          // 10
 
 std::string with_line(int line, const std::string& text) {
   std::string out;
@@ -80,8 +80,9 @@ INSTANTIATE_TEST_SUITE_P(
              "must be in"},
         Case{"gain the law does not have", with_line(8, "  gains: {k_q: 1}"), 8,
              "controller.gains.k_q", "unknown key"},
-        Case{"heading given twice", with_line(3, "initial_pose: {x_m: 0, y_m: 0, heading_deg: 0, heading_rad: 0}"),
-             3, "initial_pose.heading_rad", "not both"},
+        Case{"heading given twice",
+             with_line(3, "initial_pose: {x_m: 0, y_m: 0, heading_deg: 0, heading_rad: 0}"), 3,
+             "initial_pose.heading_rad", "not both"},
         Case{"heading missing", with_line(3, "initial_pose: {x_m: 0, y_m: 0}"), 3,
              "initial_pose.heading_deg", "is required"},
         Case{"unknown reference type", with_line(4, "reference: {type: spiral}"), 4,
@@ -92,8 +93,9 @@ INSTANTIATE_TEST_SUITE_P(
              "controller.rate_hz", "whole number of physics steps"},
         Case{"timestep too large", with_line(10, "physics: {timestep_s: 0.5}"), 10,
              "physics.timestep_s", "must be in"},
-        Case{"integrator RK4 (unusable with step1/step2)", with_line(10, "physics: {integrator: RK4}"),
-             10, "physics.integrator", "must be one of"},
+        Case{"integrator RK4 (unusable with step1/step2)",
+             with_line(10, "physics: {integrator: RK4}"), 10, "physics.integrator",
+             "must be one of"},
         Case{"friction negative", with_line(9, "road: {friction: -0.3}"), 9, "road.friction",
              "must be in"},
         Case{"controller not a mapping",
@@ -133,7 +135,10 @@ TEST(ScenarioLoader, EveryBundledScenarioIsValid) {
   for (const auto& entry :
        fs::recursive_directory_iterator(fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
-    if (entry.path().string().find("/tuning/") != std::string::npos) continue;
+    // tuning files and sweeps are validated by `wheeltwin tune` / `wheeltwin batch --dry-run`
+    const std::string p = entry.path().string();
+    if (p.find("/tuning/") != std::string::npos || p.find("/sweeps/") != std::string::npos)
+      continue;
     EXPECT_NO_THROW(scenario::load_scenario(entry.path())) << entry.path();
     ++n;
   }

@@ -9,11 +9,12 @@
 
 namespace {
 
-using wheeltwin::testing::relative;
 using wheeltwin::testing::absolute;
+using wheeltwin::testing::relative;
 
 TEST(DerivedPlatform, MassesAndInertiasAgreeWithMuJoCosMassMatrix) {
-  const auto chair = wheeltwin::sim::load_chair_model(WHEELTWIN_SOURCE_DIR "/models/wheelchair.xml");
+  const auto chair =
+      wheeltwin::sim::load_chair_model(WHEELTWIN_SOURCE_DIR "/models/wheelchair.xml");
   const mjModel* m = chair.model.get();
   const auto& p = chair.platform;
   mjData* d = mj_makeData(m);
@@ -28,7 +29,8 @@ TEST(DerivedPlatform, MassesAndInertiasAgreeWithMuJoCosMassMatrix) {
   // dissertation's definition I = I_c + 2 I_m + 2 m_w (d^2 + R^2)
   EXPECT_WITHIN(p.m_kg, at(root, root), relative(1e-9));
   const double m_c = p.m_kg - 2.0 * p.m_w_kg;
-  EXPECT_WITHIN(p.I_kgm2, at(root + 5, root + 5) - m_c * p.d_m * p.d_m + 2.0 * p.m_w_kg * p.d_m * p.d_m,
+  EXPECT_WITHIN(p.I_kgm2,
+                at(root + 5, root + 5) - m_c * p.d_m * p.d_m + 2.0 * p.m_w_kg * p.d_m * p.d_m,
                 relative(1e-9));
   // drive-wheel spin: body inertia plus motor armature
   EXPECT_WITHIN(p.I_w_kgm2, at(chair.ids.wheel_dof[0], chair.ids.wheel_dof[0]), relative(1e-9));

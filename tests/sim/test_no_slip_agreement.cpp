@@ -57,8 +57,10 @@ TEST(NoSlipAgreement, MjcfChairFollowsTheNoSlipModelUnderATorqueHistory) {
     max_v = std::max(max_v, std::abs(eta.x()));
     max_w = std::max(max_w, std::abs(eta.y()));
   }
-  std::printf("no-slip agreement over 5 s: max |dv| %.4f m/s (peak v %.3f), max |dw| %.4f rad/s "
-              "(peak w %.3f)\n", max_dv, max_v, max_dw, max_w);
+  std::printf(
+      "no-slip agreement over 5 s: max |dv| %.4f m/s (peak v %.3f), max |dw| %.4f rad/s "
+      "(peak w %.3f)\n",
+      max_dv, max_v, max_dw, max_w);
   // tolerance: 3% of the peak speeds; the MJCF chair has caster wheels and swivels (rolling
   // and swivel inertia, scrub) and soft contacts that the 2-DOF model leaves out
   EXPECT_WITHIN(max_dv, 0.0, Tolerance{0.03 * max_v, 0.0});

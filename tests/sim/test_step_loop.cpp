@@ -33,15 +33,16 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("wheeltwin_test_" + name + "_" +
-                                                  std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("wheeltwin_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
 
 scenario::Scenario short_t41(double duration_s) {
-  scenario::Scenario s = scenario::load_scenario(kRoot / "scenarios/dissertation/T4.1_circle_no_slip.yaml");
+  scenario::Scenario s =
+      scenario::load_scenario(kRoot / "scenarios/dissertation/T4.1_circle_no_slip.yaml");
   s.duration_s = duration_s;
   return s;
 }
@@ -64,7 +65,8 @@ TEST(StepLoop, ExplodingJointSpringIsReportedDivergedWithItsCause) {
   xml = std::regex_replace(xml, joint, "$1 stiffness=\"1e9\"");
   ASSERT_NE(xml.find("stiffness=\"1e9\""), std::string::npos);
   const fs::path dir = temp_dir("diverge");
-  const fs::path model = kRoot / "models" / (".test-unstable-" + std::to_string(::getpid()) + ".xml");
+  const fs::path model =
+      kRoot / "models" / (".test-unstable-" + std::to_string(::getpid()) + ".xml");
   { std::ofstream(model) << xml; }
   std::ofstream(dir / "s.yaml") << "name: unstable\nduration_s: 2\nmodel: " << model.string()
                                 << "\ninitial_pose: {x_m: 0, y_m: 0, heading_deg: 0}\n"
@@ -82,8 +84,10 @@ TEST(StepLoop, ExplodingJointSpringIsReportedDivergedWithItsCause) {
 
 TEST(StepLoop, PhysicsAndControlStepsAllocateNothingAfterSetUp) {
   const scenario::Scenario s = short_t41(1.0);
-  const wheeltwin::sim::ChairModel chair = wheeltwin::sim::load_chair_model(s.model, run::plant_changes(s));
-  wheeltwin::sim::Simulation sim(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair), {});
+  const wheeltwin::sim::ChairModel chair =
+      wheeltwin::sim::load_chair_model(s.model, run::plant_changes(s));
+  wheeltwin::sim::Simulation sim(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair),
+                                 {});
   wheeltwin::control::ControlLoop ctl;
   wheeltwin::control::LoopConfig lc;
   lc.platform = chair.platform;

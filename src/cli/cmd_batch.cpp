@@ -1,0 +1,111 @@
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "batch/batch_runner.hpp"
+#include "batch/run_plan.hpp"
+#include "batch/shard.hpp"
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "scenario/scenario_error.hpp"
+
+namespace wheeltwin::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+// first SIGINT/SIGTERM: finish the runs in flight, write the results, exit; second: die
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop.exchange(true)) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
+
+}  // namespace
+
+Action add_batch(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> inputs;
+    std::string out;
+    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::string shard;
+    bool quiet = false;
+    bool dry_run = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "batch", "Run scenario files and folders (with their sweeps and Monte Carlo samples)");
+  cmd->add_option("SCENARIO_OR_DIR", o->inputs, "Scenario files or folders of them")->required();
+  cmd->add_option("--out", o->out, "Output folder: runs/<id>/, results.csv, results.json");
+  cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: the number of cores)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--shard", o->shard,
+                  "Run only share K/N (K 0-based); default from SLURM_ARRAY_TASK_ID/COUNT");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress output");
+  cmd->add_flag("--dry-run", o->dry_run, "List the runs the inputs expand to and exit");
+  return [o] {
+    batch::RunPlan plan;
+    batch::Shard shard;
+    try {
+      if (!o->shard.empty()) {
+        shard = batch::parse_shard(o->shard);
+      } else if (const auto env = batch::shard_from_environment()) {
+        shard = *env;
+      }
+      std::vector<std::filesystem::path> inputs(o->inputs.begin(), o->inputs.end());
+      plan = batch::make_plan(inputs);
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << '\n';
+      return kExitInvalidInput;
+    }
+    for (const std::string& id : plan.duplicates)
+      std::cerr << "note: run " << id << " appears more than once; it runs once\n";
+    const auto share = batch::shard_indices(plan.runs.size(), shard);
+    if (o->dry_run) {
+      for (std::size_t i : share) {
+        const batch::RunSpec& r = plan.runs[i];
+        std::string values = batch::describe(r.sweep_values);
+        const std::string sample = batch::describe(r.sample_values);
+        if (!sample.empty()) values += (values.empty() ? "" : ", ") + sample;
+        std::printf("%s  %s point %d sample %d%s%s\n", r.id.c_str(), r.file.c_str(), r.point,
+                    r.sample, values.empty() ? "" : ": ", values.c_str());
+      }
+      std::printf("%zu runs", share.size());
+      if (shard.count > 1)
+        std::printf(" in share %d/%d of %zu", shard.index, shard.count, plan.runs.size());
+      std::printf("\n");
+      return kExitOk;
+    }
+    if (o->out.empty()) {
+      std::cerr << "batch: --out DIR is required (unless --dry-run)\n";
+      return kExitInvalidInput;
+    }
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
+    batch::BatchOptions opt;
+    opt.out_dir = o->out;
+    opt.jobs = o->jobs;
+    opt.shard = shard;
+    opt.quiet = o->quiet;
+    opt.stop = &g_stop;
+    const batch::BatchOutcome r = batch::run_batch(plan, opt);
+    if (!o->quiet) {
+      std::printf(
+          "%zu runs%s: %zu already done, %zu ran now, %zu failed%s; results in %s\n", r.in_shard,
+          shard.count > 1
+              ? (" in share " + std::to_string(shard.index) + "/" + std::to_string(shard.count))
+                    .c_str()
+              : "",
+          r.already_done, r.ran, r.failed, r.interrupted ? ", INTERRUPTED (rerun to resume)" : "",
+          r.results_json.string().c_str());
+    }
+    if (r.interrupted) return kExitIncomplete;
+    return r.failed > 0 ? kExitRunFailed : kExitOk;
+  };
+}
+
+}  // namespace wheeltwin::cli

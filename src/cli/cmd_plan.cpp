@@ -1,0 +1,103 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "run/run_outputs.hpp"
+#include "scenario/reference_builder.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/control/trajectory/plan_summary.hpp"
+#include "wheeltwin/render/figures.hpp"
+
+namespace wheeltwin::cli {
+
+Action add_plan(CLI::App& app) {
+  struct Options {
+    std::string scenario, out;
+    double dt_s = 0.01;
+    bool no_figure = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "plan", "Write a scenario's reference table (plan.csv), its summary and its figure");
+  cmd->add_option("SCENARIO", o->scenario, "Scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "Output folder (created)")->required();
+  cmd->add_option("--dt", o->dt_s, "Sample interval [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-figure", o->no_figure, "Skip plan.png");
+  return [o] {
+    scenario::Scenario s;
+    try {
+      s = scenario::load_scenario(o->scenario);
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << '\n';
+      return kExitInvalidInput;
+    }
+    auto built = scenario::build_reference(s.reference, s.initial_pose);
+    if (!built.ok()) {
+      std::cerr << o->scenario << ": reference: " << built.error().message() << '\n';
+      return kExitInvalidInput;
+    }
+    // planned references end by themselves; endless ones are sampled over the scenario
+    const auto& traj = *built.value();
+    const double horizon = std::isfinite(traj.duration_s()) ? 0.0 : s.duration_s;
+    std::vector<control::PlanRow> rows;
+    const auto summary = control::summarise_plan(traj, o->dt_s, &rows, horizon);
+    if (!summary.ok()) {
+      std::cerr << o->scenario << ": " << summary.error().message() << '\n';
+      return kExitInvalidInput;
+    }
+    const std::filesystem::path dir = o->out;
+    std::filesystem::create_directories(dir);
+    std::string csv =
+        "t_s,s_m,x_m,y_m,heading_rad,v_mps,w_radps,curvature_1pm,a_long_mps2,a_lat_mps2,jerk_"
+        "mps3\n";
+    char line[512];
+    for (const control::PlanRow& r : rows) {
+      std::snprintf(line, sizeof(line),
+                    "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r.t_s,
+                    r.s_m, r.x_m, r.y_m, r.heading_rad, r.v_mps, r.w_radps, r.curvature_1pm,
+                    r.a_long_mps2, r.a_lat_mps2, r.jerk_mps3);
+      csv += line;
+    }
+    const control::PlanSummary& p = summary.value();
+    nlohmann::json j = {{"scenario", s.name},
+                        {"reference_type", s.reference.type},
+                        {"length_m", p.length_m},
+                        {"duration_s", p.duration_s},
+                        {"peak_speed_mps", p.peak_speed_mps},
+                        {"peak_yaw_rate_radps", p.peak_yaw_rate_radps},
+                        {"peak_a_long_mps2", p.peak_a_long_mps2},
+                        {"peak_a_lat_mps2", p.peak_a_lat_mps2},
+                        {"peak_jerk_mps3", p.peak_jerk_mps3},
+                        {"rows", p.row_count}};
+    try {
+      run::write_file_atomic(dir / "plan.csv", csv);
+      run::write_file_atomic(dir / "plan_summary.json", j.dump(2) + "\n");
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << '\n';
+      return kExitInternal;
+    }
+    std::printf(
+        "%s: %s, %.2f m in %.2f s, peak v %.2f m/s, w %.2f rad/s, a_long %.2f, a_lat %.2f m/s^2, "
+        "jerk %.2f m/s^3\n",
+        s.name.c_str(), s.reference.type.c_str(), p.length_m, p.duration_s, p.peak_speed_mps,
+        p.peak_yaw_rate_radps, p.peak_a_long_mps2, p.peak_a_lat_mps2, p.peak_jerk_mps3);
+    if (!o->no_figure) {
+      const render::Result r = render::render_plan_figure(dir / "plan.csv", dir / "plan.png");
+      if (!r) {
+        std::cerr << "plan: figure: " << r.error << '\n';
+        return kExitInternal;
+      }
+    }
+    return kExitOk;
+  };
+}
+
+}  // namespace wheeltwin::cli

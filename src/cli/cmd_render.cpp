@@ -1,0 +1,64 @@
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/video_options.hpp"
+#include "wheeltwin/render/figures.hpp"
+#include "wheeltwin/render/render_runs.hpp"
+
+namespace wheeltwin::cli {
+
+Action add_render(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> runs;
+    std::string out;
+    bool figures = false;
+    VideoOptions video;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "render",
+      "Render saved runs to an MP4 (several runs: side by side or overlaid) and/or figures");
+  cmd->add_option("RUN_DIR", o->runs, "Run folders written by `wheeltwin run`")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", o->out, "Output video FILE.mp4");
+  cmd->add_flag("--figures", o->figures, "Write the PNG figures of each run into its folder");
+  add_video_options(cmd, o->video);
+  return [o] {
+    if (o->out.empty() && !o->figures) {
+      std::cerr << "render: give --out FILE.mp4 and/or --figures\n";
+      return kExitInvalidInput;
+    }
+    render::RenderOptions ro;
+    std::string error;
+    if (!to_render_options(o->video, ro, error)) {
+      std::cerr << "render: " << error << '\n';
+      return kExitInvalidInput;
+    }
+    int code = kExitOk;
+    if (o->figures) {
+      for (const std::string& dir : o->runs) {
+        const render::Result r = render::render_figures(dir);
+        if (!r) {
+          std::cerr << "render: " << dir << ": " << r.error << '\n';
+          code = kExitInternal;
+        }
+      }
+    }
+    if (!o->out.empty()) {
+      const std::vector<std::filesystem::path> dirs(o->runs.begin(), o->runs.end());
+      const render::Result r = render::render_runs(dirs, o->out, ro);
+      if (!r) {
+        std::cerr << "render: " << r.error << '\n';
+        return kExitInternal;
+      }
+      if (!r.note.empty()) std::cerr << "render: " << r.note << '\n';
+      for (const auto& f : r.files) std::cout << "wrote " << f.string() << '\n';
+    }
+    return code;
+  };
+}
+
+}  // namespace wheeltwin::cli

@@ -1,0 +1,47 @@
+#include "cli/video_options.hpp"
+
+namespace wheeltwin::cli {
+
+void add_video_options(CLI::App* cmd, VideoOptions& o) {
+  cmd->add_option("--camera", o.camera, "top | chase | fixed")->capture_default_str();
+  cmd->add_option("--size", o.size, "Frame size WxH in pixels, both even")->capture_default_str();
+  cmd->add_option("--fps", o.fps, "Frames per second of simulated time")->capture_default_str();
+  cmd->add_option("--quality", o.quality, "fast | pretty (shadows, reflections, anti-aliasing)")
+      ->capture_default_str();
+  cmd->add_option("--layout", o.layout, "side_by_side | overlay (several runs)")
+      ->capture_default_str();
+  cmd->add_option("--label", o.labels, "Label of each run, in order (default: the controller)");
+  cmd->add_flag("--png-fallback", o.png_fallback,
+                "Write PNG frames when ffmpeg is missing or fails");
+  cmd->add_flag("--png-only", o.png_only, "Write PNG frames instead of an MP4");
+}
+
+bool to_render_options(const VideoOptions& o, render::RenderOptions& out, std::string& error) {
+  if (!render::parse_camera(o.camera, out.camera)) {
+    error = "--camera " + o.camera + ": must be top, chase or fixed";
+    return false;
+  }
+  if (!render::parse_size(o.size, out.width, out.height) || out.width % 2 || out.height % 2) {
+    error = "--size " + o.size + ": must be WxH with both even and positive (H.264 yuv420p)";
+    return false;
+  }
+  if (!(o.fps > 0.0 && o.fps <= 240.0)) {
+    error = "--fps " + std::to_string(o.fps) + ": must be in (0, 240]";
+    return false;
+  }
+  if (!render::parse_quality(o.quality, out.quality)) {
+    error = "--quality " + o.quality + ": must be fast or pretty";
+    return false;
+  }
+  if (!render::parse_layout(o.layout, out.layout)) {
+    error = "--layout " + o.layout + ": must be side_by_side or overlay";
+    return false;
+  }
+  out.fps = o.fps;
+  out.labels = o.labels;
+  out.png_fallback = o.png_fallback;
+  out.png_only = o.png_only;
+  return true;
+}
+
+}  // namespace wheeltwin::cli

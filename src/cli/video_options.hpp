@@ -1,0 +1,31 @@
+// Command-line options of a video rendering, shared by `render`, `run --video` and
+// `batch --video`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+
+#include "wheeltwin/render/render_options.hpp"
+
+namespace wheeltwin::cli {
+
+/// The raw option text, parsed by to_render_options() after CLI parsing.
+struct VideoOptions {
+  std::string camera = "top";
+  std::string size = "1280x720";
+  double fps = 30.0;
+  std::string quality = "fast";
+  std::string layout = "side_by_side";
+  std::vector<std::string> labels;
+  bool png_fallback = false;
+  bool png_only = false;
+};
+
+/// Adds --camera, --size, --fps, --quality, --layout, --label, --png-fallback, --png-only.
+void add_video_options(CLI::App* cmd, VideoOptions& o);
+
+/// Checks and converts; on a bad value writes "option: value: rule" to error and returns false.
+bool to_render_options(const VideoOptions& o, render::RenderOptions& out, std::string& error);
+
+}  // namespace wheeltwin::cli

@@ -1,0 +1,213 @@
+#include "scenario/reference_loader.hpp"
+
+#include "scenario/reference_builder.hpp"
+
+namespace wheeltwin::scenario {
+namespace {
+
+Pose2 read_pose(MapReader& r) {
+  Pose2 p;
+  p.x_m = r.required_number("x_m", any_finite());
+  p.y_m = r.required_number("y_m", any_finite());
+  p.heading_rad = r.angle("heading", true).value_or(0.0);
+  return p;
+}
+
+control::SpeedLimits read_limits(MapReader& parent) {
+  control::SpeedLimits l;
+  MapReader r(parent.node("limits"), parent.child_path("limits"), parent.log());
+  l.v_max_mps = r.number("v_max_mps", l.v_max_mps, in_range(0.01, 3.0));
+  l.a_long_max_mps2 = r.number("a_long_max_mps2", l.a_long_max_mps2, in_range(0.01, 5.0));
+  l.jerk_max_mps3 = r.number("jerk_max_mps3", l.jerk_max_mps3, in_range(0.01, 50.0));
+  l.a_lat_max_mps2 = r.number("a_lat_max_mps2", l.a_lat_max_mps2, in_range(0.01, 5.0));
+  r.done();
+  return l;
+}
+
+control::MotionLimits read_turn_limits(MapReader& parent) {
+  control::MotionLimits l{0.8, 1.0, 3.0};
+  MapReader r(parent.node("turn_limits"), parent.child_path("turn_limits"), parent.log());
+  l.v_max = r.number("w_max_radps", l.v_max, in_range(0.01, 6.0));
+  l.a_max = r.number("w_dot_max_radps2", l.a_max, in_range(0.01, 20.0));
+  l.j_max = r.number("w_ddot_max_radps3", l.j_max, in_range(0.01, 200.0));
+  r.done();
+  return l;
+}
+
+std::vector<control::Waypoint> read_waypoints(MapReader& parent, const std::string& key,
+                                              std::size_t min_count) {
+  std::vector<control::Waypoint> out;
+  const YAML::Node list = parent.node(key);
+  const std::string path = parent.child_path(key);
+  if (!list.IsDefined()) {
+    parent.missing(key);
+    return out;
+  }
+  if (!list.IsSequence()) {
+    parent.log().add(list, path, "must be a list of waypoints {x_m, y_m, heading_deg}");
+    return out;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MapReader w(list[i], path + "[" + std::to_string(i) + "]", parent.log());
+    control::Waypoint p;
+    p.x_m = w.required_number("x_m", any_finite());
+    p.y_m = w.required_number("y_m", any_finite());
+    p.heading_rad = w.angle("heading", true).value_or(0.0);
+    p.leg_in_m = w.number("leg_in_m", 0.0, at_least(0.0));
+    p.leg_out_m = w.number("leg_out_m", 0.0, at_least(0.0));
+    if (auto k = w.optional_number("curvature_1pm", in_range(-50.0, 50.0))) p.curvature_1pm = k;
+    w.done();
+    out.push_back(p);
+  }
+  if (out.size() < min_count) {
+    parent.log().add(list, path, "needs at least " + std::to_string(min_count) + " waypoints");
+  }
+  return out;
+}
+
+void read_sequence(MapReader& r, ReferenceSpec& ref) {
+  const YAML::Node list = r.node("steps");
+  const std::string path = r.child_path("steps");
+  if (!list.IsDefined() || !list.IsSequence() || list.size() == 0) {
+    r.log().add_at(list.IsDefined() ? list.Mark() : r.self().Mark(), path, "",
+                   "must be a non-empty list of steps, each one of straight, turn, hold, "
+                   "constant, path");
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string sp = path + "[" + std::to_string(i) + "]";
+    const YAML::Node item = list[i];
+    if (!item.IsMap() || item.size() != 1) {
+      r.log().add(item, sp,
+                  "must be a mapping with exactly one of: straight, turn, hold, constant, path");
+      continue;
+    }
+    SequenceStep st;
+    st.kind = item.begin()->first.Scalar();
+    st.line = item.Mark().line + 1;
+    MapReader s(item.begin()->second, sp + "." + st.kind, r.log());
+    if (st.kind == "straight") {
+      st.distance_m = s.required_number("distance_m", greater_than(0.0));
+    } else if (st.kind == "turn") {
+      st.angle_rad = s.angle("angle", true).value_or(0.0);
+    } else if (st.kind == "hold") {
+      st.duration_s = s.required_number("duration_s", greater_than(0.0));
+    } else if (st.kind == "constant") {
+      st.v_mps = s.number("v_mps", 0.0, in_range(-3.0, 3.0));
+      st.w_radps = s.number("w_radps", 0.0, in_range(-6.0, 6.0));
+      st.duration_s = s.required_number("duration_s", greater_than(0.0));
+    } else if (st.kind == "path") {
+      st.waypoints = read_waypoints(s, "waypoints", 1);
+    } else {
+      r.log().add_at(item.begin()->first.Mark(), sp, st.kind,
+                     "must be one of: straight, turn, hold, constant, path");
+      continue;
+    }
+    s.done();
+    ref.steps.push_back(std::move(st));
+  }
+}
+
+}  // namespace
+
+Pose2 read_pose_node(MapReader& parent, const std::string& key) {
+  MapReader r(parent.node(key), parent.child_path(key), parent.log());
+  Pose2 p = read_pose(r);
+  r.done();
+  return p;
+}
+
+ReferenceSpec read_reference(MapReader& parent, const Pose2& initial) {
+  ReferenceSpec ref;
+  if (!parent.has("reference")) {
+    parent.missing("reference");
+    parent.node("reference");
+    return ref;
+  }
+  const YAML::Node node = parent.node("reference");
+  MapReader r(node, "reference", parent.log());
+  ref.type = r.required_string("type", {"constant", "circle", "lissajous", "hold", "straight",
+                                        "turn", "path", "bezier", "sequence"});
+  if (ref.type == "constant") {
+    ref.v_mps = r.number("v_mps", 0.0, in_range(-3.0, 3.0));
+    ref.w_radps = r.number("w_radps", 0.0, in_range(-6.0, 6.0));
+  } else if (ref.type == "circle") {
+    ref.center_x_m = r.number("center_x_m", 0.0, any_finite());
+    ref.center_y_m = r.number("center_y_m", 0.0, any_finite());
+    ref.radius_m = r.required_number("radius_m", greater_than(0.0));
+    ref.v_mps = r.required_number("v_mps", in_range(0.0, 3.0));
+    ref.phase_rad = r.angle("phase", false).value_or(0.0);
+    ref.ccw = r.boolean("ccw", true);
+  } else if (ref.type == "lissajous") {
+    ref.x0_m = r.number("x0_m", 0.0, any_finite());
+    ref.y0_m = r.number("y0_m", 0.0, any_finite());
+    ref.A_m = r.required_number("A_m", any_finite());
+    ref.a_radps = r.required_number("a_radps", any_finite());
+    ref.p_rad = r.number("p_rad", 0.0, any_finite());
+    ref.B_m = r.required_number("B_m", any_finite());
+    ref.b_radps = r.required_number("b_radps", any_finite());
+    ref.q_rad = r.number("q_rad", 0.0, any_finite());
+  } else if (ref.type == "hold") {
+    ref.pose = read_pose_node(r, "pose");
+  } else if (ref.type == "straight") {
+    ref.distance_m = r.required_number("distance_m", greater_than(0.0));
+  } else if (ref.type == "turn") {
+    ref.angle_rad = r.angle("angle", true).value_or(0.0);
+  } else if (ref.type == "path") {
+    ref.waypoints = read_waypoints(r, "waypoints", 2);
+  } else if (ref.type == "bezier") {
+    const YAML::Node pts = r.node("control_points");
+    const std::string cont = r.string("continuity", "G1", {"G1", "G2"});
+    ref.continuity = cont == "G2" ? control::Continuity::kG2 : control::Continuity::kG1;
+    if (!pts.IsSequence() || pts.size() < 4 || (pts.size() - 1) % 3 != 0) {
+      r.log().add_at(pts.IsDefined() ? pts.Mark() : node.Mark(), "reference.control_points", "",
+                     "must be a list of 3n+1 points [x_m, y_m] (n >= 1 cubic segments)");
+    } else {
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const YAML::Node p = pts[i];
+        double x = 0, y = 0;
+        if (!p.IsSequence() || p.size() != 2 || !YAML::convert<double>::decode(p[0], x) ||
+            !YAML::convert<double>::decode(p[1], y) || !std::isfinite(x) || !std::isfinite(y)) {
+          r.log().add(p, "reference.control_points[" + std::to_string(i) + "]",
+                      "must be a point [x_m, y_m] of two finite numbers");
+          continue;
+        }
+        ref.control_points.emplace_back(x, y);
+      }
+    }
+  } else if (ref.type == "sequence") {
+    read_sequence(r, ref);
+  }
+  if (ref.type == "constant" || ref.type == "straight" || ref.type == "turn" ||
+      ref.type == "sequence") {
+    if (r.has("start")) ref.start = read_pose_node(r, "start");
+  }
+  if (ref.type == "straight" || ref.type == "path" || ref.type == "bezier" ||
+      ref.type == "sequence") {
+    ref.limits = read_limits(r);
+  }
+  if (ref.type == "turn" || ref.type == "sequence") ref.turn_limits = read_turn_limits(r);
+  r.done();
+
+  // geometry and limits: build the trajectory once, report what its generator rejects
+  if (parent.log().empty()) {
+    const auto built = build_reference(ref, initial);
+    if (!built.ok()) {
+      const control::TrajectoryError& e = built.error();
+      std::string where = "reference";
+      YAML::Mark mark = node.Mark();
+      if (ref.type == "sequence" && e.segment >= 0 &&
+          static_cast<std::size_t>(e.segment) < ref.steps.size()) {
+        where = "reference.steps[" + std::to_string(e.segment) + "]";
+        mark = node["steps"][static_cast<std::size_t>(e.segment)].Mark();
+      } else if (ref.type == "path" && e.segment >= 0) {
+        where = "reference.waypoints[" + std::to_string(e.segment) + "]";
+        mark = node["waypoints"][static_cast<std::size_t>(e.segment)].Mark();
+      }
+      parent.log().add_at(mark, where, "", e.message());
+    }
+  }
+  return ref;
+}
+
+}  // namespace wheeltwin::scenario
