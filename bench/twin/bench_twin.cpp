@@ -26,8 +26,8 @@ double seconds_since(Clock::time_point t0) {
 int main(int argc, char** argv) {
   const double sim_s = argc > 1 ? std::atof(argv[1]) : 20.0;
   const int reps = argc > 2 ? std::atoi(argv[2]) : 5;
-  const auto s = wheeltwin::scenario::load_scenario(WHEELTWIN_SOURCE_DIR
-                                                    "/scenarios/dissertation/T4.1_circle_no_slip.yaml");
+  const auto s = wheeltwin::scenario::load_scenario(
+      WHEELTWIN_SOURCE_DIR "/scenarios/dissertation/T4.1_circle_no_slip.yaml");
   const ws::ChairModel chair = ws::load_chair_model(s.model, wheeltwin::run::plant_changes(s));
   const mjModel* m = chair.model.get();
   const long n = std::lround(sim_s / m->opt.timestep);
@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
   std::printf("  bare mj_step   %10.0f steps/s  %6.1fx real time\n", n / tb, sim_s / tb);
   std::printf("  full twin loop %10.0f steps/s  %6.1fx real time (controller %g Hz, log %g Hz)\n",
               n / tt, sim_s / tt, s.controller.rate_hz, s.log.rate_hz);
-  std::printf("  ratio twin/bare time %.3f (target <= 1.10); twin real-time factor %.1f (target >= 50)\n",
-              tt / tb, sim_s / tt);
+  std::printf(
+      "  ratio twin/bare time %.3f (target <= 1.10); twin real-time factor %.1f (target >= 50)\n",
+      tt / tb, sim_s / tt);
   return 0;
 }
