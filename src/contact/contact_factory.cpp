@@ -41,6 +41,7 @@ sim::ChairModel prepare_chair(const sim::ChairModel& chair, const scenario::Road
   sim::ChairModel out = chair;
   out.userdata_size = m->nuserdata;
   out.model = std::shared_ptr<const mjModel>(m, sim::ModelDeleter{});
+  sim::refresh_model_without_sensors(out);
   return out;
 }
 

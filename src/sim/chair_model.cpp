@@ -182,6 +182,13 @@ control::PlatformParams derive_platform(const mjModel* m, const ChairIds& ids) {
   return p;
 }
 
+void refresh_model_without_sensors(ChairModel& chair) {
+  mjModel* quiet = mj_copyModel(nullptr, chair.model.get());
+  if (!quiet) throw std::runtime_error(chair.path.string() + ": mj_copyModel failed");
+  quiet->opt.disableflags |= mjDSBL_SENSOR;
+  chair.model_without_sensors = std::shared_ptr<const mjModel>(quiet, ModelDeleter{});
+}
+
 ChairModel load_chair_model(const std::filesystem::path& path, const PlantChanges& changes) {
   install_quiet_warnings();
   char error[1000] = "";
@@ -225,6 +232,7 @@ ChairModel load_chair_model(const std::filesystem::path& path, const PlantChange
   }
   out.platform = derive_platform(m.get(), out.ids);
   out.model = std::shared_ptr<const mjModel>(m.release(), ModelDeleter{});
+  refresh_model_without_sensors(out);
   return out;
 }
 

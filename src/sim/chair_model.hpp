@@ -40,6 +40,9 @@ struct ModelDeleter {
 /// A loaded chair model. Copies share the same read-only mjModel.
 struct ChairModel {
   std::shared_ptr<const mjModel> model;  ///< Shared by every run on this model.
+  /// The same model with the sensor stage disabled, for the physics steps whose sensor
+  /// values nobody reads (sensors are outputs only: the state evolves identically).
+  std::shared_ptr<const mjModel> model_without_sensors;
   ChairIds ids;
   control::PlatformParams platform;  ///< Derived from the compiled model.
   std::filesystem::path path;        ///< The MJCF it came from.
@@ -60,6 +63,9 @@ struct PlantChanges {
 /// Loads an MJCF file and resolves every required name. Throws std::runtime_error naming
 /// the file and the MuJoCo error, or the missing element.
 ChairModel load_chair_model(const std::filesystem::path& path, const PlantChanges& changes = {});
+
+/// Rebuilds chair.model_without_sensors from chair.model (call after replacing the model).
+void refresh_model_without_sensors(ChairModel& chair);
 
 /// Derives the dissertation's platform parameters from a compiled chair at its reference
 /// configuration: masses from body_mass, inertias rotated into the chassis frame, R and d

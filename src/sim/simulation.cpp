@@ -40,6 +40,8 @@ Simulation::Simulation(const ChairModel& chair, std::unique_ptr<contact::Contact
                        const PhysicsSettings& settings)
     : chair_(chair),
       m_(chair.model.get()),
+      m_without_sensors_(chair.model_without_sensors ? chair.model_without_sensors.get()
+                                                     : chair.model.get()),
       d_(nullptr),
       contact_(std::move(contact)),
       settings_(settings) {
@@ -81,17 +83,18 @@ StepCheck Simulation::reset(double x_m, double y_m, double heading_rad) noexcept
   return {};
 }
 
-StepCheck Simulation::step(double tau_r_Nm, double tau_l_Nm) noexcept {
+StepCheck Simulation::step(double tau_r_Nm, double tau_l_Nm, bool sensors) noexcept {
+  const mjModel* m = sensors ? m_ : m_without_sensors_;
   // step1: kinematics, collisions, velocities, position and velocity sensors
-  mj_step1(m_, d_);
+  mj_step1(m, d_);
   d_->ctrl[chair_.ids.motor[0]] = tau_r_Nm;
   d_->ctrl[chair_.ids.motor[1]] = tau_l_Nm;
 
   // contact hook: tyre forces into qfrc_applied, then the solve and integration
   mju_zero(d_->qfrc_applied, m_->nv);
-  contact_->apply(m_, d_);
-  mj_step2(m_, d_);
-  contact_->after_step(m_, d_);
+  contact_->apply(m, d_);
+  mj_step2(m, d_);
+  contact_->after_step(m, d_);
   ++step_count_;
   t_s_ = static_cast<double>(step_count_) * m_->opt.timestep;
 

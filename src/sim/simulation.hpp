@@ -38,7 +38,9 @@ class Simulation {
   /// the time to 0. Returns a failed check when settling already diverges.
   StepCheck reset(double x_m, double y_m, double heading_rad) noexcept;
   /// One physics step holding torque [right, left] [N m] on the motors. Never allocates.
-  StepCheck step(double tau_r_Nm, double tau_l_Nm) noexcept;
+  /// With sensors false, MuJoCo's sensor stage is skipped for this step (sensordata keeps
+  /// its previous values); the state evolves identically.
+  StepCheck step(double tau_r_Nm, double tau_l_Nm, bool sensors = true) noexcept;
 
   const mjModel* model() const noexcept { return m_; }
   mjData* data() noexcept { return d_; }
@@ -53,6 +55,7 @@ class Simulation {
  private:
   const ChairModel& chair_;
   const mjModel* m_;
+  const mjModel* m_without_sensors_;
   mjData* d_;
   std::unique_ptr<contact::ContactModel> contact_;
   PhysicsSettings settings_;

@@ -95,7 +95,9 @@ TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
     }
     if (k == n_steps) break;
 
-    const StepCheck c = sim.step(cmd.torque_Nm.x(), cmd.torque_Nm.y());
+    // sensors only on the steps whose readings the next control or log instant uses
+    const bool read_next = (k + 1) % control_every == 0 || (k + 1) % log_every == 0;
+    const StepCheck c = sim.step(cmd.torque_Nm.x(), cmd.torque_Nm.y(), read_next);
     result.t_end_s = t + dt;
     if (!c.ok) {
       result.diverged = true;

@@ -2,6 +2,7 @@
 // dissertation cases it must reproduce.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -140,6 +141,31 @@ TEST(StepLoop, ChairAtRestStaysAtRestUnderTheController) {
   const run::RunResult r = run::run_scenario(s);
   ASSERT_EQ(r.status, run::RunStatus::kOk);
   EXPECT_WITHIN(r.recorder.rows().back().pos_err_m, 0.0, absolute(1e-3));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(StepLoop, SkippingTheSensorStageLeavesTheStateBitIdentical) {
+  const auto chair = wheeltwin::sim::load_chair_model(kRoot / "models/wheelchair.xml");
+  wheeltwin::sim::Simulation a(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair),
+                               {});
+  wheeltwin::sim::Simulation b(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair),
+                               {});
+  ASSERT_TRUE(a.reset(0.0, 0.0, 0.3).ok);
+  ASSERT_TRUE(b.reset(0.0, 0.0, 0.3).ok);
+  for (int k = 0; k < 2000; ++k) {
+    const double tau = 10.0 * std::sin(0.01 * k);
+    ASSERT_TRUE(a.step(tau, 0.5 * tau, true).ok);
+    ASSERT_TRUE(b.step(tau, 0.5 * tau, k % 5 == 4).ok);
+  }
+  const int nq = chair.model->nq, nv = chair.model->nv;
+  EXPECT_EQ(0, std::memcmp(a.data()->qpos, b.data()->qpos, sizeof(mjtNum) * nq));
+  EXPECT_EQ(0, std::memcmp(a.data()->qvel, b.data()->qvel, sizeof(mjtNum) * nv));
+  // the last step of b computed its sensors: the readings agree too
+  EXPECT_EQ(0, std::memcmp(a.data()->sensordata, b.data()->sensordata,
+                           sizeof(mjtNum) * chair.model->nsensordata));
 }
 
 }  // namespace
