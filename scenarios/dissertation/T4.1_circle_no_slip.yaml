@@ -16,7 +16,8 @@ reference:
   b_radps: 0.39269908169872414
   q_rad: 0.0
 controller:
-  type: kanayama
+  type: backstepping
+  state_source: oracle   # the dissertation's simulation had the full state
   rate_hz: 200
   torque_limit_Nm: 60
 road:

@@ -17,7 +17,8 @@ reference:
   b_radps: 0.3141592653589793    # pi/10
   q_rad: 0.0
 controller:
-  type: kanayama
+  type: backstepping
+  state_source: oracle   # the dissertation's simulation had the full state
   torque_limit_Nm: 50
 road:
   friction: 2.0
