@@ -16,17 +16,15 @@ const std::array<GainSpec, 6> KanayamaLaw::kGains{{
 }};
 
 Status KanayamaLaw::configure(const PlatformParams& platform, const GainSet& gains) {
-  for (const GainSpec& s : kGains) {
-    const double v = gains.get(s.name, s.default_value);
-    if (!(v >= s.min_value && v <= s.max_value)) return Status::kInvalidParameter;
-  }
+  std::array<double, kGains.size()> g{};
+  if (!read_gains(kGains, gains, g)) return Status::kInvalidParameter;
   p_ = platform;
-  k_x_ = gains.get("k_x", kGains[0].default_value);
-  k_y_ = gains.get("k_y", kGains[1].default_value);
-  k_th_ = gains.get("k_th", kGains[2].default_value);
-  kp_ = gains.get("servo_kp", kGains[3].default_value);
-  ki_ = gains.get("servo_ki", kGains[4].default_value);
-  v_ff_ = gains.get("feedforward", kGains[5].default_value);
+  k_x_ = g[0];
+  k_y_ = g[1];
+  k_th_ = g[2];
+  kp_ = g[3];
+  ki_ = g[4];
+  v_ff_ = g[5];
   reset();
   return Status::kOk;
 }

@@ -48,12 +48,7 @@ const std::array<GainSpec, 9> VelocityLoopsLaw::kGains{{
 
 Status VelocityLoopsLaw::configure(const PlatformParams& platform, const GainSet& gains) {
   std::array<double, kGains.size()> g{};
-  for (std::size_t i = 0; i < kGains.size(); ++i) {
-    g[i] = gains.get(kGains[i].name, kGains[i].default_value);
-    if (!(g[i] >= kGains[i].min_value && g[i] <= kGains[i].max_value)) {
-      return Status::kInvalidParameter;
-    }
-  }
+  if (!read_gains(kGains, gains, g)) return Status::kInvalidParameter;
   p_ = platform;
   model_.emplace(platform);
   zeta_ = g[0];
