@@ -14,3 +14,7 @@ set_tests_properties(cli_run_writes_timeseries_and_summary PROPERTIES LABELS cli
 add_test(NAME cli_help_lists_every_command COMMAND $<TARGET_FILE:wheeltwin> --help)
 set_tests_properties(cli_help_lists_every_command PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "run.*validate|validate.*run")
+add_test(NAME cli_plan_writes_reference_table_summary_and_figure
+  COMMAND sh -c "$<TARGET_FILE:wheeltwin> plan ${WHEELTWIN_SOURCE_DIR}/scenarios/showcase/corridor_doorway.yaml --out plan_corridor && head -1 plan_corridor/plan.csv | grep -q '^t_s,s_m,x_m,y_m,heading_rad,v_mps,w_radps,curvature_1pm,a_long_mps2,a_lat_mps2,jerk_mps3$' && grep -q length_m plan_corridor/plan_summary.json && test -s plan_corridor/plan.png"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_plan_writes_reference_table_summary_and_figure PROPERTIES LABELS cli)
