@@ -2,6 +2,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -10,7 +11,10 @@
 #include "batch/shard.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/video_options.hpp"
 #include "scenario/scenario_error.hpp"
+#include "wheeltwin/render/figures.hpp"
+#include "wheeltwin/render/render_runs.hpp"
 
 namespace wheeltwin::cli {
 namespace {
@@ -35,6 +39,10 @@ Action add_batch(CLI::App& app) {
     std::string shard;
     bool quiet = false;
     bool dry_run = false;
+    bool video = false;
+    bool figures = false;
+    std::vector<std::string> metric_figures;  // METRIC:PARAMETER
+    VideoOptions video_options;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -47,6 +55,13 @@ Action add_batch(CLI::App& app) {
                   "Run only share K/N (K 0-based); default from SLURM_ARRAY_TASK_ID/COUNT");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress output");
   cmd->add_flag("--dry-run", o->dry_run, "List the runs the inputs expand to and exit");
+  cmd->add_flag("--video", o->video,
+                "Render runs/<id>/video.mp4 for each run (video options below)");
+  cmd->add_flag("--figures", o->figures, "Write each run's PNG figures into runs/<id>/");
+  cmd->add_option("--metric-figure", o->metric_figures,
+                  "METRIC:PARAMETER: plot a results.csv metric against a swept key, e.g. "
+                  "rms_position_error_m:road.theta (writes DIR/METRIC_vs_PARAMETER.png)");
+  add_video_options(cmd, o->video_options);
   return [o] {
     batch::RunPlan plan;
     batch::Shard shard;
@@ -104,7 +119,48 @@ Action add_batch(CLI::App& app) {
           r.results_json.string().c_str());
     }
     if (r.interrupted) return kExitIncomplete;
-    return r.failed > 0 ? kExitRunFailed : kExitOk;
+    int code = r.failed > 0 ? kExitRunFailed : kExitOk;
+
+    // outputs people look at, from the files just written (skipped runs keep theirs)
+    render::RenderOptions ro;
+    std::string option_error;
+    if (o->video && !to_render_options(o->video_options, ro, option_error)) {
+      std::cerr << "batch: " << option_error << '\n';
+      return kExitInvalidInput;
+    }
+    for (const auto& dir :
+         std::filesystem::directory_iterator(std::filesystem::path(o->out) / "runs")) {
+      if (!dir.is_directory() || !std::filesystem::exists(dir.path() / "summary.json")) continue;
+      if (o->figures && !std::filesystem::exists(dir.path() / "fig_errors.png")) {
+        const render::Result f = render::render_figures(dir.path());
+        if (!f) std::cerr << "batch: figures: " << dir.path().string() << ": " << f.error << '\n';
+        if (!f) code = kExitInternal;
+      }
+      if (o->video && !std::filesystem::exists(dir.path() / "video.mp4")) {
+        const std::vector<std::filesystem::path> one{dir.path()};
+        const render::Result v = render::render_runs(one, dir.path() / "video.mp4", ro);
+        if (!v) std::cerr << "batch: video: " << dir.path().string() << ": " << v.error << '\n';
+        if (!v) code = kExitInternal;
+      }
+    }
+    for (const std::string& spec : o->metric_figures) {
+      const auto colon = spec.find(':');
+      if (colon == std::string::npos) {
+        std::cerr << "batch: --metric-figure " << spec << ": must be METRIC:PARAMETER\n";
+        return kExitInvalidInput;
+      }
+      const std::string metric = spec.substr(0, colon), param = spec.substr(colon + 1);
+      const auto png = std::filesystem::path(o->out) / (metric + "_vs_" + param + ".png");
+      const render::Result f = render::render_batch_figure(
+          std::filesystem::path(o->out) / "results.csv", metric, param, png);
+      if (!f) {
+        std::cerr << "batch: --metric-figure " << spec << ": " << f.error << '\n';
+        code = kExitInternal;
+      } else if (!o->quiet) {
+        std::printf("wrote %s\n", png.string().c_str());
+      }
+    }
+    return code;
   };
 }
 

@@ -18,3 +18,7 @@ add_test(NAME cli_plan_writes_reference_table_summary_and_figure
   COMMAND sh -c "$<TARGET_FILE:wheeltwin> plan ${WHEELTWIN_SOURCE_DIR}/scenarios/showcase/corridor_doorway.yaml --out plan_corridor && head -1 plan_corridor/plan.csv | grep -q '^t_s,s_m,x_m,y_m,heading_rad,v_mps,w_radps,curvature_1pm,a_long_mps2,a_lat_mps2,jerk_mps3$' && grep -q length_m plan_corridor/plan_summary.json && test -s plan_corridor/plan.png"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_plan_writes_reference_table_summary_and_figure PROPERTIES LABELS cli)
+add_test(NAME cli_batch_writes_run_figures_and_metric_figure
+  COMMAND sh -c "rm -rf batch_fig && $<TARGET_FILE:wheeltwin> batch ${WHEELTWIN_SOURCE_DIR}/scenarios/sweeps/straight_speed_gain.yaml --out batch_fig -q -j 2 --figures --metric-figure rms_position_error_m:controller.gains.k_x && test -s batch_fig/rms_position_error_m_vs_controller.gains.k_x.png && test $(ls batch_fig/runs/*/fig_errors.png | wc -l) -eq 6"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_batch_writes_run_figures_and_metric_figure PROPERTIES LABELS cli)
