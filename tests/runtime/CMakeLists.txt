@@ -17,4 +17,4 @@ target_link_libraries(test_runtime_realtime PRIVATE wheeltwin_runtime wheeltwin_
   GTest::gtest GTest::gtest_main)
 target_compile_options(test_runtime_realtime PRIVATE ${WHEELTWIN_WARNINGS})
 gtest_discover_tests(test_runtime_realtime DISCOVERY_MODE PRE_TEST
-  PROPERTIES LABELS "runtime;realtime" TIMEOUT 60)
+  PROPERTIES LABELS realtime TIMEOUT 60)
