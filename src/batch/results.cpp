@@ -110,7 +110,8 @@ ResultRow row_from_summary(const RunSpec& spec, const json& summary) {
   row.sample_values = spec.sample_values;
   row.status = summary.value("status", "error");
   row.cause = summary.value("cause", "");
-  row.expectations_met = summary.value("expectations_met", false);
+  const auto met = summary.find("expectations_met");
+  row.expectations_met = met != summary.end() && met->is_boolean() && met->get<bool>();
   if (summary.contains("metrics")) {
     for (const auto& [name, v] : summary.at("metrics").items()) {
       if (!deterministic_metric(name)) continue;

@@ -187,7 +187,8 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
     all = all && c.pass;
   }
   j["expectations"] = checks;
-  j["expectations_met"] = all;
+  // a run that did not finish ok was not checked: null, not true
+  j["expectations_met"] = r.status == RunStatus::kOk ? nlohmann::json(all) : nlohmann::json();
   const control::PlatformParams& p = r.nominal;
   j["platform"] = {
       {"m_kg", p.m_kg}, {"m_w_kg", p.m_w_kg}, {"I_kgm2", p.I_kgm2}, {"I_w_kgm2", p.I_w_kgm2},
