@@ -105,16 +105,19 @@ INSTANTIATE_TEST_SUITE_P(
              "<document>", "YAML syntax error"},
         Case{"missing name", with_line(1, "# no name"), 2, "name", "is required"},
         Case{"coincident waypoints",
-             with_line(4, "reference: {type: path, waypoints: [{x_m: 0, y_m: 0, heading_deg: 0}, "
-                          "{x_m: 1, y_m: 0, heading_deg: 0}, {x_m: 1, y_m: 0, heading_deg: 0}]}"),
+             with_line(4,
+                       "reference: {type: path, waypoints: [{x_m: 0, y_m: 0, heading_deg: 0}, "
+                       "{x_m: 1, y_m: 0, heading_deg: 0}, {x_m: 1, y_m: 0, heading_deg: 0}]}"),
              4, "reference.waypoints[1]", "segment 1"},
         Case{"heading the path cannot take",
-             with_line(4, "reference: {type: path, waypoints: [{x_m: 0, y_m: 0, heading_deg: 0}, "
-                          "{x_m: 1, y_m: 0, heading_deg: 180}]}"),
+             with_line(4,
+                       "reference: {type: path, waypoints: [{x_m: 0, y_m: 0, heading_deg: 0}, "
+                       "{x_m: 1, y_m: 0, heading_deg: 180}]}"),
              4, "reference.waypoints[0]", "segment 0"},
         Case{"turn of zero angle in a sequence",
-             with_line(4, "reference: {type: sequence, steps: [{straight: {distance_m: 1}}, "
-                          "{turn: {angle_deg: 0}}]}"),
+             with_line(4,
+                       "reference: {type: sequence, steps: [{straight: {distance_m: 1}}, "
+                       "{turn: {angle_deg: 0}}]}"),
              4, "reference.steps[1]", "segment 1"}),
     [](const ::testing::TestParamInfo<Case>& p) {
       std::string n = p.param.what;
