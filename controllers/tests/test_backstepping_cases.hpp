@@ -107,4 +107,18 @@ inline ctl::ConstantSpeedTrajectory t51_reference() {
   return ctl::ConstantSpeedTrajectory({0.0, 0.0, 0.0}, 1.5, 1.0);
 }
 
+// T5.1 / T6.1 set-up: start (3, 0, pi), theta = 2 on both wheels, thresholds from t = 8 s,
+// torque limit 1000 N m (the dissertation reports torques up to about 1000 N m)
+inline CaseSetup t51_setup(const char* law) {
+  CaseSetup c;
+  c.law = law;
+  c.start_P = {3.0, 0.0, M_PI};
+  c.plant.kind = ctl::models::PlantKind::kSlip;
+  c.plant.theta = {2.0, 2.0};
+  c.duration_s = 16.0;
+  c.settle_s = 8.0;
+  c.torque_limit_Nm = 1000.0;
+  return c;
+}
+
 }  // namespace wheeltwin::testing

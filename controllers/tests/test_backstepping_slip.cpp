@@ -10,26 +10,8 @@
 using namespace wheeltwin::testing;
 namespace ctl = wheeltwin::control;
 
-namespace {
-
-// T5.1 / T6.1: start (3, 0, pi), theta = 2 on both wheels, thresholds from t = 8 s, torque
-// limit 1000 N m (the dissertation reports torques up to about 1000 N m)
-CaseSetup t51(const char* law) {
-  CaseSetup c;
-  c.law = law;
-  c.start_P = {3.0, 0.0, M_PI};
-  c.plant.kind = ctl::models::PlantKind::kSlip;
-  c.plant.theta = {2.0, 2.0};
-  c.duration_s = 16.0;
-  c.settle_s = 8.0;
-  c.torque_limit_Nm = 1000.0;
-  return c;
-}
-
-}  // namespace
-
 TEST(BacksteppingSlip, T51ConvergesBelowFiveCentimetresFromEightSeconds) {
-  const CaseResult r = run_case(t51("backstepping_slip"), t51_reference());
+  const CaseResult r = run_case(t51_setup("backstepping_slip"), t51_reference());
   std::printf(
       "T5.1 backstepping_slip: max |e_P| %.2e m, max |e_th| %.2e deg after 8 s, "
       "max |tau| %.1f N m\n",
@@ -39,7 +21,7 @@ TEST(BacksteppingSlip, T51ConvergesBelowFiveCentimetresFromEightSeconds) {
 }
 
 TEST(BacksteppingSlip, LyapunovFunctionDecreasesAlongT51) {
-  const CaseResult r = run_case(t51("backstepping_slip"), t51_reference());
+  const CaseResult r = run_case(t51_setup("backstepping_slip"), t51_reference());
   EXPECT_LE(r.max_lyapunov_rise, 1e-6 * r.V_start);
   EXPECT_LT(r.V_end, 1e-6 * r.V_start);
 }

@@ -10,25 +10,8 @@
 using namespace wheeltwin::testing;
 namespace ctl = wheeltwin::control;
 
-namespace {
-
-// T5.1 / T6.1 as in test_backstepping_slip.cpp
-CaseSetup t61(const char* law) {
-  CaseSetup c;
-  c.law = law;
-  c.start_P = {3.0, 0.0, M_PI};
-  c.plant.kind = ctl::models::PlantKind::kSlip;
-  c.plant.theta = {2.0, 2.0};
-  c.duration_s = 16.0;
-  c.settle_s = 8.0;
-  c.torque_limit_Nm = 1000.0;
-  return c;
-}
-
-}  // namespace
-
 TEST(SlidingMode, T51ConvergesBelowFiveCentimetresFromEightSeconds) {
-  const CaseResult r = run_case(t61("sliding_mode"), t51_reference());
+  const CaseResult r = run_case(t51_setup("sliding_mode"), t51_reference());
   std::printf(
       "T5.1 sliding_mode: max |e_P| %.2e m, max |e_th| %.2e deg after 8 s, max |tau| "
       "%.1f N m\n",
@@ -38,7 +21,7 @@ TEST(SlidingMode, T51ConvergesBelowFiveCentimetresFromEightSeconds) {
 }
 
 TEST(SlidingMode, T61BoundaryLayerRemovesTheChattering) {
-  CaseSetup sign = t61("sliding_mode"), layer = t61("sliding_mode");
+  CaseSetup sign = t51_setup("sliding_mode"), layer = t51_setup("sliding_mode");
   sign.gains.set("phi", 0.0);
   const CaseResult rs = run_case(sign, t51_reference());
   const CaseResult rl = run_case(layer, t51_reference());
@@ -55,15 +38,15 @@ TEST(SlidingMode, T61BoundaryLayerRemovesTheChattering) {
 }
 
 TEST(SlidingMode, LyapunovFunctionDecreasesAlongT51) {
-  const CaseResult r = run_case(t61("sliding_mode"), t51_reference());
+  const CaseResult r = run_case(t51_setup("sliding_mode"), t51_reference());
   EXPECT_LE(r.max_lyapunov_rise, 1e-6 * r.V_start);
   EXPECT_LT(r.V_end, 1e-6 * r.V_start);
 }
 
 TEST(SlidingModeRobust, HoldsT51UnderMassMismatchWherePlainDegrades) {
   for (double scale : {0.7, 1.3}) {
-    CaseSetup plain = t61("sliding_mode"), robust = t61("sliding_mode_robust");
-    CaseSetup slip_bs = t61("backstepping_slip");
+    CaseSetup plain = t51_setup("sliding_mode"), robust = t51_setup("sliding_mode_robust");
+    CaseSetup slip_bs = t51_setup("backstepping_slip");
     for (CaseSetup* c : {&plain, &robust, &slip_bs}) {
       c->plant.mass_scale = scale;
       c->plant.inertia_scale = scale;
