@@ -32,7 +32,7 @@ BatchOutcome run_batch(const RunPlan& plan, const BatchOptions& opt) {
   out.in_shard = share.size();
 
   // what is left: runs without a complete summary (half-written ones are cleared)
-  std::vector<const RunSpec*> todo;
+  std::vector<const RunSpec*> pending;
   for (std::size_t i : share) {
     const RunSpec& r = plan.runs[i];
     if (read_complete_run(runs_dir / r.id)) {
@@ -40,23 +40,23 @@ BatchOutcome run_batch(const RunPlan& plan, const BatchOptions& opt) {
       continue;
     }
     fs::remove_all(runs_dir / r.id);
-    todo.push_back(&r);
+    pending.push_back(&r);
   }
 
   // models up-front, then the workers
   ModelCache models;
   std::vector<const scenario::Scenario*> scenarios;
-  for (const RunSpec* r : todo) scenarios.push_back(&r->scenario);
+  for (const RunSpec* r : pending) scenarios.push_back(&r->scenario);
   models.prepare(scenarios);
-  Progress progress(todo.size(), opt.quiet);
+  Progress progress(pending.size(), opt.quiet);
   std::atomic<std::size_t> ran{0};
   std::atomic<bool> stop{false};
   std::mutex error_mutex;
   std::string io_error;
   parallel_for(
-      todo.size(), opt.jobs,
+      pending.size(), opt.jobs,
       [&](std::size_t k) {
-        const RunSpec& spec = *todo[k];
+        const RunSpec& spec = *pending[k];
         const run::RunResult r = models.run(spec.scenario);
         try {
           run::write_run_outputs(runs_dir / spec.id, spec.scenario, r);

@@ -17,8 +17,11 @@ Eigen::Vector3d ahead(const Eigen::Vector3d& pose_P, double d_m) {
 }  // namespace
 
 control::Oracle make_oracle(const Simulation& sim) noexcept {
+  return make_oracle(sim, sim.contact().wheels(sim.model(), sim.data()));
+}
+
+control::Oracle make_oracle(const Simulation& sim, const contact::WheelContact& w) noexcept {
   const ChassisState s = chassis_state(sim.model(), sim.data(), sim.chair().ids);
-  const contact::WheelContact w = sim.contact().wheels(sim.model(), sim.data());
   control::Oracle o;
   o.pose_P = {s.x_m, s.y_m, s.heading_rad};
   o.eta = {s.v_mps, s.w_radps};
@@ -49,12 +52,20 @@ TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
 
   for (long k = 0; k <= n_steps; ++k) {
     const double t = static_cast<double>(k) * dt;
+    const bool control_now = k % control_every == 0;
+    const bool log_now = k % log_every == 0;
+
+    // ground truth and reference once per instant that needs them
+    contact::WheelContact wc;
+    if (control_now || log_now) {
+      wc = sim.contact().wheels(m, sim.data());
+      truth = make_oracle(sim, wc);
+      ref = reference.at(t);
+    }
 
     // control at its rate, zero-order hold in between
-    if (k % control_every == 0) {
+    if (control_now) {
       meas = read_measurements(m, sim.data(), ids, t, sim.start_heading_rad());
-      truth = make_oracle(sim);
-      ref = reference.at(t);
       cmd = controller.step(meas, &truth, ref);
       ++result.control_steps;
       if (!control::is_usable(cmd.status)) {
@@ -66,10 +77,8 @@ TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
     }
 
     // log the state at t with the torque held from t on
-    if (k % log_every == 0) {
-      truth = make_oracle(sim);
-      const contact::WheelContact wc = sim.contact().wheels(m, sim.data());
-      const control::Reference r = reference.at(t);
+    if (log_now) {
+      const control::Reference& r = ref;
       Sample s;
       s.t_s = t;
       s.ref = r;

@@ -34,6 +34,8 @@ inline constexpr double kTipAngle_rad = 45.0 * 3.14159265358979323846 / 180.0;
 
 /// The oracle channel: ground truth for studies and tests.
 control::Oracle make_oracle(const Simulation& sim) noexcept;
+/// The same from contact quantities already read this instant.
+control::Oracle make_oracle(const Simulation& sim, const contact::WheelContact& wheels) noexcept;
 
 /// Runs the loop from the simulation's current (reset) state. Never allocates; sink must not.
 TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
