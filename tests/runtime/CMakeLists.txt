@@ -1,7 +1,7 @@
 # Tests of the chair's runtime (CTest label runtime). The sizes of the randomised suites
 # come from WHEELTWIN_RUNTIME_SCALE (default 1: the sizes the issue asks for). The timing
-# tests under realtime/ also carry the label realtime: `ctest -LE realtime` skips them on a
-# loaded machine.
+# tests under realtime/ carry the label realtime instead, left out of the default suite
+# (they need a quiet machine): `ctest -L realtime` runs them.
 file(GLOB WHEELTWIN_RUNTIME_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_runtime ${WHEELTWIN_RUNTIME_TESTS})
 target_link_libraries(test_runtime PRIVATE wheeltwin_runtime wheeltwin_testing GTest::gtest

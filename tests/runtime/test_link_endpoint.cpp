@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "link_endpoints.hpp"
 #include "link_pair.hpp"
 #include "runtime_rig.hpp"
 #include "wheeltwin/runtime/command_link.hpp"
@@ -20,23 +21,13 @@
 namespace wheeltwin::runtime {
 namespace {
 
+using testing::open_endpoint;
 using testing::test_key;
 using wheeltwin::testing::relative;
 
 // a pair of loopback ports unlikely to clash with another test process
 std::uint16_t base_port(int offset) {
   return static_cast<std::uint16_t>(20000 + (::getpid() % 2000) * 8 + offset);
-}
-
-std::unique_ptr<LinkEndpoint> open_endpoint(std::uint16_t bind, std::uint16_t peer,
-                                            const LinkKey& key) {
-  EndpointConfig c;
-  c.bind_port = bind;
-  c.peer_port = peer;
-  std::string err;
-  auto ep = LinkEndpoint::open(c, key, &err);
-  EXPECT_TRUE(ep) << err;
-  return ep;
 }
 
 TEST(LinkEndpoint, TypedFramesTravelOverLoopbackAfterTheHandshake) {

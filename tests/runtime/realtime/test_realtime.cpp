@@ -1,5 +1,5 @@
-// Timing tests of the runtime: they need a quiet machine (CTest labels runtime and
-// realtime; exclude them on a loaded host with `ctest -LE realtime`).
+// Timing tests of the runtime: they need a quiet machine (CTest label realtime, left out of
+// the default suite; run them with `ctest -L realtime`).
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <pthread.h>
@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "../link_endpoints.hpp"
 #include "../runtime_rig.hpp"
 #include "wheeltwin/runtime/command_link.hpp"
 #include "wheeltwin/runtime/realtime_loop.hpp"
@@ -21,23 +22,13 @@
 namespace wheeltwin::runtime {
 namespace {
 
+using testing::open_endpoint;
 using testing::Rig;
 
 LinkKey flood_key() {
   LinkKey k{};
   for (std::size_t i = 0; i < k.size(); ++i) k[i] = static_cast<std::uint8_t>(3 * i + 1);
   return k;
-}
-
-std::unique_ptr<LinkEndpoint> open_endpoint(std::uint16_t bind, std::uint16_t peer,
-                                            const LinkKey& key) {
-  EndpointConfig c;
-  c.bind_port = bind;
-  c.peer_port = peer;
-  std::string err;
-  auto ep = LinkEndpoint::open(c, key, &err);
-  EXPECT_TRUE(ep) << err;
-  return ep;
 }
 
 // a shorter real-time run at 200 Hz on CLOCK_MONOTONIC absolute deadlines
