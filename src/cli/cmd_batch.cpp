@@ -131,17 +131,10 @@ Action add_batch(CLI::App& app) {
     for (const auto& dir :
          std::filesystem::directory_iterator(std::filesystem::path(o->out) / "runs")) {
       if (!dir.is_directory() || !std::filesystem::exists(dir.path() / "summary.json")) continue;
-      if (o->figures && !std::filesystem::exists(dir.path() / "fig_errors.png")) {
-        const render::Result f = render::render_figures(dir.path());
-        if (!f) std::cerr << "batch: figures: " << dir.path().string() << ": " << f.error << '\n';
-        if (!f) code = kExitInternal;
-      }
-      if (o->video && !std::filesystem::exists(dir.path() / "video.mp4")) {
-        const std::vector<std::filesystem::path> one{dir.path()};
-        const render::Result v = render::render_runs(one, dir.path() / "video.mp4", ro);
-        if (!v) std::cerr << "batch: video: " << dir.path().string() << ": " << v.error << '\n';
-        if (!v) code = kExitInternal;
-      }
+      // runs rendered by an earlier, resumed call keep their files
+      const bool figures = o->figures && !std::filesystem::exists(dir.path() / "fig_errors.png");
+      const bool video = o->video && !std::filesystem::exists(dir.path() / "video.mp4");
+      if (!render_run_extras(dir.path(), figures, video, ro, "batch")) code = kExitInternal;
     }
     for (const std::string& spec : o->metric_figures) {
       const auto colon = spec.find(':');

@@ -9,8 +9,6 @@
 #include "run/run_scenario.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
-#include "wheeltwin/render/figures.hpp"
-#include "wheeltwin/render/render_runs.hpp"
 
 namespace wheeltwin::cli {
 
@@ -67,24 +65,7 @@ Action add_run(CLI::App& app) {
       }
       // figures and video from the files just written (a diverged run still gets them)
       int code = r.status == run::RunStatus::kOk ? kExitOk : kExitRunFailed;
-      if (o->figures) {
-        const render::Result f = render::render_figures(o->out);
-        if (!f) {
-          std::cerr << "run: figures: " << f.error << '\n';
-          code = kExitInternal;
-        }
-      }
-      if (o->video) {
-        const std::vector<std::filesystem::path> dirs{o->out};
-        const render::Result v =
-            render::render_runs(dirs, std::filesystem::path(o->out) / "video.mp4", ro);
-        if (!v) {
-          std::cerr << "run: video: " << v.error << '\n';
-          code = kExitInternal;
-        } else if (!o->quiet) {
-          for (const auto& file : v.files) std::printf("  wrote %s\n", file.c_str());
-        }
-      }
+      if (!render_run_extras(o->out, o->figures, o->video, ro, "run")) code = kExitInternal;
       return code;
     } catch (const std::exception& e) {
       std::cerr << o->scenario << ": " << e.what() << '\n';

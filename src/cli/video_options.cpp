@@ -1,5 +1,10 @@
 #include "cli/video_options.hpp"
 
+#include <iostream>
+
+#include "wheeltwin/render/figures.hpp"
+#include "wheeltwin/render/render_runs.hpp"
+
 namespace wheeltwin::cli {
 
 void add_video_options(CLI::App* cmd, VideoOptions& o) {
@@ -42,6 +47,23 @@ bool to_render_options(const VideoOptions& o, render::RenderOptions& out, std::s
   out.png_fallback = o.png_fallback;
   out.png_only = o.png_only;
   return true;
+}
+
+bool render_run_extras(const std::filesystem::path& run_dir, bool figures, bool video,
+                       const render::RenderOptions& options, const char* command) {
+  bool ok = true;
+  if (figures) {
+    const render::Result f = render::render_figures(run_dir);
+    if (!f) std::cerr << command << ": figures: " << run_dir.string() << ": " << f.error << '\n';
+    ok = ok && f.ok;
+  }
+  if (video) {
+    const std::vector<std::filesystem::path> one{run_dir};
+    const render::Result v = render::render_runs(one, run_dir / "video.mp4", options);
+    if (!v) std::cerr << command << ": video: " << run_dir.string() << ": " << v.error << '\n';
+    ok = ok && v.ok;
+  }
+  return ok;
 }
 
 }  // namespace wheeltwin::cli

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -27,5 +28,10 @@ void add_video_options(CLI::App* cmd, VideoOptions& o);
 
 /// Checks and converts; on a bad value writes "option: value: rule" to error and returns false.
 bool to_render_options(const VideoOptions& o, render::RenderOptions& out, std::string& error);
+
+/// Writes a run folder's figures and/or DIR/video.mp4 from its saved files; prints failures
+/// prefixed by command. Returns false when any rendering failed.
+bool render_run_extras(const std::filesystem::path& run_dir, bool figures, bool video,
+                       const render::RenderOptions& options, const char* command);
 
 }  // namespace wheeltwin::cli
