@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 #include "render_test_support.hpp"
@@ -35,6 +36,18 @@ void box_top_at(const SyntheticRunSpec& s, double t, double& x, double& y, doubl
   x = px + std::cos(th) * kSyntheticBoxCentre_m[0];
   y = py + std::sin(th) * kSyntheticBoxCentre_m[0];
   z = kSyntheticAxleHeight_m + kSyntheticBoxCentre_m[2] + kSyntheticBoxHalf_m[2];
+}
+
+// two synthetic runs written to dir/a and dir/b and loaded back
+std::vector<RunRecord> two_runs(const std::filesystem::path& dir, const SyntheticRunSpec& a,
+                                const SyntheticRunSpec& b) {
+  std::string error;
+  std::vector<RunRecord> runs(2);
+  EXPECT_TRUE(write_synthetic_run(dir / "a", a, error)) << error;
+  EXPECT_TRUE(write_synthetic_run(dir / "b", b, error)) << error;
+  EXPECT_TRUE(load_run(dir / "a", runs[0], error)) << error;
+  EXPECT_TRUE(load_run(dir / "b", runs[1], error)) << error;
+  return runs;
 }
 
 TEST(FrameRenderer, TopViewShowsTheChairWhereTheReplayPutsIt) {
@@ -92,12 +105,9 @@ TEST(FrameRenderer, SideBySideTilesEachShowTheirRun) {
   SyntheticRunSpec a;
   SyntheticRunSpec b;
   b.offset_y_m = 1.0;
+  std::vector<RunRecord> runs = two_runs(tmp.path, a, b);
+  ASSERT_FALSE(::testing::Test::HasFailure());
   std::string error;
-  ASSERT_TRUE(write_synthetic_run(tmp.path / "a", a, error)) << error;
-  ASSERT_TRUE(write_synthetic_run(tmp.path / "b", b, error)) << error;
-  std::vector<RunRecord> runs(2);
-  ASSERT_TRUE(load_run(tmp.path / "a", runs[0], error)) << error;
-  ASSERT_TRUE(load_run(tmp.path / "b", runs[1], error)) << error;
 
   RenderOptions options;
   options.width = 640;
@@ -126,12 +136,9 @@ TEST(FrameRenderer, OverlayDrawsEveryRunInOneScene) {
   SyntheticRunSpec a;
   SyntheticRunSpec b;
   b.offset_y_m = 1.5;
+  std::vector<RunRecord> runs = two_runs(tmp.path, a, b);
+  ASSERT_FALSE(::testing::Test::HasFailure());
   std::string error;
-  ASSERT_TRUE(write_synthetic_run(tmp.path / "a", a, error)) << error;
-  ASSERT_TRUE(write_synthetic_run(tmp.path / "b", b, error)) << error;
-  std::vector<RunRecord> runs(2);
-  ASSERT_TRUE(load_run(tmp.path / "a", runs[0], error)) << error;
-  ASSERT_TRUE(load_run(tmp.path / "b", runs[1], error)) << error;
   RenderOptions options;
   options.width = 320;
   options.height = 240;
