@@ -45,13 +45,23 @@ Status ControlLoop::configure(const LoopConfig& config, std::string_view law_nam
   if (!law_) return Status::kUnknownLaw;
   config_ = config;
   odometry_.configure(p);
-  return law_->configure(p, gains);
+  const Status s = law_->configure(p, gains);
+  if (s != Status::kOk) return s;
+
+  // slip laws on the chair's own sensors need the friction state estimated
+  estimate_slip_ = config.state_source == StateSource::kEstimated && law_->needs_friction_state();
+  if (estimate_slip_) {
+    if (!law_->tyre_model()) return Status::kInvalidParameter;
+    return slip_estimator_.configure(p, *law_->tyre_model(), config.slip_estimator, config.rate_hz);
+  }
+  return Status::kOk;
 }
 
 Status ControlLoop::reset(const Eigen::Vector3d& start_pose_P, double t_s) noexcept {
   if (!law_ || !finite(start_pose_P) || !std::isfinite(t_s)) return Status::kInvalidParameter;
   odometry_.reset(start_pose_P, t_s);
   law_->reset();
+  if (estimate_slip_) slip_estimator_.reset(Eigen::Vector2d::Zero());
   state_ = odometry_.state();
   last_torque_Nm_.setZero();
   last_t_s_ = t_s;
@@ -82,8 +92,18 @@ Command ControlLoop::step(const Measurements& meas, const Oracle* oracle,
   last_t_s_ = meas.t_s;
   have_last_ = true;
 
-  // state: odometry, or the twin's ground truth
-  state_ = odometry_.update(meas);
+  // state: odometry (with the slip-state estimate for slip laws), or the twin's ground truth
+  if (estimate_slip_) {
+    PlantState est;
+    slip_estimator_.update(meas, last_torque_Nm_, age, &est);
+    state_ = odometry_.update(meas, est.eta.x());
+    state_.eta = est.eta;
+    state_.bristle_m = est.bristle_m;
+    state_.normal_load_N = est.normal_load_N;
+    state_.theta = est.theta;
+  } else {
+    state_ = odometry_.update(meas);
+  }
   if (use_oracle) {
     state_.pose_P = oracle->pose_P;
     state_.eta = oracle->eta;

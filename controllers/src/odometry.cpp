@@ -14,10 +14,14 @@ void Odometry::reset(const Eigen::Vector3d& pose_P, double t_s) noexcept {
 }
 
 const PlantState& Odometry::update(const Measurements& meas) noexcept {
+  const Eigen::Vector2d& w = meas.wheel_speed_radps;
+  return update(meas, 0.5 * platform_.r_m * (w.x() + w.y()));
+}
+
+const PlantState& Odometry::update(const Measurements& meas, double v) noexcept {
   const double dt = meas.t_s - last_t_s_;
   last_t_s_ = meas.t_s;
   const Eigen::Vector2d& w = meas.wheel_speed_radps;
-  const double v = 0.5 * platform_.r_m * (w.x() + w.y());
   const double yaw_rate = 0.5 * platform_.r_m * (w.x() - w.y()) / platform_.R_m;
 
   // position: midpoint heading over the period, heading itself from the AHRS

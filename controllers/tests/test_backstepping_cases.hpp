@@ -26,6 +26,7 @@ struct CaseSetup {
   double settle_s = 6.0;           // metrics below are taken from this time on
   double torque_limit_Nm = 200.0;  // generous: the dissertation's cases are unsaturated
   ctl::StateSource source = ctl::StateSource::kOracle;
+  ctl::SlipEstimatorConfig slip_estimator{};  // estimated states of slip laws
 };
 
 // torque increments below this are numerical noise, not chattering [N m]
@@ -50,6 +51,7 @@ inline CaseResult run_case(const CaseSetup& c, const ctl::ReferenceTrajectory& r
   cfg.torque_limit_Nm = c.torque_limit_Nm;
   cfg.torque_rate_limit_Nmps = 1e6;
   cfg.state_source = c.source;
+  cfg.slip_estimator = c.slip_estimator;
   ctl::ControlLoop loop;
   if (loop.configure(cfg, c.law, c.gains) != ctl::Status::kOk) {
     r.error_steps = -1;

@@ -52,16 +52,96 @@ TEST(BacksteppingSlip, DesiredWheelSpeedsGiveTheDesignAcceleration) {
   EXPECT_FALSE(step.traction_limited());
 }
 
-TEST(BacksteppingSlip, MissingFrictionStateGivesAnErrorAndZeroTorque) {
-  // the chair's odometry has no bristle or load estimate: the slip law refuses to act
+// the slip-state estimator run beside the oracle loop on T5.1: after the transient (t >= 8 s,
+// steady circle) its body speeds and bristles must match the slip plant's; without the
+// observer's injection (bandwidth 0) the open-loop bristle model keeps its start-up error
+struct EstimatorErrors {
+  double eta = 0.0;        // max |eta_hat - eta| after 8 s [m/s or rad/s]
+  double bristle_m = 0.0;  // max |z_hat - z| after 8 s [m]
+  double z_max_m = 0.0;    // max |z| after 8 s [m]
+};
+
+EstimatorErrors estimator_beside_oracle_t51(double observer_bandwidth_radps) {
+  const CaseSetup c = t51_setup("backstepping_slip");
   ctl::LoopConfig cfg;
   cfg.platform = ctl::models::example_platform();
+  cfg.torque_limit_Nm = c.torque_limit_Nm;
+  cfg.torque_rate_limit_Nmps = 1e6;
+  cfg.state_source = ctl::StateSource::kOracle;
+  ctl::ControlLoop loop;
+  EXPECT_EQ(loop.configure(cfg, c.law, c.gains), ctl::Status::kOk);
+  ctl::models::PlantSimulator plant(cfg.platform, c.plant);
+  plant.reset(c.start_P);
+  EXPECT_EQ(loop.reset(c.start_P, 0.0), ctl::Status::kOk);
+  ctl::SlipEstimatorConfig ec;
+  ec.assumed_theta = 2.0;
+  ec.observer_bandwidth_radps = observer_bandwidth_radps;
+  ctl::SlipStateEstimator est;
+  EXPECT_EQ(est.configure(cfg.platform, *loop.law()->tyre_model(), ec, 200.0), ctl::Status::kOk);
+  est.reset(Eigen::Vector2d::Zero());
+  const auto ref = t51_reference();
+  const double dt = 0.005;
+  Eigen::Vector2d tau = Eigen::Vector2d::Zero();
+  EstimatorErrors e;
+  for (int k = 0; k <= 3200; ++k) {
+    const double t = k * dt;
+    const ctl::Measurements m = plant.measurements();
+    const ctl::Oracle o = plant.oracle();
+    ctl::PlantState s;
+    est.update(m, tau, k == 0 ? 0.0 : dt, &s);
+    if (t >= 8.0) {
+      e.eta = std::max(e.eta, (s.eta - o.eta).cwiseAbs().maxCoeff());
+      e.bristle_m = std::max(e.bristle_m, (s.bristle_m - o.bristle_m).cwiseAbs().maxCoeff());
+      e.z_max_m = std::max(e.z_max_m, o.bristle_m.cwiseAbs().maxCoeff());
+    }
+    tau = loop.step(m, &o, ref.at(t)).torque_Nm;
+    plant.advance(tau, dt);
+  }
+  return e;
+}
+
+TEST(BacksteppingSlip, SlipStateEstimatorMatchesTheSlipPlantOnTheSteadyT51Circle) {
+  const EstimatorErrors e = estimator_beside_oracle_t51(20.0);
+  const EstimatorErrors open = estimator_beside_oracle_t51(0.0);
+  std::printf(
+      "T5.1 slip-state estimate after 8 s: |eta err| %.2e, |z err| %.2e m of |z| %.2e m "
+      "(open-loop bristle model: %.2e m)\n",
+      e.eta, e.bristle_m, e.z_max_m, open.bristle_m);
+  EXPECT_LT(e.eta, 1e-5);
+  EXPECT_LT(e.bristle_m, 1e-3 * e.z_max_m);
+  EXPECT_GT(open.bristle_m, 0.5 * e.z_max_m);
+}
+
+TEST(BacksteppingSlip, EstimatedStatesComeFromTheSlipEstimator) {
+  // estimated states: loads from the static split, theta as assumed, bristles observed
+  ctl::LoopConfig cfg;
+  cfg.platform = ctl::models::example_platform();
+  cfg.slip_estimator.assumed_theta = 1.5;
   ctl::ControlLoop loop;
   ASSERT_EQ(loop.configure(cfg, "backstepping_slip", ctl::GainSet{}), ctl::Status::kOk);
-  EXPECT_TRUE(loop.law()->needs_friction_state());
+  EXPECT_TRUE(loop.estimates_slip());
+  ASSERT_EQ(loop.reset({0, 0, 0}, 0.0), ctl::Status::kOk);
+  ctl::Measurements m;
+  m.t_s = 0.005;
+  m.accel_body_mps2 = {0.0, 0.0, 9.81};
+  const ctl::Command cmd = loop.step(m, nullptr, t51_reference().at(0.0));
+  EXPECT_TRUE(ctl::is_usable(cmd.status));
+  const Eigen::Vector2d Fn = ctl::models::static_normal_loads(cfg.platform, 0.45);
+  EXPECT_WITHIN(loop.state().normal_load_N.x(), Fn.x(), absolute(1e-9));
+  EXPECT_WITHIN(loop.state().theta.y(), 1.5, absolute(0.0));
+  EXPECT_TRUE(cmd.torque_Nm.allFinite());
+}
+
+TEST(BacksteppingSlip, OracleStatesWithoutAnOracleGiveAnErrorAndZeroTorque) {
+  ctl::LoopConfig cfg;
+  cfg.platform = ctl::models::example_platform();
+  cfg.state_source = ctl::StateSource::kOracle;
+  ctl::ControlLoop loop;
+  ASSERT_EQ(loop.configure(cfg, "backstepping_slip", ctl::GainSet{}), ctl::Status::kOk);
+  EXPECT_FALSE(loop.estimates_slip());
   ASSERT_EQ(loop.reset({0, 0, 0}, 0.0), ctl::Status::kOk);
   ctl::Measurements m;
   const ctl::Command cmd = loop.step(m, nullptr, t51_reference().at(0.0));
-  EXPECT_EQ(cmd.status, ctl::Status::kNumericalFailure);
+  EXPECT_EQ(cmd.status, ctl::Status::kMissingOracle);
   EXPECT_EQ(cmd.torque_Nm, Eigen::Vector2d::Zero());
 }

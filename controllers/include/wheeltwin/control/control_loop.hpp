@@ -7,6 +7,7 @@
 
 #include "wheeltwin/control/gains.hpp"
 #include "wheeltwin/control/odometry.hpp"
+#include "wheeltwin/control/slip_state_estimator.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 #include "wheeltwin/control/types.hpp"
 
@@ -14,7 +15,8 @@ namespace wheeltwin::control {
 
 /// Where the law takes its plant state from.
 enum class StateSource {
-  kEstimated,  ///< Encoders + AHRS odometry (what the chair has).
+  kEstimated,  ///< Encoders + AHRS odometry (what the chair has); for slip laws also the
+               ///< IMU speed estimate, the bristle observer, static loads, assumed theta.
   kOracle,     ///< The twin's ground truth (studies and tests only).
 };
 
@@ -26,6 +28,8 @@ struct LoopConfig {
   double torque_rate_limit_Nmps = 4000.0;  ///< Per-wheel torque slew limit [N m/s].
   double max_input_age_s = 0.05;  ///< A measurement older than this (vs the last one) is stale [s].
   StateSource state_source = StateSource::kEstimated;
+  /// Friction-state estimation for slip laws with estimated states.
+  SlipEstimatorConfig slip_estimator{};
 };
 
 /// One controller instance. configure() allocates; reset() and step() do not, and never throw.
@@ -43,6 +47,9 @@ class ControlLoop {
   const PlantState& state() const noexcept { return state_; }
   const TrackingLaw* law() const noexcept { return law_.get(); }
   const LoopConfig& config() const noexcept { return config_; }
+  /// True when the slip-state estimator feeds the law (estimated states, slip law).
+  bool estimates_slip() const noexcept { return estimate_slip_; }
+  const SlipStateEstimator& slip_estimator() const noexcept { return slip_estimator_; }
 
  private:
   Command stop(Status why) noexcept;
@@ -50,6 +57,8 @@ class ControlLoop {
   LoopConfig config_{};
   std::unique_ptr<TrackingLaw> law_;
   Odometry odometry_;
+  SlipStateEstimator slip_estimator_;
+  bool estimate_slip_ = false;
   PlantState state_{};
   Eigen::Vector2d last_torque_Nm_ = Eigen::Vector2d::Zero();
   double last_t_s_ = 0.0;

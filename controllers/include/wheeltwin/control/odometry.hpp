@@ -16,6 +16,9 @@ class Odometry {
   void reset(const Eigen::Vector3d& pose_P, double t_s) noexcept;
   /// Advances to the measurement's time and returns the estimate. Never allocates.
   const PlantState& update(const Measurements& meas) noexcept;
+  /// The same with the body speed v_mps [m/s] from elsewhere (an estimator that sees wheel
+  /// slip) instead of the encoders; eta is then [v_mps, encoder yaw rate].
+  const PlantState& update(const Measurements& meas, double v_mps) noexcept;
   const PlantState& state() const noexcept { return state_; }
 
  private:

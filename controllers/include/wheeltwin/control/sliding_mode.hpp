@@ -38,6 +38,7 @@ class SlidingModeLaw : public TrackingLaw {
   const char* name() const noexcept override { return kName; }
   std::span<const GainSpec> gain_specs() const noexcept override { return kGains; }
   bool needs_friction_state() const noexcept override { return true; }
+  const lugre::Params* tyre_model() const noexcept override { return &body_.model().tyre(); }
   Status configure(const PlatformParams& platform, const GainSet& gains) override;
   void reset() noexcept override { body_.reset(); }
   Status compute(const PlantState& state, const Reference& ref, double dt_s,

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "wheeltwin/control/gains.hpp"
+#include "wheeltwin/control/lugre.hpp"
 #include "wheeltwin/control/types.hpp"
 
 namespace wheeltwin::control {
@@ -25,6 +26,9 @@ class TrackingLaw {
   virtual std::span<const GainSpec> gain_specs() const noexcept = 0;
   /// True when the law needs bristle states, loads and road condition (slip laws).
   virtual bool needs_friction_state() const noexcept { return false; }
+  /// The tyre model a slip law was configured with (its friction-state estimate uses the
+  /// same), or nullptr for laws without one.
+  virtual const lugre::Params* tyre_model() const noexcept { return nullptr; }
 
   /// Stores the platform parameters and gains (missing gains take their defaults).
   /// Returns kInvalidParameter when a value is outside its GainSpec range.
