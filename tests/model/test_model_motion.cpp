@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -206,6 +207,50 @@ TEST_F(WheelchairMotion, YawAccelerationMatchesTheNoSlipModel) {
   const double w0 = d->qvel[yaw_dof];
   drive(0.3, torque_Nm, -torque_Nm);
   EXPECT_WITHIN((d->qvel[yaw_dof] - w0) / 0.3, expected_radps2, relative(0.03));
+}
+
+// the anti-tip rollers: 80 N m per wheel (beyond the ~62 N m at which the front lifts for
+// good; the motors' 60 N m range is widened for the test) pitches the chair back until the rollers
+// touch; the catch angle follows from their geometry (centre 0.36 m behind and 0.09 m below the
+// axle, radius 0.035 m, axle 0.17 m up: 0.09 cos(phi) + 0.36 sin(phi) = 0.135, phi = 7.3 deg);
+// without them the chair goes over
+double max_pitch_under_a_torque_step_deg(const mjModel* m, mjData* d, int motor_r, int motor_l) {
+  const int chassis = id_of(m, mjOBJ_BODY, "chassis");
+  double max_pitch = 0.0;
+  const int steps = static_cast<int>(std::lround(1.5 / m->opt.timestep));
+  for (int k = 0; k < steps; ++k) {
+    d->ctrl[motor_r] = 80.0;
+    d->ctrl[motor_l] = 80.0;
+    mj_step(m, d);
+    // nose-up pitch: the chassis x axis rising out of the floor plane
+    const double pitch = std::asin(std::clamp(d->xmat[9 * chassis + 6], -1.0, 1.0));
+    max_pitch = std::max(max_pitch, pitch * 180.0 / std::numbers::pi);
+  }
+  return max_pitch;
+}
+
+TEST_F(WheelchairMotion, AntiTipRollersCatchABackwardPitchAtTheirGeometricAngle) {
+  mjModel* wide = model_.get();
+  for (int a : {motor_r_, motor_l_}) {
+    wide->actuator_ctrlrange[2 * a] = -100.0;
+    wide->actuator_ctrlrange[2 * a + 1] = 100.0;
+  }
+  drive(1.0, 0.0, 0.0);
+  const double caught_deg = max_pitch_under_a_torque_step_deg(m, d, motor_r_, motor_l_);
+  std::printf("anti-tip rollers: largest pitch %.2f deg under 80 N m per wheel\n", caught_deg);
+  // the catch angle, plus the overshoot of the soft contact while the rollers load up
+  EXPECT_WITHIN(caught_deg, 7.3, absolute(0.5));
+  EXPECT_EQ(d->warning[mjWARN_BADQACC].number, 0);
+
+  // the same without the rollers' collision: over backwards
+  mjModel* bare = wide;
+  for (const char* g : {"anti_tip_right_collision", "anti_tip_left_collision"}) {
+    bare->geom_contype[id_of(bare, mjOBJ_GEOM, g)] = 0;
+    bare->geom_conaffinity[id_of(bare, mjOBJ_GEOM, g)] = 0;
+  }
+  mj_resetData(bare, d);
+  drive(1.0, 0.0, 0.0);
+  EXPECT_GT(max_pitch_under_a_torque_step_deg(bare, d, motor_r_, motor_l_), 45.0);
 }
 
 }  // namespace

@@ -132,13 +132,15 @@ TEST_F(WheelchairTable, MotorsCommandWheelTorqueWithinTheTorqueLimit) {
             id_of(m, mjOBJ_JOINT, "wheel_left_joint"));
 }
 
-TEST_F(WheelchairTable, OnlyTheFourWheelSpheresCanCollide) {
+TEST_F(WheelchairTable, OnlyTheWheelAndAntiTipSpheresCanCollide) {
   const mjModel* m = model_.get();
   const int floor = id_of(m, mjOBJ_GEOM, "floor");
   const int wheels[] = {id_of(m, mjOBJ_GEOM, "wheel_right_collision"),
                         id_of(m, mjOBJ_GEOM, "wheel_left_collision"),
                         id_of(m, mjOBJ_GEOM, "caster_right_collision"),
-                        id_of(m, mjOBJ_GEOM, "caster_left_collision")};
+                        id_of(m, mjOBJ_GEOM, "caster_left_collision"),
+                        id_of(m, mjOBJ_GEOM, "anti_tip_right_collision"),
+                        id_of(m, mjOBJ_GEOM, "anti_tip_left_collision")};
   const auto collide = [m](int a, int b) {
     return (m->geom_contype[a] & m->geom_conaffinity[b]) ||
            (m->geom_contype[b] & m->geom_conaffinity[a]);
