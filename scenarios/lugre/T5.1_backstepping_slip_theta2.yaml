@@ -3,9 +3,10 @@ description: >
   Dissertation case T5.1 on the LuGre tyre: tracking v_r = 1.5 m/s, w_r = 1 rad/s (a circle of
   radius 1.5 m) from the reference start (0, 0, 0), chair starting at (3 m, 0, 180 deg), road
   condition theta = 2, with the dissertation's controller: backstepping with slip (section 4.4)
-  on oracle states, its LuGre gains matched to the twin's tyre. On the reduced plant it
-  converges; on this chair (60 N m motors, tips backwards near 62 N m) it saturates, spins the
-  wheels and tips the chair over: the run ends with status tipped.
+  on oracle states, its LuGre gains matched to the twin's tyre. On the reduced slip plant it
+  converges, within 60 N m even; on this chair (casters, load transfer, sideways patch slip)
+  the first turn unloads the inner wheel, the wheels spin up in opposite directions (slip
+  speeds up to 6 m/s), the chair yaws at up to 11 rad/s and rolls over at 2.1 s: status tipped.
 reported: "converges within ~8 s; torques up to ~1000"
 duration_s: 12
 initial_pose: {x_m: 3.0, y_m: 0.0, heading_deg: 180}

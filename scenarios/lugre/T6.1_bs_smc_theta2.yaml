@@ -2,8 +2,10 @@ name: T6.1-lugre
 description: >
   Dissertation case T6.1 (backstepping + sliding mode) on the LuGre tyre: as T5.1, theta = 2.
   The dissertation's backstepping + sliding mode (section 4.5, boundary layer) on oracle
-  states, LuGre gains matched to the twin's tyre. Like T5.1's slip backstepping it asks for more
-  torque than this chair's 60 N m motors give; watch the status (tipped) and the chattering metric.
+  states, LuGre gains matched to the twin's tyre. Like T5.1's slip backstepping it converges on
+  the reduced slip plant (even with a 60 N m limit) but not on this chair: the turn shifts the
+  load off the inner wheel, the wheels spin up in opposite directions, the chair yaws at up to
+  11 rad/s and rolls over at 2.1 s (status tipped).
 reported: "converges, chattering visible"
 duration_s: 12
 initial_pose: {x_m: 3.0, y_m: 0.0, heading_deg: 180}
