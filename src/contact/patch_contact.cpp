@@ -8,7 +8,7 @@ namespace wheeltwin::contact {
 namespace {
 
 // userdata slots of one wheel (after the law's kLawSlots)
-constexpr int kLoad = 3, kForce = 4, kSlip = 7, kTheta = 10, kActive = 11;
+constexpr int kLoad = 3, kForce = 4, kSlip = 7, kTheta = 10, kActive = 11, kPrevSlip = 12;
 constexpr int kMaxRows = 6;
 
 using RowMatrix = Eigen::Matrix<double, kMaxRows, kMaxRows>;
@@ -132,28 +132,28 @@ void PatchContact::apply(const mjModel* m, mjData* d) const noexcept {
   mjtNum* qfrc = mj_stackAlloc(d, nv);
   mjtNum* qacc = mj_stackAlloc(d, nv);
 
-  // per-wheel frames, slips and the law's start-of-step force and slope
-  RowVector F0 = RowVector::Zero(), C = RowVector::Zero();
+  // per-wheel frames and slips; the midpoint slip first extrapolated from the last step
+  // (none after landing: the start slip)
+  RowVector v = RowVector::Zero(), mid = RowVector::Zero();
+  double theta[2] = {1.0, 1.0}, v_ground[2] = {0.0, 0.0};
   bool active[2] = {false, false};
   for (int i = 0; i < wheels_.count; ++i) {
     double* u = d->userdata + kSlotsPerWheel * i;
-    double slip[3], v_ground = 0.0, p_W[3];
+    double slip[3], p_W[3];
     mjtNum* Ji = J + 3 * i * nv;
-    active[i] = patch_rows(m, d, i, Ji, slip, &v_ground, p_W);
+    const bool was_active = u[kActive] != 0.0;
+    active[i] = patch_rows(m, d, i, Ji, slip, &v_ground[i], p_W);
     u[kActive] = active[i] ? 1.0 : 0.0;
     if (!active[i]) {
       mju_zero(Ji, 3 * nv);
       for (int k = 0; k < kLawSlots; ++k) u[k] = 0.0;  // bristles unload in the air
       continue;
     }
-    const double theta = road_.theta_at(p_W[0], p_W[1]);
-    u[kTheta] = theta;
-    double next[kLawSlots];
-    PatchLawStep s;
-    law_step(u, slip, theta, u[kLoad], v_ground, dt, next, s);
+    theta[i] = road_.theta_at(p_W[0], p_W[1]);
+    u[kTheta] = theta[i];
     for (int r = 0; r < 3; ++r) {
-      F0[3 * i + r] = s.force_N[r];
-      C[3 * i + r] = std::max(s.slope_Ns_per_m[r], 0.0);  // a falling curve stays explicit
+      v[3 * i + r] = slip[r];
+      mid[3 * i + r] = was_active ? 1.5 * slip[r] - 0.5 * u[kPrevSlip + r] : slip[r];
       u[kSlip + r] = slip[r];
     }
   }
@@ -171,9 +171,23 @@ void PatchContact::apply(const mjModel* m, mjData* d) const noexcept {
     for (int q = 0; q < rows; ++q) A(r, q) = dot_nv(J + r * nv, MinvJ + q * nv, nv);
   }
 
-  // implicit damping: F = F0 + C (v_end - v), v_end = v - dt (a + A F)
+  // the law's force F0 and slope C at the midpoint slip s*, then implicit damping about the
+  // predicted end slip v_end* = 2 s* - v: F = F0 + C (v_end - v_end*), v_end = v - dt (a + A F)
+  RowVector F0 = RowVector::Zero(), C = RowVector::Zero();
+  for (int i = 0; i < wheels_.count; ++i) {
+    if (!active[i]) continue;
+    const double* u = d->userdata + kSlotsPerWheel * i;
+    double next[kLawSlots];
+    PatchLawStep s;
+    law_step(u, mid.data() + 3 * i, theta[i], u[kLoad], v_ground[i], dt, next, s);
+    for (int r = 0; r < 3; ++r) {
+      F0[3 * i + r] = s.force_N[r];
+      C[3 * i + r] = std::max(s.slope_Ns_per_m[r], 0.0);  // a falling curve stays explicit
+    }
+  }
+  const RowVector v_end_pred = 2.0 * mid - v;
   const RowMatrix lhs = RowMatrix::Identity() + dt * C.asDiagonal() * A;
-  const RowVector rhs = F0 - dt * C.cwiseProduct(a);
+  const RowVector rhs = F0 + C.cwiseProduct(v - v_end_pred) - dt * C.cwiseProduct(a);
   const RowVector F = lhs.partialPivLu().solve(rhs);
 
   // generalised forces J^T F
@@ -205,7 +219,10 @@ void PatchContact::after_step(const mjModel* m, mjData* d) const noexcept {
     PatchLawStep s;
     law_step(u, mid, u[kTheta], u[kLoad], v_ground, m->opt.timestep, next, s);
     for (int k = 0; k < kLawSlots; ++k) u[k] = next[k];
-    for (int r = 0; r < 3; ++r) u[kSlip + r] = slip[r];
+    for (int r = 0; r < 3; ++r) {
+      u[kPrevSlip + r] = u[kSlip + r];
+      u[kSlip + r] = slip[r];
+    }
   }
   d->pstack = mark;
   // normal loads for the next step

@@ -28,18 +28,22 @@ struct PatchLawStep {
 };
 
 /// Base of the tyre contact models. Per wheel it keeps kSlotsPerWheel values in
-/// mjData.userdata: the law's state, the cached normal load, the applied force, the slip, the
-/// road condition and a contact flag. apply() solves
-///   (I + dt C A) F = F0 - dt C a_smooth
+/// mjData.userdata: the law's state, the cached normal load, the applied force, the slip (now
+/// and at the start of the previous step), the road condition and a contact flag. apply()
+/// solves
+///   (I + dt C A) F = F0 + C (v - v_end*) - dt C a_smooth
 /// for the tangential forces F of all wheels, where F0 and C (diagonal) come from the law at
-/// the start-of-step slip, A = J M^-1 J^T is the contact-space inverse inertia and a_smooth the
+/// the step's predicted midpoint slip s* = v + (v - v_prev) / 2 (the slip the law's state will
+/// be advanced with, so that the bristle rate over the step is consistent), v_end* = 2 s* - v
+/// the predicted end slip, A = J M^-1 J^T the contact-space inverse inertia and a_smooth the
 /// contact-space acceleration from the smooth forces (gravity, bias, passive, actuators);
-/// after_step() advances the law's state with the slip MuJoCo actually reached (exact for a
-/// slip frozen over the step) and caches the normal loads. Nothing allocates.
+/// after_step() advances the law's state with the midpoint of the slips MuJoCo actually
+/// reached (exact for a slip frozen over the step) and caches the normal loads. Nothing
+/// allocates.
 class PatchContact : public ContactModel {
  public:
   static constexpr int kLawSlots = 3;
-  static constexpr int kSlotsPerWheel = 12;
+  static constexpr int kSlotsPerWheel = 15;
 
   PatchContact(const TyreWheels& wheels, const RoadMap& road, double bore_radius_m);
 

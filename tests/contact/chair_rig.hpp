@@ -21,18 +21,30 @@ inline scenario::RoadSpec road_with(const std::string& contact, double theta = 1
   return road;
 }
 
+/// Options of a ChairRig beyond the road and the timestep.
+struct RigOptions {
+  bool energy = false;           ///< MuJoCo computes kinetic and potential energy.
+  bool anti_tip_rollers = true;  ///< The anti-tip rollers collide (off: tyre-only studies).
+};
+
 /// The chair, prepared for road, and one run on it.
 struct ChairRig {
-  ChairRig(const scenario::RoadSpec& road, double timestep_s, bool energy = false) {
+  ChairRig(const scenario::RoadSpec& road, double timestep_s, RigOptions options = {}) {
     sim::PlantChanges c;
     c.nuserdata = contact_state_size(road);
     c.timestep_s = timestep_s;
     c.extra_world_xml = road_world_xml(road);
     base = sim::load_chair_model(WHEELTWIN_TEST_MODEL, c);
     plant = prepare_chair(base, road);
-    if (energy) {
+    if (options.energy || !options.anti_tip_rollers) {
       mjModel* m = mj_copyModel(nullptr, plant.model.get());
-      m->opt.enableflags |= mjENBL_ENERGY;
+      if (options.energy) m->opt.enableflags |= mjENBL_ENERGY;
+      for (const char* g : {"anti_tip_right_collision", "anti_tip_left_collision"}) {
+        if (options.anti_tip_rollers) break;
+        const int id = mj_name2id(m, mjOBJ_GEOM, g);
+        m->geom_contype[id] = 0;
+        m->geom_conaffinity[id] = 0;
+      }
       plant.model = std::shared_ptr<const mjModel>(m, sim::ModelDeleter{});
     }
     run = std::make_unique<sim::Simulation>(plant, make_contact_model(road, plant),

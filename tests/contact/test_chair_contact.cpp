@@ -57,7 +57,7 @@ TEST(ChairContact, ParkedOnSixDegreeSlopeWithWheelsHeldCreepsLessThanOneMillimet
 }
 
 TEST(ChairContact, CoastingChairWithZeroTorqueNeverGainsMechanicalEnergy) {
-  ChairRig rig(road_with("lugre"), 0.001, true);
+  ChairRig rig(road_with("lugre"), 0.001, {.energy = true});
   ASSERT_TRUE(rig.run->reset(0.0, 0.0, 0.0).ok);
   // launch: forward speed and yaw rate with matching drive-wheel spin
   mjData* d = rig.run->data();
@@ -128,7 +128,9 @@ TEST(ChairContact, StiffTyreStaysStableAtHalfOneAndTwoMillisecondsThroughReversa
       auto& p = road.tyre.lugre;
       p.longitudinal.sigma0_per_m = p.sigma0_lat_per_m = 3000.0;
       p.longitudinal.sigma1_s_per_m = p.sigma1_lat_s_per_m = 50.0;
-      ChairRig rig(road, dt);
+      // the tyre alone: on ice 60 N m tips the chair onto its anti-tip rollers, whose impacts
+      // would otherwise decide the coast
+      ChairRig rig(road, dt, {.anti_tip_rollers = false});
       ASSERT_TRUE(rig.run->reset(0.0, 0.0, 0.0).ok);
       // full torque, full reverse torque (slip reversal), a hard turn, then standstill
       const long n = std::lround(1.0 / dt);

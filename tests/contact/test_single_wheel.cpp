@@ -73,11 +73,13 @@ StepResult torque_step_against_rk4(double theta, double tau_Nm, double duration_
 TEST(SingleWheel, TorqueStepMatchesRk4OfTheSameEquationsForEveryRoadCondition) {
   StepResult r[6];
   for (int theta = 1; theta <= 5; ++theta) r[theta] = torque_step_against_rk4(theta, 100.0, 0.5);
-  // the bound (2 % after 50 ms) holds at theta = 1 only. At theta >= 2 the break-away
-  // transient F = F_n (sigma0 z + sigma1 z' + ...) has dF/dz = F_n (sigma0 - sigma1 a) with
-  // a = theta sigma0 |v| / h up to 600 1/s, which a 1 ms step resolves poorly (see the
-  // printout: up to 62 % off for tens of ms); established sliding agrees within 2 %
+  // the bound (2 % after 50 ms) holds at theta = 1, and at every theta from 200 ms on.
+  // Between 50 and about 150 ms at theta >= 2 the wheel breaks away: the slip grows from
+  // 0.2 to 3 m/s in 50 ms, and the force F = F_n (sigma0 z + sigma1 z' + ...) with dF/dz =
+  // F_n (sigma0 - sigma1 a), a = theta sigma0 |v| / h up to 600 1/s, changes faster than a 1 ms
+  // step resolves (see the printout: 5-13 % off there)
   EXPECT_LE(r[1].worst_rel, 0.02);
+  for (int theta = 1; theta <= 5; ++theta) EXPECT_LE(r[theta].worst_rel_late, 0.02) << theta;
   for (int theta = 1; theta <= 5; ++theta)
     EXPECT_WITHIN(r[theta].traction_N, r[theta].traction_rk4_N, relative(0.02)) << theta;
   // Fig. 3.3: at theta = 2 the traction is about half that at theta = 1
