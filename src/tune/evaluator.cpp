@@ -12,6 +12,10 @@ double finite_or_zero(double v) {
 
 }  // namespace
 
+bool not_worse(const SetScore& def, const SetScore& tuned) noexcept {
+  return tuned.objective <= def.objective && tuned.failed <= def.failed;
+}
+
 double run_cost(const run::RunResult& r, const ObjectiveWeights& w) {
   const run::Metrics& m = r.metrics;
   double cost = w.position_rms * finite_or_zero(m.rms_position_error_m) +

@@ -26,6 +26,11 @@ struct SetScore {
   double peak_slip_ratio = 0;  ///< Mean of the larger wheel's peak slip ratio [-].
 };
 
+/// True when tuned scores no worse than def on a set: no higher objective and no more failed
+/// runs (a run that fails with the tuned gains but not with the defaults is worse, whatever the
+/// objective says).
+bool not_worse(const SetScore& def, const SetScore& tuned) noexcept;
+
 /// Cost of one run: weights . (rms position, rms heading, energy, chattering, saturation
 /// time), NaN metrics counting as 0, plus weights.divergence unless the run is ok.
 double run_cost(const run::RunResult& r, const ObjectiveWeights& weights);

@@ -219,8 +219,7 @@ void write_tune_outputs(const std::filesystem::path& dir, const TuneSpec& spec,
   const SetScore& tt = result.tuned_tuning;
   const double improvement = dt.objective > 0 ? 1.0 - tt.objective / dt.objective : 0.0;
   const bool held = result.default_held_out.runs > 0;
-  const bool held_ok =
-      !held || result.tuned_held_out.objective <= result.default_held_out.objective;
+  const bool held_ok = !held || not_worse(result.default_held_out, result.tuned_held_out);
   std::string r = "# Tuning report: " + spec.name + "\n\n";
   r += "Law `" + spec.law + "`, algorithm " + spec.algorithm + ", budget " +
        std::to_string(spec.budget) + " evaluations (" + std::to_string(result.history.size()) +
@@ -246,8 +245,8 @@ void write_tune_outputs(const std::filesystem::path& dir, const TuneSpec& spec,
       "%s. Held-out set: %s.\n",
       100.0 * improvement, improvement >= 0.2 ? "met" : "NOT met",
       !held     ? "none given"
-      : held_ok ? "not worse"
-                : "WORSE than the default");
+      : held_ok ? "not worse (objective and failed runs)"
+                : "WORSE than the default (higher objective or more failed runs)");
   r += verdict;
   run::write_file_atomic(dir / "report.md", r);
 

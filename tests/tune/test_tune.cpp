@@ -122,3 +122,16 @@ TEST(Tune, RunCostIsTheWeightedSumPlusTheDivergencePenalty) {
 
 }  // namespace
 }  // namespace wheeltwin::tune
+
+TEST(Tune, HeldOutIsWorseWhenMoreRunsFailEvenWithALowerObjective) {
+  wheeltwin::tune::SetScore def, tuned;
+  def.objective = 14.2;
+  tuned.objective = 5.7;
+  EXPECT_TRUE(wheeltwin::tune::not_worse(def, tuned));
+  tuned.failed = 1;
+  EXPECT_FALSE(wheeltwin::tune::not_worse(def, tuned));
+  def.failed = 1;
+  EXPECT_TRUE(wheeltwin::tune::not_worse(def, tuned));
+  tuned.objective = 14.3;
+  EXPECT_FALSE(wheeltwin::tune::not_worse(def, tuned));
+}
