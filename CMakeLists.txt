@@ -12,21 +12,38 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(WHEELTWIN_BUILD_TESTS "Build the test suite" ON)
 option(WHEELTWIN_BUILD_BENCH "Build the benchmarks" ON)
-# layers of src/ (and their tests) to build; a subset helps work on one layer alone
-set(WHEELTWIN_LAYERS "scenario;contact;sim;run;batch;tune;render;mesh;runtime;cli" CACHE STRING
-  "Layers of src/ to build")
+# layers of src/ (and their tests) to build; a subset helps work on one layer alone (empty:
+# all). Build trees configured before a layer was added cached the full list of their day.
+set(WHEELTWIN_ALL_LAYERS scenario contact sim runtime deploy faults run batch tune render mesh cli)
+set(WHEELTWIN_LAYERS "" CACHE STRING "Layers of src/ to build (empty: all)")
+if(NOT WHEELTWIN_LAYERS OR WHEELTWIN_LAYERS STREQUAL
+   "scenario;contact;sim;run;batch;tune;render;mesh;runtime;cli")
+  set(WHEELTWIN_LAYERS ${WHEELTWIN_ALL_LAYERS})
+endif()
 
 # warnings for the twin's own targets
 set(WHEELTWIN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-sign-conversion)
 
 # the chair's library first: it must build without anything below
-set(WHEELTWIN_CONTROLLERS_TESTS ${WHEELTWIN_BUILD_TESTS} CACHE BOOL "" FORCE)
+# (the aarch64 cross build turns on the library's tests alone, without the twin's suite)
+option(WHEELTWIN_LIBRARY_TESTS_ONLY "Build the controller library's tests but not the twin's" OFF)
+if(WHEELTWIN_LIBRARY_TESTS_ONLY)
+  set(WHEELTWIN_CONTROLLERS_TESTS ON CACHE BOOL "" FORCE)
+else()
+  set(WHEELTWIN_CONTROLLERS_TESTS ${WHEELTWIN_BUILD_TESTS} CACHE BOOL "" FORCE)
+endif()
 add_subdirectory(controllers)
 
-find_package(mujoco 2.2 REQUIRED)
+# the chair's runtime alone (WHEELTWIN_LAYERS=runtime, as the .deb packages are built) needs
+# neither MuJoCo nor the twin's JSON and command-line libraries
+set(WHEELTWIN_TWIN_LAYERS ${WHEELTWIN_LAYERS})
+list(REMOVE_ITEM WHEELTWIN_TWIN_LAYERS runtime)
+if(WHEELTWIN_TWIN_LAYERS OR WHEELTWIN_BUILD_TESTS OR WHEELTWIN_BUILD_BENCH)
+  find_package(mujoco 2.2 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+endif()
 find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 

@@ -25,6 +25,11 @@ target_compile_options(wheeltwin_controllers PRIVATE -Wall -Wextra -Wpedantic -W
   -Wno-sign-conversion)
 set_target_properties(wheeltwin_controllers PROPERTIES POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME controllers)
+# no contraction of a * b + c into fused multiply-adds: GCC contracts by default (GNU mode,
+# -ffp-contract=fast) wherever the target has FMA, which aarch64 always has and baseline x86-64
+# has not, so the same inputs would give different torques on the chair and on the host. PUBLIC:
+# the library's inline header code compiles in its users' translation units too.
+target_compile_options(wheeltwin_controllers PUBLIC -ffp-contract=off)
 
 # install and export, so the chair's runtime can find_package(wheeltwin_controllers)
 include(GNUInstallDirs)
@@ -63,11 +68,29 @@ if(WHEELTWIN_CONTROLLERS_TESTS)
   gtest_discover_tests(test_controllers DISCOVERY_MODE PRE_TEST PROPERTIES LABELS controllers)
 endif()
 
-# the same library cross-built for aarch64, its tests under qemu-user, and a recorded input
-# trace replayed on both builds (heavy: on demand with `ctest -L aarch64`)
+# the same library cross-built for aarch64 with the chair's runtime (scripts/cross_aarch64.sh:
+# one cross tree, shared with the arm64 packaging test of tests/runtime), the library's tests
+# under qemu-user in two shards, and one recorded input trace replayed on both architectures
+# by replay_trace (built here for the host, in the cross tree for aarch64)
 if(WHEELTWIN_CONTROLLERS_TESTS)
-  add_test(NAME aarch64_cross_build_tests_and_replay
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/cross_aarch64.sh ${CMAKE_BINARY_DIR}/aarch64)
-  set_tests_properties(aarch64_cross_build_tests_and_replay PROPERTIES LABELS "aarch64;long"
-    TIMEOUT 3600)
+  add_executable(replay_trace tests/aarch64/replay_trace.cpp)
+  target_link_libraries(replay_trace PRIVATE wheeltwin_controllers)
+  target_compile_options(replay_trace PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+endif()
+if(WHEELTWIN_CONTROLLERS_TESTS AND NOT CMAKE_CROSSCOMPILING)
+  set(WHEELTWIN_AARCH64_TREE ${CMAKE_BINARY_DIR}/aarch64 CACHE INTERNAL "the aarch64 cross tree")
+  set(cross_script ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/cross_aarch64.sh)
+  add_test(NAME aarch64_cross_build COMMAND ${cross_script} build ${WHEELTWIN_AARCH64_TREE})
+  set_tests_properties(aarch64_cross_build PROPERTIES LABELS aarch64 TIMEOUT 1800
+    FIXTURES_SETUP aarch64_tree)
+  foreach(shard 0 1)
+    add_test(NAME aarch64_library_tests_pass_under_qemu_${shard}
+      COMMAND ${cross_script} test ${WHEELTWIN_AARCH64_TREE} ${shard} 2)
+    set_tests_properties(aarch64_library_tests_pass_under_qemu_${shard} PROPERTIES
+      LABELS aarch64 TIMEOUT 900 FIXTURES_REQUIRED aarch64_tree)
+  endforeach()
+  add_test(NAME aarch64_replayed_torques_match_x86_64
+    COMMAND ${cross_script} replay ${WHEELTWIN_AARCH64_TREE} $<TARGET_FILE:replay_trace>)
+  set_tests_properties(aarch64_replayed_torques_match_x86_64 PROPERTIES LABELS aarch64
+    TIMEOUT 600 FIXTURES_REQUIRED aarch64_tree)
 endif()

@@ -18,3 +18,16 @@ target_link_libraries(test_runtime_realtime PRIVATE wheeltwin_runtime wheeltwin_
 target_compile_options(test_runtime_realtime PRIVATE ${WHEELTWIN_WARNINGS})
 gtest_discover_tests(test_runtime_realtime DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS realtime TIMEOUT 60)
+
+# the .deb packages for amd64 (from this build) and arm64 (the aarch64 cross tree of
+# controllers/CMakeLists.txt, shared with the library's cross tests): fields, files, that
+# Depends covers every shared library, and a smoke run of each packaged runtime on the
+# simulated chair (arm64 under qemu-user)
+if(DEFINED WHEELTWIN_AARCH64_TREE)
+  add_test(NAME packaged_runtime_installs_and_runs_on_amd64_and_arm64
+    COMMAND ${CMAKE_COMMAND} -E env WHEELTWIN_AMD64_BUILD=${CMAKE_BINARY_DIR}
+      WHEELTWIN_ARM64_BUILD=${WHEELTWIN_AARCH64_TREE}
+      ${WHEELTWIN_SOURCE_DIR}/scripts/package_debs.sh all ${CMAKE_CURRENT_BINARY_DIR}/packages)
+  set_tests_properties(packaged_runtime_installs_and_runs_on_amd64_and_arm64 PROPERTIES
+    LABELS "aarch64;packaging" TIMEOUT 1200 FIXTURES_REQUIRED aarch64_tree)
+endif()

@@ -2,12 +2,11 @@
 // plays it open-loop through every law of the library, and compares two players' torques.
 //   replay_trace record TRACE          (deterministic; run on one machine)
 //   replay_trace play TRACE OUT        (run on each architecture)
-//   replay_trace compare OUT_A OUT_B TOL SCALE_NM
-// compare passes when every status matches and every torque differs by at most
-// TOL x SCALE_NM [N m] (the torque limit is the natural scale: the libm functions of two
-// architectures may differ by an ulp, which finite-difference feedforward and servo gains
-// amplify by about 1e4).
+//   replay_trace compare OUT_A OUT_B TOL_NM
+// compare prints the largest absolute torque difference and passes when every row and status
+// matches and every torque differs by at most TOL_NM [N m].
 // Numbers are written as C99 hexadecimal floats, so files carry every bit.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -162,8 +161,8 @@ int play(const char* trace, const char* path) {
   return 0;
 }
 
-// compare: same rows, same statuses, torques within tol x scale
-int compare(const char* a_path, const char* b_path, double tol, double scale_Nm) {
+// compare: same rows, same statuses, torques within tol_Nm [N m]
+int compare(const char* a_path, const char* b_path, double tol_Nm) {
   FILE* a = std::fopen(a_path, "r");
   FILE* b = std::fopen(b_path, "r");
   if (!a || !b) return 2;
@@ -171,8 +170,8 @@ int compare(const char* a_path, const char* b_path, double tol, double scale_Nm)
   int sa, sb, ca, cb;
   std::size_t ka, kb;
   double ta[2], tb[2];
-  double max_diff = 0.0;
-  long rows = 0, bad = 0;
+  double max_diff_Nm = 0.0;
+  long rows = 0, bad = 0, differing = 0;
   while (true) {
     const int ra = std::fscanf(a, "%63s %d %zu %la %la %d", na, &sa, &ka, &ta[0], &ta[1], &ca);
     const int rb = std::fscanf(b, "%63s %d %zu %la %la %d", nb, &sb, &kb, &tb[0], &tb[1], &cb);
@@ -189,17 +188,20 @@ int compare(const char* a_path, const char* b_path, double tol, double scale_Nm)
     }
     for (int i = 0; i < 2; ++i) {
       const double d = std::abs(ta[i] - tb[i]);
-      max_diff = std::max(max_diff, d);
-      if (!(d <= tol * scale_Nm)) {
+      max_diff_Nm = std::max(max_diff_Nm, d);
+      if (d != 0.0) ++differing;
+      if (!(d <= tol_Nm)) {
         if (bad++ < 5)
           std::fprintf(stderr, "compare: %s src %d step %zu: %a vs %a\n", na, sa, ka, ta[i], tb[i]);
       }
     }
   }
+  std::fclose(a);
+  std::fclose(b);
   std::printf(
-      "compare: %ld rows, max |torque difference| %.3e N m (%.2e of %.1f N m), %ld beyond "
-      "%.1e of it\n",
-      rows, max_diff, max_diff / scale_Nm, scale_Nm, bad, tol);
+      "compare: %ld rows, max |torque difference| %.3e N m, %ld of %ld torques not "
+      "bit-identical, %ld beyond %.1e N m\n",
+      rows, max_diff_Nm, differing, 2 * rows, bad, tol_Nm);
   return rows > 0 && bad == 0 ? 0 : 1;
 }
 
@@ -208,10 +210,9 @@ int compare(const char* a_path, const char* b_path, double tol, double scale_Nm)
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "record") return record(argv[2]);
   if (argc == 4 && std::string(argv[1]) == "play") return play(argv[2], argv[3]);
-  if (argc == 6 && std::string(argv[1]) == "compare") {
-    return compare(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]));
+  if (argc == 5 && std::string(argv[1]) == "compare") {
+    return compare(argv[2], argv[3], std::atof(argv[4]));
   }
-  std::fprintf(stderr, "usage: %s record TRACE | play TRACE OUT | compare A B TOL SCALE_NM\n",
-               argv[0]);
+  std::fprintf(stderr, "usage: %s record TRACE | play TRACE OUT | compare A B TOL_NM\n", argv[0]);
   return 2;
 }
