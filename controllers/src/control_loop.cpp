@@ -57,9 +57,11 @@ Status ControlLoop::configure(const LoopConfig& config, std::string_view law_nam
   return Status::kOk;
 }
 
-Status ControlLoop::reset(const Eigen::Vector3d& start_pose_P, double t_s) noexcept {
-  if (!law_ || !finite(start_pose_P) || !std::isfinite(t_s)) return Status::kInvalidParameter;
-  odometry_.reset(start_pose_P, t_s);
+Status ControlLoop::reset(const Eigen::Vector3d& start_pose_P, double t_s,
+                          double ahrs_yaw_rad) noexcept {
+  if (!law_ || !finite(start_pose_P) || !std::isfinite(t_s) || !std::isfinite(ahrs_yaw_rad))
+    return Status::kInvalidParameter;
+  odometry_.reset(start_pose_P, t_s, ahrs_yaw_rad);
   law_->reset();
   if (estimate_slip_) slip_estimator_.reset(Eigen::Vector2d::Zero());
   state_ = odometry_.state();

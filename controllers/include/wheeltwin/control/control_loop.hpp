@@ -39,7 +39,9 @@ class ControlLoop {
   /// Returns kUnknownLaw, kInvalidParameter or kOk.
   Status configure(const LoopConfig& config, std::string_view law_name, const GainSet& gains);
   /// Resets the estimator to start pose_P (x, y, th of P) at t_s and clears the law's state.
-  Status reset(const Eigen::Vector3d& start_pose_P, double t_s) noexcept;
+  /// ahrs_yaw_rad: the AHRS yaw reading at t_s (0 at boot; the current reading when the loop
+  /// restarts mid-run, see Odometry::reset).
+  Status reset(const Eigen::Vector3d& start_pose_P, double t_s, double ahrs_yaw_rad = 0.0) noexcept;
   /// One control period. oracle may be null unless the state source is kOracle. A non-finite
   /// or stale input gives zero torque and an error status; the torque is always finite.
   Command step(const Measurements& meas, const Oracle* oracle, const Reference& ref) noexcept;
