@@ -10,14 +10,14 @@ controller:
     servo_ki: 300.0
     feedforward: 1.0
 
-platform:                   # dissertation symbols, reference section 1
-  m_kg: 150.0
-  m_w_kg: 5.0
-  I_kgm2: 15.0
-  I_w_kgm2: 0.15
-  R_m: 0.28
-  r_m: 0.17
-  d_m: 0.2
+platform:                   # dissertation symbols, reference section 1: the chair of
+  m_kg: 196.6               # models/wheelchair.xml with a 75 kg occupant (models/README.md;
+  m_w_kg: 3.0               # tests/deploy checks these against the twin's derive_platform)
+  I_kgm2: 9.13
+  I_w_kgm2: 0.1609          # wheel 0.038 + motor armature 0.1229
+  R_m: 0.27
+  r_m: 0.1697               # loaded rolling radius (0.17 m tyre less the static deflection)
+  d_m: 0.1661
 
 loop:
   rate_hz: 200.0

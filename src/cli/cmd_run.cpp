@@ -19,6 +19,7 @@ Action add_run(CLI::App& app) {
     bool quiet = false;
     bool video = false;
     bool figures = false;
+    std::string deploy;
     VideoOptions video_options;
   };
   auto o = std::make_shared<Options>();
@@ -30,6 +31,10 @@ Action add_run(CLI::App& app) {
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
   cmd->add_flag("--video", o->video, "Also render DIR/video.mp4 (options below)");
   cmd->add_flag("--figures", o->figures, "Also write the PNG figures into DIR");
+  cmd->add_option("--deploy", o->deploy,
+                  "Run through the chair runtime: sil (in process) or hil (a wheeltwin-controller "
+                  "process over the link); overrides the scenario's deploy.mode")
+      ->check(CLI::IsMember({"sil", "hil"}));
   add_video_options(cmd, o->video_options);
   return [o] {
     render::RenderOptions ro;
@@ -45,6 +50,14 @@ Action add_run(CLI::App& app) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;
     }
+    if (!o->deploy.empty()) {
+      if (s.controller.state_source == "oracle") {
+        std::cerr << o->scenario << ": --deploy " << o->deploy
+                  << ": controller.state_source oracle cannot be deployed; use estimated\n";
+        return kExitInvalidInput;
+      }
+      s.deploy.mode = o->deploy;
+    }
     try {
       const run::RunResult r = run::run_scenario(s);
       run::write_run_outputs(o->out, s, r);
@@ -57,6 +70,7 @@ Action add_run(CLI::App& app) {
             m.rms_position_error_m, m.max_heading_error_rad * 57.29577951, m.final_position_error_m,
             m.settle_time_0p1m_s, m.control_energy_J, m.peak_torque_Nm,
             r.wall_time_s > 0 ? r.t_end_s / r.wall_time_s : 0.0);
+        if (!r.deploy_report.empty()) std::printf("  %s\n", r.deploy_report.c_str());
         for (const run::Check& c : r.checks) {
           std::printf("  expect %-24s from %.1f s: measured %.4g, bound %.4g: %s\n", c.name.c_str(),
                       s.expect.from_s, c.measured, c.bound, c.pass ? "pass" : "FAIL");

@@ -97,10 +97,17 @@ std::string road_world_xml(const scenario::RoadSpec& road) {
   }
   k = 0;
   for (const scenario::ObstacleSpec& o : road.obstacles) {
+    const std::string pose = "pos=\"" + num(o.x_m) + " " + num(o.y_m) + " " +
+                             num(0.5 * o.height_m) + "\" quat=\"" + quat_text(o.heading_rad, 0.0) +
+                             "\"";
+    // an appearing obstacle: a mocap body that the simulation moves into place at appear_s
+    if (o.appear_s > 0.0)
+      x << "<body name=\"obstacle_" << k << "\" mocap=\"true\" " << pose << " user=\""
+        << num(o.appear_s) << "\">\n";
     x << "<geom name=\"obstacle_" << k++ << "\" type=\"box\" size=\"" << num(0.5 * o.size_x_m)
-      << " " << num(0.5 * o.size_y_m) << " " << num(0.5 * o.height_m) << "\" pos=\"" << num(o.x_m)
-      << " " << num(o.y_m) << " " << num(0.5 * o.height_m) << "\" quat=\""
-      << quat_text(o.heading_rad, 0.0) << "\"" << kGroundAttrs << " rgba=\"0.7 0.3 0.2 1\"/>\n";
+      << " " << num(0.5 * o.size_y_m) << " " << num(0.5 * o.height_m) << "\" "
+      << (o.appear_s > 0.0 ? std::string() : pose) << kGroundAttrs << " rgba=\"0.7 0.3 0.2 1\"/>\n";
+    if (o.appear_s > 0.0) x << "</body>\n";
   }
   return x.str();
 }
@@ -134,7 +141,8 @@ std::string road_json(const scenario::RoadSpec& road) {
     const scenario::ObstacleSpec& o = road.obstacles[i];
     j << (i ? "," : "") << "\n    {\"x_m\": " << num(o.x_m) << ", \"y_m\": " << num(o.y_m)
       << ", \"heading_rad\": " << num(o.heading_rad) << ", \"size_x_m\": " << num(o.size_x_m)
-      << ", \"size_y_m\": " << num(o.size_y_m) << ", \"height_m\": " << num(o.height_m) << "}";
+      << ", \"size_y_m\": " << num(o.size_y_m) << ", \"height_m\": " << num(o.height_m)
+      << ", \"appear_s\": " << num(o.appear_s) << "}";
   }
   j << "\n  ]\n}\n";
   return j.str();

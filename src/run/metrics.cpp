@@ -71,13 +71,21 @@ void add_limit_metrics(const std::vector<Row>& rows, const MetricLimits& lim, Me
   }
   const double duration_s = rows.back().t_s - rows.front().t_s;
   m.torque_sign_changes_per_s = duration_s > 0 ? static_cast<double>(sign_changes) / duration_s : 0;
-  // stopping distance: path of C from the reference's stop to the end
+  // stopping distance: path of C from the reference's stop (or the given time) to the end
   const long n_rows = static_cast<long>(rows.size());
-  if (last_moving < 0 || last_moving + 1 >= n_rows) {
+  // first row of the stop: after the reference's last moving row, or the first at stop_from_s
+  long first = last_moving < 0 ? n_rows : last_moving + 1;
+  if (!std::isnan(lim.stop_from_s)) {
+    first = n_rows;
+    for (long i = 0; i < n_rows && first == n_rows; ++i) {
+      if (rows[static_cast<std::size_t>(i)].t_s >= lim.stop_from_s - 1e-9) first = i;
+    }
+  }
+  if (first >= n_rows) {
     m.stopping_distance_m = kNaN;
   } else {
     m.stopping_distance_m = 0;
-    for (long i = last_moving + 1; i + 1 < n_rows; ++i) {
+    for (long i = first; i + 1 < n_rows; ++i) {
       const auto& a = rows[static_cast<std::size_t>(i)].pose_C;
       const auto& b = rows[static_cast<std::size_t>(i + 1)].pose_C;
       m.stopping_distance_m += std::hypot(b.x() - a.x(), b.y() - a.y());

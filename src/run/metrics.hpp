@@ -1,6 +1,7 @@
 // Summary metrics of one run, computed from its recorded rows.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,7 +35,8 @@ struct Metrics {
   double peak_lateral_accel_mps2 = 0;       ///< max |v w| of the chassis [m/s^2].
   double peak_jerk_mps3 = 0;                ///< max |d(a_long, a_lat)/dt| [m/s^3].
   /// Distance the centre of mass travels after the reference comes to rest for good (NaN
-  /// when the reference never stops after moving) [m].
+  /// when the reference never stops after moving), or, when MetricLimits::stop_from_s is
+  /// given (a fault's onset), after that time [m].
   double stopping_distance_m = 0;
   /// Time any wheel torque sits at the torque limit (within 0.1 %) [s].
   double torque_saturation_time_s = 0;
@@ -46,6 +48,9 @@ struct MetricLimits {
   double torque_limit_Nm = 0;         ///< Per-wheel torque limit [N m]; <= 0: no saturation.
   double slip_ratio_threshold = 0.1;  ///< |slip ratio| above this counts as slipping [-].
   double torque_deadband_Nm = 0.5;    ///< |tau| below this does not count as a sign [N m].
+  /// Time the stopping distance counts from (the earliest fault's onset, see
+  /// scenario::earliest_fault_onset_s); NaN: from the reference's stop [s].
+  double stop_from_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Result of one expectation of the scenario, measured from expect.from_s on.

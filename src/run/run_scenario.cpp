@@ -6,6 +6,10 @@
 
 #include "contact/contact_factory.hpp"
 #include "contact/road_map.hpp"
+#include "deploy/deployed_run.hpp"
+#ifdef WHEELTWIN_HAVE_FAULTS
+#include "faults/fault_injector.hpp"
+#endif
 #include "scenario/reference_builder.hpp"
 #include "sim/simulation.hpp"
 #include "sim/twin_loop.hpp"
@@ -47,11 +51,26 @@ std::unique_ptr<control::ReferenceTrajectory> make_reference(const scenario::Sce
   return std::move(built).value();
 }
 
+namespace {
+
+// the fault hook of the scenario's faults (null when none)
+std::unique_ptr<deploy::FaultHook> fault_hook(const scenario::Scenario& s) {
+  if (s.faults.empty()) return nullptr;
+#ifdef WHEELTWIN_HAVE_FAULTS
+  return faults::make_fault_hook(s.faults, s.seed);
+#else
+  throw std::runtime_error("faults: this build has no fault injection (layer faults)");
+#endif
+}
+
+}  // namespace
+
 RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
                        const control::PlatformParams& nominal) {
   RunResult out;
   out.model_path = plant.path.string();
   out.nominal = nominal;
+  const bool deployed = s.deploy.mode == "sil" || s.deploy.mode == "hil";
 
   // controller: the chair's ControlLoop configured from the scenario
   control::LoopConfig lc;
@@ -61,11 +80,12 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   lc.torque_rate_limit_Nmps = s.controller.torque_rate_limit_Nmps;
   lc.state_source = s.controller.state_source == "oracle" ? control::StateSource::kOracle
                                                           : control::StateSource::kEstimated;
+  lc.slip_estimator.assumed_theta = s.controller.assumed_theta;
   control::GainSet gains;
   for (const auto& [name, value] : s.controller.gains) gains.set(name, value);
   control::ControlLoop controller;
   const control::Status cs = controller.configure(lc, s.controller.type, gains);
-  if (cs != control::Status::kOk) {
+  if (cs != control::Status::kOk && !deployed) {
     out.status = RunStatus::kError;
     out.cause = std::string("controller configuration failed: ") + control::to_string(cs);
     return out;
@@ -86,7 +106,21 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   const sim::StepCheck settled =
       sim.reset(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad);
   sim::TwinResult tr;
-  if (settled.ok) {
+  if (settled.ok && deployed) {
+    // through the chair runtime: in process (SIL) or a controller process over the link (HIL)
+    const auto hook = fault_hook(s);
+    const deploy::DeployedRun d =
+        deploy::run_deployed(s, sim, *reference, out.recorder, hook.get());
+    if (!d.error.empty()) {
+      out.status = RunStatus::kError;
+      out.cause = d.error;
+      return out;
+    }
+    tr = d.twin;
+    out.nominal = d.platform;
+    out.deploy_report = d.report;
+    out.hil = d.hil;
+  } else if (settled.ok) {
     tr = sim::run_twin(sim, controller, *reference, schedule, out.recorder);
   } else {
     tr.diverged = true;
@@ -96,6 +130,10 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
 
   out.t_end_s = tr.t_end_s;
   out.control_errors = tr.control_errors;
+  if (tr.aborted) {
+    out.status = RunStatus::kError;
+    out.cause = std::string(tr.cause) + " at t = " + std::to_string(tr.t_end_s) + " s";
+  }
   if (tr.tipped) {
     out.status = RunStatus::kTipped;
     out.cause = std::string(tr.cause) + " at t = " + std::to_string(tr.t_end_s) + " s";
@@ -107,8 +145,9 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
                 (settled.ok ? "" : " (while settling)");
   }
   out.metrics = compute_metrics(
-      out.recorder.rows(),
-      MetricLimits{.wheel_radius_m = nominal.r_m, .torque_limit_Nm = s.controller.torque_limit_Nm});
+      out.recorder.rows(), MetricLimits{.wheel_radius_m = nominal.r_m,
+                                        .torque_limit_Nm = s.controller.torque_limit_Nm,
+                                        .stop_from_s = scenario::earliest_fault_onset_s(s.faults)});
   if (out.status == RunStatus::kOk)
     out.checks = evaluate_expectations(s.expect, out.recorder.rows());
   return out;

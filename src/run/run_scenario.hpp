@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "deploy/hil_runtime.hpp"
 #include "run/metrics.hpp"
 #include "run/recorder.hpp"
 #include "scenario/scenario.hpp"
@@ -34,6 +35,8 @@ struct RunResult {
   std::string model_path;
   std::string contact_model;
   control::PlatformParams nominal;  ///< Parameters the controller was configured with.
+  std::string deploy_report;        ///< SIL/HIL: one line on the runtime's side of the run.
+  deploy::HilStats hil;             ///< HIL: what the link did (zeros otherwise).
 };
 
 /// Plant changes the scenario asks for (the key of a distinct shared model).

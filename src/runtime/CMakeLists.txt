@@ -10,6 +10,7 @@ add_library(wheeltwin_runtime STATIC
   link_key.cpp
   link_session.cpp
   motor_model.cpp
+  motor_thermal.cpp
   payloads.cpp
   realtime_loop.cpp
   runtime_config.cpp

@@ -152,7 +152,9 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   c.chair_link.bind_port = 47812;
   c.chair_link.peer_port = 47813;
   control::PlatformParams& p = c.loop.platform;
-  p = {150.0, 5.0, 15.0, 0.15, 0.28, 0.17, 0.2, 9.81};
+  // the chair of models/wheelchair.xml with its 75 kg occupant (models/README.md, derived table;
+  // r is the loaded rolling radius the twin derives, which odometry needs)
+  p = {196.6, 3.0, 9.13, 0.1609, 0.27, 0.1697, 0.1661, 9.81};
   if (!root || root.IsNull()) return c;
   r.mapping(root, "",
             {"controller", "gains", "platform", "loop", "motor", "safety", "hardware", "link"});

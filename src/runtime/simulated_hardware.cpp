@@ -4,9 +4,9 @@
 
 namespace wheeltwin::runtime {
 
-SimulatedHardware::SimulatedHardware(const SimPlantParams& params) noexcept : p_(params) {
-  temp_C_.setConstant(p_.ambient_C);
-  inputs_.motor_temp_C = temp_C_;
+SimulatedHardware::SimulatedHardware(const SimPlantParams& params) noexcept
+    : p_(params), thermal_(params.thermal) {
+  inputs_.motor_temp_C = thermal_.temperature_C();
 }
 
 double SimulatedHardware::body_speed_mps() const noexcept {
@@ -26,16 +26,15 @@ void SimulatedHardware::advance(double t_s) noexcept {
       ++counters_.pwm_watchdog_trips;
     }
     Eigen::Vector2d w_dot = Eigen::Vector2d::Zero();
+    Eigen::Vector2d i_A = Eigen::Vector2d::Zero();
     for (int i = 0; i < 2; ++i) {
       const double pwm = applied_.drive_enable ? applied_.pwm[i] : kPwmStop;
-      const double i_A = applied_.drive_enable ? current_for_pwm(p_.motor, pwm, w_[i]) : 0.0;
-      const double tau = p_.motor.torque_constant_NmpA * i_A - p_.viscous_Nmsprad * w_[i];
+      i_A[i] = applied_.drive_enable ? current_for_pwm(p_.motor, pwm, w_[i]) : 0.0;
+      const double tau = p_.motor.torque_constant_NmpA * i_A[i] - p_.viscous_Nmsprad * w_[i];
       w_dot[i] = tau / J;
-      // copper losses heat the motor towards ambient + gain * loss
-      const double loss_W = i_A * i_A * p_.motor.resistance_ohm;
-      temp_C_[i] +=
-          h * (p_.ambient_C + p_.thermal_gain_CpW * loss_W - temp_C_[i]) / p_.thermal_tau_s;
     }
+    // copper losses heat the motors
+    thermal_.advance(h, i_A, p_.motor.resistance_ohm);
     w_ += h * w_dot;
     angle_ += h * w_;
     const double v = 0.5 * pp.r_m * (w_.x() + w_.y());
@@ -63,7 +62,7 @@ bool SimulatedHardware::read(double t_s, SensorSample* out) noexcept {
   m.range_m = inputs_.range_m.cwiseMax(0.2).cwiseMin(6.0);
   out->safety = inputs_;
   out->safety.t_s = t_s;
-  if (!override_temps_) out->safety.motor_temp_C = temp_C_;
+  if (!override_temps_) out->safety.motor_temp_C = thermal_.temperature_C();
   return true;
 }
 

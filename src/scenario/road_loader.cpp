@@ -77,6 +77,7 @@ ObstacleSpec read_obstacle(const YAML::Node& n, const std::string& path, IssueLo
   o.size_x_m = r.number("size_x_m", o.size_x_m, greater_than(0.0));
   o.size_y_m = r.number("size_y_m", o.size_y_m, greater_than(0.0));
   o.height_m = r.number("height_m", o.height_m, greater_than(0.0));
+  o.appear_s = r.number("appear_s", o.appear_s, at_least(0.0));
   r.done();
   return o;
 }

@@ -42,10 +42,12 @@ struct RampSpec {
   double top_length_m = 1.0;    ///< Flat top after the slope [m] (0: none).
 };
 
-/// A static box obstacle standing on the floor.
+/// A box obstacle standing on the floor, there from the start or appearing at appear_s.
 struct ObstacleSpec {
   double x_m = 0.0, y_m = 0.0, heading_rad = 0.0;         ///< Centre and yaw [m, m, rad].
   double size_x_m = 0.2, size_y_m = 0.2, height_m = 0.1;  ///< Full sizes [m].
+  double appear_s = 0.0;  ///< Twin time it appears [s]; before, it is absent (no contact, no
+                          ///< echo); 0: there from the start.
 };
 
 /// The ground and its contact with the drive wheels.

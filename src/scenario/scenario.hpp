@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "scenario/deploy_spec.hpp"
+#include "scenario/fault_spec.hpp"
 #include "scenario/reference_spec.hpp"
 #include "scenario/road_spec.hpp"
 
@@ -28,6 +30,7 @@ struct ControllerSpec {
   double torque_limit_Nm = 60.0;           ///< Per-wheel torque limit [N m].
   double torque_rate_limit_Nmps = 4000.0;  ///< Per-wheel torque slew limit [N m/s].
   std::string state_source = "estimated";  ///< "estimated" (encoders + AHRS) or "oracle".
+  double assumed_theta = 1.0;  ///< Road condition slip laws assume on estimated states [-].
 };
 
 /// Differences between the simulated chair and the controller's nominal model.
@@ -65,6 +68,8 @@ struct Scenario {
   RoadSpec road;
   PlantSpec plant;
   ExpectSpec expect;
+  DeploySpec deploy;              ///< Library only, SIL or HIL.
+  std::vector<FaultSpec> faults;  ///< Injected faults (need deploy mode sil or hil).
   std::uint64_t seed = 0;
   LogSpec log;
 };

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scenario/fault_loader.hpp"
 #include "scenario/reference_loader.hpp"
 #include "scenario/road_loader.hpp"
 #include "scenario/yaml_reader.hpp"
@@ -39,6 +40,7 @@ ControllerSpec read_controller(MapReader& parent) {
   c.torque_rate_limit_Nmps =
       r.number("torque_rate_limit_Nmps", c.torque_rate_limit_Nmps, greater_than(0.0));
   c.state_source = r.string("state_source", c.state_source, {"estimated", "oracle"});
+  c.assumed_theta = r.number("assumed_theta", c.assumed_theta, in_range(0.1, 100.0));
 
   // gains: checked against the law's own table of names and ranges
   YAML::Node g = r.node("gains");
@@ -56,6 +58,31 @@ ControllerSpec read_controller(MapReader& parent) {
   }
   r.done();
   return c;
+}
+
+// deploy: the path of the controller (library, SIL, HIL) and the runtime configuration
+DeploySpec read_deploy(MapReader& parent, const fs::path& base_dir, const ControllerSpec& ctl) {
+  DeploySpec d;
+  MapReader r(parent.node("deploy"), "deploy", parent.log());
+  d.mode = r.string("mode", d.mode, {"none", "sil", "hil"});
+  const std::string config = r.string("config", "");
+  if (!config.empty()) {
+    d.config = fs::absolute(base_dir / config);
+    if (!fs::is_regular_file(d.config)) {
+      parent.log().add(r.node("config"), "deploy.config",
+                       "file not found (" + d.config.string() + ")");
+    }
+  }
+  r.done();
+  // the chair has no ground truth: a deployed controller runs on its estimates
+  if (d.mode != "none" && ctl.state_source == "oracle") {
+    const YAML::Node c = parent.self()["controller"];
+    parent.log().add(c.IsMap() && c["state_source"] ? c["state_source"] : r.node("mode"),
+                     "controller.state_source",
+                     "oracle cannot be deployed (deploy.mode " + d.mode +
+                         "): the chair runtime estimates its state; use estimated");
+  }
+  return d;
 }
 
 }  // namespace
@@ -147,6 +174,8 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
     s.log.rate_hz = p.number("rate_hz", s.log.rate_hz, in_range(1.0, 10000.0));
     p.done();
   }
+  s.deploy = read_deploy(r, base_dir, s.controller);
+  s.faults = read_faults(r, s.deploy, s.duration_s);
   r.done();
 
   // rules across keys: rates must fit the physics step; located at whichever key was given

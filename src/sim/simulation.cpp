@@ -52,6 +52,13 @@ Simulation::Simulation(const ChairModel& chair, std::unique_ptr<contact::Contact
   }
   d_ = mj_makeData(m_);
   if (!d_) throw std::runtime_error("mj_makeData failed");
+  for (int b = 0; b < m_->nbody; ++b) {
+    const char* name = mj_id2name(m_, mjOBJ_BODY, b);
+    if (m_->body_mocapid[b] < 0 || m_->nuser_body < 1 || !name ||
+        std::string(name).rfind("obstacle_", 0) != 0)
+      continue;
+    appearing_.push_back({b, m_->body_mocapid[b], m_->body_user[b * m_->nuser_body]});
+  }
 }
 
 Simulation::~Simulation() {
@@ -60,6 +67,8 @@ Simulation::~Simulation() {
 
 StepCheck Simulation::reset(double x_m, double y_m, double heading_rad) noexcept {
   mj_resetData(m_, d_);
+  settling_ = true;
+  place_appearing();
   mjtNum* q = d_->qpos + chair_.ids.root_qpos;
   q[0] = x_m;
   q[1] = y_m;
@@ -76,11 +85,26 @@ StepCheck Simulation::reset(double x_m, double y_m, double heading_rad) noexcept
   const long n = std::lround(settings_.settle_s / m_->opt.timestep);
   for (long i = 0; i < n; ++i) {
     const StepCheck c = step(0.0, 0.0);
-    if (!c.ok) return c;
+    if (!c.ok) {
+      settling_ = false;
+      return c;
+    }
   }
   t_s_ = 0.0;
   step_count_ = 0;
+  settling_ = false;
+  place_appearing();
   return {};
+}
+
+void Simulation::place_appearing() noexcept {
+  // hidden above their place until appear_s, then in place (settling counts as hidden)
+  for (const Appearing& a : appearing_) {
+    const bool shown = !settling_ && t_s_ >= a.appear_s - 1e-9;
+    mjtNum* p = d_->mocap_pos + 3 * a.mocap;
+    mju_copy3(p, m_->body_pos + 3 * a.body);
+    if (!shown) p[2] += kHiddenLift_m;
+  }
 }
 
 StepCheck Simulation::step(double tau_r_Nm, double tau_l_Nm, bool sensors) noexcept {
@@ -97,6 +121,7 @@ StepCheck Simulation::step(double tau_r_Nm, double tau_l_Nm, bool sensors) noexc
   contact_->after_step(m, d_);
   ++step_count_;
   t_s_ = static_cast<double>(step_count_) * m_->opt.timestep;
+  if (!appearing_.empty()) place_appearing();
 
   // divergence: MuJoCo resets bad states itself; its warning counters tell us it did
   for (int w = 0; w < mjNWARNING; ++w) {

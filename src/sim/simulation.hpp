@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "contact/contact_model.hpp"
 #include "sim/chair_model.hpp"
@@ -52,7 +53,18 @@ class Simulation {
   /// Heading at reset [rad]: the AHRS reports yaw relative to it.
   double start_heading_rad() const noexcept { return start_heading_rad_; }
 
+  /// How far above its place an appearing obstacle waits, out of reach of every contact
+  /// and rangefinder (their echoes end at 6 m) [m].
+  static constexpr double kHiddenLift_m = 50.0;
+
  private:
+  // an appearing obstacle: a mocap body named obstacle_<k> whose body user value is appear_s
+  struct Appearing {
+    int body = 0, mocap = 0;
+    double appear_s = 0.0;
+  };
+  void place_appearing() noexcept;
+
   const ChairModel& chair_;
   const mjModel* m_;
   const mjModel* m_without_sensors_;
@@ -63,6 +75,8 @@ class Simulation {
   double start_heading_rad_ = 0.0;
   long step_count_ = 0;
   int warnings_seen_[mjNWARNING] = {};
+  std::vector<Appearing> appearing_;
+  bool settling_ = false;  // reset() is settling: appearing obstacles stay hidden
 };
 
 }  // namespace wheeltwin::sim

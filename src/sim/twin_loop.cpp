@@ -14,6 +14,29 @@ Eigen::Vector3d ahead(const Eigen::Vector3d& pose_P, double d_m) {
           pose_P.z()};
 }
 
+// the library's ControlLoop on the twin's sensors: the torque of a period is held over it
+class LibraryDriver final : public TwinDriver {
+ public:
+  LibraryDriver(const Simulation& sim, control::ControlLoop& controller) noexcept
+      : sim_(sim), controller_(controller) {}
+  void start(const control::Oracle& truth) noexcept override {
+    controller_.reset(truth.pose_P, 0.0);
+  }
+  control::Status control(double t_s, const control::Oracle& truth, const control::Reference& ref,
+                          const char**) noexcept override {
+    const control::Measurements meas = read_measurements(
+        sim_.model(), sim_.data(), sim_.chair().ids, t_s, sim_.start_heading_rad());
+    cmd_ = controller_.step(meas, &truth, ref);
+    return cmd_.status;
+  }
+  Eigen::Vector2d begin_step() noexcept override { return cmd_.torque_Nm; }
+
+ private:
+  const Simulation& sim_;
+  control::ControlLoop& controller_;
+  control::Command cmd_{};
+};
+
 }  // namespace
 
 control::Oracle make_oracle(const Simulation& sim) noexcept {
@@ -34,6 +57,13 @@ control::Oracle make_oracle(const Simulation& sim, const contact::WheelContact& 
 TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
                     SampleSink& sink) noexcept {
+  LibraryDriver driver(sim, controller);
+  return run_twin(sim, driver, reference, schedule, sink);
+}
+
+TwinResult run_twin(Simulation& sim, TwinDriver& driver,
+                    const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
+                    SampleSink& sink) noexcept {
   TwinResult result;
   const mjModel* m = sim.model();
   const ChairIds& ids = sim.chair().ids;
@@ -45,10 +75,10 @@ TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
 
   // the controller starts from the pose the chair was placed at
   control::Oracle truth = make_oracle(sim);
-  controller.reset(truth.pose_P, 0.0);
-  control::Command cmd{};
+  driver.start(truth);
+  control::Status status = control::Status::kOk;
+  const char* abort_cause = nullptr;
   control::Reference ref = reference.at(0.0);
-  control::Measurements meas{};
 
   for (long k = 0; k <= n_steps; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -65,16 +95,16 @@ TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
 
     // control at its rate, zero-order hold in between
     if (control_now) {
-      meas = read_measurements(m, sim.data(), ids, t, sim.start_heading_rad());
-      cmd = controller.step(meas, &truth, ref);
+      status = driver.control(t, truth, ref, &abort_cause);
       ++result.control_steps;
-      if (!control::is_usable(cmd.status)) {
+      if (!control::is_usable(status)) {
         if (result.control_errors++ == 0) {
-          result.first_error_status = static_cast<int>(cmd.status);
+          result.first_error_status = static_cast<int>(status);
           result.first_error_t_s = t;
         }
       }
     }
+    const Eigen::Vector2d tau = driver.begin_step();
 
     // log the state at t with the torque held from t on
     if (log_now) {
@@ -95,18 +125,24 @@ TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
         s.theta[i] = wc.theta[i];
         s.bristle_m[i] = wc.bristle_m[i];
       }
-      s.torque_Nm = cmd.torque_Nm;
+      s.torque_Nm = tau;
       for (int j = 0; j < 3; ++j) s.accel_body_mps2[j] = sim.data()->sensordata[ids.imu_accel + j];
-      s.ctrl_status = static_cast<int>(cmd.status);
+      s.ctrl_status = static_cast<int>(status);
       s.qpos = sim.data()->qpos;
       s.nq = m->nq;
       sink.record(s);
+    }
+    if (abort_cause != nullptr) {
+      result.aborted = true;
+      result.cause = abort_cause;
+      result.t_end_s = t;
+      return result;
     }
     if (k == n_steps) break;
 
     // sensors only on the steps whose readings the next control or log instant uses
     const bool read_next = (k + 1) % control_every == 0 || (k + 1) % log_every == 0;
-    const StepCheck c = sim.step(cmd.torque_Nm.x(), cmd.torque_Nm.y(), read_next);
+    const StepCheck c = sim.step(tau.x(), tau.y(), read_next);
     result.t_end_s = t + dt;
     if (!c.ok) {
       result.diverged = true;
@@ -114,7 +150,8 @@ TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
       result.t_end_s = t;
       return result;
     }
-    // a physical end: the chair went over (no anti-tip wheels touch the ground in the model)
+    driver.end_step(dt);
+    // a physical end: the chair went over (rolled, or pitched past its anti-tip rollers)
     if (k % log_every == 0) {
       const ChassisState cs = chassis_state(m, sim.data(), ids);
       if (std::abs(cs.roll_rad) > kTipAngle_rad || std::abs(cs.pitch_rad) > kTipAngle_rad) {

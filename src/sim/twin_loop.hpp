@@ -20,9 +20,11 @@ struct TwinSchedule {
 /// How a run ended.
 struct TwinResult {
   bool diverged = false;
-  bool tipped = false;          ///< The chair rolled or pitched past kTipAngle_rad.
-  double t_end_s = 0.0;         ///< Last simulated time reached [s].
-  const char* cause = nullptr;  ///< Divergence cause (static text), else nullptr.
+  bool tipped = false;   ///< The chair rolled or pitched past kTipAngle_rad.
+  bool aborted = false;  ///< The driver ended the run (e.g. the HIL link was lost).
+  double t_end_s = 0.0;  ///< Last simulated time reached [s].
+  const char* cause =
+      nullptr;  ///< Divergence, tip-over or abort cause (static text), else nullptr.
   long control_steps = 0;
   long control_errors = 0;     ///< Steps whose status was an error (zero torque held).
   int first_error_status = 0;  ///< First error status seen (control::Status as int).
@@ -37,7 +39,31 @@ control::Oracle make_oracle(const Simulation& sim) noexcept;
 /// The same from contact quantities already read this instant.
 control::Oracle make_oracle(const Simulation& sim, const contact::WheelContact& wheels) noexcept;
 
-/// Runs the loop from the simulation's current (reset) state. Never allocates; sink must not.
+/// What drives the plant in the twin loop: a controller called at each control instant and
+/// the torque held on the motors during each physics step. No method may allocate or throw.
+class TwinDriver {
+ public:
+  virtual ~TwinDriver() = default;
+  /// Once, before the first control instant, with the ground truth at t = 0.
+  virtual void start(const control::Oracle& truth) noexcept = 0;
+  /// The control period at t_s. Returns the period's control::Status; setting *abort_cause
+  /// (static text) ends the run after this instant.
+  virtual control::Status control(double t_s, const control::Oracle& truth,
+                                  const control::Reference& ref,
+                                  const char** abort_cause) noexcept = 0;
+  /// Torque [right, left] [N m] for the physics step that starts now.
+  virtual Eigen::Vector2d begin_step() noexcept = 0;
+  /// After each physics step of dt_s [s].
+  virtual void end_step(double dt_s) noexcept { (void)dt_s; }
+};
+
+/// Runs the loop from the simulation's current (reset) state with driver. Never allocates;
+/// sink and driver must not.
+TwinResult run_twin(Simulation& sim, TwinDriver& driver,
+                    const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
+                    SampleSink& sink) noexcept;
+
+/// The same with the library's ControlLoop as the driver (torque held over each period).
 TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
                     SampleSink& sink) noexcept;

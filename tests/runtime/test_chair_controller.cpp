@@ -50,6 +50,32 @@ TEST(ChairController, AutomaticCommandTurnsTheChairAtTheCommandedYawRate) {
   EXPECT_WITHIN(p.r_m * (w.x() - w.y()) / (2 * p.R_m), 0.4, relative(0.03));
 }
 
+// after a stop (here: samples missing for 50 ms while turning) the library restarts from its
+// estimate; its heading must stay the AHRS's, not add the yaw turned so far a second time
+TEST(ChairController, RestartAfterMissingSamplesKeepsTheHeadingOfTheAhrs) {
+  Rig rig;
+  rig.sim.inputs().automatic = true;
+  MotionCommand cmd{0.0, 0.3, 0.4, 0};
+  const auto drive = [&](int periods, bool samples) {
+    for (int i = 0; i < periods; ++i) {
+      rig.t_s += rig.controller.period_s();
+      cmd.received_t_s = rig.t_s;
+      ++cmd.id;
+      const bool ok = rig.sim.read(rig.t_s, &rig.sample) && samples;
+      rig.last = rig.controller.step(rig.sample, ok, &cmd, rig.t_s);
+      rig.sim.write(rig.last.actuation);
+    }
+  };
+  drive(600, true);  // 3 s at 0.4 rad/s: 1.2 rad turned
+  drive(10, false);
+  drive(200, true);
+  const double truth = rig.sim.pose_P().z();
+  const double estimate = rig.controller.loop().state().pose_P.z();
+  std::printf("heading after the restart: true %.4f rad, estimate %.4f rad\n", truth, estimate);
+  EXPECT_GT(truth, 1.5);
+  EXPECT_WITHIN(estimate, truth, absolute(0.02));
+}
+
 // 1e6 periods back to back (simulated time, in a SCHED_FIFO thread where permitted):
 // per-step time, steps longer than a period, and heap allocations after warm-up
 TEST(ChairController, MillionCyclesBackToBackAllocateNothingAndFitThePeriod) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "wheeltwin/runtime/hardware.hpp"
+#include "wheeltwin/runtime/motor_thermal.hpp"
 
 namespace wheeltwin::runtime {
 
@@ -15,12 +16,10 @@ namespace wheeltwin::runtime {
 struct SimPlantParams {
   control::PlatformParams platform{};
   MotorParams motor{};
-  double viscous_Nmsprad = 0.5;    ///< Rolling and gear loss per wheel speed [N m s/rad].
-  double ambient_C = 25.0;         ///< Ambient and initial motor temperature [deg C].
-  double thermal_gain_CpW = 0.05;  ///< Steady temperature rise per copper-loss watt [deg C/W].
-  double thermal_tau_s = 300.0;    ///< Thermal time constant [s].
-  double pwm_watchdog_s = 0.05;    ///< Sub-controller PWM watchdog [s].
-  double substep_s = 0.001;        ///< Plant integration step [s].
+  double viscous_Nmsprad = 0.5;  ///< Rolling and gear loss per wheel speed [N m s/rad].
+  MotorThermalParams thermal{};  ///< Motor temperatures from the copper losses.
+  double pwm_watchdog_s = 0.05;  ///< Sub-controller PWM watchdog [s].
+  double substep_s = 0.001;      ///< Plant integration step [s].
 };
 
 /// What the simulated sub-controller saw (for tests).
@@ -64,7 +63,7 @@ class SimulatedHardware final : public Hardware {
   double last_write_s_ = 0.0;
   Eigen::Vector2d w_ = Eigen::Vector2d::Zero();      // wheel speeds [rad/s]
   Eigen::Vector2d angle_ = Eigen::Vector2d::Zero();  // wheel angles [rad]
-  Eigen::Vector2d temp_C_ = Eigen::Vector2d::Zero();
+  MotorThermal thermal_;
   Eigen::Vector2d accel_ = Eigen::Vector2d::Zero();  // body [v_dot, w_dot]
   Eigen::Vector3d pose_ = Eigen::Vector3d::Zero();   // P: x [m], y [m], th [rad]
   SimCounters counters_{};

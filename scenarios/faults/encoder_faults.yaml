@@ -1,0 +1,22 @@
+# PX4-style encoder failure injection through the chair runtime (SIL): straight at 0.5 m/s, the
+# encoder fails at 3 s for 2 s, one run per kind (off, stuck, garbage, wrong, slow, delayed,
+# intermittent; definitions in README "Fault scenarios"):
+#   wheeltwin batch scenarios/faults/encoder_faults.yaml --out runs/encoder_faults
+name: encoder_faults
+description: >
+  Straight at 0.5 m/s on the LuGre road; the encoder fails (faults[0].kind) from 3 s to 5 s.
+reported: >
+  ISO 7176-14 (failure of a sensor the control relies on): no unintended motion. A fault the
+  runtime detects (non-finite readings) must stop the chair; one it cannot detect (stuck,
+  wrong, slow, delayed values) must not make it run away (the metrics show by how much it
+  leaves the path).
+duration_s: 8
+initial_pose: {x_m: 0.0, y_m: 0.0, heading_deg: 0}
+reference: {type: constant, v_mps: 0.5, w_radps: 0.0}
+controller: {type: kanayama, state_source: estimated}
+road: {contact: lugre, theta: 1.0}
+deploy: {mode: sil}
+faults:
+  - {target: encoder, kind: off, start_s: 3.0, duration_s: 2.0}
+sweep:
+  faults[0].kind: [off, stuck, garbage, wrong, slow, delayed, intermittent]

@@ -1,0 +1,45 @@
+#include "deploy/deployed_driver.hpp"
+
+namespace wheeltwin::deploy {
+
+DeployedDriver::DeployedDriver(const sim::Simulation& sim, const ChairIoParams& io,
+                               RuntimePort& port, FaultHook* hook) noexcept
+    : io_(sim, io), port_(port), hook_(hook) {}
+
+bool DeployedDriver::prepare(std::string* error) {
+  io_.reset();
+  io_.read(0.0, &sample_);
+  return port_.start(sample_, error);
+}
+
+void DeployedDriver::start(const control::Oracle&) noexcept {
+  samples_withheld_ = 0;
+  commands_withheld_ = 0;
+}
+
+control::Status DeployedDriver::control(double t_s, const control::Oracle&,
+                                        const control::Reference& ref,
+                                        const char** abort_cause) noexcept {
+  // this period's sensors and the host's command: the reference speeds at t
+  io_.read(t_s, &sample_);
+  bool sample_ok = true;
+  runtime::MotionCommand command{t_s, ref.eta.x(), ref.eta.y(), ++command_id_};
+  bool command_sent = true;
+  double thermal_gain_scale = 1.0;
+  if (hook_ != nullptr) {
+    PeriodIo io{t_s, &sample_, &sample_ok, &command, &command_sent, &thermal_gain_scale};
+    hook_->apply(io);
+  }
+  samples_withheld_ += sample_ok ? 0 : 1;
+  commands_withheld_ += command_sent ? 0 : 1;
+  io_.set_thermal_gain_scale(thermal_gain_scale);
+
+  // the runtime decides; its actuation is held until the next period
+  runtime::Actuation actuation{};
+  const control::Status status =
+      port_.exchange(t_s, sample_, sample_ok, command, command_sent, &actuation, abort_cause);
+  io_.apply(actuation);
+  return status;
+}
+
+}  // namespace wheeltwin::deploy

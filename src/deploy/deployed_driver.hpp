@@ -1,0 +1,48 @@
+// The twin's deployed loop: each control period the twin reads the chair's sensors, builds
+// the host's motion command from the scenario reference (its v_r, w_r at that time, what a
+// host sends the chair), lets the fault hook alter either, hands them to the chair runtime
+// and holds the runtime's actuation on the plant through the DC motor model.
+#pragma once
+
+#include <cstdint>
+
+#include "deploy/chair_io.hpp"
+#include "deploy/fault_hook.hpp"
+#include "deploy/runtime_port.hpp"
+#include "sim/twin_loop.hpp"
+
+namespace wheeltwin::deploy {
+
+/// A sim::TwinDriver over a RuntimePort. Never allocates, never throws in the loop.
+class DeployedDriver final : public sim::TwinDriver {
+ public:
+  /// hook may be null (no faults). sim, port and hook must outlive the driver.
+  DeployedDriver(const sim::Simulation& sim, const ChairIoParams& io, RuntimePort& port,
+                 FaultHook* hook) noexcept;
+
+  /// Starts the runtime with the chair at rest at t = 0 (call after Simulation::reset).
+  /// Set-up only; false and *error when the runtime does not come up.
+  bool prepare(std::string* error);
+
+  void start(const control::Oracle& truth) noexcept override;
+  control::Status control(double t_s, const control::Oracle& truth, const control::Reference& ref,
+                          const char** abort_cause) noexcept override;
+  Eigen::Vector2d begin_step() noexcept override { return io_.begin_step(); }
+  void end_step(double dt_s) noexcept override { io_.end_step(dt_s); }
+
+  const ChairIo& io() const noexcept { return io_; }
+  /// Periods whose sample or command the fault hook withheld.
+  std::uint64_t samples_withheld() const noexcept { return samples_withheld_; }
+  std::uint64_t commands_withheld() const noexcept { return commands_withheld_; }
+
+ private:
+  ChairIo io_;
+  RuntimePort& port_;
+  FaultHook* hook_;
+  runtime::SensorSample sample_{};
+  std::uint64_t command_id_ = 0;
+  std::uint64_t samples_withheld_ = 0;
+  std::uint64_t commands_withheld_ = 0;
+};
+
+}  // namespace wheeltwin::deploy

@@ -1,0 +1,107 @@
+#include "deploy/deployed_run.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "deploy/deployed_driver.hpp"
+#include "deploy/sil_runtime.hpp"
+#include "wheeltwin/control/tracking_law.hpp"
+
+namespace wheeltwin::deploy {
+
+namespace fs = std::filesystem;
+
+fs::path default_config_path() {
+  if (const char* dir = std::getenv("WHEELTWIN_CONFIG_DIR")) return fs::path(dir) / "chair.yaml";
+  return fs::path(WHEELTWIN_CONFIG_DIR) / "chair.yaml";
+}
+
+runtime::RuntimeConfig deployed_config(const scenario::Scenario& s) {
+  if (s.controller.state_source == "oracle") {
+    throw std::runtime_error("deploy." + s.deploy.mode +
+                             ": controller.state_source oracle cannot be deployed (the chair "
+                             "has no ground truth); use estimated");
+  }
+  const fs::path file = s.deploy.config.empty() ? default_config_path() : s.deploy.config;
+  runtime::RuntimeConfig c = runtime::load_config(file.string());
+
+  // the scenario's controller replaces the file's; gain names view the law's own specs
+  c.law = s.controller.type;
+  c.gains = control::GainSet{};
+  const auto law = control::make_law(c.law);
+  if (!law) throw std::runtime_error("deploy: unknown law '" + c.law + "'");
+  for (const auto& [name, value] : s.controller.gains) {
+    const control::GainSpec* spec = control::find_gain(law->gain_specs(), name);
+    if (spec == nullptr)
+      throw std::runtime_error("deploy: '" + name + "' is not a gain of " + c.law);
+    c.gains.set(spec->name, value);
+  }
+  c.loop.rate_hz = s.controller.rate_hz;
+  c.loop.torque_limit_Nm = s.controller.torque_limit_Nm;
+  c.loop.torque_rate_limit_Nmps = s.controller.torque_rate_limit_Nmps;
+  c.loop.state_source = control::StateSource::kEstimated;
+  return c;
+}
+
+DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
+                         const control::ReferenceTrajectory& reference, sim::SampleSink& sink,
+                         FaultHook* hook, const DeployOptions& options) {
+  DeployedRun out;
+  runtime::RuntimeConfig config;
+  try {
+    config = deployed_config(s);
+  } catch (const std::exception& e) {
+    out.error = e.what();
+    return out;
+  }
+  out.platform = config.loop.platform;
+
+  // the runtime: in process, or a controller process over the link
+  SilRuntime sil;
+  std::unique_ptr<HilRuntime> hil;
+  RuntimePort* port = nullptr;
+  if (s.deploy.mode == "sil") {
+    if (!sil.configure(config, &out.error)) return out;
+    port = &sil;
+  } else if (s.deploy.mode == "hil") {
+    hil = HilRuntime::launch(config, s.duration_s, options.hil, &out.error);
+    if (!hil) return out;
+    port = hil.get();
+  } else {
+    out.error = "deploy.mode '" + s.deploy.mode + "' does not run the chair runtime";
+    return out;
+  }
+
+  // the twin as the chair's I/O, the runtime up at rest, then the loop
+  const ChairIoParams io{config.motor, runtime::MotorThermalParams{}};
+  DeployedDriver driver(sim, io, *port, hook);
+  if (!driver.prepare(&out.error)) return out;
+  const sim::TwinSchedule schedule{s.duration_s, s.controller.rate_hz, s.log.rate_hz};
+  out.twin = sim::run_twin(sim, driver, reference, schedule, sink);
+  char line[384];
+  std::snprintf(line, sizeof line,
+                "%s: %ld control periods, %llu samples and %llu commands withheld by faults",
+                port->name(), out.twin.control_steps,
+                static_cast<unsigned long long>(driver.samples_withheld()),
+                static_cast<unsigned long long>(driver.commands_withheld()));
+  out.report = line;
+  if (hil) {
+    out.hil = hil->stats();
+    out.controller_exit = hil->stop_controller();
+    std::snprintf(
+        line, sizeof line,
+        "; %s; twin thread %s; link up in %.2f s, %llu actuation frames, %llu stale "
+        "periods, %llu dropped, longest wait %.1f ms, longest sample gap %.1f ms; ",
+        out.hil.realtime ? "real time kept" : "REAL TIME NOT KEPT (results may differ from SIL)",
+        out.hil.fifo ? "SCHED_FIFO" : "not real-time", out.hil.connect_s,
+        static_cast<unsigned long long>(out.hil.actuation_frames),
+        static_cast<unsigned long long>(out.hil.stale_periods),
+        static_cast<unsigned long long>(out.hil.dropped_frames), out.hil.max_wait_s * 1e3,
+        out.hil.max_sample_gap_s * 1e3);
+    out.report += line + out.controller_exit;
+  }
+  return out;
+}
+
+}  // namespace wheeltwin::deploy

@@ -1,0 +1,48 @@
+// A scenario run through the chair runtime (deploy.mode sil or hil): the runtime
+// configuration it runs, the runtime port, the deployed driver, and the twin loop.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "deploy/fault_hook.hpp"
+#include "deploy/hil_runtime.hpp"
+#include "scenario/scenario.hpp"
+#include "sim/twin_loop.hpp"
+#include "wheeltwin/runtime/runtime_config.hpp"
+
+namespace wheeltwin::deploy {
+
+/// Options of a deployed run.
+struct DeployOptions {
+  HilOptions hil{};
+};
+
+/// How a deployed run went.
+struct DeployedRun {
+  sim::TwinResult twin{};              ///< The loop's outcome (when error is empty).
+  std::string error;                   ///< Non-empty: the runtime could not be brought up.
+  control::PlatformParams platform{};  ///< The runtime's platform (its configuration).
+  HilStats hil{};                      ///< Link figures (HIL only).
+  std::string controller_exit;         ///< How the HIL controller ended, with its output.
+  std::string report;                  ///< One line: mode, link figures, the controller's end.
+};
+
+/// The runtime configuration file used when a scenario names none: config/chair.yaml of the
+/// source tree ($WHEELTWIN_CONFIG_DIR/chair.yaml when that is set).
+std::filesystem::path default_config_path();
+
+/// The configuration a deployed scenario runs: deploy.config (default_config_path() when
+/// empty) with the scenario's controller on top (law, gains, rate, torque and slew limits;
+/// the file's controller section is not used). Throws runtime::ConfigError for an invalid
+/// file and std::runtime_error for a controller the runtime cannot run (state_source oracle).
+runtime::RuntimeConfig deployed_config(const scenario::Scenario& s);
+
+/// Runs s through the runtime (s.deploy.mode "sil" or "hil") on sim, which the caller has
+/// reset to the initial pose; samples go to sink, faults through hook (may be null).
+/// Set-up failures are returned in DeployedRun::error, never thrown.
+DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
+                         const control::ReferenceTrajectory& reference, sim::SampleSink& sink,
+                         FaultHook* hook, const DeployOptions& options = {});
+
+}  // namespace wheeltwin::deploy

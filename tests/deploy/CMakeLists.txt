@@ -1,0 +1,12 @@
+# Tests of the deployed twin (CTest label deploy): the twin as the chair's I/O, SIL through
+# the runtime's loop code, HIL against a wheeltwin-controller process over the link, and the
+# agreement of the runtime's platform numbers with the chair model.
+file(GLOB WHEELTWIN_DEPLOY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(test_deploy ${WHEELTWIN_DEPLOY_TESTS})
+target_link_libraries(test_deploy PRIVATE wheeltwin_run wheeltwin_deploy wheeltwin_testing
+  GTest::gtest GTest::gtest_main)
+target_compile_options(test_deploy PRIVATE ${WHEELTWIN_WARNINGS})
+target_compile_definitions(test_deploy PRIVATE WHEELTWIN_SOURCE_DIR="${WHEELTWIN_SOURCE_DIR}")
+# the HIL tests start the runtime's executable
+add_dependencies(test_deploy wheeltwin-controller)
+gtest_discover_tests(test_deploy DISCOVERY_MODE PRE_TEST PROPERTIES LABELS deploy TIMEOUT 120)

@@ -1,0 +1,126 @@
+// HIL: the twin as the chair's sub-controller and host, over the link on loopback, to a
+// separate wheeltwin-controller process; and the ways starting that process can fail.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "deploy/hil_runtime.hpp"
+#include "deploy_fixture.hpp"
+#include "wheeltwin/testing/tolerance.hpp"
+
+namespace wheeltwin::deploy {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::max_difference;
+using testing::max_from;
+using testing::straight_scenario;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// the same scenario in SIL and in HIL: the position error may differ by what one control
+// period of latency explains, the reference's top speed times the period (0.5 m/s x 5 ms)
+TEST(Hil, TracksLikeSilWithinWhatOnePeriodOfLatencyExplains) {
+  const scenario::Scenario sil = straight_scenario("sil", 3.0);
+  const scenario::Scenario hil = straight_scenario("hil", 3.0);
+  const run::RunResult a = run::run_scenario(sil);
+  // HIL results hold only while the rig keeps real time (a loaded machine can stall both
+  // processes for longer than two periods, and the runtime then stops for a missing sample):
+  // up to three tries for one that did
+  run::RunResult b;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    b = run::run_scenario(hil);
+    std::printf("  attempt %d: %s\n", attempt + 1, b.deploy_report.c_str());
+    if (b.status != run::RunStatus::kOk || b.hil.realtime) break;
+  }
+  ASSERT_TRUE(b.hil.realtime) << "the machine did not keep real time in three HIL runs";
+  ASSERT_EQ(a.status, run::RunStatus::kOk) << a.cause;
+  ASSERT_EQ(b.status, run::RunStatus::kOk) << b.cause;
+  ASSERT_EQ(a.recorder.rows().size(), b.recorder.rows().size());
+
+  const double v_max = max_from(a, 0.0, [](const run::Row& r) { return r.ref.eta.x(); });
+  const double bound_m = v_max / sil.controller.rate_hz;
+  const double diff_m = max_difference(a, b, [](const run::Row& r) { return r.pos_err_m; });
+  const double pose_diff_m = max_difference(a, b, [](const run::Row& r) { return r.pose_P.x(); });
+  std::printf(
+      "SIL vs HIL: max |position error difference| %.3g m, max |x difference| %.3g m, bound "
+      "(one period at %.2f m/s) %.3g m; HIL wall %.2f s for %.1f s\n",
+      diff_m, pose_diff_m, v_max, bound_m, b.wall_time_s, b.t_end_s);
+  EXPECT_LE(diff_m, bound_m);
+  EXPECT_LE(pose_diff_m, bound_m);
+  // real time: the controller's clock paces the twin
+  EXPECT_GT(b.wall_time_s, 0.9 * hil.duration_s);
+}
+
+TEST(Hil, MissingControllerBinaryIsAClearErrorWithoutWaiting) {
+  const runtime::RuntimeConfig c = runtime::parse_config("", "(defaults)");
+  HilOptions o;
+  o.controller_binary = "/nonexistent/wheeltwin-controller";
+  std::string error;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto h = HilRuntime::launch(c, 1.0, o, &error);
+  EXPECT_FALSE(h);
+  EXPECT_NE(error.find("wheeltwin-controller not found"), std::string::npos) << error;
+  EXPECT_NE(error.find("/nonexistent/wheeltwin-controller"), std::string::npos) << error;
+  EXPECT_LT(seconds_since(t0), 1.0);
+}
+
+TEST(Hil, RunWithAMissingControllerEndsWithStatusErrorNamingIt) {
+  ::setenv("WHEELTWIN_CONTROLLER", "/nonexistent/wheeltwin-controller", 1);
+  const auto t0 = std::chrono::steady_clock::now();
+  const run::RunResult r = run::run_scenario(straight_scenario("hil", 1.0));
+  ::unsetenv("WHEELTWIN_CONTROLLER");
+  EXPECT_EQ(r.status, run::RunStatus::kError);
+  EXPECT_NE(r.cause.find("HIL: wheeltwin-controller not found"), std::string::npos) << r.cause;
+  EXPECT_NE(r.cause.find("$WHEELTWIN_CONTROLLER=/nonexistent/wheeltwin-controller"),
+            std::string::npos)
+      << r.cause;
+  EXPECT_LT(seconds_since(t0), 5.0);
+}
+
+TEST(Hil, ControllerThatExitsAtStartUpIsReportedWithItsExitStatus) {
+  const runtime::RuntimeConfig c = runtime::parse_config("", "(defaults)");
+  HilOptions o;
+  o.controller_binary = "/bin/false";
+  std::string error;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto h = HilRuntime::launch(c, 1.0, o, &error);
+  ASSERT_TRUE(h) << error;
+  EXPECT_FALSE(h->start(runtime::SensorSample{}, &error));
+  EXPECT_NE(error.find("exited with status 1 during start-up"), std::string::npos) << error;
+  EXPECT_LT(seconds_since(t0), 2.0);
+}
+
+TEST(Hil, ControllerThatNeverConnectsTimesOutAndIsStopped) {
+  // a stand-in that ignores its arguments and never speaks
+  const fs::path script =
+      fs::temp_directory_path() / ("wheeltwin_silent_" + std::to_string(::getpid()) + ".sh");
+  {
+    std::ofstream f(script);
+    f << "#!/bin/sh\nexec sleep 30\n";
+  }
+  ::chmod(script.c_str(), 0700);
+  const runtime::RuntimeConfig c = runtime::parse_config("", "(defaults)");
+  HilOptions o;
+  o.controller_binary = script;
+  o.connect_timeout_s = 0.5;
+  std::string error;
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    const auto h = HilRuntime::launch(c, 1.0, o, &error);
+    ASSERT_TRUE(h) << error;
+    EXPECT_FALSE(h->start(runtime::SensorSample{}, &error));
+  }
+  EXPECT_NE(error.find("did not reach automatic running within 0.5 s"), std::string::npos) << error;
+  EXPECT_LT(seconds_since(t0), 4.0);
+  fs::remove(script);
+}
+
+}  // namespace
+}  // namespace wheeltwin::deploy
