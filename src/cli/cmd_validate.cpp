@@ -2,6 +2,7 @@
 #include <string>
 #include <vector>
 
+#include "batch/run_plan.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "scenario/scenario_error.hpp"
@@ -10,15 +11,19 @@
 namespace wheeltwin::cli {
 
 Action add_validate(CLI::App& app) {
-  auto* cmd = app.add_subcommand("validate", "Check scenario files without running them");
+  auto* cmd = app.add_subcommand(
+      "validate", "Check scenario files (sweeps and Monte Carlo expanded) without running them");
   auto files = std::make_shared<std::vector<std::string>>();
   cmd->add_option("FILE", *files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
   return [files] {
     int code = kExitOk;
     for (const std::string& f : *files) {
       try {
-        scenario::load_scenario(f);
-        std::cout << f << ": ok\n";
+        // expanded as the batch expands it: every sweep point and sample is checked
+        const std::size_t runs = batch::make_plan({f}).runs.size();
+        std::cout << f << ": ok";
+        if (runs != 1) std::cout << " (" << runs << " runs)";
+        std::cout << '\n';
       } catch (const scenario::ValidationError& e) {
         std::cerr << e.what() << '\n';
         code = kExitInvalidInput;

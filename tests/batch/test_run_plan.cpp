@@ -182,3 +182,19 @@ TEST(RunPlan, MalformedFamiliesAreLocatedErrors) {
 
 }  // namespace
 }  // namespace wheeltwin::batch
+
+TEST(RunPlan, EveryBundledBatchFileExpands) {
+  // every scenario file outside tuning/ (tuning sets are read by the tune tests), sweeps and
+  // Monte Carlo included, expands into runs without an error
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(
+           std::filesystem::path(WHEELTWIN_SOURCE_DIR) / "scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().string().find("/tuning/") != std::string::npos) continue;
+    std::size_t runs = 0;
+    EXPECT_NO_THROW(runs = wheeltwin::batch::make_plan({entry.path()}).runs.size()) << entry.path();
+    EXPECT_GE(runs, 1u) << entry.path();
+    ++files;
+  }
+  EXPECT_GE(files, 20);
+}

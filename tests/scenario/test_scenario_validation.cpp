@@ -1,6 +1,7 @@
 // Scenario validation: every malformed file is rejected before anything runs, with the file,
 // line, column, key path, value and the rule it breaks.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 
@@ -150,10 +151,12 @@ TEST(ScenarioLoader, EveryBundledScenarioIsValid) {
   for (const auto& entry :
        fs::recursive_directory_iterator(fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
-    // tuning files and sweeps are validated by `wheeltwin tune` / `wheeltwin batch --dry-run`
+    // tuning files, sweeps and Monte Carlo files are checked by the tune and batch tests
+    // (RunPlan.EveryBundledBatchFileExpands)
     const std::string p = entry.path().string();
-    if (p.find("/tuning/") != std::string::npos || p.find("/sweeps/") != std::string::npos)
-      continue;
+    if (p.find("/tuning/") != std::string::npos) continue;
+    const YAML::Node doc = YAML::LoadFile(p);
+    if (doc["sweep"] || doc["monte_carlo"]) continue;
     EXPECT_NO_THROW(scenario::load_scenario(entry.path())) << entry.path();
     ++n;
   }
