@@ -110,10 +110,10 @@
         <!-- anti-tip wheels (ISO 7176-2 stability with anti-tip devices): 70 mm rollers 45 mm
              above the floor, 0.36 m behind the axle; they catch a backward pitch at 7.3 deg.
              A normal-only sphere (condim 1) stands in for each roller: it rolls, it does not grip. -->
-        <geom name="anti_tip_strut_right" type="capsule" size="0.012" fromto="-0.35 -0.18 -0.05 -0.36 -0.18 -0.09" rgba="0.22 0.24 0.27 1"/>
-        <geom name="anti_tip_strut_left" type="capsule" size="0.012" fromto="-0.35 0.18 -0.05 -0.36 0.18 -0.09" rgba="0.22 0.24 0.27 1"/>
-        <geom name="anti_tip_wheel_right" class="tyre_visual" size="0.035 0.012" pos="-0.36 -0.195 -0.09" zaxis="0 1 0"/>
-        <geom name="anti_tip_wheel_left" class="tyre_visual" size="0.035 0.012" pos="-0.36 0.195 -0.09" zaxis="0 1 0"/>
+        <geom name="anti_tip_strut_right" group="4" type="capsule" size="0.012" fromto="-0.35 -0.18 -0.05 -0.36 -0.18 -0.09" rgba="0.22 0.24 0.27 1"/>
+        <geom name="anti_tip_strut_left" group="4" type="capsule" size="0.012" fromto="-0.35 0.18 -0.05 -0.36 0.18 -0.09" rgba="0.22 0.24 0.27 1"/>
+        <geom name="anti_tip_wheel_right" group="4" class="tyre_visual" size="0.035 0.012" pos="-0.36 -0.195 -0.09" zaxis="0 1 0"/>
+        <geom name="anti_tip_wheel_left" group="4" class="tyre_visual" size="0.035 0.012" pos="-0.36 0.195 -0.09" zaxis="0 1 0"/>
         <geom name="anti_tip_right_collision" class="wheel_collision" size="0.035" pos="-0.36 -0.195 -0.09" condim="1"/>
         <geom name="anti_tip_left_collision" class="wheel_collision" size="0.035" pos="-0.36 0.195 -0.09" condim="1"/>
       </body>

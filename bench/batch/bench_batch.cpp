@@ -1,7 +1,7 @@
-// Batch throughput on a fixed sweep (scenarios/sweeps/straight_speed_gain.yaml, 6 runs of
-// 3 s): runs/s with 1 and with 2 workers in one process, the scaling ratio (target >= 1.8
-// on 2 free cores), and the memory a worker adds (peak RSS growth over the 1-worker pass).
-// usage: bench_batch [reps=2] [max_workers=2]
+// Batch throughput on a fixed sweep (bench/batch/throughput_sweep.yaml, 24 runs of 3 s): runs/s
+// with 1 and with 2 workers in one process, the scaling ratio (target >= 1.8 on 2 free cores), and
+// the memory a worker adds (peak RSS growth over the 1-worker pass). usage: bench_batch [reps=2]
+// [max_workers=2]
 #include <sys/resource.h>
 
 #include <chrono>
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   const int max_workers = argc > 2 ? std::atoi(argv[2]) : 2;
   namespace wb = wheeltwin::batch;
   const wb::RunPlan plan =
-      wb::make_plan({WHEELTWIN_SOURCE_DIR "/scenarios/sweeps/straight_speed_gain.yaml"});
+      wb::make_plan({WHEELTWIN_SOURCE_DIR "/bench/batch/throughput_sweep.yaml"});
   wb::ModelCache models;
   std::vector<const wheeltwin::scenario::Scenario*> scenarios;
   for (const auto& r : plan.runs) scenarios.push_back(&r.scenario);

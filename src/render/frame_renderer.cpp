@@ -15,7 +15,7 @@ namespace wheeltwin::render {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr std::size_t kMaxTracePoints = 300;  // per trace; older points are decimated
+constexpr std::size_t kMaxTracePoints = 150;  // per trace; older points are decimated
 constexpr double kTraceHeight_m = 0.01;
 constexpr double kTraceWidth_px = 3.0;
 constexpr Rgba kReferenceRed = {0.95f, 0.15f, 0.15f, 1.0f};
@@ -63,6 +63,7 @@ struct Tile {
   std::vector<RunView> runs;
   std::vector<mjvGeom> road;
   bool has_road = false;
+  int occupant_body = -1;  // left out of the reference ghost (-1: the model has none)
   ErrorPlot plot;
 
   ~Tile() {
@@ -339,6 +340,12 @@ bool FrameRenderer::init(std::span<const RunRecord> runs, const RenderOptions& o
     t.m->vis.global.offheight = t.rect.height;
     t.m->vis.quality.offsamples = s.pretty ? 4 : 0;
     t.m->vis.quality.shadowsize = s.pretty ? 2048 : 256;
+    t.occupant_body = mj_name2id(t.m, mjOBJ_BODY, "occupant");
+    // fast: coarser spheres, capsules and cylinders (MuJoCo's defaults are 28 x 16)
+    if (!s.pretty) {
+      t.m->vis.quality.numslices = 14;
+      t.m->vis.quality.numstacks = 8;
+    }
 
     // the runs of this tile
     const std::size_t r_begin = s.overlay ? 0 : k;
@@ -459,6 +466,8 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
       if (!r.ghost_valid) continue;
       const int first = t.scn.ngeom;
       mjv_addGeoms(m, r.ghost, &t.opt, nullptr, mjCAT_DYNAMIC, &t.scn);
+      // the ghost is the chair alone: the occupant's rounded shapes cost more than they show
+      if (t.occupant_body >= 0) drop_body_geoms(m, t.occupant_body, first, t.scn);
       tint_geoms(first, kGhost, 1.0f, t.scn);
     }
     append_geoms(t.road, t.scn);

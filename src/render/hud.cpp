@@ -6,6 +6,10 @@
 #include <cstring>
 
 namespace wheeltwin::render {
+namespace {
+// points per line of the inset plot (at most mjMAXLINEPNT); the inset is about 450 px wide
+constexpr std::size_t kPlotPoints = 400;
+}  // namespace
 
 void draw_hud(const mjrRect& rect, const HudSample& s, const mjrContext& con) {
   char values[512];
@@ -91,9 +95,9 @@ void ErrorPlot::set_line(int line, const std::vector<double>& t_s, const std::ve
   if (line < 0 || line >= mjMAXLINE) return;
   mjvFigure& f = *fig_;
   int count = 0;
-  // points up to the current time, decimated to the figure's capacity
+  // points up to the current time, decimated to about one per pixel of the inset
   const std::size_t n = std::min(t_s.size(), value.size());
-  const std::size_t step = std::max<std::size_t>(1, (n + mjMAXLINEPNT - 1) / mjMAXLINEPNT);
+  const std::size_t step = std::max<std::size_t>(1, (n + kPlotPoints - 1) / kPlotPoints);
   for (std::size_t i = 0; i < n && count < mjMAXLINEPNT; i += step) {
     if (t_s[i] > t_now) break;
     if (!std::isfinite(value[i])) continue;

@@ -39,7 +39,7 @@ Result render_runs(std::span<const std::filesystem::path> run_dirs,
   settings.width = options.width;
   settings.height = options.height;
   settings.fps = options.fps;
-  settings.preset = options.quality == Quality::pretty ? "medium" : "veryfast";
+  settings.preset = options.quality == Quality::pretty ? "medium" : "ultrafast";
   settings.crf = options.quality == Quality::pretty ? 18 : 23;
   settings.ffmpeg = options.ffmpeg;
   Result result;

@@ -139,6 +139,16 @@ bool add_line(const double a[3], const double b[3], const Rgba& rgba, double wid
   return true;
 }
 
+void drop_body_geoms(const mjModel* m, int body, int first, mjvScene& scn) {
+  int kept = first;
+  for (int i = first; i < scn.ngeom; ++i) {
+    const mjvGeom& g = scn.geoms[i];
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && m->geom_bodyid[g.objid] == body) continue;
+    scn.geoms[kept++] = g;
+  }
+  scn.ngeom = kept;
+}
+
 void tint_geoms(int first, const Rgba& rgba, float mix, mjvScene& scn) {
   for (int i = first; i < scn.ngeom; ++i) {
     mjvGeom& g = scn.geoms[i];

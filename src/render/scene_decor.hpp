@@ -39,6 +39,9 @@ void append_geoms(const std::vector<mjvGeom>& geoms, mjvScene& scn);
 bool add_line(const double a[3], const double b[3], const Rgba& rgba, double width_px,
               mjvScene& scn);
 
+/// Removes from geoms [first, scn.ngeom) those of model geoms on body `body`, keeping order.
+void drop_body_geoms(const mjModel* m, int body, int first, mjvScene& scn);
+
 /// Recolours geoms [first, scn.ngeom): mixes their colour towards `rgba` by `mix` in [0, 1]
 /// and sets the alpha to rgba[3] (marked transparent when below 1, textures removed).
 void tint_geoms(int first, const Rgba& rgba, float mix, mjvScene& scn);

@@ -26,7 +26,7 @@ SLURM_ARRAY_TASK_ID=3 SLURM_ARRAY_TASK_COUNT=4 "$wt" batch "$dir" --dry-run | gr
 
 rc=0
 "$wt" validate "$dir/straight_speed_gain.yaml" > validate.txt 2>&1 || rc=$?
-[ $rc -eq 2 ] && grep -q "use wheeltwin batch" validate.txt || fail "validate should send sweeps to batch"
+[ $rc -eq 0 ] && grep -q "ok (6 runs)" validate.txt || fail "validate should expand and check the sweep's 6 runs"
 rc=0
 "$wt" batch "$dir/straight_speed_gain.yaml" --shard 4/4 --dry-run 2> shard.txt || rc=$?
 [ $rc -eq 2 ] || fail "a bad --shard should exit 2"
