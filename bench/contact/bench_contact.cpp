@@ -53,15 +53,10 @@ Timing drive(const std::string& contact, double timestep_s, double duration_s) {
   return out;
 }
 
-// best of repeats
-Timing best(const std::string& contact, double timestep_s, double duration_s, int repeats) {
-  Timing b{1e30, true};
-  for (int i = 0; i < repeats; ++i) {
-    const Timing t = drive(contact, timestep_s, duration_s);
-    b.ok = b.ok && t.ok;
-    b.wall_s = std::min(b.wall_s, t.wall_s);
-  }
-  return b;
+// keeps the best of the repeats
+void keep_best(Timing& b, const Timing& t) {
+  b.ok = b.ok && t.ok;
+  b.wall_s = std::min(b.wall_s, t.wall_s);
 }
 
 }  // namespace
@@ -69,9 +64,13 @@ Timing best(const std::string& contact, double timestep_s, double duration_s, in
 int main(int argc, char** argv) {
   const double duration_s = argc > 1 ? std::atof(argv[1]) : 20.0;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
-  const Timing native = best("mujoco", 0.001, duration_s, repeats);
-  const Timing lugre = best("lugre", 0.001, duration_s, repeats);
-  const Timing lugre2 = best("lugre", 0.002, duration_s, repeats);
+  // interleaved repeats, so that a busy spell of the machine hits every variant alike
+  Timing native{1e30, true}, lugre{1e30, true}, lugre2{1e30, true};
+  for (int i = 0; i < repeats; ++i) {
+    keep_best(native, drive("mujoco", 0.001, duration_s));
+    keep_best(lugre, drive("lugre", 0.001, duration_s));
+    keep_best(lugre2, drive("lugre", 0.002, duration_s));
+  }
   std::printf("simulated %.1f s, best of %d\n", duration_s, repeats);
   std::printf("native  1 ms: %.3f s wall (%s)\n", native.wall_s, native.ok ? "ok" : "diverged");
   std::printf("lugre   1 ms: %.3f s wall (%s)\n", lugre.wall_s, lugre.ok ? "ok" : "diverged");
