@@ -30,7 +30,7 @@ add_executable(wheeltwin-controller main.cpp)
 target_link_libraries(wheeltwin-controller PRIVATE wheeltwin_runtime)
 target_compile_options(wheeltwin-controller PRIVATE ${WHEELTWIN_WARNINGS})
 
-# install and .deb packaging (amd64; see cmake/packaging.cmake for arm64)
+# install and .deb packaging (amd64 here; arm64 with scripts/package_debs.sh)
 install(TARGETS wheeltwin-controller RUNTIME DESTINATION bin COMPONENT runtime)
 install(FILES ${WHEELTWIN_SOURCE_DIR}/config/chair.yaml DESTINATION share/wheeltwin
   COMPONENT runtime)
