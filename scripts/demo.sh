@@ -12,7 +12,12 @@ mkdir -p "$out/dissertation"
 status=0
 for f in "$root"/scenarios/dissertation/*.yaml "$root"/scenarios/lugre/*.yaml; do
   name=$(basename "$f" .yaml)
-  "$wheeltwin" run "$f" --out "$out/dissertation/$name" --figures
+  if grep -q -E '^(sweep|monte_carlo):' "$f"; then
+    # a sweep over a case (e.g. the robust laws under mass mismatch): a batch of its own
+    "$wheeltwin" batch "$f" --out "$out/sweeps/$name" --quiet
+  else
+    "$wheeltwin" run "$f" --out "$out/dissertation/$name" --figures
+  fi
   rc=$?
   if [ $rc -ge 2 ]; then status=$rc; fi
 done
