@@ -57,19 +57,29 @@ Status ControlLoop::configure(const LoopConfig& config, std::string_view law_nam
   return Status::kOk;
 }
 
-Status ControlLoop::reset(const Eigen::Vector3d& start_pose_P, double t_s,
-                          double ahrs_yaw_rad) noexcept {
-  if (!law_ || !finite(start_pose_P) || !std::isfinite(t_s) || !std::isfinite(ahrs_yaw_rad))
-    return Status::kInvalidParameter;
-  odometry_.reset(start_pose_P, t_s, ahrs_yaw_rad);
+Status ControlLoop::reset(const Eigen::Vector3d& start_pose_P, double t_s) noexcept {
+  if (!law_ || !finite(start_pose_P) || !std::isfinite(t_s)) return Status::kInvalidParameter;
+  odometry_.reset(start_pose_P, t_s);
+  state_ = odometry_.state();
+  clear(t_s);
+  return Status::kOk;
+}
+
+Status ControlLoop::restart(double t_s) noexcept {
+  if (!ready_) return Status::kNotReady;
+  if (!std::isfinite(t_s)) return Status::kInvalidParameter;
+  odometry_.restart(t_s);
+  clear(t_s);
+  return Status::kOk;
+}
+
+void ControlLoop::clear(double t_s) noexcept {
   law_->reset();
   if (estimate_slip_) slip_estimator_.reset(Eigen::Vector2d::Zero());
-  state_ = odometry_.state();
   last_torque_Nm_.setZero();
   last_t_s_ = t_s;
   have_last_ = false;
   ready_ = true;
-  return Status::kOk;
 }
 
 Command ControlLoop::stop(Status why) noexcept {

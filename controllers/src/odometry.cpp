@@ -6,10 +6,14 @@
 
 namespace wheeltwin::control {
 
-void Odometry::reset(const Eigen::Vector3d& pose_P, double t_s, double ahrs_yaw_rad) noexcept {
+void Odometry::reset(const Eigen::Vector3d& pose_P, double t_s) noexcept {
   state_ = PlantState{};
   state_.pose_P = pose_P;
-  start_heading_rad_ = pose_P.z() - ahrs_yaw_rad;
+  start_heading_rad_ = pose_P.z();
+  last_t_s_ = t_s;
+}
+
+void Odometry::restart(double t_s) noexcept {
   last_t_s_ = t_s;
 }
 

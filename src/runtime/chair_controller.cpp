@@ -12,7 +12,6 @@ control::Status ChairController::configure(const RuntimeConfig& config) {
   period_s_ = 1.0 / config.loop.rate_hz;
   have_last_ = false;
   need_reset_ = true;
-  last_yaw_rad_ = 0.0;
   ref_ = control::Reference{};
   return loop_.reset(Eigen::Vector3d::Zero(), 0.0);
 }
@@ -37,9 +36,8 @@ StepReport ChairController::step(const SensorSample& sample, bool sample_ok,
 
   // after any stop the law restarts from the current estimate, reference on the chair
   if (need_reset_) {
-    // the estimate is the one of the last step: pair it with that step's AHRS yaw, or the yaw
-    // turned since boot would count twice in the heading
-    loop_.reset(loop_.state().pose_P, sample.meas.t_s - period_s_, last_yaw_rad_);
+    // (a restart, not a reset: the AHRS yaw stays relative to the heading at boot)
+    loop_.restart(sample.meas.t_s - period_s_);
     ref_ = control::Reference{};
     ref_.pose = loop_.state().pose_P;
     need_reset_ = false;
@@ -60,9 +58,6 @@ StepReport ChairController::step(const SensorSample& sample, bool sample_ok,
 
   // library step, then torque to PWM through the motor model
   rep.command = loop_.step(sample.meas, nullptr, ref_);
-  const control::Status st = rep.command.status;
-  if (st != control::Status::kNonFiniteInput && st != control::Status::kStaleInput)
-    last_yaw_rad_ = sample.meas.rpy_rad.z();  // the odometry took this sample
   if (!control::is_usable(rep.command.status)) {
     need_reset_ = true;
     return rep;

@@ -39,9 +39,11 @@ class ControlLoop {
   /// Returns kUnknownLaw, kInvalidParameter or kOk.
   Status configure(const LoopConfig& config, std::string_view law_name, const GainSet& gains);
   /// Resets the estimator to start pose_P (x, y, th of P) at t_s and clears the law's state.
-  /// ahrs_yaw_rad: the AHRS yaw reading at t_s (0 at boot; the current reading when the loop
-  /// restarts mid-run, see Odometry::reset).
-  Status reset(const Eigen::Vector3d& start_pose_P, double t_s, double ahrs_yaw_rad = 0.0) noexcept;
+  Status reset(const Eigen::Vector3d& start_pose_P, double t_s) noexcept;
+  /// After a stop: goes on from the current estimate at t_s (the odometry keeps its pose and
+  /// the start heading the AHRS yaw is relative to) and clears the law's state. kNotReady
+  /// before the first reset().
+  Status restart(double t_s) noexcept;
   /// One control period. oracle may be null unless the state source is kOracle. A non-finite
   /// or stale input gives zero torque and an error status; the torque is always finite.
   Command step(const Measurements& meas, const Oracle* oracle, const Reference& ref) noexcept;
@@ -55,6 +57,8 @@ class ControlLoop {
 
  private:
   Command stop(Status why) noexcept;
+  // clears the law, the slip estimator and the input history for a start at t_s
+  void clear(double t_s) noexcept;
 
   LoopConfig config_{};
   std::unique_ptr<TrackingLaw> law_;

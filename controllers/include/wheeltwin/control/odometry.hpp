@@ -12,10 +12,11 @@ class Odometry {
  public:
   /// Sets the geometry used to turn wheel speeds into body speeds.
   void configure(const PlatformParams& platform) noexcept { platform_ = platform; }
-  /// Starts integrating from pose_P (x [m], y [m], th [rad]) at time t_s [s], where the AHRS
-  /// reads yaw ahrs_yaw_rad [rad] (relative to its own start; 0 at boot), so that a restart
-  /// mid-run does not count the yaw turned so far twice.
-  void reset(const Eigen::Vector3d& pose_P, double t_s, double ahrs_yaw_rad = 0.0) noexcept;
+  /// Starts integrating from pose_P (x [m], y [m], th [rad]) at time t_s [s].
+  void reset(const Eigen::Vector3d& pose_P, double t_s) noexcept;
+  /// Goes on from the current estimate at time t_s [s] after a gap, keeping the start heading
+  /// the AHRS yaw is relative to.
+  void restart(double t_s) noexcept;
   /// Advances to the measurement's time and returns the estimate. Never allocates.
   const PlantState& update(const Measurements& meas) noexcept;
   /// The same with the body speed v_mps [m/s] from elsewhere (an estimator that sees wheel

@@ -45,7 +45,6 @@ class ChairController {
   double last_t_s_ = 0.0;
   bool have_last_ = false;
   bool need_reset_ = true;
-  double last_yaw_rad_ = 0.0;  // AHRS yaw of the last library step [rad]
 };
 
 }  // namespace wheeltwin::runtime
