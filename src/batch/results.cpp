@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <stdexcept>
 
 #include "run/run_outputs.hpp"
+#include "scenario/number_text.hpp"
 
 namespace wheeltwin::batch {
 namespace {
@@ -23,11 +23,9 @@ bool deterministic_metric(const std::string& name) {
   return name != "wall_time_s" && name != "real_time_factor";
 }
 
+// a csv cell: the lossless text, empty for NaN and infinities
 std::string number_text(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
+  return std::isfinite(v) ? scenario::lossless_text(v) : std::string();
 }
 
 std::string csv_field(const std::string& s) {

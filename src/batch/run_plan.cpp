@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
@@ -12,6 +11,7 @@
 
 #include "batch/key_path.hpp"
 #include "batch/sampler.hpp"
+#include "scenario/number_text.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/yaml_reader.hpp"
@@ -23,12 +23,6 @@ namespace fs = std::filesystem;
 using scenario::IssueLog;
 
 constexpr std::size_t kMaxRunsPerFile = 1000000;
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
 
 // one swept key: its values and where it was written
 struct AxisKey {
@@ -114,7 +108,7 @@ bool read_values(const YAML::Node& n, const std::string& path, IssueLog& log,
       }
       const auto k_max = static_cast<long>(std::floor(span + 1e-9));
       for (long k = 0; k <= k_max; ++k)
-        out.push_back(number_text(from + static_cast<double>(k) * step));
+        out.push_back(scenario::lossless_text(from + static_cast<double>(k) * step));
       return true;
     }
     if (!read_number(n["count"], count) || count < 1 || count != std::floor(count) ||
@@ -125,7 +119,7 @@ bool read_values(const YAML::Node& n, const std::string& path, IssueLog& log,
     const auto c = static_cast<long>(count);
     for (long k = 0; k < c; ++k) {
       const double f = c == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(c - 1);
-      out.push_back(number_text(k + 1 == c ? to : from + f * (to - from)));
+      out.push_back(scenario::lossless_text(k + 1 == c ? to : from + f * (to - from)));
     }
     return true;
   }
@@ -262,11 +256,11 @@ Values draw(const MonteCarlo& mc, int k) {
           static_cast<std::size_t>(rng.uniform01() * static_cast<double>(d.choices.size()));
       out.emplace_back(d.path, d.choices[std::min(i, d.choices.size() - 1)]);
     } else if (d.kind == "uniform") {
-      out.emplace_back(d.path, number_text(d.a + (d.b - d.a) * rng.uniform01()));
+      out.emplace_back(d.path, scenario::lossless_text(d.a + (d.b - d.a) * rng.uniform01()));
     } else {
       double v = d.a + d.b * rng.normal();
       if (d.clamp) v = std::clamp(v, d.lo, d.hi);
-      out.emplace_back(d.path, number_text(v));
+      out.emplace_back(d.path, scenario::lossless_text(v));
     }
   }
   return out;

@@ -1,18 +1,12 @@
 #include "deploy/config_writer.hpp"
 
-#include <cstdio>
 #include <initializer_list>
 #include <utility>
 
+#include "scenario/number_text.hpp"
+
 namespace wheeltwin::deploy {
 namespace {
-
-// shortest round-trip text of a double
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // a double-quoted YAML scalar
 std::string quoted(const std::string& s) {
@@ -31,7 +25,7 @@ void section(std::string& out, const char* name,
   for (const auto& [key, value] : values) {
     out += "  ";
     out += key;
-    out += ": " + num(value) + "\n";
+    out += ": " + scenario::lossless_text(value) + "\n";
   }
 }
 
@@ -51,7 +45,8 @@ std::string config_yaml(const runtime::RuntimeConfig& c) {
   if (c.gains.size() > 0) {
     out += "  gains:\n";
     for (std::size_t i = 0; i < c.gains.size(); ++i) {
-      out += "    " + std::string(c.gains.name(i)) + ": " + num(c.gains.value(i)) + "\n";
+      out += "    " + std::string(c.gains.name(i)) + ": " +
+             scenario::lossless_text(c.gains.value(i)) + "\n";
     }
   }
   const control::PlatformParams& p = c.loop.platform;
@@ -95,7 +90,7 @@ std::string config_yaml(const runtime::RuntimeConfig& c) {
   out += "link:\n";
   if (!c.key_file.empty()) out += "  key_file: " + quoted(c.key_file) + "\n";
   out += "  key_id: " + std::to_string(c.host_link.session.key_id) + "\n";
-  out += "  max_age_s: " + num(c.host_link.session.max_age_s) + "\n";
+  out += "  max_age_s: " + scenario::lossless_text(c.host_link.session.max_age_s) + "\n";
   endpoint(out, "host", c.host_link);
   endpoint(out, "chair", c.chair_link);
   return out;

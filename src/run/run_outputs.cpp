@@ -3,11 +3,11 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
 #include "contact/road_map.hpp"
+#include "scenario/number_text.hpp"
 
 namespace wheeltwin::run {
 
@@ -45,13 +45,6 @@ const char* const kTimeseriesColumns[] = {"t_s",
                                           "ctrl_status"};
 
 namespace {
-
-// shortest text that reads back to the same double: deterministic and lossless
-void put(std::string& out, double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  out += buf;
-}
 
 std::string timeseries_csv(const Recorder& rec) {
   std::string out;
@@ -92,7 +85,7 @@ std::string timeseries_csv(const Recorder& rec) {
                            r.pose_P.x(),
                            r.pose_P.y()};
     for (double c : cols) {
-      put(out, c);
+      scenario::append_lossless(out, c);
       out += ',';
     }
     out += std::to_string(r.ctrl_status);
@@ -107,11 +100,11 @@ std::string replay_csv(const Recorder& rec) {
   for (int i = 0; i < rec.nq(); ++i) out += ",qpos_" + std::to_string(i);
   out += '\n';
   for (std::size_t k = 0; k < rec.rows().size(); ++k) {
-    put(out, rec.rows()[k].t_s);
+    scenario::append_lossless(out, rec.rows()[k].t_s);
     const double* q = rec.qpos(k);
     for (int i = 0; i < rec.nq(); ++i) {
       out += ',';
-      put(out, q[i]);
+      scenario::append_lossless(out, q[i]);
     }
     out += '\n';
   }
