@@ -47,6 +47,18 @@ safety:
   loop_overrun_s: 0.05
   joystick_neutral: 0.05
 
+sensors:                    # plausibility of finite readings; any breach latches a sensor
+  max_wheel_speed_radps: 18.0       # fault (PWM stop, drive off) until the local reset
+  max_wheel_accel_radps2: 600.0     # 1.5 x torque limit / wheel inertia
+  angle_tolerance_rad: 0.01         # encoder angle step vs the mean encoder speed
+  max_tilt_rad: 0.5                 # roll and pitch
+  max_body_rate_radps: 6.0          # each gyro axis
+  max_specific_force_mps2: 30.0     # each accelerometer axis
+  window_s: 0.1                     # yaw vs gyro, encoder angles vs speeds over this
+  yaw_tolerance_rad: 0.05
+  max_sample_gap_s: 0.02            # longer gaps restart the comparisons
+  timestamp_jitter_s: 0.005         # link backend: samples are stamped on arrival
+
 hardware:
   backend: sim              # sim (internal plant) or link (a sub-controller over UDP)
 

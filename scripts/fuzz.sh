@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets in fuzz/ with clang under ASan and UBSan and runs each for a
-# bounded time. Installs clang and its runtime from Debian when missing.
+# bounded time (a hang: one input over 5 s; leaks: LeakSanitizer). Installs clang and its runtime from Debian when missing.
 #   scripts/fuzz.sh [seconds per target (default 60)] [build dir (default build-fuzz)]
 set -euo pipefail
 
@@ -26,12 +26,15 @@ flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undef
 runtime_src="$root/src/runtime"
 mapfile -t control_src < <(find "$root/controllers/src" -name '*.cpp' | sort)
 
-# one binary per target
+# one binary per target, built side by side
 clang++ "${flags[@]}" -o "$out/fuzz_frame" "$root/fuzz/fuzz_frame.cpp" \
-  "$runtime_src/frame.cpp" "$runtime_src/payloads.cpp" "$runtime_src/link_session.cpp" -lsodium
+  "$runtime_src/frame.cpp" "$runtime_src/payloads.cpp" "$runtime_src/link_session.cpp" \
+  -lsodium &
+frame_build=$!
 clang++ "${flags[@]}" -o "$out/fuzz_config" "$root/fuzz/fuzz_config.cpp" \
-  "$runtime_src/runtime_config.cpp" "$runtime_src/safety_supervisor.cpp" "${control_src[@]}" \
-  -lyaml-cpp
+  "$runtime_src/runtime_config.cpp" "$runtime_src/safety_supervisor.cpp" \
+  "$runtime_src/sensor_monitor.cpp" "${control_src[@]}" -lyaml-cpp
+wait "$frame_build"
 
 # bounded runs, each on a scratch copy of its seed corpus
 status=0
@@ -40,7 +43,7 @@ for target in fuzz_frame fuzz_config; do
   mkdir -p "$corpus"
   cp -n "$root/fuzz/corpus/${target#fuzz_}/"* "$corpus/" 2>/dev/null || true
   echo "fuzz: $target for ${seconds} s" >&2
-  if ! "$out/$target" -max_total_time="$seconds" -max_len=4096 -print_final_stats=1 \
+  if ! "$out/$target" -max_total_time="$seconds" -max_len=4096 -timeout=5 -print_final_stats=1 \
       -artifact_prefix="$out/$target-" "$corpus" 2>"$out/$target.log"; then
     echo "fuzz: $target FAILED, see $out/$target.log" >&2
     status=1

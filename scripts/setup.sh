@@ -8,7 +8,7 @@
 set -euo pipefail
 
 twin=(
-  build-essential cmake ninja-build pkg-config clang-format
+  build-essential cmake ninja-build pkg-config clang-format clang libclang-rt-dev
   libmujoco-dev libqhull-dev libeigen3-dev libosmesa6-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libsodium-dev

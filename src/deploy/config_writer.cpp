@@ -85,6 +85,18 @@ std::string config_yaml(const runtime::RuntimeConfig& c) {
            {"watchdog_stop_s", s.watchdog_stop_s},
            {"loop_overrun_s", s.loop_overrun_s},
            {"joystick_neutral", s.joystick_neutral}});
+  const runtime::SensorLimits& q = c.sensors;
+  section(out, "sensors",
+          {{"max_wheel_speed_radps", q.max_wheel_speed_radps},
+           {"max_wheel_accel_radps2", q.max_wheel_accel_radps2},
+           {"angle_tolerance_rad", q.angle_tolerance_rad},
+           {"max_tilt_rad", q.max_tilt_rad},
+           {"max_body_rate_radps", q.max_body_rate_radps},
+           {"max_specific_force_mps2", q.max_specific_force_mps2},
+           {"window_s", q.window_s},
+           {"yaw_tolerance_rad", q.yaw_tolerance_rad},
+           {"max_sample_gap_s", q.max_sample_gap_s},
+           {"timestamp_jitter_s", q.timestamp_jitter_s}});
   out += std::string("hardware:\n  backend: ") +
          (c.backend == runtime::Backend::kLink ? "link" : "sim") + "\n";
   out += "link:\n";

@@ -15,6 +15,7 @@ add_library(wheeltwin_runtime STATIC
   realtime_loop.cpp
   runtime_config.cpp
   safety_supervisor.cpp
+  sensor_monitor.cpp
   simulated_hardware.cpp)
 target_include_directories(wheeltwin_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -8,6 +8,7 @@ control::Status ChairController::configure(const RuntimeConfig& config) {
   const control::Status s = loop_.configure(config.loop, config.law, config.gains);
   if (s != control::Status::kOk) return s;
   supervisor_ = SafetySupervisor(config.safety);
+  monitor_ = SensorMonitor(config.sensors);
   motor_ = config.motor;
   period_s_ = 1.0 / config.loop.rate_hz;
   have_last_ = false;
@@ -23,9 +24,15 @@ StepReport ChairController::step(const SensorSample& sample, bool sample_ok,
   last_t_s_ = t_s;
   have_last_ = true;
 
-  // supervisor first: it may cut everything below
+  // plausibility of the finite readings, then the supervisor: it may cut everything below
+  if (sample_ok) {
+    rep.sensor_checks = monitor_.check(sample.meas);
+  } else {
+    monitor_.restart();
+  }
   SafetyInputs in = sample.safety;
   in.t_s = t_s;
+  in.sensor_faults = rep.sensor_checks;
   rep.safety = supervisor_.step(in, command, dt);
   rep.sample_ok = sample_ok;
   rep.actuation.drive_enable = rep.safety.drive_enable;

@@ -157,7 +157,8 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   p = {196.6, 3.0, 9.13, 0.1609, 0.27, 0.1697, 0.1661, 9.81};
   if (!root || root.IsNull()) return c;
   r.mapping(root, "",
-            {"controller", "gains", "platform", "loop", "motor", "safety", "hardware", "link"});
+            {"controller", "gains", "platform", "loop", "motor", "safety", "sensors", "hardware",
+             "link"});
 
   // controller: type first, gains checked against that law
   if (const YAML::Node ctl = root["controller"]) {
@@ -222,6 +223,26 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
     r.number(n, "safety", "loop_overrun_s", 0.01, 0.05, &s.loop_overrun_s);
     r.number(n, "safety", "joystick_neutral", 0.001, 0.49, &s.joystick_neutral);
     if (const char* rule = validate(s)) r.fail(n, "safety", rule);
+  }
+
+  // plausibility bounds of the sensor readings
+  if (const YAML::Node n = root["sensors"]) {
+    SensorLimits& s = c.sensors;
+    r.mapping(n, "sensors",
+              {"max_wheel_speed_radps", "max_wheel_accel_radps2", "angle_tolerance_rad",
+               "max_tilt_rad", "max_body_rate_radps", "max_specific_force_mps2", "window_s",
+               "yaw_tolerance_rad", "max_sample_gap_s", "timestamp_jitter_s"});
+    r.number(n, "sensors", "max_wheel_speed_radps", 0.1, 1e3, &s.max_wheel_speed_radps);
+    r.number(n, "sensors", "max_wheel_accel_radps2", 1.0, 1e5, &s.max_wheel_accel_radps2);
+    r.number(n, "sensors", "angle_tolerance_rad", 1e-5, 1.0, &s.angle_tolerance_rad);
+    r.number(n, "sensors", "max_tilt_rad", 0.01, 1.49, &s.max_tilt_rad);
+    r.number(n, "sensors", "max_body_rate_radps", 0.1, 100.0, &s.max_body_rate_radps);
+    r.number(n, "sensors", "max_specific_force_mps2", 10.0, 500.0, &s.max_specific_force_mps2);
+    r.number(n, "sensors", "window_s", 1e-3, 10.0, &s.window_s);
+    r.number(n, "sensors", "yaw_tolerance_rad", 1e-4, 3.0, &s.yaw_tolerance_rad);
+    r.number(n, "sensors", "max_sample_gap_s", 1e-4, 1.0, &s.max_sample_gap_s);
+    r.number(n, "sensors", "timestamp_jitter_s", 0.0, 0.1, &s.timestamp_jitter_s);
+    if (const char* rule = validate(s)) r.fail(n, "sensors", rule);
   }
 
   // hardware backend

@@ -94,6 +94,15 @@ SafetyOutput SafetySupervisor::step(const SafetyInputs& in, const MotionCommand*
     ++counters_.over_temperature_resets;
   }
 
+  // implausible sensor reading: latch; only the local reset with plausible readings clears it
+  if (in.sensor_faults != 0) {
+    if (sensor_bits_ == 0) ++counters_.sensor_fault_trips;
+    sensor_bits_ |= in.sensor_faults;
+  } else if (sensor_bits_ != 0 && in.local_reset) {
+    sensor_bits_ = 0;
+    ++counters_.sensor_fault_resets;
+  }
+
   // mode: the local switch; entering manual needs the joystick at neutral again
   const Mode wanted = in.automatic ? Mode::kAutomatic : Mode::kManual;
   if (wanted != mode_) {
@@ -102,10 +111,11 @@ SafetyOutput SafetySupervisor::step(const SafetyInputs& in, const MotionCommand*
   }
   out.mode = mode_;
 
-  // power cut: e-stop or latched over-temperature; start-up begins again afterwards
-  if (in.estop || over_temp_latched_) {
+  // power cut: e-stop, latched over-temperature or sensor fault; start-up begins again after
+  if (in.estop || over_temp_latched_ || sensor_bits_ != 0) {
     out.faults |= in.estop ? kFaultEstop : kFaultNone;
     out.faults |= over_temp_latched_ ? kFaultOverTemperature : kFaultNone;
+    out.faults |= sensor_bits_ != 0 ? kFaultSensor : kFaultNone;
     out.force_stop = true;
     out.drive_enable = false;
     setpoint_.setZero();

@@ -21,6 +21,7 @@ TEST(ConfigWriter, GeneratedConfigurationReadsBackBitIdentically) {
   c.loop.torque_limit_Nm = 59.9;
   c.motor.back_emf_Vsprad = 1.6000000000000001;
   c.safety.obstacle_stop_m = 0.45;
+  c.sensors.yaw_tolerance_rad = 1.0 / 30.0;
   c.backend = runtime::Backend::kLink;
   c.key_file = "/tmp/wheeltwin-hil-x/link.key";
   c.host_link.bind_port = 40001;
@@ -43,6 +44,8 @@ TEST(ConfigWriter, GeneratedConfigurationReadsBackBitIdentically) {
   EXPECT_WITHIN(b.safety.joystick_neutral, c.safety.joystick_neutral, absolute(0.0));
   EXPECT_WITHIN(b.safety.yaw_emergency_decel_radps2, c.safety.yaw_emergency_decel_radps2,
                 absolute(0.0));
+  EXPECT_WITHIN(b.sensors.yaw_tolerance_rad, 1.0 / 30.0, absolute(0.0));
+  EXPECT_WITHIN(b.sensors.timestamp_jitter_s, c.sensors.timestamp_jitter_s, absolute(0.0));
   EXPECT_EQ(b.backend, runtime::Backend::kLink);
   EXPECT_EQ(b.key_file, c.key_file);
   EXPECT_EQ(b.host_link.bind_port, 40001);

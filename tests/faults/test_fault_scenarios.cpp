@@ -33,11 +33,16 @@ std::size_t period_at(const ObservedRun& r, double t_s) {
   return k;
 }
 
-// the chair's speed in the log row nearest t_s [m/s]
-double speed_at(const ObservedRun& r, double t_s) {
+// the last log row at or before t_s
+const run::Row& row_at(const ObservedRun& r, double t_s) {
   std::size_t i = 0;
   while (i + 1 < r.rows.size() && r.rows[i + 1].t_s <= t_s + 1e-9) ++i;
-  return r.rows[i].eta.x();
+  return r.rows[i];
+}
+
+// the chair's speed in the log row nearest t_s [m/s]
+double speed_at(const ObservedRun& r, double t_s) {
+  return row_at(r, t_s).eta.x();
 }
 
 // command loss at t_loss: the watchdog trips once the last command is command_timeout_s
@@ -162,8 +167,11 @@ TEST(FaultScenarios, OverTemperatureLatchesTheDriveOff) {
               r.rows.back().pose_P.x());
 }
 
-// every encoder and AHRS fault kind: no runaway (speed within the runtime's limit, the
-// chair within 1 m of its path at the end; the measured excursions are printed)
+// every encoder and AHRS fault kind: never past the speed limit. A fault the runtime's
+// plausibility checks catch latches the drive off from the fault onset on, never before,
+// and the chair comes to rest; garbage must be caught. A fault they cannot see (some stuck,
+// wrong, slow or delayed values) must not make the chair run away: it ends within 1 m of
+// its path. The outcome of each kind is printed.
 void check_sensor_sweep(const char* file) {
   const std::vector<batch::RunSpec> runs = batch::expand_file(fault_scenario(file));
   ASSERT_EQ(runs.size(), 7u);
@@ -177,14 +185,30 @@ void check_sensor_sweep(const char* file) {
       v_max = std::max(v_max, std::abs(row.eta.x()));
       if (f.active(row.t_s)) err_during = std::max(err_during, row.pos_err_m);
     }
-    std::printf("%s %-12s: max speed %.3f m/s, max position error during %.3f m, final %.3f m\n",
-                f.target.c_str(), f.kind.c_str(), v_max, err_during, err_final);
-    // garbage (finite random readings) passes the runtime's input checks and drives the
-    // chair past its speed limit (a known gap: the runtime has no plausibility check of
-    // finite sensor data); pinned at its measured extent so that it cannot grow unnoticed
-    const double bound = f.kind == "garbage" ? 1.5 : r.limits.speed_limit_mps + 0.05;
-    EXPECT_LE(v_max, bound) << f.kind;
-    EXPECT_LT(err_final, 1.0) << f.kind;
+    std::size_t k_latch = 0;
+    while (k_latch < r.periods.size() &&
+           !(r.periods[k_latch].safety.faults & runtime::kFaultSensor))
+      ++k_latch;
+    const bool caught = k_latch < r.periods.size();
+    EXPECT_LE(v_max, r.limits.speed_limit_mps + 0.05) << f.kind;
+    if (caught) {
+      EXPECT_GE(r.periods[k_latch].t_s, f.start_s - 1e-9) << f.kind << ": caught before the fault";
+      for (std::size_t k = k_latch; k < r.periods.size(); ++k) {
+        ASSERT_FALSE(r.periods[k].actuation.drive_enable) << f.kind << " " << k;
+      }
+      EXPECT_LT(std::abs(r.rows.back().eta.x()), 0.01) << f.kind;
+      const double travel_m = (r.rows.back().pose_P - row_at(r, f.start_s).pose_P).head<2>().norm();
+      std::printf("%s %-12s: caught %.3f s after onset, max speed %.3f m/s, at rest %.3f m on\n",
+                  f.target.c_str(), f.kind.c_str(), r.periods[k_latch].t_s - f.start_s, v_max,
+                  travel_m);
+    } else {
+      EXPECT_NE(f.kind, "garbage") << "garbage readings must be caught";
+      EXPECT_LT(err_final, 1.0) << f.kind;
+      std::printf(
+          "%s %-12s: not caught, max speed %.3f m/s, position error during %.3f m, "
+          "final %.3f m\n",
+          f.target.c_str(), f.kind.c_str(), v_max, err_during, err_final);
+    }
   }
 }
 

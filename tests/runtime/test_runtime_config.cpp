@@ -29,6 +29,8 @@ TEST(RuntimeConfig, TheExampleConfigurationLoadsWithItsValues) {
   EXPECT_WITHIN(c.loop.rate_hz, 200.0, absolute(0.0));
   EXPECT_WITHIN(c.motor.supply_V, 24.0, absolute(0.0));
   EXPECT_WITHIN(c.safety.over_temperature_C, 65.0, absolute(0.0));
+  EXPECT_WITHIN(c.sensors.max_wheel_speed_radps, SensorLimits{}.max_wheel_speed_radps,
+                absolute(0.0));
   EXPECT_EQ(c.backend, Backend::kSim);
   EXPECT_EQ(c.host_link.bind_host, "127.0.0.1");
   EXPECT_EQ(c.chair_link.peer_port, 47813);
@@ -43,6 +45,8 @@ TEST(RuntimeConfig, ErrorsNameFileLineColumnKeyValueAndRule) {
   EXPECT_EQ(error_of(text), "chair.yaml:4:10: controller.gains.k_x = -3: must be in [0, 100]");
   EXPECT_EQ(error_of("safety:\n  over_temperature_C: 90\n"),
             "chair.yaml:2:23: safety.over_temperature_C = 90: must be in [60, 70]");
+  EXPECT_EQ(error_of("sensors:\n  max_tilt_rad: 2\n"),
+            "chair.yaml:2:17: sensors.max_tilt_rad = 2: must be in [0.01, 1.49]");
   EXPECT_EQ(error_of("motor:\n  supply_V: high\n"),
             "chair.yaml:2:13: motor.supply_V = high: must be a number");
 }

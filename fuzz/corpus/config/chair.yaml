@@ -10,14 +10,14 @@ controller:
     servo_ki: 300.0
     feedforward: 1.0
 
-platform:                   # dissertation symbols, reference section 1
-  m_kg: 150.0
-  m_w_kg: 5.0
-  I_kgm2: 15.0
-  I_w_kgm2: 0.15
-  R_m: 0.28
-  r_m: 0.17
-  d_m: 0.2
+platform:                   # dissertation symbols, reference section 1: the chair of
+  m_kg: 196.6               # models/wheelchair.xml with a 75 kg occupant (models/README.md;
+  m_w_kg: 3.0               # tests/deploy checks these against the twin's derive_platform)
+  I_kgm2: 9.13
+  I_w_kgm2: 0.1609          # wheel 0.038 + motor armature 0.1229
+  R_m: 0.27
+  r_m: 0.1697               # loaded rolling radius (0.17 m tyre less the static deflection)
+  d_m: 0.1661
 
 loop:
   rate_hz: 200.0
@@ -46,6 +46,18 @@ safety:
   watchdog_stop_s: 0.5
   loop_overrun_s: 0.05
   joystick_neutral: 0.05
+
+sensors:                    # plausibility of finite readings; any breach latches a sensor
+  max_wheel_speed_radps: 18.0       # fault (PWM stop, drive off) until the local reset
+  max_wheel_accel_radps2: 600.0     # 1.5 x torque limit / wheel inertia
+  angle_tolerance_rad: 0.01         # encoder angle step vs the mean encoder speed
+  max_tilt_rad: 0.5                 # roll and pitch
+  max_body_rate_radps: 6.0          # each gyro axis
+  max_specific_force_mps2: 30.0     # each accelerometer axis
+  window_s: 0.1                     # yaw vs gyro, encoder angles vs speeds over this
+  yaw_tolerance_rad: 0.05
+  max_sample_gap_s: 0.02            # longer gaps restart the comparisons
+  timestamp_jitter_s: 0.005         # link backend: samples are stamped on arrival
 
 hardware:
   backend: sim              # sim (internal plant) or link (a sub-controller over UDP)

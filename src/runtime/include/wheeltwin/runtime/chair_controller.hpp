@@ -1,4 +1,5 @@
-// One period of the chair's main controller: sensors -> safety supervisor -> limited
+// One period of the chair's main controller: sensors -> plausibility checks -> safety
+// supervisor -> limited
 // body-speed reference -> ControlLoop (the library) -> DC motor model -> PWM. configure()
 // allocates; step() never allocates and never throws.
 #pragma once
@@ -7,12 +8,14 @@
 #include "wheeltwin/runtime/hardware.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 #include "wheeltwin/runtime/safety_supervisor.hpp"
+#include "wheeltwin/runtime/sensor_monitor.hpp"
 
 namespace wheeltwin::runtime {
 
 /// What one step decided, for telemetry and tests.
 struct StepReport {
   SafetyOutput safety{};
+  std::uint32_t sensor_checks = kSensorOk;  ///< SensorCheck bits this period's sample broke.
   control::Command command{};  ///< The library's torque and status (zero when not run).
   Actuation actuation{};       ///< What was written.
   bool sample_ok = false;      ///< The hardware gave a fresh sample.
@@ -32,6 +35,7 @@ class ChairController {
                   double t_s) noexcept;
 
   const SafetySupervisor& supervisor() const noexcept { return supervisor_; }
+  const SensorMonitor& sensor_monitor() const noexcept { return monitor_; }
   const control::ControlLoop& loop() const noexcept { return loop_; }
   const control::Reference& reference() const noexcept { return ref_; }
   double period_s() const noexcept { return period_s_; }
@@ -39,6 +43,7 @@ class ChairController {
  private:
   control::ControlLoop loop_;
   SafetySupervisor supervisor_;
+  SensorMonitor monitor_;
   MotorParams motor_{};
   control::Reference ref_{};
   double period_s_ = 0.005;

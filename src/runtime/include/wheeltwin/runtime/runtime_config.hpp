@@ -1,6 +1,6 @@
 // The chair's runtime configuration: law and gains, platform, loop limits, motor model,
-// safety limits, hardware backend and link, loaded from YAML and validated. Every error
-// names the place: "file:line:column: key.path = value: rule".
+// safety limits, sensor plausibility bounds, hardware backend and link, loaded from YAML and
+// validated. Every error names the place: "file:line:column: key.path = value: rule".
 #pragma once
 
 #include <stdexcept>
@@ -10,6 +10,7 @@
 #include "wheeltwin/runtime/link_endpoint.hpp"
 #include "wheeltwin/runtime/motor_model.hpp"
 #include "wheeltwin/runtime/safety_supervisor.hpp"
+#include "wheeltwin/runtime/sensor_monitor.hpp"
 
 namespace wheeltwin::runtime {
 
@@ -23,6 +24,7 @@ struct RuntimeConfig {
   control::LoopConfig loop{};       ///< platform: and loop: sections.
   MotorParams motor{};              ///< motor: section.
   SafetyLimits safety{};            ///< safety: section.
+  SensorLimits sensors{};           ///< sensors: section (plausibility bounds).
   Backend backend = Backend::kSim;  ///< hardware.backend: sim or link.
   std::string key_file;         ///< link.key_file (required by the link backend and the host link).
   EndpointConfig host_link{};   ///< link.host: commands in, telemetry out.

@@ -1,9 +1,9 @@
 // The safety supervisor of the chair's runtime: it decides every period whether the drive
 // may be powered, whether the PWM must be forced to stop, and which body-speed setpoint the
 // controller may track. It enforces the obstacle stop, the latched motor over-temperature
-// shutdown, the e-stop, the manual/automatic modes, the start-up sequence, the joystick
-// neutral interlock, the command watchdog, the loop-overrun stop and the motion limits.
-// It never allocates and never throws.
+// shutdown, the latched sensor fault (sensor_monitor.hpp), the e-stop, the manual/automatic modes,
+// the start-up sequence, the joystick neutral interlock, the command watchdog, the loop-overrun
+// stop and the motion limits. It never allocates and never throws.
 #pragma once
 
 #include <Eigen/Core>
@@ -45,6 +45,7 @@ enum SafetyFault : std::uint32_t {
   kFaultOverrun = 1u << 4,             ///< The loop did not run for loop_overrun_s.
   kFaultJoystickNotNeutral = 1u << 5,  ///< Waiting for the joystick to return to neutral.
   kFaultStartup = 1u << 6,             ///< Start-up: PWM reset to stop before drive power.
+  kFaultSensor = 1u << 7,              ///< Latched implausible sensor reading: PWM stop, drive off.
 };
 
 /// What the chair's local inputs say this period. There is no network path into any field.
@@ -55,7 +56,8 @@ struct SafetyInputs {
   Eigen::Vector2d joystick = Eigen::Vector2d::Zero();      ///< [x right, y forward] in [-1, 1].
   bool estop = false;                                      ///< E-stop button pressed.
   bool automatic = false;    ///< Local mode switch in the automatic position.
-  bool local_reset = false;  ///< Local manual reset button (over-temperature latch).
+  bool local_reset = false;  ///< Local manual reset button (over-temperature, sensor latches).
+  std::uint32_t sensor_faults = 0;  ///< SensorCheck bits of this period's sample (0: plausible).
 };
 
 /// The latest automatic command as received from the host.
@@ -82,6 +84,8 @@ struct SafetyCounters {
   std::uint64_t over_temperature_trips = 0;
   std::uint64_t over_temperature_resets = 0;
   std::uint64_t overruns = 0;
+  std::uint64_t sensor_fault_trips = 0;
+  std::uint64_t sensor_fault_resets = 0;
 };
 
 /// Stateful supervisor; construct, then call step() once per period.
@@ -94,6 +98,8 @@ class SafetySupervisor {
   SafetyOutput step(const SafetyInputs& in, const MotionCommand* command, double dt_s) noexcept;
 
   bool over_temperature_latched() const noexcept { return over_temp_latched_; }
+  /// SensorCheck bits seen since the sensor fault latched (0 when not latched).
+  std::uint32_t sensor_fault_bits() const noexcept { return sensor_bits_; }
   Mode mode() const noexcept { return mode_; }
   const Eigen::Vector2d& setpoint() const noexcept { return setpoint_; }
   const SafetyCounters& counters() const noexcept { return counters_; }
@@ -108,6 +114,7 @@ class SafetySupervisor {
   int startup_cycles_ = 0;    // periods of the start-up sequence done (0, 1, 2 = running)
   bool need_neutral_ = true;  // joystick must return to neutral before manual motion
   bool over_temp_latched_ = false;
+  std::uint32_t sensor_bits_ = 0;  // latched SensorCheck bits; non-zero = sensor fault
   bool watchdog_tripped_ = false;
   std::uint64_t last_command_id_ = 0;
   SafetyCounters counters_{};

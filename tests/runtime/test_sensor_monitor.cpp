@@ -1,0 +1,264 @@
+// The runtime's plausibility checks of finite sensor readings: clean readings of a chair
+// driving hard on a slope pass, each impossible reading breaks its own rule, garbage is
+// caught at once, and the supervisor latches the fault until the local reset.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include "runtime_rig.hpp"
+#include "wheeltwin/control/tracking_error.hpp"
+#include "wheeltwin/runtime/sensor_monitor.hpp"
+
+namespace wheeltwin::runtime {
+namespace {
+
+constexpr double kPeriod = 0.005;
+
+// readings of a chair accelerating to 1 m/s while turning at 0.8 rad/s on a 6 deg slope,
+// with the AHRS attitude updating at 50 Hz only (held in between)
+struct CleanChair {
+  double r_m = 0.1697, R_m = 0.27;
+  control::Measurements at(double t) const {
+    control::Measurements m;
+    m.t_s = t;
+    const double v = std::fmin(t, 1.0), v_int = t < 1.0 ? 0.5 * t * t : t - 0.5;
+    const double w = 0.8 * std::fmin(t, 1.0), w_int = t < 1.0 ? 0.4 * t * t : 0.8 * (t - 0.5);
+    m.wheel_speed_radps << (v + R_m * w) / r_m, (v - R_m * w) / r_m;
+    m.wheel_angle_rad << (v_int + R_m * w_int) / r_m, (v_int - R_m * w_int) / r_m;
+    m.gyro_body_radps << 0.0, 0.0, w;
+    m.accel_body_mps2 << (t < 1.0 ? 1.0 : 0.0), v * w, 9.81;
+    const double t_ahrs = std::floor(t * 50.0) / 50.0;
+    const double yaw = t_ahrs < 1.0 ? 0.4 * t_ahrs * t_ahrs : 0.8 * (t_ahrs - 0.5);
+    m.rpy_rad << 0.105 * std::sin(yaw), 0.105 * std::cos(yaw), control::wrap_angle(yaw);
+    return m;
+  }
+};
+
+TEST(SensorMonitor, ReadingsOfAChairDrivingHardOnASlopeArePlausible) {
+  SensorMonitor mon;
+  const CleanChair chair;
+  std::uint32_t all = 0;
+  for (int k = 0; k <= 4000; ++k) all |= mon.check(chair.at(k * kPeriod));
+  EXPECT_EQ(all, kSensorOk);
+}
+
+TEST(SensorMonitor, EachImpossibleReadingBreaksItsOwnRule) {
+  const CleanChair chair;
+  struct Case {
+    const char* what;
+    void (*corrupt)(control::Measurements&);
+    std::uint32_t expect;
+  };
+  const Case cases[] = {
+      {"wheel speed beyond the motors' reach",
+       [](control::Measurements& m) { m.wheel_speed_radps.x() = 19.0; },
+       kSensorWheelSpeed | kSensorWheelAccel},
+      {"encoder angle jump", [](control::Measurements& m) { m.wheel_angle_rad.y() += 0.1; },
+       kSensorWheelAngle},
+      {"roll beyond the tilt bound", [](control::Measurements& m) { m.rpy_rad.x() = 0.6; },
+       kSensorTilt},
+      {"gyro beyond its bound", [](control::Measurements& m) { m.gyro_body_radps.x() = -7.0; },
+       kSensorBodyRate},
+      {"accelerometer beyond its bound",
+       [](control::Measurements& m) { m.accel_body_mps2.z() = 31.0; }, kSensorAccel},
+      {"sample time going back", [](control::Measurements& m) { m.t_s -= 0.01; },
+       kSensorTimeReversed},
+  };
+  for (const Case& c : cases) {
+    SensorMonitor mon;
+    for (int k = 0; k < 300; ++k) ASSERT_EQ(mon.check(chair.at(k * kPeriod)), kSensorOk) << k;
+    control::Measurements m = chair.at(300 * kPeriod);
+    c.corrupt(m);
+    EXPECT_EQ(mon.check(m), c.expect) << c.what;
+  }
+  // a wheel speed step beyond the acceleration bound, angle consistent with it
+  {
+    SensorMonitor mon;
+    for (int k = 0; k < 300; ++k) mon.check(chair.at(k * kPeriod));
+    control::Measurements m = chair.at(300 * kPeriod);
+    const double step = 4.0;  // 800 rad/s^2 over one period, bound 600
+    m.wheel_speed_radps.x() += step;
+    m.wheel_angle_rad.x() += 0.5 * step * kPeriod;
+    EXPECT_EQ(mon.check(m), kSensorWheelAccel);
+  }
+  // an AHRS yaw step the gyro does not show: caught when the window closes (0.1 s)
+  {
+    SensorMonitor mon;
+    std::uint32_t bits = kSensorOk;
+    int k_seen = -1;
+    for (int k = 0; k < 400 && k_seen < 0; ++k) {
+      control::Measurements m = chair.at(k * kPeriod);
+      if (k >= 300) m.rpy_rad.z() = control::wrap_angle(m.rpy_rad.z() + 0.2);
+      bits = mon.check(m);
+      if (bits != kSensorOk) k_seen = k;
+    }
+    EXPECT_EQ(bits, kSensorYawVsGyro);
+    EXPECT_GE(k_seen, 300);
+    EXPECT_LE(k_seen, 300 + 21);
+  }
+}
+
+TEST(SensorMonitor, NonFiniteReadingsAndGapsRestartTheComparisons) {
+  const CleanChair chair;
+  SensorMonitor mon;
+  for (int k = 0; k < 100; ++k) mon.check(chair.at(k * kPeriod));
+  control::Measurements m = chair.at(100 * kPeriod);
+  m.wheel_angle_rad.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(mon.check(m), kSensorOk);  // the library's input checks report it
+  // readings resume a second later: no comparison across the gap
+  for (int k = 300; k < 600; ++k) EXPECT_EQ(mon.check(chair.at(k * kPeriod)), kSensorOk) << k;
+}
+
+TEST(SensorMonitor, ARepeatedSampleIsSkippedButAReadingFrozenWhileMovingIsCaught) {
+  const CleanChair chair;
+  SensorMonitor mon;
+  for (int k = 0; k < 300; ++k) mon.check(chair.at(k * kPeriod));
+  // the link hands the last frame on for up to max_sample_gap_s: no complaint
+  control::Measurements frozen = chair.at(299 * kPeriod);
+  int k = 300;
+  for (; k < 303; ++k) {
+    frozen.t_s = k * kPeriod;
+    ASSERT_EQ(mon.check(frozen), kSensorOk) << k;
+  }
+  EXPECT_EQ(mon.check(chair.at(k * kPeriod)), kSensorOk);
+  // frozen longer while the speeds say the wheels turn: the angles break their rule
+  frozen = chair.at(k * kPeriod);
+  std::uint32_t bits = kSensorOk;
+  int k_seen = -1;
+  for (int j = k + 1; j < k + 20 && k_seen < 0; ++j) {
+    frozen.t_s = j * kPeriod;
+    bits = mon.check(frozen);
+    if (bits != kSensorOk) k_seen = j - k;
+  }
+  EXPECT_EQ(bits, kSensorWheelAngle);
+  // the first comparison at or past the 20 ms gap (4 or 5 periods, as the clock rounds)
+  EXPECT_GE(k_seen, 4);
+  EXPECT_LE(k_seen, 5);
+}
+
+// uniform garbage over the fault injector's ranges (README "Fault scenarios"), per channel
+TEST(SensorMonitor, GarbageReadingsAreCaughtInTheirFirstPeriod) {
+  const CleanChair chair;
+  std::mt19937_64 rng(3);
+  auto u = [&](double a) { return std::uniform_real_distribution<double>(-a, a)(rng); };
+  const int trials = testing::scaled(10000);
+  int worst_encoder = 0, worst_ahrs = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    for (const bool encoder : {true, false}) {
+      SensorMonitor mon;
+      for (int k = 0; k < 200; ++k) mon.check(chair.at(k * kPeriod));
+      int periods = 0;
+      for (int k = 200; k < 260; ++k) {
+        control::Measurements m = chair.at(k * kPeriod);
+        if (encoder) {
+          m.wheel_angle_rad << u(100.0), u(100.0);
+          m.wheel_speed_radps << u(30.0), u(30.0);
+        } else {
+          m.rpy_rad << u(M_PI), u(M_PI), u(M_PI);
+          m.gyro_body_radps << u(10.0), u(10.0), u(10.0);
+          m.accel_body_mps2 << u(40.0), u(40.0), u(40.0);
+        }
+        ++periods;
+        if (mon.check(m) != kSensorOk) break;
+      }
+      int& worst = encoder ? worst_encoder : worst_ahrs;
+      worst = std::max(worst, periods);
+    }
+  }
+  std::printf(
+      "[figures] %d garbage onsets per channel: caught after at most %d (encoder), %d "
+      "(ahrs) periods\n",
+      trials, worst_encoder, worst_ahrs);
+  EXPECT_EQ(worst_encoder, 1);
+  EXPECT_LE(worst_ahrs, 2);
+}
+
+TEST(SensorMonitor, InvalidLimitsAreRejectedWithTheRule) {
+  SensorLimits l;
+  EXPECT_EQ(validate(l), nullptr);
+  l.window_s = 0.01;
+  EXPECT_STREQ(validate(l), "window_s must be >= max_sample_gap_s");
+  l = SensorLimits{};
+  l.max_tilt_rad = -1.0;
+  EXPECT_STREQ(validate(l), "every sensor limit must be > 0 (timestamp_jitter_s >= 0)");
+}
+
+TEST(SafetySupervisor, SensorFaultLatchesTheDriveOffUntilTheLocalReset) {
+  SafetySupervisor sup;
+  SafetyInputs in;
+  in.automatic = true;
+  MotionCommand cmd{0.0, 0.5, 0.0, 0};
+  auto step = [&](double t) {
+    in.t_s = t;
+    cmd.received_t_s = t;
+    ++cmd.id;
+    return sup.step(in, &cmd, kPeriod);
+  };
+  double t = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const SafetyOutput o = step(t += kPeriod);
+    if (k >= 2) {
+      ASSERT_FALSE(o.force_stop) << k;
+    }
+  }
+  // one implausible sample: power cut at once
+  in.sensor_faults = kSensorWheelAngle;
+  SafetyOutput out = step(t += kPeriod);
+  EXPECT_TRUE(out.force_stop);
+  EXPECT_FALSE(out.drive_enable);
+  EXPECT_TRUE(out.faults & kFaultSensor);
+  // plausible again, commands keep coming: still latched; a reset during the fault is refused
+  in.sensor_faults = kSensorOk;
+  for (int k = 0; k < 400; ++k) ASSERT_FALSE(step(t += kPeriod).drive_enable) << k;
+  in.sensor_faults = kSensorTilt;
+  in.local_reset = true;
+  EXPECT_FALSE(step(t += kPeriod).drive_enable);
+  EXPECT_EQ(sup.sensor_fault_bits(), kSensorWheelAngle | kSensorTilt);
+  // the local reset with plausible readings clears it; start-up runs again
+  in.sensor_faults = kSensorOk;
+  out = step(t += kPeriod);
+  EXPECT_EQ(sup.sensor_fault_bits(), 0u);
+  EXPECT_TRUE(out.faults & kFaultStartup);
+  in.local_reset = false;
+  for (int k = 0; k < 3; ++k) out = step(t += kPeriod);
+  EXPECT_TRUE(out.drive_enable);
+  EXPECT_FALSE(out.force_stop);
+  EXPECT_EQ(sup.counters().sensor_fault_trips, 1u);
+  EXPECT_EQ(sup.counters().sensor_fault_resets, 1u);
+}
+
+TEST(ChairController, ImplausibleEncoderReadingStopsTheChairAndHoldsIt) {
+  testing::Rig rig;
+  rig.sim.inputs().automatic = true;
+  MotionCommand cmd{0.0, 0.6, 0.0, 0};
+  auto drive = [&](double seconds, bool corrupt) {
+    const int n = static_cast<int>(seconds / kPeriod + 0.5);
+    for (int i = 0; i < n; ++i) {
+      rig.t_s += kPeriod;
+      cmd.received_t_s = rig.t_s;
+      ++cmd.id;
+      const bool ok = rig.sim.read(rig.t_s, &rig.sample);
+      if (corrupt) rig.sample.meas.wheel_speed_radps.x() = 25.0;
+      rig.last = rig.controller.step(rig.sample, ok, &cmd, rig.t_s);
+      rig.sim.write(rig.last.actuation);
+    }
+  };
+  drive(3.0, false);
+  ASSERT_GT(rig.sim.body_speed_mps(), 0.5);
+  drive(kPeriod, true);
+  EXPECT_TRUE(rig.last.safety.faults & kFaultSensor);
+  EXPECT_EQ(rig.last.sensor_checks & kSensorWheelSpeed, kSensorWheelSpeed);
+  EXPECT_EQ(rig.last.actuation.pwm, Eigen::Vector2d::Constant(kPwmStop));
+  EXPECT_FALSE(rig.last.actuation.drive_enable);
+  // plausible readings again: the drive stays off (the brakes hold the chair on the twin)
+  drive(3.0, false);
+  EXPECT_TRUE(rig.last.safety.faults & kFaultSensor);
+  EXPECT_FALSE(rig.last.actuation.drive_enable);
+  EXPECT_EQ(rig.sim.counters().power_on_with_pwm_not_stop, 0u);
+}
+
+}  // namespace
+}  // namespace wheeltwin::runtime
