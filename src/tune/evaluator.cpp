@@ -2,12 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 namespace wheeltwin::tune {
 namespace {
 
 double finite_or_zero(double v) {
   return std::isfinite(v) ? v : 0.0;
+}
+
+std::string run_label(const batch::RunSpec& spec) {
+  std::string label = std::filesystem::path(spec.file).stem().string();
+  for (const auto& [key, value] : spec.sweep_values) label += " " + key + "=" + value;
+  for (const auto& [key, value] : spec.sample_values) label += " " + key + "=" + value;
+  return label;
 }
 
 }  // namespace
@@ -40,6 +48,7 @@ SetScore Evaluator::evaluate(const std::vector<double>& gains) const {
   std::vector<double> cost(n, 0.0);
   std::vector<run::Metrics> metrics(n);
   std::vector<char> failed(n, 0);
+  std::vector<RunScore> per_run(n);
   batch::parallel_for(n, jobs_, [&](std::size_t i) {
     scenario::Scenario s = plan_.runs[i].scenario;
     for (std::size_t g = 0; g < gains.size() && g < names_.size(); ++g)
@@ -48,10 +57,13 @@ SetScore Evaluator::evaluate(const std::vector<double>& gains) const {
     cost[i] = run_cost(r, weights_);
     metrics[i] = r.metrics;
     failed[i] = r.status != run::RunStatus::kOk;
+    per_run[i] = {run_label(plan_.runs[i]),       run::to_string(r.status),        r.cause, cost[i],
+                  r.metrics.rms_position_error_m, r.metrics.final_position_error_m};
   });
   // means in run order: the same sums whatever the thread count
   SetScore out;
   out.runs = n;
+  out.per_run = std::move(per_run);
   for (std::size_t i = 0; i < n; ++i) {
     const run::Metrics& m = metrics[i];
     out.objective += cost[i];

@@ -13,7 +13,17 @@
 
 namespace wheeltwin::tune {
 
-/// Means over a set's runs of the metrics the objective uses.
+/// One run of a set: what it was, how it ended, what it cost.
+struct RunScore {
+  std::string label;   ///< The run's file stem and sweep/sample values ("t51 road.theta=2").
+  std::string status;  ///< run::to_string of its status ("ok", "tipped", "diverged", ...).
+  std::string cause;   ///< Why it failed (empty when ok).
+  double cost = 0;     ///< Its objective term.
+  double rms_position_error_m = 0;
+  double final_position_error_m = 0;
+};
+
+/// Means over a set's runs of the metrics the objective uses, and each run.
 struct SetScore {
   double objective = 0;  ///< Mean run cost.
   std::size_t runs = 0;
@@ -23,7 +33,8 @@ struct SetScore {
   double control_energy_J = 0;
   double torque_sign_changes_per_s = 0;
   double torque_saturation_time_s = 0;
-  double peak_slip_ratio = 0;  ///< Mean of the larger wheel's peak slip ratio [-].
+  double peak_slip_ratio = 0;     ///< Mean of the larger wheel's peak slip ratio [-].
+  std::vector<RunScore> per_run;  ///< In run order.
 };
 
 /// True when tuned scores no worse than def on a set: no higher objective and no more failed

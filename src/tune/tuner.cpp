@@ -93,7 +93,17 @@ std::string csv_line(const std::vector<std::string>& cells) {
 }
 
 nlohmann::json score_json(const SetScore& s) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const RunScore& r : s.per_run) {
+    runs.push_back({{"run", r.label},
+                    {"status", r.status},
+                    {"cause", r.cause},
+                    {"cost", r.cost},
+                    {"rms_position_error_m", r.rms_position_error_m},
+                    {"final_position_error_m", r.final_position_error_m}});
+  }
   return {{"objective", s.objective},
+          {"per_run", runs},
           {"runs", s.runs},
           {"failed", s.failed},
           {"rms_position_error_m", s.rms_position_error_m},
@@ -121,6 +131,32 @@ std::string score_table(const SetScore& d, const SetScore& t) {
   out += row("torque sign changes [1/s]", d.torque_sign_changes_per_s, t.torque_sign_changes_per_s);
   out += row("torque saturation time [s]", d.torque_saturation_time_s, t.torque_saturation_time_s);
   out += row("peak slip ratio [-]", d.peak_slip_ratio, t.peak_slip_ratio);
+  return out;
+}
+
+// each run with the default and the tuned gains: status, cause, cost, errors
+std::string run_table(const SetScore& d, const SetScore& t) {
+  std::string out =
+      "| run | default: status | cost | rms / final position error [m] | tuned: status | cost "
+      "| rms / final position error [m] |\n|---|---|---|---|---|---|---|\n";
+  auto cells = [](const RunScore& r) {
+    char line[160];
+    std::snprintf(line, sizeof(line), " %s | %.4g | %.3g / %.3g |", r.status.c_str(), r.cost,
+                  r.rms_position_error_m, r.final_position_error_m);
+    return std::string(line);
+  };
+  for (std::size_t i = 0; i < d.per_run.size() && i < t.per_run.size(); ++i)
+    out += "| " + d.per_run[i].label + " |" + cells(d.per_run[i]) + cells(t.per_run[i]) + "\n";
+  // failure causes in full, below the table
+  std::string causes;
+  for (const SetScore* s : {&d, &t}) {
+    for (const RunScore& r : s->per_run) {
+      if (r.cause.empty()) continue;
+      causes += std::string("* ") + (s == &d ? "default" : "tuned") + ", " + r.label + ": " +
+                r.status + ": " + r.cause + "\n";
+    }
+  }
+  if (!causes.empty()) out += "\nFailed runs:\n\n" + causes;
   return out;
 }
 
@@ -233,10 +269,11 @@ void write_tune_outputs(const std::filesystem::path& dir, const TuneSpec& spec,
          " | " + num(result.default_gains[i]) + " | " + num(result.best_gains[i]) + " |\n";
   }
   r += "\n## Tuning set\n\n";
-  r += score_table(dt, tt);
+  r += score_table(dt, tt) + "\n" + run_table(dt, tt);
   if (held) {
     r += "\n## Held-out set\n\n";
-    r += score_table(result.default_held_out, result.tuned_held_out);
+    r += score_table(result.default_held_out, result.tuned_held_out) + "\n" +
+         run_table(result.default_held_out, result.tuned_held_out);
   }
   char verdict[512];
   std::snprintf(

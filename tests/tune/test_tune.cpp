@@ -84,7 +84,15 @@ TEST(Tune, TheSearchIsReproducibleFromItsSeedAndWritesEveryEvaluation) {
   EXPECT_EQ(a.best_objective, lowest);
   EXPECT_WITHIN(a.tuned_tuning.objective, a.best_objective, absolute(1e-12));
   EXPECT_GT(a.default_held_out.runs, 0u);
-  EXPECT_NE(read(dir / "a" / "report.md").find("## Held-out set"), std::string::npos);
+  const std::string report = read(dir / "a" / "report.md");
+  EXPECT_NE(report.find("## Held-out set"), std::string::npos);
+  // one row per run, named by its file and sweep values, with its status under both gain sets
+  EXPECT_NE(report.find("| set initial_pose.y_m=0.05 | ok |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| set initial_pose.y_m=-0.05 | ok |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| held | ok |"), std::string::npos) << report;
+  ASSERT_EQ(a.tuned_tuning.per_run.size(), 2u);
+  EXPECT_WITHIN(a.tuned_tuning.per_run[0].cost + a.tuned_tuning.per_run[1].cost,
+                2.0 * a.tuned_tuning.objective, absolute(1e-12));
 }
 
 TEST(Tune, BestGainsFileIsUsableAsAScenariosControllerGains) {

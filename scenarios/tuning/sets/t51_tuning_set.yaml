@@ -15,8 +15,9 @@ reference:
 controller:
   type: backstepping_slip
   rate_hz: 200
-  torque_limit_Nm: 200
-  torque_rate_limit_Nmps: 20000
+  torque_limit_Nm: 60        # the chair's motors (models/README.md)
+  # the law's tyre model matched to the twin's default tyre (wheelchair_pneumatic_indoor)
+  gains: {sigma0: 300, sigma1: 5, sigma2: 0.005, mu_c: 0.7, mu_s: 0.9, v_s: 0.1}
   state_source: oracle
 road:
   contact: lugre
