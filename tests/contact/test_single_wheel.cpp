@@ -20,8 +20,10 @@ namespace models = wheeltwin::control::models;
 
 namespace {
 
-// a torque step in the rig next to RK4 of the same equations; returns the worst relative
-// friction-force difference after the first 50 ms and the traction at the end
+// a torque step in the rig next to RK4 of the same equations. MuJoCo applies the tyre force
+// constant over each step, so the rig's force of a step is compared with the RK4 force
+// averaged over that step (trapezoid over its 20 sub-steps): the same impulse. Returns the
+// worst relative difference after the first 50 ms and after 200 ms, and the traction at the end
 struct StepResult {
   double worst_rel = 0.0;       // after 50 ms
   double worst_rel_late = 0.0;  // after 200 ms
@@ -29,8 +31,10 @@ struct StepResult {
   double traction_rk4_N = 0.0;
 };
 
-StepResult torque_step_against_rk4(double theta, double tau_Nm, double duration_s) {
+StepResult torque_step_against_rk4(double theta, double tau_Nm, double duration_s,
+                                   double timestep_s) {
   RigSpec spec;
+  spec.timestep_s = timestep_s;
   SingleWheelRig rig(spec, dissertation_tyre(), theta);
   rig.settle(0.3);
 
@@ -51,9 +55,13 @@ StepResult torque_step_against_rk4(double theta, double tau_Nm, double duration_
   StepResult out;
   for (long k = 1; k <= n; ++k) {
     rig.step(tau_Nm);
-    for (int s = 0; s < sub; ++s) x = ode.rk4_step(x, tau_Nm, dt / sub);
+    double impulse = 0.5 * ode.friction_force(x);
+    for (int s = 0; s < sub; ++s) {
+      x = ode.rk4_step(x, tau_Nm, dt / sub);
+      impulse += (s + 1 == sub ? 0.5 : 1.0) * ode.friction_force(x);
+    }
     if (k * dt < 0.05) continue;
-    const double f_ode = ode.friction_force(x);
+    const double f_ode = impulse / sub;
     const double rel = std::abs(rig.friction_N() - f_ode) / std::abs(f_ode);
     out.worst_rel = std::max(out.worst_rel, rel);
     if (k * dt >= 0.2) out.worst_rel_late = std::max(out.worst_rel_late, rel);
@@ -61,9 +69,9 @@ StepResult torque_step_against_rk4(double theta, double tau_Nm, double duration_
   out.traction_N = rig.friction_N();
   out.traction_rk4_N = ode.friction_force(x);
   std::printf(
-      "theta %.0f: traction at %.1f s %.1f N (RK4 %.1f N, load %.1f N), worst "
+      "dt %.2f ms, theta %.0f: traction at %.1f s %.1f N (RK4 %.1f N, load %.1f N), worst "
       "|F - F_rk4| / F_rk4 after 50 ms: %.2f %%, after 200 ms: %.2f %%\n",
-      theta, duration_s, rig.friction_N(), ode.friction_force(x), rig.normal_load_N(),
+      1e3 * dt, theta, duration_s, rig.friction_N(), ode.friction_force(x), rig.normal_load_N(),
       100.0 * out.worst_rel, 100.0 * out.worst_rel_late);
   return out;
 }
@@ -71,13 +79,15 @@ StepResult torque_step_against_rk4(double theta, double tau_Nm, double duration_
 }  // namespace
 
 TEST(SingleWheel, TorqueStepMatchesRk4OfTheSameEquationsForEveryRoadCondition) {
+  // at the twin's 1 ms step: within 2 % after 50 ms at theta = 1, and at every theta from
+  // 200 ms on. Between 50 and about 70 ms at theta >= 2 the wheel breaks away (the force falls
+  // from 470 to 65 N in 25 ms) and the step's constant force lags the exact one by up to
+  // 4.4 % (theta 4), a first-order error of the step: at 0.5 ms the 2 % bound holds from 50 ms
+  // on (below), at 0.25 ms the worst is 0.7 %
   StepResult r[6];
-  for (int theta = 1; theta <= 5; ++theta) r[theta] = torque_step_against_rk4(theta, 100.0, 0.5);
-  // the bound (2 % after 50 ms) holds at theta = 1, and at every theta from 200 ms on.
-  // Between 50 and about 150 ms at theta >= 2 the wheel breaks away: the slip grows from
-  // 0.2 to 3 m/s in 50 ms, and the force F = F_n (sigma0 z + sigma1 z' + ...) with dF/dz =
-  // F_n (sigma0 - sigma1 a), a = theta sigma0 |v| / h up to 600 1/s, changes faster than a 1 ms
-  // step resolves (see the printout: 5-13 % off there)
+  for (int theta = 1; theta <= 5; ++theta) {
+    r[theta] = torque_step_against_rk4(theta, 100.0, 0.5, 0.001);
+  }
   EXPECT_LE(r[1].worst_rel, 0.02);
   for (int theta = 1; theta <= 5; ++theta) EXPECT_LE(r[theta].worst_rel_late, 0.02) << theta;
   for (int theta = 1; theta <= 5; ++theta)
@@ -85,6 +95,14 @@ TEST(SingleWheel, TorqueStepMatchesRk4OfTheSameEquationsForEveryRoadCondition) {
   // Fig. 3.3: at theta = 2 the traction is about half that at theta = 1
   std::printf("traction ratio theta 2 / theta 1: %.3f\n", r[2].traction_N / r[1].traction_N);
   EXPECT_WITHIN(r[2].traction_N / r[1].traction_N, 0.5, absolute(0.15));
+}
+
+TEST(SingleWheel,
+     TorqueStepMatchesRk4WithinTwoPercentAfterFiftyMillisecondsAtHalfAMillisecondStep) {
+  for (int theta = 1; theta <= 5; ++theta) {
+    const StepResult r = torque_step_against_rk4(theta, 100.0, 0.5, 0.0005);
+    EXPECT_LE(r.worst_rel, 0.02) << theta;
+  }
 }
 
 TEST(SingleWheel, ConstantSlipSweepGivesTheSteadyStateFormula) {
