@@ -23,8 +23,10 @@ inline scenario::RoadSpec road_with(const std::string& contact, double theta = 1
 
 /// Options of a ChairRig beyond the road and the timestep.
 struct RigOptions {
-  bool energy = false;           ///< MuJoCo computes kinetic and potential energy.
-  bool anti_tip_rollers = true;  ///< The anti-tip rollers collide (off: tyre-only studies).
+  bool energy = false;                ///< MuJoCo computes kinetic and potential energy.
+  bool anti_tip_rollers = true;       ///< The anti-tip rollers collide (off: tyre-only studies).
+  bool frictionless_casters = false;  ///< Casters carry load only (normal-only contact).
+  bool undamped_joints = false;       ///< No joint damping (wheel and caster bearings).
 };
 
 /// The chair, prepared for road, and one run on it.
@@ -36,7 +38,8 @@ struct ChairRig {
     c.extra_world_xml = road_world_xml(road);
     base = sim::load_chair_model(WHEELTWIN_TEST_MODEL, c);
     plant = prepare_chair(base, road);
-    if (options.energy || !options.anti_tip_rollers) {
+    if (options.energy || !options.anti_tip_rollers || options.frictionless_casters ||
+        options.undamped_joints) {
       mjModel* m = mj_copyModel(nullptr, plant.model.get());
       if (options.energy) m->opt.enableflags |= mjENBL_ENERGY;
       for (const char* g : {"anti_tip_right_collision", "anti_tip_left_collision"}) {
@@ -44,6 +47,16 @@ struct ChairRig {
         const int id = mj_name2id(m, mjOBJ_GEOM, g);
         m->geom_contype[id] = 0;
         m->geom_conaffinity[id] = 0;
+      }
+      for (const char* g : {"caster_right_collision", "caster_left_collision"}) {
+        if (!options.frictionless_casters) break;
+        // the contact takes the higher priority's condim (else the larger of the two)
+        const int id = mj_name2id(m, mjOBJ_GEOM, g);
+        m->geom_condim[id] = 1;
+        m->geom_priority[id] = 10;
+      }
+      if (options.undamped_joints) {
+        for (int i = 0; i < m->nv; ++i) m->dof_damping[i] = 0.0;
       }
       plant.model = std::shared_ptr<const mjModel>(m, sim::ModelDeleter{});
     }
