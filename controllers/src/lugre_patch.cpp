@@ -68,6 +68,7 @@ PatchStep step(const PatchParams& p, double theta, const Eigen::Vector2d& z_m,
   // d(theta |v| / g(|v|)) / d|v|, zero where g is floored
   const double dh = h > kMinG ? -(q.mu_s - q.mu_c) / q.v_s_mps * std::exp(-speed / q.v_s_mps) : 0.0;
   const double dq = theta * (h - speed * dh) / (h * h);
+  Eigen::Vector2d z_mean = Eigen::Vector2d::Zero();
   for (int i = 0; i < 2; ++i) {
     // bristle update: exact for frozen slip speed, the same closed form as lugre::advance_z
     const double x = a[i] * dt_s;
@@ -76,14 +77,22 @@ PatchStep step(const PatchParams& p, double theta, const Eigen::Vector2d& z_m,
     out.z_m[i] = z_m[i] * decay + v_mps[i] * gain;
     // bristle rate over the step: the secant, which follows a drifting sliding equilibrium
     out.z_dot_mps[i] = (out.z_m[i] - z_m[i]) / dt_s;
+    // mean deflection over the step (the exact solution's integral / dt): the force MuJoCo
+    // holds over the step then carries the exact impulse; gbar = int_0^dt gain(t) dt
+    const double gbar =
+        x > 1e-4 ? (dt_s - gain) / a[i] : dt_s * dt_s * (0.5 - x / 6.0 + x * x / 24.0);
+    z_mean[i] = (z_m[i] * gain + v_mps[i] * gbar) / dt_s;
     // slope: d force / d v_i including the rate's dependence on |v|
     const double da = speed > 0.0 ? k0[i] * dq * v_mps[i] / speed : 0.0;
     const double dgain = x > 1e-6 ? (dt_s * decay - gain) / a[i] : -0.5 * dt_s * dt_s;
-    const double dz = gain + (-dt_s * decay * z_m[i] + v_mps[i] * dgain) * da;
-    out.slope_s_per_m[i] = (k0[i] + k1[i] / dt_s) * dz + k2[i];
+    const double dgbar = x > 1e-4 ? (dt_s * (1.0 - decay) - 2.0 * a[i] * gbar) / (a[i] * a[i])
+                                  : dt_s * dt_s * dt_s * (-1.0 / 6.0 + x / 12.0);
+    const double dz_end = gain + (-dt_s * decay * z_m[i] + v_mps[i] * dgain) * da;
+    const double dz_mean = (gbar + (z_m[i] * dgain + v_mps[i] * dgbar) * da) / dt_s;
+    out.slope_s_per_m[i] = k0[i] * dz_mean + k1[i] / dt_s * dz_end + k2[i];
   }
   out.force_per_load =
-      k0.cwiseProduct(out.z_m) + k1.cwiseProduct(out.z_dot_mps) + k2.cwiseProduct(v_mps);
+      k0.cwiseProduct(z_mean) + k1.cwiseProduct(out.z_dot_mps) + k2.cwiseProduct(v_mps);
   return out;
 }
 

@@ -39,8 +39,16 @@ TEST(LugrePatch, ReducesExactlyToOneDimensionalLugreForLongitudinalSlip) {
       EXPECT_EQ(s.z_m[1], 0.0);
       const double zd = (z1_next - z1) / 1e-3;
       EXPECT_WITHIN(s.z_dot_mps[0], zd, absolute(1e-12));
-      EXPECT_WITHIN(s.force_per_load[0], lugre::force_per_load(p.longitudinal, z1_next, zd, v),
-                    absolute(1e-12));
+      // the force holds the step's mean deflection: the exact z(t) integrated by Simpson's rule
+      const double a =
+          theta * std::abs(v) / lugre::g(p.longitudinal, v) * p.longitudinal.sigma0_per_m;
+      auto z_at = [&](double t) { return z1 * std::exp(-a * t) - v * std::expm1(-a * t) / a; };
+      const int n = 200;
+      double integral = z_at(0.0) + z_at(1e-3);
+      for (int j = 1; j < n; ++j) integral += (j % 2 ? 4.0 : 2.0) * z_at(1e-3 * j / n);
+      const double z_mean = integral * (1e-3 / n) / 3.0 / 1e-3;
+      EXPECT_WITHIN(s.force_per_load[0], lugre::force_per_load(p.longitudinal, z_mean, zd, v),
+                    absolute(1e-9));
       EXPECT_WITHIN(lugre::steady_force_per_load(p, theta, Eigen::Vector2d(v, 0.0))[0],
                     lugre::steady_force_per_load(p.longitudinal, theta, v), absolute(1e-15));
       z1 = z1_next;

@@ -56,9 +56,12 @@ Eigen::Vector2d steady_force_per_load(const PatchParams& p, double theta,
 
 /// One step of a patch with the slip velocity frozen over the step.
 struct PatchStep {
-  Eigen::Vector2d z_m;             ///< Deflection at the end of the step [m].
-  Eigen::Vector2d z_dot_mps;       ///< Bristle rate over the step, (z_end - z) / dt [m/s].
-  Eigen::Vector2d force_per_load;  ///< Force per unit load at the end of the step [-].
+  Eigen::Vector2d z_m;        ///< Deflection at the end of the step [m].
+  Eigen::Vector2d z_dot_mps;  ///< Bristle rate over the step, (z_end - z) / dt [m/s].
+  /// Force per unit load over the step [-]: sigma0 times the step's mean deflection (the
+  /// exact solution's average, so that a force held over the step carries the exact
+  /// impulse), plus sigma1 times the secant rate and sigma2 times the slip.
+  Eigen::Vector2d force_per_load;
   /// Diagonal of d(force_per_load)/d(v) of this step (the relaxation rates' dependence on |v|
   /// included) [s/m]: the damping an implicit treatment of the patch needs. Near zero in
   /// steady sliding, negative on a falling Stribeck curve.
@@ -66,8 +69,9 @@ struct PatchStep {
 };
 
 /// Advances a patch by dt_s [s] (> 0) at slip velocity v_mps from deflection z_m and returns
-/// the end-of-step quantities; the force uses the bristle rate over the step (the secant), so
-/// that in sliding it follows the drifting equilibrium the ODE's z' follows.
+/// the end-of-step deflection and the step's mean force; the force uses the bristle rate over
+/// the step (the secant), so that in sliding it follows the drifting equilibrium the ODE's z'
+/// follows.
 PatchStep step(const PatchParams& p, double theta, const Eigen::Vector2d& z_m,
                const Eigen::Vector2d& v_mps, double dt_s) noexcept;
 
