@@ -13,7 +13,8 @@ enum class CameraMode {
   fixed,     ///< A model camera named by RenderOptions::fixed_camera, else an oblique fixed view.
 };
 
-/// Quality preset. `fast`: no shadows, reflections, skybox or anti-aliasing, x264 "ultrafast".
+/// Quality preset. `fast`: no shadows, reflections, skybox or anti-aliasing, textures without
+/// mipmaps, x264 "ultrafast".
 /// `pretty`: shadows, floor reflections, skybox, 4x multisample anti-aliasing, x264 "medium".
 enum class Quality { fast, pretty };
 
