@@ -11,11 +11,6 @@ bool finite(const Eigen::MatrixBase<Derived>& v) noexcept {
   return v.allFinite();
 }
 
-bool finite(const Measurements& m) noexcept {
-  return std::isfinite(m.t_s) && finite(m.wheel_angle_rad) && finite(m.wheel_speed_radps) &&
-         finite(m.accel_body_mps2) && finite(m.gyro_body_radps) && finite(m.rpy_rad);
-}
-
 bool finite(const Reference& r) noexcept {
   return finite(r.pose) && finite(r.eta) && finite(r.eta_dot) && finite(r.eta_ddot);
 }
@@ -25,20 +20,17 @@ bool finite(const Oracle& o) noexcept {
          finite(o.theta);
 }
 
-bool positive(double x) noexcept {
-  return std::isfinite(x) && x > 0.0;
-}
-
 }  // namespace
 
 Status ControlLoop::configure(const LoopConfig& config, std::string_view law_name,
                               const GainSet& gains) {
   ready_ = false;
   const PlatformParams& p = config.platform;
-  if (!positive(p.m_kg) || !positive(p.m_w_kg) || !positive(p.I_kgm2) || !positive(p.I_w_kgm2) ||
-      !positive(p.R_m) || !positive(p.r_m) || !std::isfinite(p.d_m) || !positive(config.rate_hz) ||
-      !positive(config.torque_limit_Nm) || !positive(config.torque_rate_limit_Nmps) ||
-      !positive(config.max_input_age_s)) {
+  if (!positive_finite(p.m_kg) || !positive_finite(p.m_w_kg) || !positive_finite(p.I_kgm2) ||
+      !positive_finite(p.I_w_kgm2) || !positive_finite(p.R_m) || !positive_finite(p.r_m) ||
+      !std::isfinite(p.d_m) || !positive_finite(config.rate_hz) ||
+      !positive_finite(config.torque_limit_Nm) || !positive_finite(config.torque_rate_limit_Nmps) ||
+      !positive_finite(config.max_input_age_s)) {
     return Status::kInvalidParameter;
   }
   law_ = make_law(law_name);
@@ -93,7 +85,7 @@ Command ControlLoop::step(const Measurements& meas, const Oracle* oracle,
 
   // input checks: finite, oracle present when asked for, time advancing and fresh
   const bool use_oracle = config_.state_source == StateSource::kOracle;
-  if (!finite(meas) || !finite(ref) || (use_oracle && oracle && !finite(*oracle))) {
+  if (!all_finite(meas) || !finite(ref) || (use_oracle && oracle && !finite(*oracle))) {
     return stop(Status::kNonFiniteInput);
   }
   if (use_oracle && !oracle) return stop(Status::kMissingOracle);

@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "wheeltwin/control/types.hpp"
+
 namespace wheeltwin::runtime {
 namespace {
-
-bool positive(double x) noexcept {
-  return std::isfinite(x) && x > 0.0;
-}
 
 // moves x towards target by at most step, landing exactly on it
 double approach(double x, double target, double step) noexcept {
@@ -19,25 +17,28 @@ double approach(double x, double target, double step) noexcept {
 }  // namespace
 
 const char* validate(const SafetyLimits& l) noexcept {
-  if (!positive(l.obstacle_stop_m)) return "obstacle_stop_m must be > 0";
+  if (!control::positive_finite(l.obstacle_stop_m)) return "obstacle_stop_m must be > 0";
   if (!(l.over_temperature_C >= 60.0 && l.over_temperature_C <= 70.0)) {
     return "over_temperature_C must be in [60, 70]";
   }
   if (!(l.temperature_hysteresis_C >= 0.0 && l.temperature_hysteresis_C < 30.0)) {
     return "temperature_hysteresis_C must be in [0, 30)";
   }
-  if (!positive(l.accel_limit_mps2) || !positive(l.emergency_decel_mps2) ||
-      !positive(l.yaw_accel_limit_radps2) || !positive(l.yaw_emergency_decel_radps2)) {
+  if (!control::positive_finite(l.accel_limit_mps2) ||
+      !control::positive_finite(l.emergency_decel_mps2) ||
+      !control::positive_finite(l.yaw_accel_limit_radps2) ||
+      !control::positive_finite(l.yaw_emergency_decel_radps2)) {
     return "accelerations must be > 0";
   }
   if (l.emergency_decel_mps2 < l.accel_limit_mps2) {
     return "emergency_decel_mps2 must be >= accel_limit_mps2";
   }
-  if (!positive(l.speed_limit_mps) || !positive(l.yaw_rate_limit_radps)) {
+  if (!control::positive_finite(l.speed_limit_mps) ||
+      !control::positive_finite(l.yaw_rate_limit_radps)) {
     return "speed limits must be > 0";
   }
-  if (!positive(l.command_timeout_s) || !positive(l.watchdog_stop_s) ||
-      !positive(l.loop_overrun_s)) {
+  if (!control::positive_finite(l.command_timeout_s) ||
+      !control::positive_finite(l.watchdog_stop_s) || !control::positive_finite(l.loop_overrun_s)) {
     return "times must be > 0";
   }
   if (l.command_timeout_s >= l.watchdog_stop_s) {

@@ -7,15 +7,6 @@
 namespace wheeltwin::runtime {
 namespace {
 
-bool positive(double x) noexcept {
-  return std::isfinite(x) && x > 0.0;
-}
-
-bool finite(const control::Measurements& m) noexcept {
-  return std::isfinite(m.t_s) && m.wheel_angle_rad.allFinite() && m.wheel_speed_radps.allFinite() &&
-         m.accel_body_mps2.allFinite() && m.gyro_body_radps.allFinite() && m.rpy_rad.allFinite();
-}
-
 bool same_readings(const control::Measurements& a, const control::Measurements& b) noexcept {
   return a.wheel_angle_rad == b.wheel_angle_rad && a.wheel_speed_radps == b.wheel_speed_radps &&
          a.accel_body_mps2 == b.accel_body_mps2 && a.gyro_body_radps == b.gyro_body_radps &&
@@ -25,10 +16,14 @@ bool same_readings(const control::Measurements& a, const control::Measurements& 
 }  // namespace
 
 const char* validate(const SensorLimits& l) noexcept {
-  if (!positive(l.max_wheel_speed_radps) || !positive(l.max_wheel_accel_radps2) ||
-      !positive(l.angle_tolerance_rad) || !positive(l.max_tilt_rad) ||
-      !positive(l.max_body_rate_radps) || !positive(l.max_specific_force_mps2) ||
-      !positive(l.window_s) || !positive(l.yaw_tolerance_rad) || !positive(l.max_sample_gap_s) ||
+  if (!control::positive_finite(l.max_wheel_speed_radps) ||
+      !control::positive_finite(l.max_wheel_accel_radps2) ||
+      !control::positive_finite(l.angle_tolerance_rad) ||
+      !control::positive_finite(l.max_tilt_rad) ||
+      !control::positive_finite(l.max_body_rate_radps) ||
+      !control::positive_finite(l.max_specific_force_mps2) ||
+      !control::positive_finite(l.window_s) || !control::positive_finite(l.yaw_tolerance_rad) ||
+      !control::positive_finite(l.max_sample_gap_s) ||
       !(std::isfinite(l.timestamp_jitter_s) && l.timestamp_jitter_s >= 0.0)) {
     return "every sensor limit must be > 0 (timestamp_jitter_s >= 0)";
   }
@@ -47,7 +42,7 @@ void SensorMonitor::open_window(const control::Measurements& m) noexcept {
 }
 
 std::uint32_t SensorMonitor::check(const control::Measurements& m) noexcept {
-  if (!finite(m)) {
+  if (!control::all_finite(m)) {
     have_prev_ = false;
     return kSensorOk;
   }

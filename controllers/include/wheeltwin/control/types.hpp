@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 
 namespace wheeltwin::control {
 
@@ -27,6 +28,11 @@ const char* to_string(Status status) noexcept;
 /// True for kOk and kSaturated: the command may be applied.
 constexpr bool is_usable(Status status) noexcept {
   return static_cast<int>(status) >= 0;
+}
+
+/// True for a finite x > 0: the rule of every positive parameter of the library and the runtime.
+inline bool positive_finite(double x) noexcept {
+  return std::isfinite(x) && x > 0.0;
 }
 
 /// Constant parameters of the differential-drive platform, in the dissertation's symbols
@@ -59,6 +65,13 @@ struct Measurements {
   Eigen::Vector4d range_m =
       Eigen::Vector4d::Constant(6.0);  ///< Four forward ultrasound ranges, clamped to [0.2, 6] [m].
 };
+
+/// True when the sample time, encoders, IMU and AHRS readings are all finite (the ranges are
+/// the safety supervisor's to judge).
+inline bool all_finite(const Measurements& m) noexcept {
+  return std::isfinite(m.t_s) && m.wheel_angle_rad.allFinite() && m.wheel_speed_radps.allFinite() &&
+         m.accel_body_mps2.allFinite() && m.gyro_body_radps.allFinite() && m.rpy_rad.allFinite();
+}
 
 /// Ground truth that only the twin knows. Laws use it only when configured to (studies,
 /// tests); on the chair it is absent.
