@@ -23,16 +23,12 @@ CommandFault::Kind kind_of(const std::string& k) {
 
 CommandFault::CommandFault(const scenario::FaultSpec& spec, std::uint64_t seed)
     : Fault(spec), kind_(kind_of(spec.kind)), seed_(seed) {
-  auto param = [&spec](const char* name, double fallback) {
-    const auto it = spec.params.find(name);
-    return it == spec.params.end() ? fallback : it->second;
-  };
   if (kind_ == Kind::kDelayed) {
-    p1_ = param("delay_s", 0.2);
+    p1_ = spec.param("delay_s", 0.2);
     ring_.resize(static_cast<std::size_t>(std::ceil(p1_ * kMaxControlRate_hz)) + 2);
   } else if (kind_ == Kind::kGarbage) {
-    p1_ = param("max_v_mps", 3.0);
-    p2_ = param("max_w_radps", 3.0);
+    p1_ = spec.param("max_v_mps", 3.0);
+    p2_ = spec.param("max_w_radps", 3.0);
   }
 }
 

@@ -47,29 +47,25 @@ SensorFault::SensorFault(const scenario::FaultSpec& spec, std::uint64_t seed)
   if (target_ < 0)
     throw std::invalid_argument("sensor fault: unknown target '" + spec.target + "'");
   channel_ = channel_index(spec.target, spec.channel);
-  auto param = [&spec](const char* name, double fallback) {
-    const auto it = spec.params.find(name);
-    return it == spec.params.end() ? fallback : it->second;
-  };
   switch (kind_) {
     case Kind::kGarbage:
       own_range_ = spec.params.count("min") && spec.params.count("max");
-      p1_ = param("min", 0.0);
-      p2_ = param("max", 0.0);
+      p1_ = spec.param("min", 0.0);
+      p2_ = spec.param("max", 0.0);
       break;
     case Kind::kWrong:
-      p1_ = param("scale", 1.2);
-      p2_ = param("offset", 0.0);
+      p1_ = spec.param("scale", 1.2);
+      p2_ = spec.param("offset", 0.0);
       break;
     case Kind::kSlow:
-      p1_ = 1.0 / param("rate_hz", 10.0);  // update period [s]
+      p1_ = 1.0 / spec.param("rate_hz", 10.0);  // update period [s]
       break;
     case Kind::kDelayed:
-      p1_ = param("delay_s", 0.1);
+      p1_ = spec.param("delay_s", 0.1);
       ring_.resize(static_cast<std::size_t>(std::ceil(p1_ * kMaxControlRate_hz)) + 2);
       break;
     case Kind::kIntermittent:
-      p1_ = param("off_probability", 0.5);
+      p1_ = spec.param("off_probability", 0.5);
       break;
     default:
       break;

@@ -29,6 +29,11 @@ struct FaultSpec {
   double duration_s = std::numeric_limits<double>::infinity();  ///< Length [s] (inf: to the end).
   std::map<std::string, double> params;                         ///< Kind-specific values.
 
+  /// The kind-specific value name, or fallback when the fault has none.
+  double param(const std::string& name, double fallback) const {
+    const auto it = params.find(name);
+    return it == params.end() ? fallback : it->second;
+  }
   /// True while the fault acts at twin time t_s [s].
   bool active(double t_s) const noexcept { return in_fault_window(t_s, start_s, duration_s); }
 };

@@ -11,10 +11,14 @@ double finite_or_zero(double v) {
   return std::isfinite(v) ? v : 0.0;
 }
 
+// the run's file stem and its sweep and sample values, as batch lists them
 std::string run_label(const batch::RunSpec& spec) {
   std::string label = std::filesystem::path(spec.file).stem().string();
-  for (const auto& [key, value] : spec.sweep_values) label += " " + key + "=" + value;
-  for (const auto& [key, value] : spec.sample_values) label += " " + key + "=" + value;
+  for (const batch::Values* values : {&spec.sweep_values, &spec.sample_values}) {
+    if (values->empty()) continue;
+    label += ' ';
+    label += batch::describe(*values);
+  }
   return label;
 }
 

@@ -15,7 +15,7 @@ namespace wheeltwin::tune {
 
 /// One run of a set: what it was, how it ended, what it cost.
 struct RunScore {
-  std::string label;   ///< The run's file stem and sweep/sample values ("t51 road.theta=2").
+  std::string label;   ///< File stem, sweep and sample values ("t51 road.theta=2").
   std::string status;  ///< run::to_string of its status ("ok", "tipped", "diverged", ...).
   std::string cause;   ///< Why it failed (empty when ok).
   double cost = 0;     ///< Its objective term.
