@@ -24,6 +24,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// launches binary as the HIL controller with the default configuration for a 1 s run
+auto launch_controller(const fs::path& binary, std::string* error, double connect_timeout_s = -1) {
+  HilOptions o;
+  o.controller_binary = binary;
+  if (connect_timeout_s > 0.0) o.connect_timeout_s = connect_timeout_s;
+  return HilRuntime::launch(runtime::parse_config("", "(defaults)"), 1.0, o, error);
+}
+
 // the same scenario in SIL and in HIL: the position error may differ by what one control
 // period of latency explains, the reference's top speed times the period (0.5 m/s x 5 ms)
 TEST(Hil, TracksLikeSilWithinWhatOnePeriodOfLatencyExplains) {
@@ -59,12 +67,9 @@ TEST(Hil, TracksLikeSilWithinWhatOnePeriodOfLatencyExplains) {
 }
 
 TEST(Hil, MissingControllerBinaryIsAClearErrorWithoutWaiting) {
-  const runtime::RuntimeConfig c = runtime::parse_config("", "(defaults)");
-  HilOptions o;
-  o.controller_binary = "/nonexistent/wheeltwin-controller";
   std::string error;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto h = HilRuntime::launch(c, 1.0, o, &error);
+  const auto h = launch_controller("/nonexistent/wheeltwin-controller", &error);
   EXPECT_FALSE(h);
   EXPECT_NE(error.find("wheeltwin-controller not found"), std::string::npos) << error;
   EXPECT_NE(error.find("/nonexistent/wheeltwin-controller"), std::string::npos) << error;
@@ -85,12 +90,9 @@ TEST(Hil, RunWithAMissingControllerEndsWithStatusErrorNamingIt) {
 }
 
 TEST(Hil, ControllerThatExitsAtStartUpIsReportedWithItsExitStatus) {
-  const runtime::RuntimeConfig c = runtime::parse_config("", "(defaults)");
-  HilOptions o;
-  o.controller_binary = "/bin/false";
   std::string error;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto h = HilRuntime::launch(c, 1.0, o, &error);
+  const auto h = launch_controller("/bin/false", &error);
   ASSERT_TRUE(h) << error;
   EXPECT_FALSE(h->start(runtime::SensorSample{}, &error));
   EXPECT_NE(error.find("exited with status 1 during start-up"), std::string::npos) << error;
@@ -106,14 +108,10 @@ TEST(Hil, ControllerThatNeverConnectsTimesOutAndIsStopped) {
     f << "#!/bin/sh\nexec sleep 30\n";
   }
   ::chmod(script.c_str(), 0700);
-  const runtime::RuntimeConfig c = runtime::parse_config("", "(defaults)");
-  HilOptions o;
-  o.controller_binary = script;
-  o.connect_timeout_s = 0.5;
   std::string error;
   const auto t0 = std::chrono::steady_clock::now();
   {
-    const auto h = HilRuntime::launch(c, 1.0, o, &error);
+    const auto h = launch_controller(script, &error, 0.5);
     ASSERT_TRUE(h) << error;
     EXPECT_FALSE(h->start(runtime::SensorSample{}, &error));
   }
