@@ -1,8 +1,5 @@
 #include "deploy/config_writer.hpp"
 
-#include <initializer_list>
-#include <utility>
-
 #include "scenario/number_text.hpp"
 
 namespace wheeltwin::deploy {
@@ -16,17 +13,6 @@ std::string quoted(const std::string& s) {
     out += c;
   }
   return out + "\"";
-}
-
-void section(std::string& out, const char* name,
-             std::initializer_list<std::pair<const char*, double>> values) {
-  out += name;
-  out += ":\n";
-  for (const auto& [key, value] : values) {
-    out += "  ";
-    out += key;
-    out += ": " + scenario::lossless_text(value) + "\n";
-  }
 }
 
 void endpoint(std::string& out, const char* name, const runtime::EndpointConfig& e) {
@@ -49,54 +35,14 @@ std::string config_yaml(const runtime::RuntimeConfig& c) {
              scenario::lossless_text(c.gains.value(i)) + "\n";
     }
   }
-  const control::PlatformParams& p = c.loop.platform;
-  section(out, "platform",
-          {{"m_kg", p.m_kg},
-           {"m_w_kg", p.m_w_kg},
-           {"I_kgm2", p.I_kgm2},
-           {"I_w_kgm2", p.I_w_kgm2},
-           {"R_m", p.R_m},
-           {"r_m", p.r_m},
-           {"d_m", p.d_m}});
-  section(out, "loop",
-          {{"rate_hz", c.loop.rate_hz},
-           {"torque_limit_Nm", c.loop.torque_limit_Nm},
-           {"torque_rate_limit_Nmps", c.loop.torque_rate_limit_Nmps},
-           {"max_input_age_s", c.loop.max_input_age_s}});
-  const runtime::MotorParams& m = c.motor;
-  section(out, "motor",
-          {{"supply_V", m.supply_V},
-           {"torque_constant_NmpA", m.torque_constant_NmpA},
-           {"back_emf_Vsprad", m.back_emf_Vsprad},
-           {"resistance_ohm", m.resistance_ohm},
-           {"current_limit_A", m.current_limit_A}});
-  const runtime::SafetyLimits& s = c.safety;
-  section(out, "safety",
-          {{"obstacle_stop_m", s.obstacle_stop_m},
-           {"over_temperature_C", s.over_temperature_C},
-           {"temperature_hysteresis_C", s.temperature_hysteresis_C},
-           {"accel_limit_mps2", s.accel_limit_mps2},
-           {"emergency_decel_mps2", s.emergency_decel_mps2},
-           {"speed_limit_mps", s.speed_limit_mps},
-           {"yaw_rate_limit_radps", s.yaw_rate_limit_radps},
-           {"yaw_accel_limit_radps2", s.yaw_accel_limit_radps2},
-           {"yaw_emergency_decel_radps2", s.yaw_emergency_decel_radps2},
-           {"command_timeout_s", s.command_timeout_s},
-           {"watchdog_stop_s", s.watchdog_stop_s},
-           {"loop_overrun_s", s.loop_overrun_s},
-           {"joystick_neutral", s.joystick_neutral}});
-  const runtime::SensorLimits& q = c.sensors;
-  section(out, "sensors",
-          {{"max_wheel_speed_radps", q.max_wheel_speed_radps},
-           {"max_wheel_accel_radps2", q.max_wheel_accel_radps2},
-           {"angle_tolerance_rad", q.angle_tolerance_rad},
-           {"max_tilt_rad", q.max_tilt_rad},
-           {"max_body_rate_radps", q.max_body_rate_radps},
-           {"max_specific_force_mps2", q.max_specific_force_mps2},
-           {"window_s", q.window_s},
-           {"yaw_tolerance_rad", q.yaw_tolerance_rad},
-           {"max_sample_gap_s", q.max_sample_gap_s},
-           {"timestamp_jitter_s", q.timestamp_jitter_s}});
+  // the numeric sections from the loader's own table
+  runtime::RuntimeConfig values = c;
+  for (const runtime::ConfigSection& section : runtime::numeric_sections()) {
+    out += std::string(section.name) + ":\n";
+    for (const runtime::ConfigNumber& f : section.numbers) {
+      out += std::string("  ") + f.key + ": " + scenario::lossless_text(f.at(values)) + "\n";
+    }
+  }
   out += std::string("hardware:\n  backend: ") +
          (c.backend == runtime::Backend::kLink ? "link" : "sim") + "\n";
   out += "link:\n";

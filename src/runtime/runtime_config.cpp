@@ -6,6 +6,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
+#include <vector>
 
 namespace wheeltwin::runtime {
 namespace {
@@ -27,6 +28,10 @@ class Reader {
   // a mapping whose keys are all in allowed
   void mapping(const YAML::Node& node, const std::string& path,
                std::initializer_list<const char*> allowed) const {
+    mapping(node, path, std::span<const char* const>(allowed.begin(), allowed.size()));
+  }
+  void mapping(const YAML::Node& node, const std::string& path,
+               std::span<const char* const> allowed) const {
     if (!node.IsMap()) fail(node, path, "must be a mapping");
     for (const auto& kv : node) {
       const std::string key = kv.first.as<std::string>();
@@ -143,6 +148,73 @@ auto positioned(const std::string& name, Fn&& fn) {
   }
 }
 
+// the numbers of each numeric section with their ranges, in file order; at<m...> is the
+// field reached from a RuntimeConfig through the member pointers m...
+template <auto... Members>
+double& at(RuntimeConfig& c) noexcept {
+  return (c.*....*Members);
+}
+using R = RuntimeConfig;
+using L = control::LoopConfig;
+using P = control::PlatformParams;
+using M = MotorParams;
+using S = SafetyLimits;
+using Q = SensorLimits;
+constexpr ConfigNumber kPlatform[] = {
+    {"m_kg", 1e-3, 1e4, at<&R::loop, &L::platform, &P::m_kg>},
+    {"m_w_kg", 1e-3, 1e3, at<&R::loop, &L::platform, &P::m_w_kg>},
+    {"I_kgm2", 1e-4, 1e4, at<&R::loop, &L::platform, &P::I_kgm2>},
+    {"I_w_kgm2", 1e-6, 1e2, at<&R::loop, &L::platform, &P::I_w_kgm2>},
+    {"R_m", 1e-3, 5.0, at<&R::loop, &L::platform, &P::R_m>},
+    {"r_m", 1e-3, 2.0, at<&R::loop, &L::platform, &P::r_m>},
+    {"d_m", -2.0, 2.0, at<&R::loop, &L::platform, &P::d_m>},
+};
+constexpr ConfigNumber kLoop[] = {
+    {"rate_hz", 10.0, 2000.0, at<&R::loop, &L::rate_hz>},
+    {"torque_limit_Nm", 1e-3, 1e4, at<&R::loop, &L::torque_limit_Nm>},
+    {"torque_rate_limit_Nmps", 1e-3, 1e7, at<&R::loop, &L::torque_rate_limit_Nmps>},
+    {"max_input_age_s", 1e-4, 1.0, at<&R::loop, &L::max_input_age_s>},
+};
+constexpr ConfigNumber kMotor[] = {
+    {"supply_V", 1.0, 100.0, at<&R::motor, &M::supply_V>},
+    {"torque_constant_NmpA", 1e-4, 1e3, at<&R::motor, &M::torque_constant_NmpA>},
+    {"back_emf_Vsprad", 0.0, 1e3, at<&R::motor, &M::back_emf_Vsprad>},
+    {"resistance_ohm", 1e-4, 1e3, at<&R::motor, &M::resistance_ohm>},
+    {"current_limit_A", 1e-3, 1e3, at<&R::motor, &M::current_limit_A>},
+};
+constexpr ConfigNumber kSafety[] = {
+    {"obstacle_stop_m", 0.2, 6.0, at<&R::safety, &S::obstacle_stop_m>},
+    {"over_temperature_C", 60.0, 70.0, at<&R::safety, &S::over_temperature_C>},
+    {"temperature_hysteresis_C", 0.0, 29.0, at<&R::safety, &S::temperature_hysteresis_C>},
+    {"accel_limit_mps2", 0.05, 1.0, at<&R::safety, &S::accel_limit_mps2>},
+    {"emergency_decel_mps2", 0.05, 3.0, at<&R::safety, &S::emergency_decel_mps2>},
+    {"speed_limit_mps", 0.01, 3.0, at<&R::safety, &S::speed_limit_mps>},
+    {"yaw_rate_limit_radps", 0.01, 5.0, at<&R::safety, &S::yaw_rate_limit_radps>},
+    {"yaw_accel_limit_radps2", 0.01, 20.0, at<&R::safety, &S::yaw_accel_limit_radps2>},
+    {"yaw_emergency_decel_radps2", 0.01, 40.0, at<&R::safety, &S::yaw_emergency_decel_radps2>},
+    {"command_timeout_s", 0.005, 0.49, at<&R::safety, &S::command_timeout_s>},
+    {"watchdog_stop_s", 0.01, 0.5, at<&R::safety, &S::watchdog_stop_s>},
+    {"loop_overrun_s", 0.01, 0.05, at<&R::safety, &S::loop_overrun_s>},
+    {"joystick_neutral", 0.001, 0.49, at<&R::safety, &S::joystick_neutral>},
+};
+constexpr ConfigNumber kSensors[] = {
+    {"max_wheel_speed_radps", 0.1, 1e3, at<&R::sensors, &Q::max_wheel_speed_radps>},
+    {"max_wheel_accel_radps2", 1.0, 1e5, at<&R::sensors, &Q::max_wheel_accel_radps2>},
+    {"angle_tolerance_rad", 1e-5, 1.0, at<&R::sensors, &Q::angle_tolerance_rad>},
+    {"max_tilt_rad", 0.01, 1.49, at<&R::sensors, &Q::max_tilt_rad>},
+    {"max_body_rate_radps", 0.1, 100.0, at<&R::sensors, &Q::max_body_rate_radps>},
+    {"max_specific_force_mps2", 10.0, 500.0, at<&R::sensors, &Q::max_specific_force_mps2>},
+    {"window_s", 1e-3, 10.0, at<&R::sensors, &Q::window_s>},
+    {"yaw_tolerance_rad", 1e-4, 3.0, at<&R::sensors, &Q::yaw_tolerance_rad>},
+    {"max_sample_gap_s", 1e-4, 1.0, at<&R::sensors, &Q::max_sample_gap_s>},
+    {"timestamp_jitter_s", 0.0, 0.1, at<&R::sensors, &Q::timestamp_jitter_s>},
+};
+constexpr ConfigSection kSections[] = {{"platform", kPlatform},
+                                       {"loop", kLoop},
+                                       {"motor", kMotor},
+                                       {"safety", kSafety},
+                                       {"sensors", kSensors}};
+
 RuntimeConfig parse_config_unguarded(const std::string& text, const std::string& name) {
   const Reader r(name);
   const YAML::Node root = parse_yaml(text, name);
@@ -151,10 +223,9 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   c.host_link.peer_port = 47811;
   c.chair_link.bind_port = 47812;
   c.chair_link.peer_port = 47813;
-  control::PlatformParams& p = c.loop.platform;
   // the chair of models/wheelchair.xml with its 75 kg occupant (models/README.md, derived table;
   // r is the loaded rolling radius the twin derives, which odometry needs)
-  p = {196.6, 3.0, 9.13, 0.1609, 0.27, 0.1697, 0.1661, 9.81};
+  c.loop.platform = {196.6, 3.0, 9.13, 0.1609, 0.27, 0.1697, 0.1661, 9.81};
   if (!root || root.IsNull()) return c;
   r.mapping(root, "",
             {"controller", "gains", "platform", "loop", "motor", "safety", "sensors", "hardware",
@@ -169,80 +240,21 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   }
   if (root["gains"]) read_gains(r, root["gains"], "gains", c.law, &c.gains);
 
-  // platform (defaults: a rear-wheel-drive chair with occupant) and loop
-  if (const YAML::Node n = root["platform"]) {
-    r.mapping(n, "platform", {"m_kg", "m_w_kg", "I_kgm2", "I_w_kgm2", "R_m", "r_m", "d_m"});
-    r.number(n, "platform", "m_kg", 1e-3, 1e4, &p.m_kg);
-    r.number(n, "platform", "m_w_kg", 1e-3, 1e3, &p.m_w_kg);
-    r.number(n, "platform", "I_kgm2", 1e-4, 1e4, &p.I_kgm2);
-    r.number(n, "platform", "I_w_kgm2", 1e-6, 1e2, &p.I_w_kgm2);
-    r.number(n, "platform", "R_m", 1e-3, 5.0, &p.R_m);
-    r.number(n, "platform", "r_m", 1e-3, 2.0, &p.r_m);
-    r.number(n, "platform", "d_m", -2.0, 2.0, &p.d_m);
+  // the numeric sections, each number in range, then the sections checked as a whole
+  for (const ConfigSection& section : numeric_sections()) {
+    const YAML::Node n = root[section.name];
+    if (!n) continue;
+    std::vector<const char*> keys;
+    for (const ConfigNumber& f : section.numbers) keys.push_back(f.key);
+    r.mapping(n, section.name, keys);
+    for (const ConfigNumber& f : section.numbers)
+      r.number(n, section.name, f.key, f.min, f.max, &f.at(c));
   }
-  if (const YAML::Node n = root["loop"]) {
-    r.mapping(n, "loop",
-              {"rate_hz", "torque_limit_Nm", "torque_rate_limit_Nmps", "max_input_age_s"});
-    r.number(n, "loop", "rate_hz", 10.0, 2000.0, &c.loop.rate_hz);
-    r.number(n, "loop", "torque_limit_Nm", 1e-3, 1e4, &c.loop.torque_limit_Nm);
-    r.number(n, "loop", "torque_rate_limit_Nmps", 1e-3, 1e7, &c.loop.torque_rate_limit_Nmps);
-    r.number(n, "loop", "max_input_age_s", 1e-4, 1.0, &c.loop.max_input_age_s);
-  }
-
-  // motor model
-  if (const YAML::Node n = root["motor"]) {
-    r.mapping(n, "motor",
-              {"supply_V", "torque_constant_NmpA", "back_emf_Vsprad", "resistance_ohm",
-               "current_limit_A"});
-    r.number(n, "motor", "supply_V", 1.0, 100.0, &c.motor.supply_V);
-    r.number(n, "motor", "torque_constant_NmpA", 1e-4, 1e3, &c.motor.torque_constant_NmpA);
-    r.number(n, "motor", "back_emf_Vsprad", 0.0, 1e3, &c.motor.back_emf_Vsprad);
-    r.number(n, "motor", "resistance_ohm", 1e-4, 1e3, &c.motor.resistance_ohm);
-    r.number(n, "motor", "current_limit_A", 1e-3, 1e3, &c.motor.current_limit_A);
-  }
-
-  // safety limits, each in range, then checked together
   if (const YAML::Node n = root["safety"]) {
-    SafetyLimits& s = c.safety;
-    r.mapping(n, "safety",
-              {"obstacle_stop_m", "over_temperature_C", "temperature_hysteresis_C",
-               "accel_limit_mps2", "emergency_decel_mps2", "speed_limit_mps",
-               "yaw_rate_limit_radps", "yaw_accel_limit_radps2", "yaw_emergency_decel_radps2",
-               "command_timeout_s", "watchdog_stop_s", "loop_overrun_s", "joystick_neutral"});
-    r.number(n, "safety", "obstacle_stop_m", 0.2, 6.0, &s.obstacle_stop_m);
-    r.number(n, "safety", "over_temperature_C", 60.0, 70.0, &s.over_temperature_C);
-    r.number(n, "safety", "temperature_hysteresis_C", 0.0, 29.0, &s.temperature_hysteresis_C);
-    r.number(n, "safety", "accel_limit_mps2", 0.05, 1.0, &s.accel_limit_mps2);
-    r.number(n, "safety", "emergency_decel_mps2", 0.05, 3.0, &s.emergency_decel_mps2);
-    r.number(n, "safety", "speed_limit_mps", 0.01, 3.0, &s.speed_limit_mps);
-    r.number(n, "safety", "yaw_rate_limit_radps", 0.01, 5.0, &s.yaw_rate_limit_radps);
-    r.number(n, "safety", "yaw_accel_limit_radps2", 0.01, 20.0, &s.yaw_accel_limit_radps2);
-    r.number(n, "safety", "yaw_emergency_decel_radps2", 0.01, 40.0, &s.yaw_emergency_decel_radps2);
-    r.number(n, "safety", "command_timeout_s", 0.005, 0.49, &s.command_timeout_s);
-    r.number(n, "safety", "watchdog_stop_s", 0.01, 0.5, &s.watchdog_stop_s);
-    r.number(n, "safety", "loop_overrun_s", 0.01, 0.05, &s.loop_overrun_s);
-    r.number(n, "safety", "joystick_neutral", 0.001, 0.49, &s.joystick_neutral);
-    if (const char* rule = validate(s)) r.fail(n, "safety", rule);
+    if (const char* rule = validate(c.safety)) r.fail(n, "safety", rule);
   }
-
-  // plausibility bounds of the sensor readings
   if (const YAML::Node n = root["sensors"]) {
-    SensorLimits& s = c.sensors;
-    r.mapping(n, "sensors",
-              {"max_wheel_speed_radps", "max_wheel_accel_radps2", "angle_tolerance_rad",
-               "max_tilt_rad", "max_body_rate_radps", "max_specific_force_mps2", "window_s",
-               "yaw_tolerance_rad", "max_sample_gap_s", "timestamp_jitter_s"});
-    r.number(n, "sensors", "max_wheel_speed_radps", 0.1, 1e3, &s.max_wheel_speed_radps);
-    r.number(n, "sensors", "max_wheel_accel_radps2", 1.0, 1e5, &s.max_wheel_accel_radps2);
-    r.number(n, "sensors", "angle_tolerance_rad", 1e-5, 1.0, &s.angle_tolerance_rad);
-    r.number(n, "sensors", "max_tilt_rad", 0.01, 1.49, &s.max_tilt_rad);
-    r.number(n, "sensors", "max_body_rate_radps", 0.1, 100.0, &s.max_body_rate_radps);
-    r.number(n, "sensors", "max_specific_force_mps2", 10.0, 500.0, &s.max_specific_force_mps2);
-    r.number(n, "sensors", "window_s", 1e-3, 10.0, &s.window_s);
-    r.number(n, "sensors", "yaw_tolerance_rad", 1e-4, 3.0, &s.yaw_tolerance_rad);
-    r.number(n, "sensors", "max_sample_gap_s", 1e-4, 1.0, &s.max_sample_gap_s);
-    r.number(n, "sensors", "timestamp_jitter_s", 0.0, 0.1, &s.timestamp_jitter_s);
-    if (const char* rule = validate(s)) r.fail(n, "sensors", rule);
+    if (const char* rule = validate(c.sensors)) r.fail(n, "sensors", rule);
   }
 
   // hardware backend
@@ -295,6 +307,10 @@ void apply_gains_text(const std::string& text, const std::string& path, RuntimeC
 }
 
 }  // namespace
+
+std::span<const ConfigSection> numeric_sections() noexcept {
+  return kSections;
+}
 
 RuntimeConfig parse_config(const std::string& text, const std::string& name) {
   return positioned(name, [&] { return parse_config_unguarded(text, name); });

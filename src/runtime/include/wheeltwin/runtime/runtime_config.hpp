@@ -3,6 +3,7 @@
 // validated. Every error names the place: "file:line:column: key.path = value: rule".
 #pragma once
 
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +31,24 @@ struct RuntimeConfig {
   EndpointConfig host_link{};   ///< link.host: commands in, telemetry out.
   EndpointConfig chair_link{};  ///< link.chair: sensors in, actuation out (link backend).
 };
+
+/// One number of a numeric configuration section: its key, its allowed range and where it
+/// lives in a RuntimeConfig.
+struct ConfigNumber {
+  const char* key;
+  double min, max;
+  double& (*at)(RuntimeConfig& config);
+};
+
+/// A section made of numbers only (platform, loop, motor, safety, sensors).
+struct ConfigSection {
+  const char* name;
+  std::span<const ConfigNumber> numbers;
+};
+
+/// The numeric sections in file order: what the loader accepts and the twin's HIL
+/// configuration writer writes, from one table.
+std::span<const ConfigSection> numeric_sections() noexcept;
 
 /// A configuration error; what() is "file:line:column: key.path = value: rule".
 class ConfigError : public std::runtime_error {
