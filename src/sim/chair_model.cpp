@@ -123,27 +123,24 @@ ChairIds resolve_ids(const mjModel* m, const std::string& file) {
 }
 
 control::PlatformParams derive_platform(const mjModel* m, const ChairIds& ids) {
-  // reference configuration: qpos0, chassis level at the origin
+  // the chair as it stands: settled on the soft contacts for 0.5 s from qpos0 (the settled
+  // pitch moves the centre of mass ahead by its height times the pitch, 0.2 % of d)
   mjData* d = mj_makeData(m);
   mj_forward(m, d);
+  const long n = std::lround(0.5 / m->opt.timestep);
+  for (long i = 0; i < n; ++i) mj_step(m, d);
+  mj_forward(m, d);
   const double* p_P = d->xpos + 3 * ids.chassis_body;
-  const double* R_P = d->xmat + 9 * ids.chassis_body;  // chassis axes in world (rows x, y, z)
+  const double* R_P = d->xmat + 9 * ids.chassis_body;  // chassis axes in world (columns)
 
   control::PlatformParams p;
   const int wr = ids.wheel_body[0], wl = ids.wheel_body[1];
   p.m_w_kg = 0.5 * (m->body_mass[wr] + m->body_mass[wl]);
 
-  // r: loaded rolling radius, the wheel-centre height once the soft contacts carry the chair
-  // (the sphere radius less the static penetration), which is what odometry needs
-  {
-    mjData* s = mj_makeData(m);
-    mj_forward(m, s);
-    const long n = std::lround(0.5 / m->opt.timestep);
-    for (long i = 0; i < n; ++i) mj_step(m, s);
-    const double floor_z = s->geom_xpos[3 * ids.floor_geom + 2];
-    p.r_m = 0.5 * (s->xpos[3 * wr + 2] + s->xpos[3 * wl + 2]) - floor_z;
-    mj_deleteData(s);
-  }
+  // r: loaded rolling radius, the wheel-centre height above the floor, which is where the
+  // tyre models put the patch and what odometry needs
+  const double floor_z = d->geom_xpos[3 * ids.floor_geom + 2];
+  p.r_m = 0.5 * (d->xpos[3 * wr + 2] + d->xpos[3 * wl + 2]) - floor_z;
   p.g_mps2 = -m->opt.gravity[2];
 
   // body: every body of the chair's subtree except the drive-wheel subtrees
@@ -159,13 +156,18 @@ control::PlatformParams derive_platform(const mjModel* m, const ChairIds& ids) {
   for (double& ck : c) ck /= m_c;
   p.m_kg = m_c + 2.0 * p.m_w_kg;
 
-  // d: body CoM ahead of P along the chassis x axis; R: half the wheel-centre distance
-  auto along = [&](const double* v, int axis) {
-    return (v[0] - p_P[0]) * R_P[axis] + (v[1] - p_P[1]) * R_P[3 + axis] +
-           (v[2] - p_P[2]) * R_P[6 + axis];
+  // d: body CoM ahead of P along the heading (the chassis x axis in the floor plane); R: half
+  // the wheel-centre distance across it
+  const double hn = std::hypot(R_P[0], R_P[3]);
+  const double heading[2] = {R_P[0] / hn, R_P[3] / hn};
+  auto ahead = [&](const double* v) {
+    return (v[0] - p_P[0]) * heading[0] + (v[1] - p_P[1]) * heading[1];
   };
-  p.d_m = along(c, 0);
-  p.R_m = 0.5 * std::abs(along(d->xipos + 3 * wr, 1) - along(d->xipos + 3 * wl, 1));
+  auto across = [&](const double* v) {
+    return -(v[0] - p_P[0]) * heading[1] + (v[1] - p_P[1]) * heading[0];
+  };
+  p.d_m = ahead(c);
+  p.R_m = 0.5 * std::abs(across(d->xipos + 3 * wr) - across(d->xipos + 3 * wl));
 
   // I_c: yaw inertia of the body about C; I_m and I_w: the wheel about a diameter / its axle
   double I_c = 0.0;

@@ -67,9 +67,10 @@ ChairModel load_chair_model(const std::filesystem::path& path, const PlantChange
 /// Rebuilds chair.model_without_sensors from chair.model (call after replacing the model).
 void refresh_model_without_sensors(ChairModel& chair);
 
-/// Derives the dissertation's platform parameters from a compiled chair at its reference
-/// configuration: masses from body_mass, inertias rotated into the chassis frame, R and d
-/// from body positions, r from the drive-wheel collision sphere, I_w including armature.
+/// Derives the dissertation's platform parameters from a compiled chair standing on the floor
+/// (settled on its soft contacts from qpos0 for 0.5 s): masses from body_mass, yaw inertias
+/// about the vertical, R and d from body positions in the floor plane along the heading, r
+/// the wheel-centre height above the floor, I_w including armature.
 control::PlatformParams derive_platform(const mjModel* m, const ChairIds& ids);
 
 /// Resolves the names of ChairIds; throws std::runtime_error naming the missing element.

@@ -2,6 +2,7 @@
 // controller) against MuJoCo's own composite mass matrix: an independent computation.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "sim/chair_model.hpp"
@@ -17,20 +18,28 @@ TEST(DerivedPlatform, MassesAndInertiasAgreeWithMuJoCosMassMatrix) {
       wheeltwin::sim::load_chair_model(WHEELTWIN_SOURCE_DIR "/models/wheelchair.xml");
   const mjModel* m = chair.model.get();
   const auto& p = chair.platform;
+  // the pose the derivation uses: the chair settled on its soft contacts for 0.5 s
   mjData* d = mj_makeData(m);
+  mj_forward(m, d);
+  for (long i = 0; i < std::lround(0.5 / m->opt.timestep); ++i) mj_step(m, d);
   mj_forward(m, d);
   std::vector<mjtNum> M(static_cast<std::size_t>(m->nv * m->nv));
   mj_fullM(m, M.data(), d->qM);
-  mj_deleteData(d);
   const auto at = [&](int i, int j) { return M[static_cast<std::size_t>(i * m->nv + j)]; };
   const int root = chair.ids.root_qvel;
+  // the vertical in the chassis frame (the free joint's rotations are local)
+  const double* R = d->xmat + 9 * chair.ids.chassis_body;
+  const double up[3] = {R[6], R[7], R[8]};
+  double yaw_P = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) yaw_P += up[i] * up[j] * at(root + 3 + i, root + 3 + j);
+  mj_deleteData(d);
 
-  // translation carries the total mass; yaw about P is I + m_c d^2 - 2 m_w d^2 in the
-  // dissertation's definition I = I_c + 2 I_m + 2 m_w (d^2 + R^2)
+  // translation carries the total mass; yaw about the vertical through P is
+  // I + m_c d^2 - 2 m_w d^2 in the dissertation's definition I = I_c + 2 I_m + 2 m_w (d^2 + R^2)
   EXPECT_WITHIN(p.m_kg, at(root, root), relative(1e-9));
   const double m_c = p.m_kg - 2.0 * p.m_w_kg;
-  EXPECT_WITHIN(p.I_kgm2,
-                at(root + 5, root + 5) - m_c * p.d_m * p.d_m + 2.0 * p.m_w_kg * p.d_m * p.d_m,
+  EXPECT_WITHIN(p.I_kgm2, yaw_P - m_c * p.d_m * p.d_m + 2.0 * p.m_w_kg * p.d_m * p.d_m,
                 relative(1e-9));
   // drive-wheel spin: body inertia plus motor armature
   EXPECT_WITHIN(p.I_w_kgm2, at(chair.ids.wheel_dof[0], chair.ids.wheel_dof[0]), relative(1e-9));
