@@ -29,21 +29,27 @@ struct PatchLawStep {
 
 /// Base of the tyre contact models. Per wheel it keeps kSlotsPerWheel values in
 /// mjData.userdata: the law's state, the cached normal load, the applied force, the slip (now
-/// and at the start of the previous step), the road condition and a contact flag. apply()
+/// and at the start of the previous step), the road condition, a contact flag, the wheel's turn
+/// over the step and its contact rows at the step's end. The patch is the point of the ground's
+/// surface under the wheel (MuJoCo's contact point lies half the penetration deeper). apply()
 /// solves
-///   (I + dt C A) F = F0 + C (v - v_end*) - dt C a_smooth
+///   (I + dt C A) F = F0 + C (v_e - v_end*) - dt C a_smooth
 /// for the tangential forces F of all wheels, where F0 and C (diagonal) come from the law at
-/// the step's predicted midpoint slip s* = v + (v - v_prev) / 2 (the slip the law's state will
-/// be advanced with, so that the bristle rate over the step is consistent), v_end* = 2 s* - v
-/// the predicted end slip, A = J M^-1 J^T the contact-space inverse inertia and a_smooth the
-/// contact-space acceleration from the smooth forces (gravity, bias, passive, actuators);
-/// after_step() advances the law's state with the midpoint of the slips MuJoCo actually
-/// reached (exact for a slip frozen over the step) and caches the normal loads. Nothing
-/// allocates.
+/// the step's predicted midpoint slip s* (extrapolated from the last two steps, then once
+/// more at the midpoint the first solve predicts when that moved it by more than 0.1 mm/s),
+/// v_end* = 2 s* - v the predicted end slip, v_e the start velocity read in the frame the wheel
+/// will have turned to by the step's end, A = J M^-1 J^T the contact-space inverse inertia and
+/// a_smooth the contact-space acceleration of every other force of the step (gravity, bias,
+/// passive, actuators, and the constraint forces of the last solve). The force acts along the
+/// frame of mid-step. after_step() advances the law's state with the midpoint of the slips
+/// MuJoCo actually reached (exact for a slip frozen over the step), each read in its own
+/// frame, and caches the normal loads. Nothing allocates.
 class PatchContact : public ContactModel {
  public:
   static constexpr int kLawSlots = 3;
-  static constexpr int kSlotsPerWheel = 15;
+  /// Dofs moving a wheel whose contact rows are kept between apply() and after_step().
+  static constexpr int kMaxChainDofs = 8;
+  static constexpr int kSlotsPerWheel = 17 + 3 * kMaxChainDofs;
 
   PatchContact(const TyreWheels& wheels, const RoadMap& road, double bore_radius_m);
 
@@ -73,9 +79,10 @@ class PatchContact : public ContactModel {
                         double* state_out, PatchLawStep& out) const noexcept = 0;
 
  private:
-  // contact frame rows (3 x nv) and slip of wheel i; false when it has no ground contact
+  // contact frame rows (3 x nv), slip and rate of turn about the normal of wheel i; false
+  // when it has no ground contact
   bool patch_rows(const mjModel* m, mjData* d, int i, mjtNum* rows, double slip_mps[3],
-                  double* ground_speed_mps, double p_W[3]) const noexcept;
+                  double* ground_speed_mps, double* turn_rate_radps, double p_W[3]) const noexcept;
   void cache_loads(const mjModel* m, mjData* d) const noexcept;
 
   TyreWheels wheels_;

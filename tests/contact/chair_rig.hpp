@@ -27,6 +27,9 @@ struct RigOptions {
   bool anti_tip_rollers = true;       ///< The anti-tip rollers collide (off: tyre-only studies).
   bool frictionless_casters = false;  ///< Casters carry load only (normal-only contact).
   bool undamped_joints = false;       ///< No joint damping (wheel and caster bearings).
+  bool locked_swivels = false;        ///< Casters held trailing straight (a stiff swivel spring).
+  double contact_timeconst_s =
+      0.0;  ///< Stiffer ground contacts (solref time constant; 0: model's).
 };
 
 /// The chair, prepared for road, and one run on it.
@@ -39,7 +42,7 @@ struct ChairRig {
     base = sim::load_chair_model(WHEELTWIN_TEST_MODEL, c);
     plant = prepare_chair(base, road);
     if (options.energy || !options.anti_tip_rollers || options.frictionless_casters ||
-        options.undamped_joints) {
+        options.undamped_joints || options.locked_swivels || options.contact_timeconst_s > 0.0) {
       mjModel* m = mj_copyModel(nullptr, plant.model.get());
       if (options.energy) m->opt.enableflags |= mjENBL_ENERGY;
       for (const char* g : {"anti_tip_right_collision", "anti_tip_left_collision"}) {
@@ -58,7 +61,19 @@ struct ChairRig {
       if (options.undamped_joints) {
         for (int i = 0; i < m->nv; ++i) m->dof_damping[i] = 0.0;
       }
+      for (const char* j : {"caster_right_swivel", "caster_left_swivel"}) {
+        if (!options.locked_swivels) break;
+        // stiff and damped about the trailing pose (qpos_spring = qpos0), well inside the
+        // explicit stability limits at 1 ms
+        const int id = mj_name2id(m, mjOBJ_JOINT, j);
+        m->jnt_stiffness[id] = 500.0;
+        m->dof_damping[m->jnt_dofadr[id]] = 2.0;
+      }
+      if (options.contact_timeconst_s > 0.0) {
+        for (int g = 0; g < m->ngeom; ++g) m->geom_solref[mjNREF * g] = options.contact_timeconst_s;
+      }
       plant.model = std::shared_ptr<const mjModel>(m, sim::ModelDeleter{});
+      plant.platform = sim::derive_platform(plant.model.get(), plant.ids);
     }
     run = std::make_unique<sim::Simulation>(plant, make_contact_model(road, plant),
                                             sim::PhysicsSettings{});

@@ -1,28 +1,31 @@
 // Validation 3: the whole chair in MuJoCo with the LuGre tyre against the dissertation's
 // 6-state slip ODE (controllers/models/slip_model.hpp) driven by the same torque history.
-// The bound pins the measured extent, not the 1 cm (see below and README "Status").
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vector>
 
 #include "chair_rig.hpp"
 #include "wheeltwin/control/models/slip_model.hpp"
 
 using wheeltwin::contact::testing::ChairRig;
+using wheeltwin::contact::testing::RigOptions;
 using wheeltwin::contact::testing::road_with;
 namespace models = wheeltwin::control::models;
 
+namespace {
+
 // The 3-D effects the knife-edge ODE has no term for are neutralised in the rig: casters with
-// normal-only contact, no joint damping (the wheel bearings' 0.02 N m s/rad alone cost 2.4 N
-// at 1.5 m/s), no bore moment, and a laterally rigid patch (lateral sigma2 1000 s/m: the
-// lumped patch otherwise creeps sideways whenever it slips). Load transfer cannot be removed
-// from the chair: the ODE runs twice, with the static loads (the dissertation's model) and
-// with the chair's measured loads each step. Measured: 38.9 mm RMS with the measured loads,
-// 134 mm with static loads (load transfer adds 95 mm); before the neutralisation 625 mm. The
-// issue's 1 cm is not met; the bound below pins the measured extent.
+// normal-only contact and their swivels held (free, they swing around under the turn's
+// inertial forces and move the centre of mass), no joint damping (the wheel bearings'
+// 0.02 N m s/rad alone cost 2.4 N at 1.5 m/s), no bore moment, a laterally rigid patch
+// (lateral sigma2 1000 s/m: the lumped patch otherwise creeps sideways whenever it slips) and,
+// optionally, ground contacts twice as stiff as the model's (solref time constant 0.01 s): the
+// soft contacts sink 0.25-0.40 mm under the turn's unequal loads, so each wheel's lever arm
+// differs from the platform's single rolling radius by up to 0.05 %. Load transfer cannot be
+// removed from the chair: the ODE runs twice, with the static loads (the dissertation's
+// model) and with the chair's measured loads each step.
 struct OdeRun {
   models::SlipModel model;
   models::SlipModel::State x = models::SlipModel::State::Zero();
@@ -51,13 +54,24 @@ struct OdeRun {
   }
 };
 
-TEST(ChairVsSlipModel, NeutralisedChairFollowsTheSixStateSlipOdeUnderTheSameTorques) {
+struct Comparison {
+  double rms_measured_m = 0.0, worst_measured_m = 0.0;  // ODE with the chair's loads
+  double rms_static_m = 0.0, worst_static_m = 0.0;      // ODE with the static loads
+};
+
+// 10 s of T5.1's reference speeds tracked by a 200 Hz wheel-speed servo on the MuJoCo chair
+// at theta 2; the ODEs get the same torques, held over each control period
+Comparison compare_with_slip_ode(double contact_timeconst_s) {
   const double dt = 0.001, duration_s = 10.0;
   auto chair_road = road_with("lugre", 2.0);
   chair_road.tyre.bore_radius_m = 0.0;
   chair_road.tyre.lugre.sigma2_lat_s_per_m = 1000.0;
-  ChairRig rig(chair_road, dt, {.frictionless_casters = true, .undamped_joints = true});
-  ASSERT_TRUE(rig.run->reset(0.0, 0.0, 0.0).ok);
+  ChairRig rig(chair_road, dt,
+               RigOptions{.frictionless_casters = true,
+                          .undamped_joints = true,
+                          .locked_swivels = true,
+                          .contact_timeconst_s = contact_timeconst_s});
+  EXPECT_TRUE(rig.run->reset(0.0, 0.0, 0.0).ok);
   const auto& P = rig.plant.platform;
   const auto wheels = rig.run->contact().wheels(rig.run->model(), rig.run->data());
 
@@ -67,8 +81,6 @@ TEST(ChairVsSlipModel, NeutralisedChairFollowsTheSixStateSlipOdeUnderTheSameTorq
   OdeRun fixed{ode}, measured{ode};
   const Eigen::Vector2d theta(2.0, 2.0);
 
-  // T5.1's reference speeds tracked by a 200 Hz wheel-speed servo on the MuJoCo chair; the
-  // ODEs get the same torques, held over each control period
   const double target[2] = {(1.5 + P.R_m) / P.r_m, (1.5 - P.R_m) / P.r_m};
   const long n = std::lround(duration_s / dt), every = std::lround(0.005 / dt);
   Eigen::Vector2d tau = Eigen::Vector2d::Zero();
@@ -77,7 +89,10 @@ TEST(ChairVsSlipModel, NeutralisedChairFollowsTheSixStateSlipOdeUnderTheSameTorq
       for (int i = 0; i < 2; ++i)
         tau[i] = std::clamp(20.0 * (target[i] - rig.wheel_rate_radps(i)), -60.0, 60.0);
     }
-    ASSERT_TRUE(rig.run->step(tau[0], tau[1]).ok);
+    if (!rig.run->step(tau[0], tau[1]).ok) {
+      ADD_FAILURE() << "the chair's step failed at " << k * dt << " s";
+      break;
+    }
     const auto w = rig.run->contact().wheels(rig.run->model(), rig.run->data());
     measured.model.set_normal_load_N(Eigen::Vector2d(w.normal_load_N[0], w.normal_load_N[1]));
     fixed.advance(tau, theta, dt, 10);
@@ -86,14 +101,30 @@ TEST(ChairVsSlipModel, NeutralisedChairFollowsTheSixStateSlipOdeUnderTheSameTorq
     fixed.compare(c.x_m, c.y_m);
     measured.compare(c.x_m, c.y_m);
   }
-  const double rms_fixed = std::sqrt(fixed.sum_sq / n),
-               rms_measured = std::sqrt(measured.sum_sq / n);
+  return {std::sqrt(measured.sum_sq / n), measured.worst, std::sqrt(fixed.sum_sq / n), fixed.worst};
+}
+
+void print(const char* label, const Comparison& c) {
   std::printf(
-      "chair vs 6-state slip ODE, 10 s of T5.1 speeds at theta 2: pose RMS %.1f mm (worst "
+      "chair vs 6-state slip ODE, 10 s of T5.1 speeds at theta 2, %s: pose RMS %.1f mm (worst "
       "%.1f mm) with the measured loads, %.1f mm (worst %.1f mm) with static loads: load "
       "transfer adds %.1f mm\n",
-      1e3 * rms_measured, 1e3 * measured.worst, 1e3 * rms_fixed, 1e3 * fixed.worst,
-      1e3 * (rms_fixed - rms_measured));
-  EXPECT_LT(rms_measured, 0.045);
-  EXPECT_LT(rms_fixed, 0.15);
+      label, 1e3 * c.rms_measured_m, 1e3 * c.worst_measured_m, 1e3 * c.rms_static_m,
+      1e3 * c.worst_static_m, 1e3 * (c.rms_static_m - c.rms_measured_m));
+}
+
+}  // namespace
+
+// Measured: 1.2 mm RMS (worst 1.4 mm) with the stiffer contacts, 6.1 mm (worst 9.7 mm) with
+// the model's; load transfer (the ODE on static loads) adds about 120 mm in both.
+TEST(ChairVsSlipModel, NeutralisedChairFollowsTheSixStateSlipOdeWithinOneCentimetre) {
+  const Comparison stiff = compare_with_slip_ode(0.01);
+  print("contacts twice as stiff", stiff);
+  EXPECT_LT(stiff.rms_measured_m, 0.01);
+  EXPECT_LT(stiff.worst_measured_m, 0.01);
+  EXPECT_GT(stiff.rms_static_m, 0.05);  // load transfer matters: the 3-D chair's own effect
+
+  const Comparison own = compare_with_slip_ode(0.0);
+  print("the model's contacts", own);
+  EXPECT_LT(own.rms_measured_m, 0.01);
 }

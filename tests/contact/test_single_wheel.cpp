@@ -78,21 +78,16 @@ StepResult torque_step_against_rk4(double theta, double tau_Nm, double duration_
 
 }  // namespace
 
-TEST(SingleWheel, TorqueStepMatchesRk4OfTheSameEquationsForEveryRoadCondition) {
-  // at the twin's 1 ms step: within 2 % after 50 ms at theta 1-3, and at every theta from
-  // 200 ms on. Between 50 and about 70 ms at theta 4 and 5 the wheel breaks away (the force
-  // falls from 470 to 65 N in 25 ms) and the step's force is up to 2.5 % off the exact impulse
-  // (the slip changes within the step; pinned below at 3 %): at 0.5 ms the 2 % bound holds
-  // from 50 ms on at every theta (the next test)
+TEST(SingleWheel, TorqueStepMatchesRk4WithinTwoPercentAfterFiftyMillisecondsAtTheTwinsStep) {
+  // at the twin's 1 ms step, for every road condition; the hardest stretch is the break-away
+  // at theta 4 and 5 between 50 and about 70 ms (the force falls from 470 to 65 N in 25 ms),
+  // measured worst 0.9 % there with the tyre's two-pass solve
   StepResult r[6];
   for (int theta = 1; theta <= 5; ++theta) {
     r[theta] = torque_step_against_rk4(theta, 100.0, 0.5, 0.001);
-  }
-  for (int theta = 1; theta <= 3; ++theta) EXPECT_LE(r[theta].worst_rel, 0.02) << theta;
-  for (int theta = 4; theta <= 5; ++theta) EXPECT_LE(r[theta].worst_rel, 0.03) << theta;
-  for (int theta = 1; theta <= 5; ++theta) EXPECT_LE(r[theta].worst_rel_late, 0.02) << theta;
-  for (int theta = 1; theta <= 5; ++theta)
+    EXPECT_LE(r[theta].worst_rel, 0.02) << theta;
     EXPECT_WITHIN(r[theta].traction_N, r[theta].traction_rk4_N, relative(0.02)) << theta;
+  }
   // Fig. 3.3: at theta = 2 the traction is about half that at theta = 1
   std::printf("traction ratio theta 2 / theta 1: %.3f\n", r[2].traction_N / r[1].traction_N);
   EXPECT_WITHIN(r[2].traction_N / r[1].traction_N, 0.5, absolute(0.15));
