@@ -3,7 +3,7 @@
 // built once and advanced in alternating rounds of simulated time, so that a busy spell of the
 // machine, or the memory placement of one run, weighs on every variant alike; the ratio is
 // the median of the rounds' ratios.
-// Usage: bench_contact [simulated seconds per round, default 2] [rounds, default 15]
+// Usage: bench_contact [simulated seconds per round, default 2] [rounds, default 20]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -77,7 +77,7 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   const double round_s = argc > 1 ? std::atof(argv[1]) : 2.0;
-  const int rounds = argc > 2 ? std::atoi(argv[2]) : 15;
+  const int rounds = argc > 2 ? std::atoi(argv[2]) : 20;
   if (!(round_s > 0.0) || rounds < 1) {
     std::fprintf(stderr, "usage: bench_contact [seconds per round > 0] [rounds >= 1]\n");
     return 2;
