@@ -112,6 +112,25 @@ std::string road_world_xml(const scenario::RoadSpec& road) {
   return x.str();
 }
 
+namespace {
+
+// a rectangle's corners in the floor plane as JSON [[x, y], ...]: from (x, y) along heading
+// from `from_m` to `to_m`, half_width_m to either side
+std::string rectangle_json(double x_m, double y_m, double heading_rad, double from_m, double to_m,
+                           double half_width_m) {
+  const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+  std::string out = "[";
+  const double along[4] = {from_m, to_m, to_m, from_m};
+  const double across[4] = {-half_width_m, -half_width_m, half_width_m, half_width_m};
+  for (int k = 0; k < 4; ++k) {
+    out += (k ? ", [" : "[") + num(x_m + c * along[k] - s * across[k]) + ", " +
+           num(y_m + s * along[k] + c * across[k]) + "]";
+  }
+  return out + "]";
+}
+
+}  // namespace
+
 std::string road_json(const scenario::RoadSpec& road) {
   std::ostringstream j;
   j << "{\n  \"contact\": \"" << road.contact << "\",\n  \"tyre\": \"" << road.tyre.name
@@ -134,7 +153,10 @@ std::string road_json(const scenario::RoadSpec& road) {
     j << (i ? "," : "") << "\n    {\"x_m\": " << num(r.x_m) << ", \"y_m\": " << num(r.y_m)
       << ", \"heading_rad\": " << num(r.heading_rad) << ", \"angle_rad\": " << num(r.angle_rad)
       << ", \"length_m\": " << num(r.length_m) << ", \"width_m\": " << num(r.width_m)
-      << ", \"top_length_m\": " << num(r.top_length_m) << "}";
+      << ", \"top_length_m\": " << num(r.top_length_m) << ", \"footprint_m\": "
+      << rectangle_json(r.x_m, r.y_m, r.heading_rad, 0.0,
+                        r.length_m * std::cos(r.angle_rad) + r.top_length_m, 0.5 * r.width_m)
+      << "}";
   }
   j << "\n  ],\n  \"obstacles\": [";
   for (std::size_t i = 0; i < road.obstacles.size(); ++i) {
@@ -142,7 +164,10 @@ std::string road_json(const scenario::RoadSpec& road) {
     j << (i ? "," : "") << "\n    {\"x_m\": " << num(o.x_m) << ", \"y_m\": " << num(o.y_m)
       << ", \"heading_rad\": " << num(o.heading_rad) << ", \"size_x_m\": " << num(o.size_x_m)
       << ", \"size_y_m\": " << num(o.size_y_m) << ", \"height_m\": " << num(o.height_m)
-      << ", \"appear_s\": " << num(o.appear_s) << "}";
+      << ", \"appear_s\": " << num(o.appear_s) << ", \"footprint_m\": "
+      << rectangle_json(o.x_m, o.y_m, o.heading_rad, -0.5 * o.size_x_m, 0.5 * o.size_x_m,
+                        0.5 * o.size_y_m)
+      << "}";
   }
   j << "\n  ]\n}\n";
   return j.str();

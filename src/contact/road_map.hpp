@@ -33,8 +33,9 @@ double signed_distance(const scenario::RoadPatch& patch, double x_m, double y_m)
 /// conaffinity 2). Empty when the road has none.
 std::string road_world_xml(const scenario::RoadSpec& road);
 
-/// The road as JSON text (contact model, tyre, theta, patches with vertices, slope, ramps,
-/// obstacles), for a run's road.json.
+/// The road as JSON text, for a run's road.json: contact model, tyre, theta, slope, patches
+/// ("vertices_m"), ramps and obstacles (their parameters and "footprint_m", the corners of
+/// the area they cover on the floor; obstacles with "appear_s"). The renderer reads it.
 std::string road_json(const scenario::RoadSpec& road);
 
 }  // namespace wheeltwin::contact

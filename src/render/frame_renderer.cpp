@@ -62,7 +62,7 @@ struct Tile {
   mjrRect rect{};
   TopView view;
   std::vector<RunView> runs;
-  std::vector<mjvGeom> road;
+  RoadGeoms road;
   bool has_road = false;
   int occupant_body = -1;  // left out of the reference ghost (-1: the model has none)
   ErrorPlot plot;
@@ -369,7 +369,7 @@ bool FrameRenderer::init(std::span<const RunRecord> runs, const RenderOptions& o
 
     // scene, options, context and camera
     const int maxgeom = t.m->ngeom * (2 * static_cast<int>(t.runs.size()) + 1) +
-                        static_cast<int>(t.road.size()) +
+                        static_cast<int>(t.road.geoms.size()) +
                         static_cast<int>(t.runs.size() * 2 * kMaxTracePoints) + 1000;
     mjv_defaultScene(&t.scn);
     mjv_makeScene(t.m, &t.scn, maxgeom);
@@ -481,7 +481,7 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
       if (t.occupant_body >= 0) drop_body_geoms(m, t.occupant_body, first, t.scn);
       tint_geoms(first, kGhost, 1.0f, t.scn);
     }
-    if (!getenv("WT_NO_ROAD")) append_geoms(t.road, t.scn);
+    if (!getenv("WT_NO_ROAD")) append_road(t.road, t_s, t.scn);
     if (!getenv("WT_NO_TRACE"))
       for (const auto& r : t.runs) {
         add_trace(r, r.c_rx, r.c_ry, t_s, kTraceHeight_m, kReferenceRed, t.scn);

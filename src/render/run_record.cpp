@@ -18,7 +18,8 @@ bool read_polygon(const nlohmann::json& j, std::vector<double>& xy) {
   return true;
 }
 
-// road.json: patches with polygon and theta, ramps with polygon
+// road.json as contact::road_json writes it: patches with vertices_m and theta, ramps and
+// obstacles with footprint_m, obstacles with appear_s
 bool load_road(const std::filesystem::path& file, RunRecord& out, std::string& error) {
   std::ifstream in(file);
   nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
@@ -26,26 +27,34 @@ bool load_road(const std::filesystem::path& file, RunRecord& out, std::string& e
     error = file.string() + ": not a JSON object";
     return false;
   }
-  if (j.contains("patches")) {
+  // each entry's polygon (at least 3 [x, y] points) under `key`, and an optional number
+  auto polygon = [&](const char* list, std::size_t i, const nlohmann::json& e, const char* key,
+                     std::vector<double>& xy) {
+    if (e.is_object() && e.contains(key) && read_polygon(e[key], xy)) return true;
+    error = file.string() + ": " + list + "[" + std::to_string(i) + "]." + key +
+            " must be a list of at least 3 [x, y] points";
+    return false;
+  };
+  auto number = [](const nlohmann::json& e, const char* key, double fallback) {
+    return e.contains(key) && e[key].is_number() ? e[key].get<double>() : fallback;
+  };
+  if (j.contains("patches") && j["patches"].is_array()) {
     for (std::size_t i = 0; i < j["patches"].size(); ++i) {
       const auto& p = j["patches"][i];
       RoadPatch patch;
-      if (!p.is_object() || !p.contains("polygon") || !read_polygon(p["polygon"], patch.xy_m)) {
-        error = file.string() + ": patches[" + std::to_string(i) +
-                "].polygon must be a list of at least 3 [x, y] points";
-        return false;
-      }
-      if (p.contains("theta") && p["theta"].is_number()) patch.theta = p["theta"].get<double>();
+      if (!polygon("patches", i, p, "vertices_m", patch.xy_m)) return false;
+      patch.theta = number(p, "theta", patch.theta);
       out.patches.push_back(std::move(patch));
     }
   }
   for (const auto& [key, list] :
        {std::pair{"ramps", &out.ramps}, std::pair{"obstacles", &out.obstacles}}) {
     if (!j.contains(key) || !j[key].is_array()) continue;
-    for (const auto& r : j[key]) {
+    for (std::size_t i = 0; i < j[key].size(); ++i) {
       Outline outline;
-      if (r.is_object() && r.contains("polygon") && read_polygon(r["polygon"], outline.xy_m))
-        list->push_back(std::move(outline));
+      if (!polygon(key, i, j[key][i], "footprint_m", outline.xy_m)) return false;
+      outline.appear_s = number(j[key][i], "appear_s", 0.0);
+      list->push_back(std::move(outline));
     }
   }
   return true;

@@ -84,8 +84,10 @@ Rgba theta_colour(double theta) {
 }
 
 void build_road_geoms(const std::vector<RoadPatch>& patches, const std::vector<Outline>& ramps,
-                      const std::vector<Outline>& obstacles, std::vector<mjvGeom>& out) {
+                      const std::vector<Outline>& obstacles, RoadGeoms& road) {
+  std::vector<mjvGeom>& out = road.geoms;
   out.clear();
+  road.shown_from_s.clear();
   for (const auto& p : patches) {
     const Rgba rgba = theta_colour(p.theta);
     if (is_rectangle(p.xy_m)) {
@@ -99,6 +101,7 @@ void build_road_geoms(const std::vector<RoadPatch>& patches, const std::vector<O
       staircase(p.xy_m, rgba, out);
     }
   }
+  road.shown_from_s.resize(out.size(), 0.0);
 
   // ramp outlines orange, obstacle outlines dark red
   constexpr Rgba orange = {1.0f, 0.55f, 0.1f, 1.0f};
@@ -116,15 +119,15 @@ void build_road_geoms(const std::vector<RoadPatch>& patches, const std::vector<O
         g.category = mjCAT_DECOR;
         out.push_back(g);
       }
+      road.shown_from_s.resize(out.size(), r.appear_s);
     }
   }
 }
 
-void append_geoms(const std::vector<mjvGeom>& geoms, mjvScene& scn) {
-  const int room = scn.maxgeom - scn.ngeom;
-  const int n = std::min(room, static_cast<int>(geoms.size()));
-  std::copy_n(geoms.begin(), n, scn.geoms + scn.ngeom);
-  scn.ngeom += n;
+void append_road(const RoadGeoms& road, double t_s, mjvScene& scn) {
+  for (std::size_t i = 0; i < road.geoms.size() && scn.ngeom < scn.maxgeom; ++i) {
+    if (road.shown_from_s[i] <= t_s) scn.geoms[scn.ngeom++] = road.geoms[i];
+  }
 }
 
 bool add_line(const double a[3], const double b[3], const Rgba& rgba, double width_px,

@@ -25,15 +25,22 @@ struct LegendEntry {
 inline constexpr std::array<LegendEntry, 3> kRoadLegend = {
     {{"dry (theta 1)", 1.0}, {"wet (theta 2)", 2.0}, {"icy (theta 4)", 4.0}}};
 
+/// The road's decoration geoms and the run time from which each is shown [s].
+struct RoadGeoms {
+  std::vector<mjvGeom> geoms;
+  std::vector<double> shown_from_s;
+};
+
 /// Flat boxes covering each road patch polygon just above the floor (a rectangle gives one
 /// rotated box, any other polygon a scanline staircase of rows at most 2 cm high), orange
-/// outlines of the ramps and dark red outlines of the obstacles. Built once; appended every
-/// frame. (Ramps and obstacles that are geoms of the model render as part of the model.)
+/// outlines of the ramps and dark red outlines of the obstacles, an appearing obstacle's from
+/// its appear_s. Built once; appended every frame. (Ramps and obstacles that are geoms of the
+/// model render as part of the model.)
 void build_road_geoms(const std::vector<RoadPatch>& patches, const std::vector<Outline>& ramps,
-                      const std::vector<Outline>& obstacles, std::vector<mjvGeom>& out);
+                      const std::vector<Outline>& obstacles, RoadGeoms& out);
 
-/// Appends `geoms` to the scene; stops silently when the scene is full.
-void append_geoms(const std::vector<mjvGeom>& geoms, mjvScene& scn);
+/// Appends the road geoms shown at run time t_s [s]; stops silently when the scene is full.
+void append_road(const RoadGeoms& road, double t_s, mjvScene& scn);
 
 /// Appends a line segment from a to b [m] of `width_px` pixels; false when the scene is full.
 bool add_line(const double a[3], const double b[3], const Rgba& rgba, double width_px,

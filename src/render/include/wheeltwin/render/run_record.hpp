@@ -10,16 +10,18 @@
 
 namespace wheeltwin::render {
 
-/// A road patch from road.json: a polygon in the floor plane [m] and its road condition.
+/// A road patch from road.json ("vertices_m"): a polygon in the floor plane [m] and its road
+/// condition.
 struct RoadPatch {
   std::vector<double> xy_m;  ///< Polygon vertices x0, y0, x1, y1, ... [m].
   double theta = 1.0;        ///< LuGre road condition (1 dry, larger is more slippery).
 };
 
-/// A ramp or obstacle footprint from road.json ("ramps" / "obstacles": [{"polygon":
-/// [[x, y], ...], ...}]); other fields of the entry are ignored here.
+/// A ramp or obstacle footprint from road.json ("ramps" / "obstacles": [{"footprint_m":
+/// [[x, y], ...], "appear_s": t, ...}]); other fields of the entry are ignored here.
 struct Outline {
   std::vector<double> xy_m;  ///< Polygon vertices x0, y0, ... [m].
+  double appear_s = 0.0;     ///< Run time it appears [s] (0: there from the start).
 };
 
 /// One run directory loaded for rendering.

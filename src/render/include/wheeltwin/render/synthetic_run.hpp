@@ -19,7 +19,8 @@ struct SyntheticRunSpec {
   double lag_s = 2.0;         ///< The reference leads by this time [s].
   double offset_y_m = 0.0;    ///< Whole run shifted along y [m] (to tell runs apart).
   bool road = true;           ///< Write road.json: a wet rectangle x 1..2.5, y -0.5..1 m, an icy
-                              ///< pentagon, a ramp and an obstacle outline.
+                              ///< pentagon, a ramp and two obstacle outlines (one appearing at
+                              ///< 1 s).
   std::string controller = "synthetic";
   /// MJCF to drive instead of the built-in box chair; empty: the box chair. Its free joint
   /// `root` carries the pose (P at the root's qpos0 height), hinges named wheel_right_joint /

@@ -1,0 +1,100 @@
+// The road a run writes (contact::road_json) is the road the renderer draws: patches,
+// ramp and obstacle footprints, and an appearing obstacle only from its time on.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "contact/road_map.hpp"
+#include "render/scene_decor.hpp"
+#include "render_test_support.hpp"
+#include "wheeltwin/render/run_record.hpp"
+#include "wheeltwin/render/synthetic_run.hpp"
+#include "wheeltwin/testing/tolerance.hpp"
+
+namespace wheeltwin::render {
+namespace {
+
+using wheeltwin::render::test_support::TempDir;
+using wheeltwin::testing::absolute;
+
+scenario::RoadSpec road_with_everything() {
+  scenario::RoadSpec road;
+  scenario::RoadPatch ice;
+  ice.name = "ice";
+  ice.theta = 5.0;
+  ice.vertices_m = {{3.0, -2.0}, {6.0, -2.0}, {6.0, 2.0}, {3.0, 2.0}};
+  road.patches.push_back(ice);
+  scenario::RampSpec ramp;  // foot at (1, 0), uphill +y, 2 m at 6 deg, 1 m top, 1.5 m wide
+  ramp.x_m = 1.0;
+  ramp.heading_rad = 0.5 * 3.14159265358979323846;
+  ramp.angle_rad = 0.10472;
+  road.ramps.push_back(ramp);
+  scenario::ObstacleSpec box;  // 0.4 x 0.2 m at (4, 1), appearing at 2 s
+  box.x_m = 4.0;
+  box.y_m = 1.0;
+  box.size_x_m = 0.4;
+  box.size_y_m = 0.2;
+  box.appear_s = 2.0;
+  road.obstacles.push_back(box);
+  return road;
+}
+
+TEST(RoadJson, TheRendererReadsTheRoadARunWrites) {
+  TempDir tmp("road_json");
+  SyntheticRunSpec spec;
+  spec.road = false;
+  std::string error;
+  ASSERT_TRUE(write_synthetic_run(tmp.path / "run", spec, error)) << error;
+  std::ofstream(tmp.path / "run" / "road.json") << contact::road_json(road_with_everything());
+  RunRecord rec;
+  ASSERT_TRUE(load_run(tmp.path / "run", rec, error)) << error;
+
+  ASSERT_EQ(rec.patches.size(), 1u);
+  EXPECT_EQ(rec.patches[0].xy_m, (std::vector<double>{3, -2, 6, -2, 6, 2, 3, 2}));
+  EXPECT_EQ(rec.patches[0].theta, 5.0);
+  // the ramp covers x 0.25..1.75 from its foot y = 0 to y = 2 cos(6 deg) + 1 m
+  ASSERT_EQ(rec.ramps.size(), 1u);
+  ASSERT_EQ(rec.ramps[0].xy_m.size(), 8u);
+  const double far_y = 2.0 * std::cos(0.10472) + 1.0;
+  const double ramp_corners[8] = {1.75, 0.0, 1.75, far_y, 0.25, far_y, 0.25, 0.0};
+  for (int k = 0; k < 8; ++k) EXPECT_WITHIN(rec.ramps[0].xy_m[k], ramp_corners[k], absolute(1e-9));
+  ASSERT_EQ(rec.obstacles.size(), 1u);
+  const double box_corners[8] = {3.8, 0.9, 4.2, 0.9, 4.2, 1.1, 3.8, 1.1};
+  for (int k = 0; k < 8; ++k)
+    EXPECT_WITHIN(rec.obstacles[0].xy_m[k], box_corners[k], absolute(1e-9));
+  EXPECT_EQ(rec.obstacles[0].appear_s, 2.0);
+
+  // the appearing obstacle's four outline segments are drawn from 2 s on, not before
+  RoadGeoms geoms;
+  build_road_geoms(rec.patches, rec.ramps, rec.obstacles, geoms);
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  std::vector<mjvGeom> buffer(geoms.geoms.size());
+  scn.geoms = buffer.data();
+  scn.maxgeom = static_cast<int>(buffer.size());
+  scn.ngeom = 0;
+  append_road(geoms, 1.9, scn);
+  const int before = scn.ngeom;
+  scn.ngeom = 0;
+  append_road(geoms, 2.0, scn);
+  EXPECT_EQ(scn.ngeom, before + 4);
+  EXPECT_EQ(scn.ngeom, static_cast<int>(geoms.geoms.size()));
+}
+
+TEST(RoadJson, AMalformedFootprintNamesTheFileTheEntryAndTheKey) {
+  TempDir tmp("road_json_bad");
+  SyntheticRunSpec spec;
+  spec.road = false;
+  std::string error;
+  ASSERT_TRUE(write_synthetic_run(tmp.path / "run", spec, error)) << error;
+  std::ofstream(tmp.path / "run" / "road.json")
+      << R"({"patches": [], "obstacles": [{"footprint_m": [[0, 0], [1, 0]]}]})";
+  RunRecord rec;
+  EXPECT_FALSE(load_run(tmp.path / "run", rec, error));
+  EXPECT_NE(error.find("road.json: obstacles[0].footprint_m must be a list of at least 3"),
+            std::string::npos)
+      << error;
+}
+
+}  // namespace
+}  // namespace wheeltwin::render
