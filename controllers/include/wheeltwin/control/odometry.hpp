@@ -7,7 +7,9 @@
 namespace wheeltwin::control {
 
 /// Integrates the pose of P: speeds from the encoders, heading from the AHRS yaw (relative
-/// to the start heading) added to the known start heading.
+/// to the start heading) added to the known start heading. Across a gap (restart()) the
+/// distance comes from the encoder angles' increments since the last update, so the motion
+/// the chair made while no period was accepted (coasting, braking) is kept.
 class Odometry {
  public:
   /// Sets the geometry used to turn wheel speeds into body speeds.
@@ -15,7 +17,7 @@ class Odometry {
   /// Starts integrating from pose_P (x [m], y [m], th [rad]) at time t_s [s].
   void reset(const Eigen::Vector3d& pose_P, double t_s) noexcept;
   /// Goes on from the current estimate at time t_s [s] after a gap, keeping the start heading
-  /// the AHRS yaw is relative to.
+  /// the AHRS yaw is relative to; the next update bridges the gap with the encoder angles.
   void restart(double t_s) noexcept;
   /// Advances to the measurement's time and returns the estimate. Never allocates.
   const PlantState& update(const Measurements& meas) noexcept;
@@ -29,6 +31,9 @@ class Odometry {
   PlantState state_{};
   double start_heading_rad_ = 0.0;
   double last_t_s_ = 0.0;
+  Eigen::Vector2d last_angle_rad_ = Eigen::Vector2d::Zero();  // encoders at the last update
+  bool have_angles_ = false;                                  // last_angle_rad_ is a reading
+  bool bridge_ = false;                                       // the next update follows a gap
 };
 
 }  // namespace wheeltwin::control
