@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "batch/run_plan.hpp"
 #include "sil_harness.hpp"
@@ -167,11 +168,28 @@ TEST(FaultScenarios, OverTemperatureLatchesTheDriveOff) {
               r.rows.back().pose_P.x());
 }
 
+// the largest distance of the chair's centre of mass from the reference's path (every point
+// the reference passes in the run) from t_from_s on [m]: leaving the path, not falling behind
+double largest_path_error_m(const ObservedRun& r, double t_from_s) {
+  double worst = 0.0;
+  for (const run::Row& row : r.rows) {
+    if (row.t_s < t_from_s) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const run::Row& ref : r.rows)
+      nearest = std::min(nearest, (row.pose_C - ref.ref_C).head<2>().norm());
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
 // every encoder and AHRS fault kind: never past the speed limit. A fault the runtime's
 // plausibility checks catch latches the drive off from the fault onset on, never before,
 // and the chair comes to rest; garbage must be caught. A fault they cannot see (some stuck,
-// wrong, slow or delayed values) must not make the chair run away: it ends within 1 m of
-// its path. The outcome of each kind is printed.
+// wrong, slow or delayed values) must not make the chair run away: it stays within 0.3 m of
+// the reference's path (falling behind on it is no unintended motion). Non-finite readings
+// (off, intermittent) stop the chair in their periods and the commanded speeds resume from
+// where it stopped, so stop-and-go in a turn moves its circle: within 1 m of the path. The
+// outcome of each kind is printed.
 void check_sensor_sweep(const char* file) {
   const std::vector<batch::RunSpec> runs = batch::expand_file(fault_scenario(file));
   ASSERT_EQ(runs.size(), 7u);
@@ -203,11 +221,13 @@ void check_sensor_sweep(const char* file) {
                   travel_m);
     } else {
       EXPECT_NE(f.kind, "garbage") << "garbage readings must be caught";
-      EXPECT_LT(err_final, 1.0) << f.kind;
+      const double off_path = largest_path_error_m(r, f.start_s);
+      const bool stop_and_go = f.kind == "off" || f.kind == "intermittent";
+      EXPECT_LT(off_path, stop_and_go ? 1.0 : 0.3) << f.kind;
       std::printf(
           "%s %-12s: not caught, max speed %.3f m/s, position error during %.3f m, "
-          "final %.3f m\n",
-          f.target.c_str(), f.kind.c_str(), v_max, err_during, err_final);
+          "final %.3f m, off the path at most %.3f m\n",
+          f.target.c_str(), f.kind.c_str(), v_max, err_during, err_final, off_path);
     }
   }
 }
@@ -223,7 +243,7 @@ TEST(FaultScenarios, EveryFaultScenarioFileIsValid) {
         EXPECT_TRUE(!spec.scenario.faults.empty() || !spec.scenario.road.obstacles.empty());
     }) << e.path();
   }
-  EXPECT_EQ(files, 7);
+  EXPECT_EQ(files, 8);
 }
 
 TEST(FaultScenarios, EncoderFaultsOfEveryKindCauseNoRunaway) {
@@ -232,6 +252,10 @@ TEST(FaultScenarios, EncoderFaultsOfEveryKindCauseNoRunaway) {
 
 TEST(FaultScenarios, AhrsFaultsOfEveryKindCauseNoRunaway) {
   check_sensor_sweep("ahrs_faults.yaml");
+}
+
+TEST(FaultScenarios, AhrsFaultsOfEveryKindWhileTurningCauseNoRunaway) {
+  check_sensor_sweep("ahrs_faults_turning.yaml");
 }
 
 }  // namespace
