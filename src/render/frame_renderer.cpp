@@ -473,7 +473,6 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
       tint_geoms(first, t.runs[i].colour, 0.5f, t.scn);
     }
     for (auto& r : t.runs) {
-      if (getenv("WT_NO_GHOST")) continue;
       if (!r.ghost_valid) continue;
       const int first = t.scn.ngeom;
       mjv_addGeoms(m, r.ghost, &t.opt, nullptr, mjCAT_DYNAMIC, &t.scn);
@@ -481,21 +480,19 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
       if (t.occupant_body >= 0) drop_body_geoms(m, t.occupant_body, first, t.scn);
       tint_geoms(first, kGhost, 1.0f, t.scn);
     }
-    if (!getenv("WT_NO_ROAD")) append_road(t.road, t_s, t.scn);
-    if (!getenv("WT_NO_TRACE"))
-      for (const auto& r : t.runs) {
-        add_trace(r, r.c_rx, r.c_ry, t_s, kTraceHeight_m, kReferenceRed, t.scn);
-        add_trace(r, r.c_x, r.c_y, t_s, kTraceHeight_m + 0.002, r.colour, t.scn);
-      }
+    append_road(t.road, t_s, t.scn);
+    for (const auto& r : t.runs) {
+      add_trace(r, r.c_rx, r.c_ry, t_s, kTraceHeight_m, kReferenceRed, t.scn);
+      add_trace(r, r.c_x, r.c_y, t_s, kTraceHeight_m + 0.002, r.colour, t.scn);
+    }
 
     // render into the window buffer (fast) or the multisampled off-screen buffer (pretty)
     const mjrRect local = s.pretty ? mjrRect{0, 0, t.rect.width, t.rect.height} : t.rect;
     mjr_setBuffer(s.pretty ? mjFB_OFFSCREEN : mjFB_WINDOW, &t.con);
-    if (!getenv("WT_NO_RENDER")) mjr_render(local, &t.scn, &t.con);
+    mjr_render(local, &t.scn, &t.con);
 
     // overlays: hud, labels, legend, inset plot
-    if (getenv("WT_NO_RENDER")) {
-    } else if (s.options.hud && !getenv("WT_NO_HUD")) {
+    if (s.options.hud) {
       if (s.overlay) {
         std::vector<HudSample> samples;
         for (const auto& r : t.runs) samples.push_back(sample_hud(r, t_s));
@@ -512,8 +509,7 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
       }
       const int pw = std::max(160, local.width * 35 / 100);
       const int ph = std::max(120, local.height * 30 / 100);
-      if (!getenv("WT_NO_PLOT"))
-        t.plot.draw(mjrRect{local.left + local.width - pw, local.bottom, pw, ph}, t.con);
+      t.plot.draw(mjrRect{local.left + local.width - pw, local.bottom, pw, ph}, t.con);
     }
     if (s.pretty) copy_tile(t, s.options.width, s.tile_rgb, s.composite);
   }
