@@ -174,7 +174,7 @@ void PatchContact::apply(const mjModel* m, mjData* d) const noexcept {
   // per-wheel frames and slips; the midpoint slip first extrapolated from the last step
   // (none after landing: the start slip)
   RowVector v = RowVector::Zero(), mid = RowVector::Zero();
-  double theta[2] = {1.0, 1.0}, v_ground[2] = {0.0, 0.0}, turn[2] = {0.0, 0.0};
+  double theta[2] = {1.0, 1.0}, v_ground[2] = {0.0, 0.0};
   bool active[2] = {false, false};
   for (int i = 0; i < wheels_.count; ++i) {
     double* u = d->userdata + kSlotsPerWheel * i;
@@ -202,9 +202,8 @@ void PatchContact::apply(const mjModel* m, mjData* d) const noexcept {
     // the end slip is read in the frame of the step's end (in the start frame a turning
     // chair's velocity, which must rotate with it, would read as a lateral slip of v w dt
     // and the solve would let the chair drift outwards at that speed)
-    turn[i] = turn_rate * dt;
-    u[kTurn] = turn[i];
-    const double c = std::cos(0.5 * turn[i]), sn = std::sin(0.5 * turn[i]);
+    u[kTurn] = turn_rate * dt;
+    const double c = std::cos(0.5 * u[kTurn]), sn = std::sin(0.5 * u[kTurn]);
     turn_rows(m, Ji, c, sn, J_mid + 3 * i * nv);
     turn_rows(m, Ji, c * c - sn * sn, 2.0 * sn * c, J_end + 3 * i * nv);
     // the end-frame rows on the wheel's dof chain, for after_step (the kinematics stay)
