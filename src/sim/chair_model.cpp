@@ -122,14 +122,19 @@ ChairIds resolve_ids(const mjModel* m, const std::string& file) {
   return ids;
 }
 
-control::PlatformParams derive_platform(const mjModel* m, const ChairIds& ids) {
-  // the chair as it stands: settled on the soft contacts for 0.5 s from qpos0 (the settled
-  // pitch moves the centre of mass ahead by its height times the pitch, 0.2 % of d)
-  mjData* d = mj_makeData(m);
+void settle_standing(const mjModel* m, mjData* d) {
+  mj_resetData(m, d);
   mj_forward(m, d);
   const long n = std::lround(0.5 / m->opt.timestep);
   for (long i = 0; i < n; ++i) mj_step(m, d);
   mj_forward(m, d);
+}
+
+control::PlatformParams derive_platform(const mjModel* m, const ChairIds& ids) {
+  // the chair as it stands (the settled pitch moves the centre of mass ahead by its height
+  // times the pitch, 0.2 % of d)
+  mjData* d = mj_makeData(m);
+  settle_standing(m, d);
   const double* p_P = d->xpos + 3 * ids.chassis_body;
   const double* R_P = d->xmat + 9 * ids.chassis_body;  // chassis axes in world (columns)
 

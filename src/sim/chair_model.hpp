@@ -67,8 +67,12 @@ ChairModel load_chair_model(const std::filesystem::path& path, const PlantChange
 /// Rebuilds chair.model_without_sensors from chair.model (call after replacing the model).
 void refresh_model_without_sensors(ChairModel& chair);
 
+/// Puts d at qpos0 and lets the chair settle on its soft contacts for 0.5 s with zero
+/// controls: the pose derive_platform() reads. d's kinematics are current on return.
+void settle_standing(const mjModel* m, mjData* d);
+
 /// Derives the dissertation's platform parameters from a compiled chair standing on the floor
-/// (settled on its soft contacts from qpos0 for 0.5 s): masses from body_mass, yaw inertias
+/// (settle_standing()): masses from body_mass, yaw inertias
 /// about the vertical, R and d from body positions in the floor plane along the heading, r
 /// the wheel-centre height above the floor, I_w including armature.
 control::PlatformParams derive_platform(const mjModel* m, const ChairIds& ids);

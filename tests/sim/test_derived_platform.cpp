@@ -2,7 +2,6 @@
 // controller) against MuJoCo's own composite mass matrix: an independent computation.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <vector>
 
 #include "sim/chair_model.hpp"
@@ -18,11 +17,9 @@ TEST(DerivedPlatform, MassesAndInertiasAgreeWithMuJoCosMassMatrix) {
       wheeltwin::sim::load_chair_model(WHEELTWIN_SOURCE_DIR "/models/wheelchair.xml");
   const mjModel* m = chair.model.get();
   const auto& p = chair.platform;
-  // the pose the derivation uses: the chair settled on its soft contacts for 0.5 s
+  // the pose the derivation uses: the chair settled on its soft contacts
   mjData* d = mj_makeData(m);
-  mj_forward(m, d);
-  for (long i = 0; i < std::lround(0.5 / m->opt.timestep); ++i) mj_step(m, d);
-  mj_forward(m, d);
+  wheeltwin::sim::settle_standing(m, d);
   std::vector<mjtNum> M(static_cast<std::size_t>(m->nv * m->nv));
   mj_fullM(m, M.data(), d->qM);
   const auto at = [&](int i, int j) { return M[static_cast<std::size_t>(i * m->nv + j)]; };
