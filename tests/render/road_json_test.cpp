@@ -39,15 +39,21 @@ scenario::RoadSpec road_with_everything() {
   return road;
 }
 
-TEST(RoadJson, TheRendererReadsTheRoadARunWrites) {
-  TempDir tmp("road_json");
+// a synthetic run in dir/run with road_json_text as its road.json, loaded for rendering
+bool load_with_road(const TempDir& dir, const std::string& road_json_text, RunRecord& rec,
+                    std::string& error) {
   SyntheticRunSpec spec;
   spec.road = false;
-  std::string error;
-  ASSERT_TRUE(write_synthetic_run(tmp.path / "run", spec, error)) << error;
-  std::ofstream(tmp.path / "run" / "road.json") << contact::road_json(road_with_everything());
+  if (!write_synthetic_run(dir.path / "run", spec, error)) return false;
+  std::ofstream(dir.path / "run" / "road.json") << road_json_text;
+  return load_run(dir.path / "run", rec, error);
+}
+
+TEST(RoadJson, TheRendererReadsTheRoadARunWrites) {
+  TempDir tmp("road_json");
   RunRecord rec;
-  ASSERT_TRUE(load_run(tmp.path / "run", rec, error)) << error;
+  std::string error;
+  ASSERT_TRUE(load_with_road(tmp, contact::road_json(road_with_everything()), rec, error)) << error;
 
   ASSERT_EQ(rec.patches.size(), 1u);
   EXPECT_EQ(rec.patches[0].xy_m, (std::vector<double>{3, -2, 6, -2, 6, 2, 3, 2}));
@@ -83,14 +89,10 @@ TEST(RoadJson, TheRendererReadsTheRoadARunWrites) {
 
 TEST(RoadJson, AMalformedFootprintNamesTheFileTheEntryAndTheKey) {
   TempDir tmp("road_json_bad");
-  SyntheticRunSpec spec;
-  spec.road = false;
-  std::string error;
-  ASSERT_TRUE(write_synthetic_run(tmp.path / "run", spec, error)) << error;
-  std::ofstream(tmp.path / "run" / "road.json")
-      << R"({"patches": [], "obstacles": [{"footprint_m": [[0, 0], [1, 0]]}]})";
   RunRecord rec;
-  EXPECT_FALSE(load_run(tmp.path / "run", rec, error));
+  std::string error;
+  EXPECT_FALSE(load_with_road(
+      tmp, R"({"patches": [], "obstacles": [{"footprint_m": [[0, 0], [1, 0]]}]})", rec, error));
   EXPECT_NE(error.find("road.json: obstacles[0].footprint_m must be a list of at least 3"),
             std::string::npos)
       << error;
