@@ -1,4 +1,4 @@
-// Exit codes of every `wheeltwin` command (documented in README.md).
+// Exit codes of every `wheeltwin` command (documented in docs/cli.md).
 #pragma once
 
 namespace wheeltwin::cli {

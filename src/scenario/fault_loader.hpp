@@ -35,7 +35,7 @@ struct FaultTargetSpec {
 };
 
 /// Every target, channel, kind and parameter the loader accepts and the injector implements
-/// (README "Fault scenarios" defines each).
+/// (docs/faults.md defines each).
 const std::vector<FaultTargetSpec>& fault_catalog();
 
 /// Reads and validates `faults` from the scenario's top-level mapping (absent: none): each

@@ -139,7 +139,7 @@ TEST(SensorMonitor, ARepeatedSampleIsSkippedButAReadingFrozenWhileMovingIsCaught
   EXPECT_LE(k_seen, 5);
 }
 
-// uniform garbage over the fault injector's ranges (README "Fault scenarios"), per channel
+// uniform garbage over the fault injector's ranges (docs/faults.md), per channel
 TEST(SensorMonitor, GarbageReadingsAreCaughtInTheirFirstPeriod) {
   const CleanChair chair;
   std::mt19937_64 rng(3);
