@@ -13,11 +13,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(WHEELTWIN_BUILD_TESTS "Build the test suite" ON)
 option(WHEELTWIN_BUILD_BENCH "Build the benchmarks" ON)
 # layers of src/ (and their tests) to build; a subset helps work on one layer alone (empty:
-# all). Build trees configured before a layer was added cached the full list of their day.
+# all).
 set(WHEELTWIN_ALL_LAYERS scenario contact sim runtime deploy faults run batch tune render mesh cli)
 set(WHEELTWIN_LAYERS "" CACHE STRING "Layers of src/ to build (empty: all)")
-if(NOT WHEELTWIN_LAYERS OR WHEELTWIN_LAYERS STREQUAL
-   "scenario;contact;sim;run;batch;tune;render;mesh;runtime;cli")
+if(NOT WHEELTWIN_LAYERS)
   set(WHEELTWIN_LAYERS ${WHEELTWIN_ALL_LAYERS})
 endif()
 
