@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "wheeltwin/control/tracking_error.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 
 namespace wheeltwin::control {
 
@@ -67,8 +68,7 @@ Status KanayamaLaw::compute(const PlantState& state, const Reference& ref, doubl
       v_ff_ * 0.5 * p_.r_m * Eigen::Vector2d(force + moment / p_.R_m, force - moment / p_.R_m);
 
   // wheel-speed servos
-  const Eigen::Vector2d w_ref((alpha_.x() + p_.R_m * alpha_.y()) / p_.r_m,
-                              (alpha_.x() - p_.R_m * alpha_.y()) / p_.r_m);
+  const Eigen::Vector2d w_ref = wheel_speeds_radps(p_, alpha_);
   speed_error_ = w_ref - state.wheel_speed_radps;
   integral_ += speed_error_ * dt_s;
   *torque_Nm = feedforward_Nm_ + kp_ * speed_error_ + ki_ * integral_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "wheeltwin/control/tracking_error.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 
 namespace wheeltwin::control {
 
@@ -89,8 +90,7 @@ Eigen::Vector2d SwitchingEndgameLaw::large_displacement(const PlantState& state,
   if (have_last_cmd_ && dt_s > 0.0) cmd_dot = (cmd - last_cmd_) / dt_s;
   last_cmd_ = cmd;
   have_last_cmd_ = true;
-  const Eigen::Vector2d w_ref((cmd.x() + p_.R_m * cmd.y()) / p_.r_m,
-                              (cmd.x() - p_.R_m * cmd.y()) / p_.r_m);
+  const Eigen::Vector2d w_ref = wheel_speeds_radps(p_, cmd);
   return servo_.compute(w_ref, state.wheel_speed_radps, model_->torque_for(state.eta, cmd_dot),
                         dt_s);
 }

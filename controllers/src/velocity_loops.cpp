@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "wheeltwin/control/tracking_error.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 
 namespace wheeltwin::control {
 
@@ -101,8 +102,7 @@ Status VelocityLoopsLaw::compute(const PlantState& state, const Reference& ref, 
 
   // inner loop on wheel speeds, or the body-speed map without it
   if (use_inner_) {
-    const Eigen::Vector2d w_ref((alpha_.x() + p_.R_m * alpha_.y()) / p_.r_m,
-                                (alpha_.x() - p_.R_m * alpha_.y()) / p_.r_m);
+    const Eigen::Vector2d w_ref = wheel_speeds_radps(p_, alpha_);
     wanted_Nm_ = inner_.compute(w_ref, state.wheel_speed_radps, ff, dt_s);
   } else {
     wanted_Nm_ = ff + model_->Bbar_inverse() * (model_->Mbar() * (k_eta_ * (alpha_ - state.eta)));

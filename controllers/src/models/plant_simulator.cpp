@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "wheeltwin/control/wheel_kinematics.hpp"
+
 namespace wheeltwin::control::models {
 namespace {
 
@@ -34,8 +36,7 @@ void PlantSimulator::reset(const Eigen::Vector3d& pose_P, const Eigen::Vector2d&
   s_.setZero();
   s_.head<3>() = pose_P;
   SlipModel::State x = SlipModel::State::Zero();
-  x[SlipModel::kWheelR] = (eta.x() + plant_.R_m * eta.y()) / plant_.r_m;
-  x[SlipModel::kWheelL] = (eta.x() - plant_.R_m * eta.y()) / plant_.r_m;
+  x.segment<2>(SlipModel::kWheelR) = wheel_speeds_radps(plant_, eta);
   x[SlipModel::kYawRate] = eta.y();
   x[SlipModel::kSpeed] = eta.x();
   s_.tail<6>() = x;
@@ -59,10 +60,8 @@ PlantSimulator::Full PlantSimulator::derivative(const Full& s,
     const Eigen::Vector2d a = no_slip_.eta_dot(eta, tau_Nm);
     ds[kModel + SlipModel::kSpeed] = a.x();
     ds[kModel + SlipModel::kYawRate] = a.y();
-    ds[kModel + SlipModel::kWheelR] = (a.x() + plant_.R_m * a.y()) / plant_.r_m;
-    ds[kModel + SlipModel::kWheelL] = (a.x() - plant_.R_m * a.y()) / plant_.r_m;
-    ds[kPhiR] = (eta.x() + plant_.R_m * eta.y()) / plant_.r_m;
-    ds[kPhiL] = (eta.x() - plant_.R_m * eta.y()) / plant_.r_m;
+    ds.segment<2>(kModel + SlipModel::kWheelR) = wheel_speeds_radps(plant_, a);
+    ds.segment<2>(kPhiR) = wheel_speeds_radps(plant_, eta);
   }
 
   // pose kinematics of P
