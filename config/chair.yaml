@@ -62,6 +62,12 @@ sensors:                    # plausibility of finite readings; any breach latche
 hardware:
   backend: sim              # sim (internal plant) or link (a sub-controller over UDP)
 
+local_reset:                # clears a latched over-temperature or sensor fault; local only,
+  console: true             # no link frame carries it. console: 'reset' + Enter on stdin
+  # fifo: /run/wheeltwin/reset              # a named pipe (created when missing): a line 'reset'
+  # gpio_value: /sys/class/gpio/gpio17/value  # a button on a GPIO: a press is an edge to active
+  gpio_active_low: false    # the GPIO reads 0 while the button is pressed
+
 link:
   # key_file: /etc/wheeltwin/link.key   # 64 hex characters, mode 0600; enables the host link
   key_id: 1

@@ -9,6 +9,7 @@ add_library(wheeltwin_runtime STATIC
   link_hardware.cpp
   link_key.cpp
   link_session.cpp
+  local_reset.cpp
   motor_model.cpp
   motor_thermal.cpp
   payloads.cpp
@@ -35,4 +36,9 @@ target_compile_options(wheeltwin-controller PRIVATE ${WHEELTWIN_WARNINGS})
 install(TARGETS wheeltwin-controller RUNTIME DESTINATION bin COMPONENT runtime)
 install(FILES ${WHEELTWIN_SOURCE_DIR}/config/chair.yaml DESTINATION share/wheeltwin
   COMPONENT runtime)
+# the systemd unit (/usr/lib/systemd/system) and the deployment guide and link specification
+install(FILES ${WHEELTWIN_SOURCE_DIR}/packaging/wheeltwin-controller.service
+  DESTINATION lib/systemd/system COMPONENT runtime)
+install(FILES ${WHEELTWIN_SOURCE_DIR}/docs/deploy.md ${WHEELTWIN_SOURCE_DIR}/docs/link-protocol.md
+  DESTINATION share/doc/wheeltwin-controller COMPONENT runtime)
 include(${WHEELTWIN_SOURCE_DIR}/cmake/packaging.cmake)

@@ -13,6 +13,7 @@
 #include "wheeltwin/runtime/command_link.hpp"
 #include "wheeltwin/runtime/link_hardware.hpp"
 #include "wheeltwin/runtime/link_key.hpp"
+#include "wheeltwin/runtime/local_reset.hpp"
 #include "wheeltwin/runtime/realtime_loop.hpp"
 #include "wheeltwin/runtime/simulated_hardware.hpp"
 
@@ -39,7 +40,8 @@ void usage() {
                "         [--duration S] [--sim-joystick Y] [--fifo-priority P]\n"
                "  --duration S      stop after S seconds (default: until SIGINT/SIGTERM)\n"
                "  --sim-joystick Y  sim backend: joystick forward deflection after 1 s\n"
-               "  type 'reset' + Enter on stdin for the local over-temperature reset\n");
+               "  local reset (over-temperature, sensor faults): the config's local_reset:\n"
+               "  inputs ('reset' + Enter on stdin, a named pipe, a GPIO; docs/deploy.md)\n");
 }
 
 bool parse(int argc, char** argv, Options* o) {
@@ -125,14 +127,24 @@ int main(int argc, char** argv) {
     hw = std::move(s);
   }
 
-  // local console: the only way to reset a latched over-temperature shutdown
-  std::thread console([] {
-    std::string line;
-    while (!g_stop.load() && std::getline(std::cin, line)) {
-      if (line == "reset") g_local_reset.store(true);
+  // the local reset: console, named pipe, GPIO (never a link frame)
+  std::unique_ptr<LocalResetInput> reset_input;
+  if (!cfg.local_reset.fifo.empty() || !cfg.local_reset.gpio_value.empty()) {
+    reset_input = LocalResetInput::open(cfg.local_reset, &err);
+    if (!reset_input) {
+      std::fprintf(stderr, "%s\n", err.c_str());
+      return 1;
     }
-  });
-  console.detach();
+  }
+  if (cfg.local_reset.console) {
+    std::thread console([] {
+      std::string line;
+      while (!g_stop.load() && std::getline(std::cin, line)) {
+        if (line == "reset") g_local_reset.store(true);
+      }
+    });
+    console.detach();
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
@@ -141,6 +153,7 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "%s", rt.report.c_str());
   std::fprintf(stderr, "wheeltwin-controller: law %s, %.0f Hz, backend %s\n", cfg.law.c_str(),
                cfg.loop.rate_hz, hw->name());
+  std::fprintf(stderr, "wheeltwin-controller: %s\n", describe(cfg.local_reset).c_str());
   const std::uint64_t cycles =
       opt.duration_s > 0.0 ? static_cast<std::uint64_t>(opt.duration_s * cfg.loop.rate_hz) : 0;
   LoopStats stats;
@@ -153,12 +166,14 @@ int main(int argc, char** argv) {
       [&](double t_abs) {
         if (t0 < 0.0) t0 = t_abs;
         const double t = t_abs - t0;
+        const bool console_reset = g_local_reset.exchange(false);
+        const bool input_reset = reset_input && reset_input->poll();
+        const bool reset = console_reset || input_reset;
         if (sim != nullptr) {
           sim->inputs().joystick.y() = t > 1.0 ? opt.sim_joystick_y : 0.0;
-          sim->inputs().local_reset = g_local_reset.exchange(false);
-        } else {
-          if (g_local_reset.exchange(false))
-            static_cast<LinkHardware*>(hw.get())->press_local_reset();
+          sim->inputs().local_reset = reset;
+        } else if (reset) {
+          static_cast<LinkHardware*>(hw.get())->press_local_reset();
         }
         const bool ok = hw->read(t, &sample);
         const MotionCommand* cmd = host ? host->poll(t) : nullptr;

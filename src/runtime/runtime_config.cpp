@@ -66,6 +66,14 @@ class Reader {
     *out = n.as<std::string>();
   }
 
+  void boolean(const YAML::Node& parent, const std::string& path, const char* key,
+               bool* out) const {
+    const YAML::Node n = parent[key];
+    if (!n) return;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, *out))
+      fail(n, join(path, key), "must be true or false");
+  }
+
   void port(const YAML::Node& parent, const std::string& path, const char* key,
             std::uint16_t* out) const {
     double v = *out;
@@ -229,7 +237,7 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   if (!root || root.IsNull()) return c;
   r.mapping(root, "",
             {"controller", "gains", "platform", "loop", "motor", "safety", "sensors", "hardware",
-             "link"});
+             "local_reset", "link"});
 
   // controller: type first, gains checked against that law
   if (const YAML::Node ctl = root["controller"]) {
@@ -269,6 +277,15 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
     } else {
       r.fail(n["backend"], "hardware.backend", "must be sim or link");
     }
+  }
+
+  // local reset inputs: never a link frame
+  if (const YAML::Node n = root["local_reset"]) {
+    r.mapping(n, "local_reset", {"console", "fifo", "gpio_value", "gpio_active_low"});
+    r.boolean(n, "local_reset", "console", &c.local_reset.console);
+    r.string(n, "local_reset", "fifo", &c.local_reset.fifo);
+    r.string(n, "local_reset", "gpio_value", &c.local_reset.gpio_value);
+    r.boolean(n, "local_reset", "gpio_active_low", &c.local_reset.gpio_active_low);
   }
 
   // link: key, frame age, endpoints

@@ -1,6 +1,6 @@
 // The chair's runtime configuration: law and gains, platform, loop limits, motor model,
-// safety limits, sensor plausibility bounds, hardware backend and link, loaded from YAML and
-// validated. Every error names the place: "file:line:column: key.path = value: rule".
+// safety limits, sensor plausibility bounds, hardware backend, local reset inputs and link, loaded
+// from YAML and validated. Every error names the place: "file:line:column: key.path = value: rule".
 #pragma once
 
 #include <span>
@@ -9,6 +9,7 @@
 
 #include "wheeltwin/control/control_loop.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"
+#include "wheeltwin/runtime/local_reset.hpp"
 #include "wheeltwin/runtime/motor_model.hpp"
 #include "wheeltwin/runtime/safety_supervisor.hpp"
 #include "wheeltwin/runtime/sensor_monitor.hpp"
@@ -30,6 +31,7 @@ struct RuntimeConfig {
   std::string key_file;         ///< link.key_file (required by the link backend and the host link).
   EndpointConfig host_link{};   ///< link.host: commands in, telemetry out.
   EndpointConfig chair_link{};  ///< link.chair: sensors in, actuation out (link backend).
+  LocalResetConfig local_reset{};  ///< local_reset: where the local reset comes from.
 };
 
 /// One number of a numeric configuration section: its key, its allowed range and where it
