@@ -8,7 +8,8 @@ target_link_libraries(test_runtime PRIVATE wheeltwin_runtime wheeltwin_testing G
   GTest::gtest_main)
 target_compile_options(test_runtime PRIVATE ${WHEELTWIN_WARNINGS})
 target_compile_definitions(test_runtime PRIVATE
-  WHEELTWIN_CONFIG_DIR="${WHEELTWIN_SOURCE_DIR}/config")
+  WHEELTWIN_CONFIG_DIR="${WHEELTWIN_SOURCE_DIR}/config"
+  WHEELTWIN_DOCS_DIR="${WHEELTWIN_SOURCE_DIR}/docs")
 gtest_discover_tests(test_runtime DISCOVERY_MODE PRE_TEST PROPERTIES LABELS runtime TIMEOUT 120)
 
 file(GLOB WHEELTWIN_RUNTIME_RT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/realtime/*.cpp)
