@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the .deb packages of the chair's runtime (wheeltwin-controller) and of the controller
-# library (libwheeltwin-controllers-dev) for amd64 and arm64, checks them and smoke-runs the
-# packaged runtime against the simulated-hardware backend (arm64 under qemu-user).
+# library (libwheeltwin-controllers-dev) for amd64 and arm64, checks them (files, the systemd
+# unit, Depends) and smoke-runs the packaged runtime against the simulated-hardware backend
+# (arm64 under qemu-user). docs/deploy.md is the guide from these packages to the chair.
 #   scripts/package_debs.sh [amd64|arm64|all] [OUTDIR]     (default: all, build-packages/)
 # Installs what is missing from Debian (scripts/setup.sh aarch64: the cross compiler,
 # qemu-user, the arm64 libraries through multiarch). Builds the runtime-only configuration
@@ -91,7 +92,10 @@ check_packages() {
   [ "$(dpkg-deb -f "$dev" Package)" = libwheeltwin-controllers-dev ] || fail "$dev: Package"
   local f files
   files="$(dpkg-deb -c "$runtime")"
-  for f in ./usr/bin/wheeltwin-controller ./usr/share/wheeltwin/chair.yaml; do
+  for f in ./usr/bin/wheeltwin-controller ./usr/share/wheeltwin/chair.yaml \
+    ./usr/lib/systemd/system/wheeltwin-controller.service \
+    ./usr/share/doc/wheeltwin-controller/deploy.md \
+    ./usr/share/doc/wheeltwin-controller/link-protocol.md; do
     grep -q " $f\$" <<<"$files" || fail "$runtime lacks $f"
   done
   files="$(dpkg-deb -c "$dev")"
