@@ -25,6 +25,16 @@ runtime::RuntimeConfig deployed_config(const scenario::Scenario& s) {
   }
   const fs::path file = s.deploy.config.empty() ? default_config_path() : s.deploy.config;
   runtime::RuntimeConfig c = runtime::load_config(file.string());
+  if (s.deploy.config_as_is) {
+    // the chair's own file runs unchanged: the twin only has to keep its pace
+    if (c.loop.rate_hz != s.controller.rate_hz) {
+      throw std::runtime_error(file.string() + ": loop.rate_hz " + std::to_string(c.loop.rate_hz) +
+                               " differs from the scenario's controller.rate_hz " +
+                               std::to_string(s.controller.rate_hz) +
+                               " (deploy.config_as_is runs the file unchanged)");
+    }
+    return c;
+  }
 
   // the scenario's controller replaces the file's; gain names view the law's own specs
   c.law = s.controller.type;
@@ -65,7 +75,9 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
     if (!sil.configure(config, &out.error)) return out;
     port = &sil;
   } else if (s.deploy.mode == "hil") {
-    hil = HilRuntime::launch(config, s.duration_s, options.hil, &out.error);
+    HilOptions ho = options.hil;
+    if (s.deploy.config_as_is) ho.controller_config = s.deploy.config;
+    hil = HilRuntime::launch(config, s.duration_s, ho, &out.error);
     if (!hil) return out;
     port = hil.get();
   } else {

@@ -126,51 +126,20 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
     return nullptr;
   }
 
-  // a private folder with the link key (0600) and the generated configuration
+  // a private folder for the controller's log and, unless the chair's own file is taken,
+  // the generated link key (0600) and configuration
   std::string tmpl = (fs::temp_directory_path() / "wheeltwin-hil-XXXXXX").string();
   if (::mkdtemp(tmpl.data()) == nullptr) {
     *error = "HIL: cannot create a temporary folder: " + std::string(std::strerror(errno));
     return nullptr;
   }
   h->dir_ = tmpl;
-  const fs::path key_file = h->dir_ / "link.key";
-  if (!write_key_file(key_file, error)) return nullptr;
-  runtime::LinkKey key{};
-  if (!runtime::load_key_file(key_file.string(), &key, error)) return nullptr;
-
-  // ports: the controller's two picked free, the twin's bound by the kernel
-  std::uint16_t ctl_host = 0, ctl_chair = 0;
-  if (!free_udp_port(&ctl_host, error) || !free_udp_port(&ctl_chair, error)) return nullptr;
-  runtime::EndpointConfig twin_chair;
-  twin_chair.peer_port = ctl_chair;
-  twin_chair.session = config.chair_link.session;
-  runtime::EndpointConfig twin_host;
-  twin_host.peer_port = ctl_host;
-  twin_host.session = config.host_link.session;
-  h->chair_ = runtime::LinkEndpoint::open(twin_chair, key, error);
-  if (!h->chair_) return nullptr;
-  h->host_ = runtime::LinkEndpoint::open(twin_host, key, error);
-  if (!h->host_) return nullptr;
-  sodium_memzero(key.data(), key.size());
-
-  runtime::RuntimeConfig c = config;
-  c.backend = runtime::Backend::kLink;
-  c.key_file = key_file.string();
-  c.host_link.bind_host = c.host_link.peer_host = "127.0.0.1";
-  c.host_link.bind_port = ctl_host;
-  c.host_link.peer_port = h->host_->bound_port();
-  c.chair_link.bind_host = c.chair_link.peer_host = "127.0.0.1";
-  c.chair_link.bind_port = ctl_chair;
-  c.chair_link.peer_port = h->chair_->bound_port();
-  const fs::path config_file = h->dir_ / "chair.yaml";
-  {
-    std::ofstream f(config_file);
-    f << config_yaml(c);
-    if (!f) {
-      *error = config_file.string() + ": cannot write the HIL configuration";
-      return nullptr;
-    }
-  }
+  fs::path config_file;
+  const bool ready = options.controller_config.empty()
+                         ? h->generate_config(config, &config_file, error)
+                         : h->take_config(options.controller_config, error);
+  if (!ready) return nullptr;
+  if (config_file.empty()) config_file = options.controller_config;
 
   // the controller, bounded in time even if the twin were to vanish without a signal
   char duration[32];
@@ -184,6 +153,94 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
     return nullptr;
   }
   return h;
+}
+
+// a fresh key and a loopback configuration on free ports, the twin's endpoints opened
+bool HilRuntime::generate_config(const runtime::RuntimeConfig& config, fs::path* config_file,
+                                 std::string* error) {
+  const fs::path key_file = dir_ / "link.key";
+  if (!write_key_file(key_file, error)) return false;
+  runtime::LinkKey key{};
+  if (!runtime::load_key_file(key_file.string(), &key, error)) return false;
+
+  // ports: the controller's two picked free, the twin's bound by the kernel
+  std::uint16_t ctl_host = 0, ctl_chair = 0;
+  if (!free_udp_port(&ctl_host, error) || !free_udp_port(&ctl_chair, error)) return false;
+  runtime::EndpointConfig twin_chair;
+  twin_chair.peer_port = ctl_chair;
+  twin_chair.session = config.chair_link.session;
+  runtime::EndpointConfig twin_host;
+  twin_host.peer_port = ctl_host;
+  twin_host.session = config.host_link.session;
+  chair_ = runtime::LinkEndpoint::open(twin_chair, key, error);
+  if (!chair_) return false;
+  host_ = runtime::LinkEndpoint::open(twin_host, key, error);
+  if (!host_) return false;
+  sodium_memzero(key.data(), key.size());
+
+  runtime::RuntimeConfig c = config;
+  c.backend = runtime::Backend::kLink;
+  c.key_file = key_file.string();
+  c.host_link.bind_host = c.host_link.peer_host = "127.0.0.1";
+  c.host_link.bind_port = ctl_host;
+  c.host_link.peer_port = host_->bound_port();
+  c.chair_link.bind_host = c.chair_link.peer_host = "127.0.0.1";
+  c.chair_link.bind_port = ctl_chair;
+  c.chair_link.peer_port = chair_->bound_port();
+  *config_file = dir_ / "chair.yaml";
+  {
+    std::ofstream f(*config_file);
+    f << config_yaml(c);
+    if (!f) {
+      *error = config_file->string() + ": cannot write the HIL configuration";
+      return false;
+    }
+  }
+  return true;
+}
+
+// the chair's own file: the link backend, its key, its addresses; the twin's endpoints opened
+bool HilRuntime::take_config(const fs::path& file, std::string* error) {
+  runtime::RuntimeConfig c;
+  try {
+    c = runtime::load_config(file.string());
+  } catch (const runtime::ConfigError& e) {
+    *error = std::string("HIL: ") + e.what();
+    return false;
+  }
+  if (c.backend != runtime::Backend::kLink) {
+    *error = "HIL: " + file.string() +
+             ": hardware.backend is sim; the twin plays the sub-controller only of a link backend";
+    return false;
+  }
+  if (c.key_file.empty()) {
+    *error = "HIL: " + file.string() + ": link.key_file is not set (the host link needs it)";
+    return false;
+  }
+  runtime::LinkKey key{};
+  if (!runtime::load_key_file(c.key_file, &key, error)) {
+    *error = "HIL: " + *error;
+    return false;
+  }
+
+  // the twin where the file puts the sub-controller and the host: at the peer addresses
+  auto twin_side = [](const runtime::EndpointConfig& e) {
+    runtime::EndpointConfig t;
+    t.bind_host = e.peer_host;
+    t.bind_port = e.peer_port;
+    t.peer_host = e.bind_host;
+    t.peer_port = e.bind_port;
+    t.session = e.session;
+    return t;
+  };
+  chair_ = runtime::LinkEndpoint::open(twin_side(c.chair_link), key, error);
+  if (chair_) host_ = runtime::LinkEndpoint::open(twin_side(c.host_link), key, error);
+  sodium_memzero(key.data(), key.size());
+  if (!chair_ || !host_) {
+    *error = "HIL: " + file.string() + ": the twin's side of the link: " + *error;
+    return false;
+  }
+  return true;
 }
 
 HilRuntime::~HilRuntime() {

@@ -35,6 +35,10 @@ struct HilOptions {
   double stop_grace_s = 2.0;                ///< SIGTERM to SIGKILL [s].
   int fifo_priority = 70;  ///< SCHED_FIFO priority of the twin's thread while it plays the
                            ///< chair's I/O (below the controller's 80); 0: leave it.
+  /// Non-empty: the controller runs on this configuration file unchanged (hardware.backend
+  /// link, its link.key_file, its addresses), and the twin binds the file's link.chair and
+  /// link.host peer addresses. Empty: a generated key and loopback configuration.
+  std::filesystem::path controller_config;
 };
 
 /// What the link did during a HIL run.
@@ -64,8 +68,9 @@ std::filesystem::path find_controller_binary(const std::filesystem::path& hint,
 class HilRuntime final : public RuntimePort {
  public:
   /// Generates a link key (mode 0600) and a configuration (config with hardware.backend
-  /// link and loopback endpoints on free ports) in a fresh temporary folder, opens the
-  /// twin's endpoints and starts the controller for at most run_duration_s plus a margin.
+  /// link and loopback endpoints on free ports) in a fresh temporary folder, or takes
+  /// options.controller_config as it is, opens the twin's endpoints and starts the
+  /// controller for at most run_duration_s plus a margin.
   /// Returns nullptr and sets *error on failure (missing binary, no ports, ...).
   static std::unique_ptr<HilRuntime> launch(const runtime::RuntimeConfig& config,
                                             double run_duration_s, const HilOptions& options,
@@ -85,6 +90,11 @@ class HilRuntime final : public RuntimePort {
 
  private:
   HilRuntime() = default;
+  // set-up of launch(): a generated configuration (written to *config_file), or a file taken
+  // as it is; both open the twin's endpoints
+  bool generate_config(const runtime::RuntimeConfig& config, std::filesystem::path* config_file,
+                       std::string* error);
+  bool take_config(const std::filesystem::path& file, std::string* error);
   // reads every waiting frame: telemetry kept, actuation frames queued in arrival order
   void drain() noexcept;
   std::string failure(const std::string& what) const;

@@ -73,6 +73,11 @@ DeploySpec read_deploy(MapReader& parent, const fs::path& base_dir, const Contro
                        "file not found (" + d.config.string() + ")");
     }
   }
+  d.config_as_is = r.boolean("config_as_is", false);
+  if (d.config_as_is && (d.mode != "hil" || d.config.empty())) {
+    parent.log().add(r.node("config_as_is"), "deploy.config_as_is",
+                     "needs deploy.mode hil and deploy.config (the chair's configuration file)");
+  }
   r.done();
   // the chair has no ground truth: a deployed controller runs on its estimates
   if (d.mode != "none" && ctl.state_source == "oracle") {

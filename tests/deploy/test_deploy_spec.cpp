@@ -72,5 +72,33 @@ TEST(DeploySpec, TheScenariosControllerReplacesTheConfigurationsOne) {
   EXPECT_DOUBLE_EQ(c.loop.platform.m_kg, 196.6);
 }
 
+TEST(DeploySpec, ConfigAsIsRunsTheFileUnchangedAndNeedsHilAndAFile) {
+  scenario::Scenario s = testing::straight_scenario("hil", 1.0);
+  s.controller.type = "backstepping";
+  s.deploy.config = fs::path(WHEELTWIN_SOURCE_DIR) / "config/chair.yaml";
+  s.deploy.config_as_is = true;
+  const runtime::RuntimeConfig c = deployed_config(s);
+  EXPECT_EQ(c.law, "kanayama");  // the file's controller, not the scenario's
+  EXPECT_EQ(c.gains.size(), 6u);
+  s.controller.rate_hz = 100.0;
+  try {
+    deployed_config(s);
+    ADD_FAILURE() << "a rate other than the file's was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("loop.rate_hz 200"), std::string::npos) << e.what();
+  }
+
+  const std::string sil = error_of(
+      "deploy: {mode: sil, config: ../config/chair.yaml, "
+      "config_as_is: true}\n");
+  EXPECT_NE(sil.find("d.yaml:5:"), std::string::npos) << sil;
+  EXPECT_NE(sil.find("deploy.config_as_is"), std::string::npos) << sil;
+  EXPECT_NE(sil.find("needs deploy.mode hil and deploy.config"), std::string::npos) << sil;
+  EXPECT_NE(error_of("deploy: {mode: hil, config_as_is: true}\n").find("deploy.config_as_is"),
+            std::string::npos);
+  EXPECT_EQ(error_of("deploy: {mode: hil, config: ../config/chair.yaml, config_as_is: true}\n"),
+            "");
+}
+
 }  // namespace
 }  // namespace wheeltwin::deploy

@@ -120,5 +120,30 @@ TEST(Hil, ControllerThatNeverConnectsTimesOutAndIsStopped) {
   fs::remove(script);
 }
 
+TEST(Hil, ConfigTakenAsItIsMustBeALinkBackendWithAKeyFile) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("wheeltwin_as_is_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto attempt = [&dir](const std::string& yaml) {
+    std::ofstream(dir / "chair.yaml") << yaml;
+    HilOptions o;
+    o.controller_config = dir / "chair.yaml";
+    std::string error;
+    const auto h = HilRuntime::launch(runtime::parse_config("", "(defaults)"), 1.0, o, &error);
+    EXPECT_FALSE(h);
+    return error;
+  };
+  const std::string sim = attempt("hardware: {backend: sim}\n");
+  EXPECT_NE(sim.find("chair.yaml: hardware.backend is sim"), std::string::npos) << sim;
+  const std::string bad = attempt("hardware: {backend: lnk}\n");
+  EXPECT_NE(bad.find("chair.yaml:1:21: hardware.backend = lnk: must be sim or link"),
+            std::string::npos)
+      << bad;
+  const std::string no_key = attempt(
+      "hardware: {backend: link}\nlink: {key_file: " + (dir / "absent.key").string() + "}\n");
+  EXPECT_NE(no_key.find("absent.key: cannot open key file"), std::string::npos) << no_key;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace wheeltwin::deploy
