@@ -45,6 +45,11 @@ std::string config_yaml(const runtime::RuntimeConfig& c) {
   }
   out += std::string("hardware:\n  backend: ") +
          (c.backend == runtime::Backend::kLink ? "link" : "sim") + "\n";
+  const runtime::LocalResetConfig& reset = c.local_reset;
+  out += std::string("local_reset:\n  console: ") + (reset.console ? "true" : "false") + "\n";
+  if (!reset.fifo.empty()) out += "  fifo: " + quoted(reset.fifo) + "\n";
+  if (!reset.gpio_value.empty()) out += "  gpio_value: " + quoted(reset.gpio_value) + "\n";
+  out += std::string("  gpio_active_low: ") + (reset.gpio_active_low ? "true" : "false") + "\n";
   out += "link:\n";
   if (!c.key_file.empty()) out += "  key_file: " + quoted(c.key_file) + "\n";
   out += "  key_id: " + std::to_string(c.host_link.session.key_id) + "\n";

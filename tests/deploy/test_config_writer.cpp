@@ -28,6 +28,7 @@ TEST(ConfigWriter, GeneratedConfigurationReadsBackBitIdentically) {
   c.host_link.peer_port = 40002;
   c.chair_link.bind_port = 40003;
   c.chair_link.peer_port = 40004;
+  c.local_reset = {false, "/run/wheeltwin/reset", "/sys/class/gpio/gpio17/value", true};
 
   const runtime::RuntimeConfig b = runtime::parse_config(config_yaml(c), "generated.yaml");
   EXPECT_EQ(b.law, c.law);
@@ -54,6 +55,10 @@ TEST(ConfigWriter, GeneratedConfigurationReadsBackBitIdentically) {
   EXPECT_EQ(b.chair_link.peer_port, 40004);
   EXPECT_EQ(b.chair_link.session.key_id, c.chair_link.session.key_id);
   EXPECT_WITHIN(b.host_link.session.max_age_s, c.host_link.session.max_age_s, absolute(0.0));
+  EXPECT_FALSE(b.local_reset.console);
+  EXPECT_EQ(b.local_reset.fifo, c.local_reset.fifo);
+  EXPECT_EQ(b.local_reset.gpio_value, c.local_reset.gpio_value);
+  EXPECT_TRUE(b.local_reset.gpio_active_low);
 }
 
 }  // namespace
