@@ -39,3 +39,14 @@ add_test(NAME packet_parser_and_config_loader_survive_bounded_fuzzing
   COMMAND ${WHEELTWIN_SOURCE_DIR}/scripts/fuzz.sh 20 ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(packet_parser_and_config_loader_survive_bounded_fuzzing PROPERTIES
   LABELS fuzz TIMEOUT 900)
+
+# docs/link-protocol.md implemented from the page alone (Python's standard library): its
+# example frames verify and parse to the values its prose states (skipped without python3)
+find_program(WHEELTWIN_PYTHON3 python3)
+if(WHEELTWIN_PYTHON3)
+  add_test(NAME link_protocol_page_implemented_from_the_page_alone_agrees
+    COMMAND ${WHEELTWIN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/link_protocol_from_the_page.py
+      ${WHEELTWIN_SOURCE_DIR}/docs/link-protocol.md)
+  set_tests_properties(link_protocol_page_implemented_from_the_page_alone_agrees PROPERTIES
+    LABELS runtime SKIP_RETURN_CODE 77 TIMEOUT 30)
+endif()
