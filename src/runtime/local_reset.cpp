@@ -17,7 +17,9 @@ std::unique_ptr<LocalResetInput> LocalResetInput::open(const LocalResetConfig& c
   if (!config.fifo.empty()) {
     struct stat st {};
     if (::stat(config.fifo.c_str(), &st) != 0) {
-      if (errno != ENOENT || ::mkfifo(config.fifo.c_str(), 0620) != 0) {
+      // 0620 whatever the umask: a button daemon in the file's group may write it
+      if (errno != ENOENT || ::mkfifo(config.fifo.c_str(), 0620) != 0 ||
+          ::chmod(config.fifo.c_str(), 0620) != 0) {
         *error = "local_reset.fifo = " + config.fifo + ": cannot create: " + std::strerror(errno);
         return nullptr;
       }

@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   if (!cfg.local_reset.fifo.empty() || !cfg.local_reset.gpio_value.empty()) {
     reset_input = LocalResetInput::open(cfg.local_reset, &err);
     if (!reset_input) {
-      std::fprintf(stderr, "%s\n", err.c_str());
+      std::fprintf(stderr, "%s: %s\n", opt.config.c_str(), err.c_str());
       return 1;
     }
   }

@@ -53,6 +53,7 @@ TEST_F(LocalReset, FifoIsCreatedAndEachResetLineIsOnePress) {
   struct stat st {};
   ASSERT_EQ(::stat(c.fifo.c_str(), &st), 0);
   EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  EXPECT_EQ(st.st_mode & 0777, 0620u);
   EXPECT_FALSE(in->poll());
 
   // a writer that opens, writes and closes (echo reset > FIFO), twice
