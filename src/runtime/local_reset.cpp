@@ -64,10 +64,11 @@ bool LocalResetInput::poll() noexcept {
 }
 
 bool LocalResetInput::poll_fifo() noexcept {
-  // complete lines only; a line longer than the buffer is ignored whole
+  // complete lines only; a line longer than the buffer is ignored whole; at most 256 bytes a
+  // period, so that a flooded pipe cannot stretch it (the rest is read in later periods)
   bool pressed = false;
   char buf[64];
-  for (;;) {
+  for (int reads = 0; reads < 4; ++reads) {
     const ssize_t n = ::read(fifo_fd_, buf, sizeof buf);
     if (n <= 0) break;
     for (ssize_t i = 0; i < n; ++i) {

@@ -11,6 +11,7 @@
 
 #include "wheeltwin/runtime/local_reset.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
+#include "wheeltwin/testing/alloc_counter.hpp"
 
 namespace wheeltwin::runtime {
 namespace {
@@ -126,6 +127,28 @@ TEST_F(LocalReset, UnusablePathsAreErrorsNamingKeyAndPath) {
   g.gpio_value = (dir / "plain").string();
   EXPECT_FALSE(LocalResetInput::open(g, &error));
   EXPECT_NE(error.find("local_reset.gpio_value = " + g.gpio_value), std::string::npos) << error;
+}
+
+TEST_F(LocalReset, PollingBothInputsAllocatesNothing) {
+  const fs::path value = dir / "value";
+  set_value(value, "0");
+  LocalResetConfig c;
+  c.fifo = (dir / "reset").string();
+  c.gpio_value = value.string();
+  const auto in = open(c);
+  ASSERT_TRUE(in);
+  int presses = 0;
+  std::uint64_t allocations = 0;
+  for (int i = 0; i < 100; ++i) {
+    // the writers may allocate; the polls (one control period each) must not
+    write_to(c.fifo, i % 2 ? "reset\n" : "other\n");
+    set_value(value, i % 3 ? "0" : "1");
+    const wheeltwin::testing::AllocationCounter counter;
+    presses += in->poll() ? 1 : 0;
+    allocations += counter.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(presses, 67);  // 50 reset lines, and 17 of the 34 GPIO edges in periods without one
 }
 
 TEST(LocalResetConfig, SectionIsReadAndCheckedAtFileLine) {
