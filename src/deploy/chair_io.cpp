@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/sensors.hpp"
-
 namespace wheeltwin::deploy {
 
 ChairIo::ChairIo(const sim::Simulation& sim, const ChairIoParams& params) noexcept
@@ -19,12 +17,13 @@ void ChairIo::reset() noexcept {
 }
 
 void ChairIo::read(double t_s, runtime::SensorSample* out) const noexcept {
-  out->meas = sim::read_measurements(sim_.model(), sim_.data(), sim_.chair().ids, t_s,
-                                     sim_.start_heading_rad());
+  out->meas = sim_.measurements(t_s);
   runtime::SafetyInputs& in = out->safety;
   in.t_s = t_s;
   in.range_m = out->meas.range_m;
-  in.motor_temp_C = thermal_.temperature_C();
+  for (int i = 0; i < 2; ++i) {
+    in.motor_temp_C[i] = sim_.sensors().motor_temperature_C(i, thermal_.temperature_C()[i], t_s);
+  }
   in.joystick.setZero();
   in.estop = false;
   in.automatic = true;

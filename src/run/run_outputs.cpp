@@ -143,6 +143,7 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
   j["model"] = r.model_path;
   j["controller"] = s.controller.type;
   j["state_source"] = s.controller.state_source;
+  j["sensors"] = s.sensors.model;
   j["deploy"] = s.deploy.mode;
   j["contact_model"] = r.contact_model;
   j["status"] = to_string(r.status);

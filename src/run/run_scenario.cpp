@@ -95,6 +95,7 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   auto contact = contact::make_contact_model(s.road, plant);
   out.contact_model = contact->name();
   sim::Simulation sim(plant, std::move(contact), sim::PhysicsSettings{});
+  sim.configure_sensors(s.sensors, s.seed);
   const auto reference = make_reference(s);
   const sim::TwinSchedule schedule{s.duration_s, s.controller.rate_hz, s.log.rate_hz};
   const double log_dt = std::max(

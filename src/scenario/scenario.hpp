@@ -13,6 +13,7 @@
 #include "scenario/fault_spec.hpp"
 #include "scenario/reference_spec.hpp"
 #include "scenario/road_spec.hpp"
+#include "scenario/sensor_spec.hpp"
 
 namespace wheeltwin::scenario {
 
@@ -67,6 +68,7 @@ struct Scenario {
   ControllerSpec controller;
   RoadSpec road;
   PlantSpec plant;
+  SensorSpec sensors;  ///< The chair's sensor chain (models and parameters).
   ExpectSpec expect;
   DeploySpec deploy;              ///< Library only, SIL or HIL.
   std::vector<FaultSpec> faults;  ///< Injected faults (need deploy mode sil or hil).

@@ -9,6 +9,7 @@
 #include "scenario/fault_loader.hpp"
 #include "scenario/reference_loader.hpp"
 #include "scenario/road_loader.hpp"
+#include "scenario/sensors_loader.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
@@ -154,6 +155,7 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
   s.reference = read_reference(r, s.initial_pose);
   s.controller = read_controller(r);
   s.road = read_road(r);
+  s.sensors = read_sensors(r, s.physics.timestep_s);
   {
     MapReader p(r.node("plant"), "plant", log);
     s.plant.occupant_kg = p.optional_number("occupant_kg", in_range(0.0, 250.0));

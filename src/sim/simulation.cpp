@@ -94,7 +94,12 @@ StepCheck Simulation::reset(double x_m, double y_m, double heading_rad) noexcept
   step_count_ = 0;
   settling_ = false;
   place_appearing();
+  sensors_.reset(m_, d_, chair_.ids);
   return {};
+}
+
+void Simulation::configure_sensors(const scenario::SensorSpec& spec, std::uint64_t seed) {
+  sensors_.configure(spec, m_, chair_.ids, seed);
 }
 
 void Simulation::place_appearing() noexcept {
@@ -108,7 +113,9 @@ void Simulation::place_appearing() noexcept {
 }
 
 StepCheck Simulation::step(double tau_r_Nm, double tau_l_Nm, bool sensors) noexcept {
-  const mjModel* m = sensors ? m_ : m_without_sensors_;
+  const long step = step_count_;
+  const bool chain = !settling_ && sensors_.needs_sensor_stage(step);
+  const mjModel* m = sensors || chain ? m_ : m_without_sensors_;
   // step1: kinematics, collisions, velocities, position and velocity sensors
   mj_step1(m, d_);
   d_->ctrl[chair_.ids.motor[0]] = tau_r_Nm;
@@ -119,6 +126,7 @@ StepCheck Simulation::step(double tau_r_Nm, double tau_l_Nm, bool sensors) noexc
   contact_->apply(m, d_);
   mj_step2(m, d_);
   contact_->after_step(m, d_);
+  if (!settling_) sensors_.after_step(m_, d_, chair_.ids, step);
   ++step_count_;
   t_s_ = static_cast<double>(step_count_) * m_->opt.timestep;
   if (!appearing_.empty()) place_appearing();

@@ -11,6 +11,7 @@
 
 #include "contact/contact_model.hpp"
 #include "sim/chair_model.hpp"
+#include "sim/sensor_chain.hpp"
 
 namespace wheeltwin::sim {
 
@@ -41,7 +42,19 @@ class Simulation {
   /// One physics step holding torque [right, left] [N m] on the motors. Never allocates.
   /// With sensors false, MuJoCo's sensor stage is skipped for this step (sensordata keeps
   /// its previous values); the state evolves identically.
+  /// The chair's sensor models, when sensors ask for them, run MuJoCo's sensor stage on the
+  /// steps they sample.
   StepCheck step(double tau_r_Nm, double tau_l_Nm, bool sensors = true) noexcept;
+
+  /// Set-up: the sensor chain the controller reads (default: ideal) and the run's seed.
+  /// Takes effect from the next reset(). Throws std::runtime_error on a model without the
+  /// rangers' sites.
+  void configure_sensors(const scenario::SensorSpec& spec, std::uint64_t seed);
+  /// What the chair's sensors give at t_s [s] (call at the current time).
+  control::Measurements measurements(double t_s) const noexcept {
+    return sensors_.read(m_, d_, chair_.ids, t_s, start_heading_rad_);
+  }
+  const SensorChain& sensors() const noexcept { return sensors_; }
 
   const mjModel* model() const noexcept { return m_; }
   mjData* data() noexcept { return d_; }
@@ -77,6 +90,7 @@ class Simulation {
   int warnings_seen_[mjNWARNING] = {};
   std::vector<Appearing> appearing_;
   bool settling_ = false;  // reset() is settling: appearing obstacles stay hidden
+  SensorChain sensors_;
 };
 
 }  // namespace wheeltwin::sim

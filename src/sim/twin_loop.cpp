@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "sim/chassis_state.hpp"
-#include "sim/sensors.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
 
 namespace wheeltwin::sim {
@@ -24,8 +23,7 @@ class LibraryDriver final : public TwinDriver {
   }
   control::Status control(double t_s, const control::Oracle& truth, const control::Reference& ref,
                           const char**) noexcept override {
-    const control::Measurements meas = read_measurements(
-        sim_.model(), sim_.data(), sim_.chair().ids, t_s, sim_.start_heading_rad());
+    const control::Measurements meas = sim_.measurements(t_s);
     cmd_ = controller_.step(meas, &truth, ref);
     return cmd_.status;
   }

@@ -40,6 +40,12 @@ std::string with_line(int line, const std::string& text) {
   return out;
 }
 
+// text with its first `from` replaced by `to`
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
 struct Case {
   const char* what;
   std::string text;
@@ -115,6 +121,26 @@ INSTANTIATE_TEST_SUITE_P(
                        "reference: {type: path, waypoints: [{x_m: 0, y_m: 0, heading_deg: 0}, "
                        "{x_m: 1, y_m: 0, heading_deg: 180}]}"),
              4, "reference.waypoints[0]", "segment 0"},
+        Case{"negative gyro bias spread",
+             with_line(9, "sensors: {model: chair, gyro: {bias_sigma_radps: -0.01}}"), 9,
+             "sensors.gyro.bias_sigma_radps", "must be in"},
+        Case{"unknown sensor model", with_line(9, "sensors: {model: perfect}"), 9, "sensors.model",
+             "must be one of"},
+        Case{"unknown sensor parameter", with_line(9, "sensors: {encoder: {cpr: 2000}}"), 9,
+             "sensors.encoder.cpr", "unknown key"},
+        Case{"encoder pulses not whole", with_line(9, "sensors: {encoder: {ppr: 500.5}}"), 9,
+             "sensors.encoder.ppr", "whole number"},
+        Case{"quadrature of three edges", with_line(9, "sensors: {encoder: {quadrature: 3}}"), 9,
+             "sensors.encoder.quadrature", "one of 1, 2, 4"},
+        Case{"AHRS faster than the physics",
+             replaced(with_line(10, "physics: {timestep_s: 0.002}"), "road: {friction: 1.0}",
+                      "sensors: {ahrs: {sample_rate_hz: 1000}}"),
+             9, "sensors.ahrs.sample_rate_hz", "physics rate"},
+        Case{"AHRS latency beyond its history", with_line(9, "sensors: {ahrs: {latency_s: 0.5}}"),
+             9, "sensors.ahrs.latency_s", "must be in"},
+        Case{"ranger minimum above its maximum",
+             with_line(9, "sensors: {ultrasound: {min_range_m: 3, max_range_m: 2}}"), 9,
+             "sensors.ultrasound.min_range_m", "must be below"},
         Case{"turn of zero angle in a sequence",
              with_line(4,
                        "reference: {type: sequence, steps: [{straight: {distance_m: 1}}, "
