@@ -6,7 +6,7 @@ target_link_libraries(wheeltwin_scenario PUBLIC wheeltwin::controllers yaml-cpp 
 target_compile_definitions(wheeltwin_scenario PRIVATE WHEELTWIN_MODEL_DIR="${WHEELTWIN_SOURCE_DIR}/models")
 target_compile_options(wheeltwin_scenario PRIVATE ${WHEELTWIN_WARNINGS})
 # the sensor model of scenarios that name none (scenario `sensors.model`): ideal or chair
-set(WHEELTWIN_DEFAULT_SENSOR_MODEL "ideal" CACHE STRING "Sensor model of scenarios that name none: ideal or chair")
+set(WHEELTWIN_DEFAULT_SENSOR_MODEL "chair" CACHE STRING "Sensor model of scenarios that name none: ideal or chair")
 set_property(CACHE WHEELTWIN_DEFAULT_SENSOR_MODEL PROPERTY STRINGS ideal chair)
 if(NOT WHEELTWIN_DEFAULT_SENSOR_MODEL MATCHES "^(ideal|chair)$")
   message(FATAL_ERROR "WHEELTWIN_DEFAULT_SENSOR_MODEL must be ideal or chair, not '${WHEELTWIN_DEFAULT_SENSOR_MODEL}'")

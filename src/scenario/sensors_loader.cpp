@@ -4,7 +4,7 @@
 #include <sstream>
 
 #ifndef WHEELTWIN_DEFAULT_SENSOR_MODEL
-#define WHEELTWIN_DEFAULT_SENSOR_MODEL "ideal"
+#define WHEELTWIN_DEFAULT_SENSOR_MODEL "chair"
 #endif
 
 namespace wheeltwin::scenario {
