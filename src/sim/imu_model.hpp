@@ -50,6 +50,8 @@ class ImuModel {
   /// This run's constant gyro and accelerometer biases (sensor axes).
   const Eigen::Vector3d& gyro_bias0() const noexcept { return gyro_bias0_; }
   const Eigen::Vector3d& accel_bias0() const noexcept { return accel_bias0_; }
+  /// This run's constant yaw drift rate [rad/s].
+  double yaw_drift_radps() const noexcept { return yaw_drift_radps_; }
 
  private:
   void take(double t_s, const mjtNum* gyro, const mjtNum* accel, const mjtNum* quat) noexcept;

@@ -1,5 +1,5 @@
-// The chair's sensors as the controller sees them: encoders, IMU/AHRS and ultrasound,
-// read from MuJoCo's sensordata.
+// The ideal sensor chain (`sensors: {model: ideal}`): encoders, IMU/AHRS and ultrasound read
+// from MuJoCo's sensordata as they are. The chair's models are in sensor_chain.hpp.
 #pragma once
 
 #include <mujoco/mujoco.h>

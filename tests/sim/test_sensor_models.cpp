@@ -207,6 +207,36 @@ TEST(SensorModels, AhrsSampleReachesTheControllerAfterItsLatency) {
   EXPECT_WITHIN(m.gyro_body_radps.z(), ideal_z[580], absolute(0.5 * lsb + 1e-12));
 }
 
+TEST(SensorModels, AhrsYawDriftsWithoutTheMagnetometerAndStaysBoundedWithIt) {
+  const sim::ChairModel chair = chair_model();
+  scenario::SensorSpec spec = chair_sensors();
+  // drift alone: no walk, no noise
+  spec.ahrs.yaw_walk_rad_per_rts = 0.0;
+  spec.ahrs.attitude_noise_rad = 0.0;
+  spec.ahrs.yaw_drift_sigma_radps = 0.01;
+  spec.ahrs.mag_time_constant_s = 0.0;
+  auto off = parked(chair, spec, 21);
+  spec.ahrs.mag_time_constant_s = 5.0;
+  auto on = parked(chair, spec, 21);
+  const double d = off->sensors().imu().yaw_drift_radps();
+  ASSERT_GT(std::abs(d), 1e-3);  // the draw of seed 21 is a real drift
+  double off_30 = 0.0;
+  for (int k = 1; k <= 60000; ++k) {
+    off->step(0.0, 0.0, false);
+    on->step(0.0, 0.0, false);
+    if (k == 30000) off_30 = off->measurements(off->time_s()).rpy_rad.z();
+  }
+  const double off_60 = off->measurements(off->time_s()).rpy_rad.z();
+  const double on_60 = on->measurements(on->time_s()).rpy_rad.z();
+  const double lsb = spec.ahrs.resolution_rad;
+  // without the magnetometer the yaw error grows as d t (the parked chair does not turn)
+  EXPECT_WITHIN(off_60, d * 60.0, absolute(2.0 * lsb + 1e-4));
+  EXPECT_WITHIN(off_30, d * 30.0, absolute(2.0 * lsb + 1e-4));
+  // with it the error settles where the pull balances the drift: within d tau + 2 A
+  EXPECT_LT(std::abs(on_60), std::abs(d) * 5.0 + 2.0 * spec.ahrs.mag_heading_error_rad + lsb);
+  EXPECT_LT(std::abs(on_60), 0.5 * std::abs(off_60));
+}
+
 TEST(SensorModels, RangerSeesAPostInsideItsConeThatItsAxisMisses) {
   // a post right of us_1's axis (bearing -10 deg from (0.6, -0.07)), 1.8 m ahead of it
   const std::string post =
