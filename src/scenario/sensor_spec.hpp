@@ -9,8 +9,8 @@
 
 namespace wheeltwin::scenario {
 
-/// The sensor model a scenario gets when it names none ("ideal" or "chair"), fixed at build
-/// time by the CMake cache variable WHEELTWIN_DEFAULT_SENSOR_MODEL.
+/// The sensor model a scenario gets when it names none: "chair". The same file gives the
+/// same run whatever the build, so the default is not a build option.
 const char* default_sensor_model() noexcept;
 
 /// The two Omron E6C2-CWZ6C incremental encoders on the motor shafts, read by quadrature

@@ -3,14 +3,10 @@
 #include <cmath>
 #include <sstream>
 
-#ifndef WHEELTWIN_DEFAULT_SENSOR_MODEL
-#define WHEELTWIN_DEFAULT_SENSOR_MODEL "chair"
-#endif
-
 namespace wheeltwin::scenario {
 
 const char* default_sensor_model() noexcept {
-  return WHEELTWIN_DEFAULT_SENSOR_MODEL;
+  return "chair";
 }
 
 namespace {
