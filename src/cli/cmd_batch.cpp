@@ -59,8 +59,10 @@ Action add_batch(CLI::App& app) {
                 "Render runs/<id>/video.mp4 for each run (video options below)");
   cmd->add_flag("--figures", o->figures, "Write each run's PNG figures into runs/<id>/");
   cmd->add_option("--metric-figure", o->metric_figures,
-                  "METRIC:PARAMETER: plot a results.csv metric against a swept key, e.g. "
-                  "rms_position_error_m:road.theta (writes DIR/METRIC_vs_PARAMETER.png)");
+                  "METRIC:PARAMETER[:GROUP]: plot a results.csv metric against a swept key, one "
+                  "line per value of GROUP (default: the other swept key), failed runs marked, "
+                  "e.g. rms_position_error_m:road.theta (writes DIR/METRIC_vs_PARAMETER.png, "
+                  ".pdf)");
   add_video_options(cmd, o->video_options);
   return [o] {
     batch::RunPlan plan;
@@ -137,15 +139,21 @@ Action add_batch(CLI::App& app) {
       if (!render_run_extras(dir.path(), figures, video, ro, "batch")) code = kExitInternal;
     }
     for (const std::string& spec : o->metric_figures) {
+      // METRIC:PARAMETER[:GROUP]
       const auto colon = spec.find(':');
-      if (colon == std::string::npos) {
-        std::cerr << "batch: --metric-figure " << spec << ": must be METRIC:PARAMETER\n";
+      if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size()) {
+        std::cerr << "batch: --metric-figure " << spec << ": must be METRIC:PARAMETER[:GROUP]\n";
         return kExitInvalidInput;
       }
-      const std::string metric = spec.substr(0, colon), param = spec.substr(colon + 1);
+      const std::string metric = spec.substr(0, colon);
+      std::string param = spec.substr(colon + 1), group;
+      if (const auto second = param.find(':'); second != std::string::npos) {
+        group = param.substr(second + 1);
+        param = param.substr(0, second);
+      }
       const auto png = std::filesystem::path(o->out) / (metric + "_vs_" + param + ".png");
       const render::Result f = render::render_batch_figure(
-          std::filesystem::path(o->out) / "results.csv", metric, param, png);
+          std::filesystem::path(o->out) / "results.csv", metric, param, png, "gnuplot", group);
       if (!f) {
         std::cerr << "batch: --metric-figure " << spec << ": " << f.error << '\n';
         code = kExitInternal;

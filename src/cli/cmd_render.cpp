@@ -14,6 +14,7 @@ Action add_render(CLI::App& app) {
     std::vector<std::string> runs;
     std::string out;
     bool figures = false;
+    std::string figures_dir;
     VideoOptions video;
   };
   auto o = std::make_shared<Options>();
@@ -24,7 +25,12 @@ Action add_render(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", o->out, "Output video FILE.mp4");
-  cmd->add_flag("--figures", o->figures, "Write the PNG figures of each run into its folder");
+  cmd->add_flag("--figures", o->figures,
+                "Write the figures (PNG and PDF) of each run into its folder; with several runs "
+                "also figures overlaying them (see --figures-dir)");
+  cmd->add_option("--figures-dir", o->figures_dir,
+                  "Folder of the overlay figures of several runs (default: compare_figures, or "
+                  "<video name>_figures next to --out)");
   add_video_options(cmd, o->video);
   return [o] {
     if (o->out.empty() && !o->figures) {
@@ -44,6 +50,23 @@ Action add_render(CLI::App& app) {
         if (!r) {
           std::cerr << "render: " << dir << ": " << r.error << '\n';
           code = kExitInternal;
+        }
+      }
+      if (o->runs.size() > 1) {
+        std::filesystem::path folder = o->figures_dir;
+        if (folder.empty() && !o->out.empty()) {
+          folder = std::filesystem::path(o->out);
+          folder.replace_extension();
+          folder += "_figures";
+        }
+        if (folder.empty()) folder = "compare_figures";
+        const std::vector<std::filesystem::path> dirs(o->runs.begin(), o->runs.end());
+        const render::Result r = render::render_comparison_figures(dirs, ro.labels, folder);
+        if (!r) {
+          std::cerr << "render: " << r.error << '\n';
+          code = kExitInternal;
+        } else {
+          std::cout << "wrote " << folder.string() << "/compare_*.png, .pdf\n";
         }
       }
     }

@@ -18,7 +18,9 @@ add_library(wheeltwin_render
   synthetic_run.cpp
   render_runs.cpp
   process.cpp
-  figures.cpp)
+  figures.cpp
+  framing.cpp
+  nice_axis.cpp)
 target_include_directories(wheeltwin_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wheeltwin_render PUBLIC mujoco::mujoco

@@ -1,29 +1,23 @@
-// Cameras of a rendering: top-down fitted to the scene, chase behind the chair, fixed.
+// Cameras of a rendering: top-down fitted to the scene area, chase behind the chair, fixed.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
 #include <string>
 
-#include "wheeltwin/render/frame_renderer.hpp"
+#include "wheeltwin/render/framing.hpp"
 #include "wheeltwin/render/render_options.hpp"
 
 namespace wheeltwin::render {
 
-/// Axis-aligned bounds in the floor plane [m].
-struct Bounds2 {
-  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
-  void add(double x, double y);
-  bool empty() const { return x_min > x_max; }
-};
+/// Sets up `cam` for `mode`: top_down looks straight down as `fitted` says; fixed uses the
+/// model camera named `fixed_name` when present, else an oblique view from the south-west
+/// over the fitted region; chase starts behind the chair (follow_chair moves it).
+void setup_camera(const mjModel* m, CameraMode mode, const TopView& fitted,
+                  const std::string& fixed_name, mjvCamera& cam);
 
-/// Sets up `cam` for `mode` over the floor region `bounds` seen in a viewport of aspect
-/// width/height. For CameraMode::fixed a model camera named `fixed_name` is used when present.
-/// Returns the top view (meaningful for top_down).
-TopView setup_camera(const mjModel* m, CameraMode mode, const Bounds2& bounds, double aspect,
-                     const std::string& fixed_name, mjvCamera& cam);
-
-/// Moves a chase camera behind a chair at (x_m, y_m) with heading th_rad.
+/// Moves a chase camera behind a chair at (x_m, y_m) with heading th_rad, looking at its
+/// centre, so that the chair stays in the middle of the scene area.
 void follow_chair(double x_m, double y_m, double th_rad, mjvCamera& cam);
 
 }  // namespace wheeltwin::render

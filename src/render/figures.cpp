@@ -1,17 +1,28 @@
 #include "wheeltwin/render/figures.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
 
 #include "process.hpp"
+#include "scene_decor.hpp"
 #include "video_encoder.hpp"
 #include "wheeltwin/render/csv_table.hpp"
+#include "wheeltwin/render/run_record.hpp"
 
 namespace wheeltwin::render {
 
 namespace {
+
+constexpr double kRadToDeg = 57.29577951308232;
+// run colours of the figures: the Okabe-Ito palette, as in the videos
+constexpr std::array<const char*, 6> kPalette = {"#0072B2", "#E69F00", "#009E73",
+                                                 "#CC79A7", "#56B4E9", "#D55E00"};
+constexpr const char* kReferenceColour = "#000000";
 
 // a gnuplot single-quoted string
 std::string quoted(const std::string& text) {
@@ -27,11 +38,92 @@ std::string cols(const std::string& x, const std::string& y) {
 
 // the header every script starts with
 std::string preamble() {
+  return "# run from this script's folder: gnuplot " + std::string("<this file>") +
+         "\nset datafile separator ','\nset datafile columnheaders\nset grid\n"
+         "set key top right\n";
+}
+
+// one figure written twice, as NAME.png and NAME.pdf, by running `body` once per terminal
+std::string figure(const std::string& name, const std::string& body) {
   std::ostringstream s;
-  s << "set datafile separator ','\nset datafile columnheaders\n"
-    << "set terminal pngcairo size " << kFigureWidth_px << "," << kFigureHeight_px
-    << " enhanced font 'sans,11'\nset grid\nset key top right\n";
+  s << "do for [ext in 'png pdf'] {\n"
+    << "  if (ext eq 'png') { set terminal pngcairo size " << kFigureWidth_px << ","
+    << kFigureHeight_px << " enhanced font 'sans,11' } else { set terminal pdfcairo size 9in,6in "
+    << "enhanced font 'sans,9' }\n"
+    << "  set output " << quoted(name + ".") << ".ext\n"
+    << body << "  unset output\n}\n";
   return s.str();
+}
+
+// gnuplot colour of a road condition, the videos' scale
+std::string theta_rgb(double theta) {
+  const Rgba c = theta_colour(theta);
+  char text[16];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", static_cast<int>(std::lround(255 * c[0])),
+                static_cast<int>(std::lround(255 * c[1])),
+                static_cast<int>(std::lround(255 * c[2])));
+  return text;
+}
+
+// a closed polygon object drawn behind the data
+std::string polygon(int tag, const std::vector<double>& xy, const std::string& fill, double alpha,
+                    bool border) {
+  std::ostringstream s;
+  s << "set object " << tag << " polygon from ";
+  for (std::size_t i = 0; i + 1 < xy.size(); i += 2) s << xy[i] << "," << xy[i + 1] << " to ";
+  s << xy[0] << "," << xy[1] << " fc rgb '" << fill << "' fs transparent solid " << alpha
+    << (border ? " border lc rgb '#333333'" : " noborder") << " behind\n";
+  return s.str();
+}
+
+// the road of a run as polygon objects and key entries: base theta in the key, patches by
+// theta, ramps and obstacles by their footprints
+std::string road_layers(const RunRecord& rec, std::string& keys) {
+  std::ostringstream s;
+  int tag = 100;
+  for (const auto& p : rec.patches) s << polygon(tag++, p.xy_m, theta_rgb(p.theta), 0.75, false);
+  for (const auto& r : rec.ramps) s << polygon(tag++, r.xy_m, "#9e9480", 0.8, true);
+  for (const auto& o : rec.obstacles) s << polygon(tag++, o.xy_m, "#5c544d", 0.9, true);
+  std::ostringstream k;
+  for (double theta : road_theta_values(rec.base_theta, rec.patches)) {
+    char label[64];
+    std::snprintf(label, sizeof label, "road theta %g%s", theta,
+                  theta == rec.base_theta ? " (base)" : "");
+    k << ", keyentry w boxes fc rgb '" << theta_rgb(theta) << "' fs solid 0.75 t " << quoted(label);
+  }
+  if (!rec.ramps.empty()) k << ", keyentry w boxes fc rgb '#9e9480' fs solid 0.8 t 'ramp'";
+  if (!rec.obstacles.empty()) k << ", keyentry w boxes fc rgb '#5c544d' fs solid 0.9 t 'obstacle'";
+  keys = k.str();
+  return s.str();
+}
+
+// the title of a run's figures: scenario and law
+std::string run_title(const RunRecord& rec) {
+  const std::string scenario = rec.scenario.empty() ? rec.dir.filename().string() : rec.scenario;
+  return rec.controller.empty() ? scenario : scenario + " - " + rec.controller;
+}
+
+// reads summary.json and road.json of a run (for titles and the road); timeseries columns
+// are checked separately
+bool load_meta(const std::filesystem::path& dir, RunRecord& rec) {
+  rec.dir = dir;
+  std::ifstream in(dir / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+  if (s.is_object()) {
+    if (s.contains("controller") && s["controller"].is_string()) rec.controller = s["controller"];
+    if (s.contains("scenario") && s["scenario"].is_object() && s["scenario"].contains("name") &&
+        s["scenario"]["name"].is_string())
+      rec.scenario = s["scenario"]["name"];
+  }
+  RunRecord full;
+  std::string error;
+  if (std::filesystem::exists(dir / "replay.csv") && load_run(dir, full, error)) {
+    rec.base_theta = full.base_theta;
+    rec.patches = std::move(full.patches);
+    rec.ramps = std::move(full.ramps);
+    rec.obstacles = std::move(full.obstacles);
+  }
+  return true;
 }
 
 // first missing column of `needed` in a csv header, empty when all are there
@@ -51,9 +143,11 @@ bool check_columns(const std::filesystem::path& csv, const std::vector<std::stri
   return true;
 }
 
-// writes the script and runs gnuplot on it
-Result run_script(const std::filesystem::path& script, const std::string& text,
-                  const std::string& gnuplot, std::vector<std::filesystem::path> outputs) {
+// writes the script into `folder` and runs gnuplot on it there (its paths are relative)
+Result run_script(const std::filesystem::path& folder, const std::string& script_name,
+                  const std::string& text, const std::string& gnuplot,
+                  const std::vector<std::string>& figures) {
+  const auto script = folder / script_name;
   {
     std::ofstream out(script);
     out << text;
@@ -65,22 +159,50 @@ Result run_script(const std::filesystem::path& script, const std::string& text,
                            "' not found on PATH: install Debian's gnuplot-nox (scripts/setup.sh)");
   }
   std::string error;
-  if (!run_program({exe.string(), script.string()}, error))
+  if (!run_program({std::filesystem::absolute(exe).string(), script_name}, error,
+                   std::filesystem::absolute(folder).string()))
     return Result::failure("figures: " + error + " (script " + script.string() + ")");
-  for (const auto& o : outputs) {
-    if (!std::filesystem::exists(o))
-      return Result::failure("figures: gnuplot wrote no " + o.string());
-  }
   Result r;
-  r.files = std::move(outputs);
+  for (const auto& name : figures) {
+    for (const char* ext : {".png", ".pdf"}) {
+      const auto file = folder / (name + ext);
+      if (!std::filesystem::exists(file))
+        return Result::failure("figures: gnuplot wrote no " + file.string());
+      r.files.push_back(file);
+    }
+  }
   r.files.push_back(script);
   return r;
 }
 
+// a figure name without its extension
+std::string stem(const std::filesystem::path& p) {
+  return p.stem().string();
+}
+
+// the key-value column of a heading [deg] from a column [rad]
+std::string degrees(const std::string& col) {
+  return "(column(\"" + col + "\")*" + std::to_string(kRadToDeg) + ")";
+}
+
 }  // namespace
 
+std::string unit_of_column(const std::string& name) {
+  static const std::vector<std::pair<std::string, std::string>> units = {
+      {"_mps3", "m/s^3"}, {"_mps2", "m/s^2"}, {"_radps", "rad/s"}, {"_mps", "m/s"}, {"_Nm", "N m"},
+      {"_1pm", "1/m"},    {"_deg", "deg"},    {"_rad", "rad"},     {"_pct", "%"},   {"_hz", "Hz"},
+      {"_Hz", "Hz"},      {"_J", "J"},        {"_W", "W"},         {"_N", "N"},     {"_kg", "kg"},
+      {"_ms", "ms"},      {"_s", "s"},        {"_m", "m"}};
+  for (const auto& [suffix, unit] : units) {
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return unit;
+  }
+  return "-";
+}
+
 Result render_figures(const std::filesystem::path& run_dir, const std::string& gnuplot) {
-  const auto csv = std::filesystem::absolute(run_dir / "timeseries.csv");
+  const auto csv = run_dir / "timeseries.csv";
   const std::vector<std::string> needed = {
       "t_s",         "x_m",      "y_m",      "th_rad",     "ref_x_m",    "ref_y_m",   "ref_th_rad",
       "e_x_m",       "e_y_m",    "e_th_rad", "pos_err_m",  "v_mps",      "ref_v_mps", "w_radps",
@@ -88,91 +210,242 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
   CsvTable table;
   std::string error;
   if (!check_columns(csv, needed, table, error)) return Result::failure("figures: " + error);
-  const std::string data = quoted(csv.string());
-  const auto out = [&](const char* name) { return std::filesystem::absolute(run_dir / name); };
+  RunRecord rec;
+  load_meta(run_dir, rec);
+  const std::string title = run_title(rec);
+  const std::string data = quoted("timeseries.csv");
   std::ostringstream s;
   s << preamble();
 
-  // tracking errors vs time (figs. 4.3, 5.3)
-  s << "set output " << quoted(out("fig_errors.png").string()) << "\n"
-    << "set multiplot layout 2,1 title 'Tracking errors of the axle point P'\n"
-    << "set ylabel 'error [m]'\nunset xlabel\n"
-    << "plot " << data << " " << cols("t_s", "e_x_m") << " w l lw 2 t 'e_x', '' "
-    << cols("t_s", "e_y_m") << " w l lw 2 t 'e_y', '' " << cols("t_s", "pos_err_m")
-    << " w l lw 2 t 'position error'\n"
-    << "set xlabel 'time [s]'\nset ylabel 'heading error [rad]'\n"
-    << "plot " << data << " " << cols("t_s", "e_th_rad") << " w l lw 2 t 'e_{/Symbol q}'\n"
-    << "unset multiplot\n";
+  // tracking errors vs time (figs. 4.3, 5.3): the controller's error of P, and C's apart
+  std::ostringstream errors;
+  errors << "  set multiplot layout 2,1 title " << quoted("Tracking errors: " + title)
+         << " noenhanced\n"
+         << "  set key outside right top\n  set ylabel 'error [m]'\n  unset xlabel\n"
+         << "  plot " << data << " " << cols("t_s", "e_x_m") << " w l lw 2 t 'e_x of P', '' "
+         << cols("t_s", "e_y_m") << " w l lw 2 t 'e_y of P', '' "
+         << "using (column(\"t_s\")):(sqrt(column(\"e_x_m\")**2+column(\"e_y_m\")**2)) w l lw 2 "
+            "t '|e_P| = |P_r - P|', '' "
+         << cols("t_s", "pos_err_m") << " w l lw 1.5 dt 2 t '|C_r - C|'\n"
+         << "  set xlabel 'time [s]'\n  set ylabel 'heading error [deg]'\n"
+         << "  plot " << data << " using (column(\"t_s\")):" << degrees("e_th_rad")
+         << " w l lw 2 t 'e_{/Symbol q}'\n"
+         << "  unset multiplot\n";
+  s << figure("fig_errors", errors.str());
 
   // speed errors and wheel torques vs time
-  s << "set output " << quoted(out("fig_speeds_torques.png").string()) << "\n"
-    << "set multiplot layout 3,1 title 'Speed errors and wheel torques'\nunset xlabel\n"
-    << "set ylabel 'v_r - v [m/s]'\n"
-    << "plot " << data
-    << " using (column(\"t_s\")):(column(\"ref_v_mps\")-column(\"v_mps\")) w l lw 2 t 'linear "
-       "speed error'\n"
-    << "set ylabel '{/Symbol w}_r - {/Symbol w} [rad/s]'\n"
-    << "plot " << data
-    << " using (column(\"t_s\")):(column(\"ref_w_radps\")-column(\"w_radps\")) w l lw 2 t 'yaw "
-       "rate error'\n"
-    << "set xlabel 'time [s]'\nset ylabel 'torque [N m]'\n"
-    << "plot " << data << " " << cols("t_s", "tau_r_Nm") << " w l lw 2 t '{/Symbol t}_r', '' "
-    << cols("t_s", "tau_l_Nm") << " w l lw 2 t '{/Symbol t}_l'\n"
-    << "unset multiplot\n";
+  std::ostringstream speeds;
+  speeds << "  set multiplot layout 3,1 title "
+         << quoted("Speed errors and wheel torques: " + title)
+         << " noenhanced\n  set key outside right top\n  unset xlabel\n"
+         << "  set ylabel 'v_r - v [m/s]'\n"
+         << "  plot " << data
+         << " using (column(\"t_s\")):(column(\"ref_v_mps\")-column(\"v_mps\")) w l lw 2 t "
+            "'linear speed error'\n"
+         << "  set ylabel '{/Symbol w}_r - {/Symbol w} [deg/s]'\n"
+         << "  plot " << data << " using (column(\"t_s\")):((column(\"ref_w_radps\")-column(\"w_"
+         << "radps\"))*" << kRadToDeg << ") w l lw 2 t 'yaw rate error'\n"
+         << "  set xlabel 'time [s]'\n  set ylabel 'torque [N m]'\n"
+         << "  plot " << data << " " << cols("t_s", "tau_r_Nm")
+         << " w l lw 2 t '{/Symbol t}_r', '' " << cols("t_s", "tau_l_Nm")
+         << " w l lw 2 t '{/Symbol t}_l'\n"
+         << "  unset multiplot\n";
+  s << figure("fig_speeds_torques", speeds.str());
 
-  // xy traces with start postures (fig. 4.2): arrows 0.5 m long along the start headings
+  // xy traces with start postures (fig. 4.2) over the road: arrows 0.5 m along the headings
   const int cx = table.find("x_m"), cy = table.find("y_m"), cth = table.find("th_rad");
   const int rx = table.find("ref_x_m"), ry = table.find("ref_y_m"), rth = table.find("ref_th_rad");
   const auto arrow = [&](int tag, int x, int y, int th, const char* colour) {
     std::ostringstream a;
-    a << "set arrow " << tag << " from " << table.at(0, x) << "," << table.at(0, y) << " rto "
+    a << "  set arrow " << tag << " from " << table.at(0, x) << "," << table.at(0, y) << " rto "
       << 0.5 * std::cos(table.at(0, th)) << "," << 0.5 * std::sin(table.at(0, th))
       << " lw 3 lc rgb '" << colour << "' head filled front\n";
     return a.str();
   };
-  s << "set output " << quoted(out("fig_xy.png").string()) << "\n"
-    << "set title 'Trajectories of C (arrows: start postures)'\nset size ratio -1\n"
-    << "set xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-    << arrow(1, cx, cy, cth, "#1f4fff") << arrow(2, rx, ry, rth, "#e02020") << "plot " << data
-    << " " << cols("x_m", "y_m") << " w l lw 2 lc rgb '#1f4fff' t 'actual', '' "
-    << cols("ref_x_m", "ref_y_m") << " w l lw 2 dt 2 lc rgb '#e02020' t 'reference'\n"
-    << "unset arrow\nset size noratio\nunset title\n";
+  std::string road_keys;
+  const std::string road = road_layers(rec, road_keys);
+  std::ostringstream xy;
+  xy << "  set title " << quoted("Trajectories of C (arrows: start postures): " + title)
+     << " noenhanced\n  set size ratio -1\n  set key outside right top\n"
+     << "  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n"
+     << arrow(1, cx, cy, cth, kPalette[0]) << arrow(2, rx, ry, rth, kReferenceColour) << "  plot "
+     << data << " " << cols("x_m", "y_m") << " w l lw 2 lc rgb '" << kPalette[0]
+     << "' t 'actual', '' " << cols("ref_x_m", "ref_y_m") << " w l lw 2 dt 2 lc rgb '"
+     << kReferenceColour << "' t 'reference'" << road_keys << "\n"
+     << "  unset arrow\n  set size noratio\n  unset title\n";
+  s << road << figure("fig_xy", xy.str()) << "unset object\n";
 
   // slip speeds and normal loads per wheel
-  s << "set output " << quoted(out("fig_slip_loads.png").string()) << "\n"
-    << "set multiplot layout 2,1 title 'Slip speeds and normal loads'\nunset xlabel\n"
-    << "set ylabel 'slip speed [m/s]'\n"
-    << "plot " << data << " " << cols("t_s", "slip_r_mps") << " w l lw 2 t 'right', '' "
-    << cols("t_s", "slip_l_mps") << " w l lw 2 t 'left'\n"
-    << "set xlabel 'time [s]'\nset ylabel 'normal load [N]'\n"
-    << "plot " << data << " " << cols("t_s", "fn_r_N") << " w l lw 2 t 'right', '' "
-    << cols("t_s", "fn_l_N") << " w l lw 2 t 'left'\n"
-    << "unset multiplot\n";
+  std::ostringstream slip;
+  slip << "  set multiplot layout 2,1 title " << quoted("Slip speeds and normal loads: " + title)
+       << " noenhanced\n  set key outside right top\n  unset xlabel\n"
+       << "  set ylabel 'slip speed [m/s]'\n"
+       << "  plot " << data << " " << cols("t_s", "slip_r_mps") << " w l lw 2 t 'right', '' "
+       << cols("t_s", "slip_l_mps") << " w l lw 2 t 'left'\n"
+       << "  set xlabel 'time [s]'\n  set ylabel 'normal load [N]'\n"
+       << "  plot " << data << " " << cols("t_s", "fn_r_N") << " w l lw 2 t 'right', '' "
+       << cols("t_s", "fn_l_N") << " w l lw 2 t 'left'\n"
+       << "  unset multiplot\n";
+  s << figure("fig_slip_loads", slip.str());
 
-  return run_script(run_dir / "figures.gp", s.str(), gnuplot,
-                    {out("fig_errors.png"), out("fig_speeds_torques.png"), out("fig_xy.png"),
-                     out("fig_slip_loads.png")});
+  return run_script(run_dir, "figures.gp", s.str(), gnuplot,
+                    {"fig_errors", "fig_speeds_torques", "fig_xy", "fig_slip_loads"});
+}
+
+Result render_comparison_figures(std::span<const std::filesystem::path> run_dirs,
+                                 const std::vector<std::string>& labels,
+                                 const std::filesystem::path& out_dir, const std::string& gnuplot) {
+  if (run_dirs.empty()) return Result::failure("figures: no runs to compare");
+  std::filesystem::create_directories(out_dir);
+  const auto base = std::filesystem::absolute(out_dir);
+  std::vector<std::string> data, names;
+  std::vector<RunRecord> recs(run_dirs.size());
+  for (std::size_t i = 0; i < run_dirs.size(); ++i) {
+    CsvTable table;
+    std::string error;
+    const auto csv = run_dirs[i] / "timeseries.csv";
+    if (!check_columns(csv,
+                       {"t_s", "x_m", "y_m", "ref_x_m", "ref_y_m", "e_x_m", "e_y_m", "e_th_rad",
+                        "v_mps", "ref_v_mps", "w_radps", "ref_w_radps"},
+                       table, error))
+      return Result::failure("figures: " + error);
+    load_meta(run_dirs[i], recs[i]);
+    data.push_back(
+        quoted(std::filesystem::relative(std::filesystem::absolute(csv), base).string()));
+    names.push_back(i < labels.size() && !labels[i].empty() ? labels[i] : run_title(recs[i]));
+  }
+  // every series of every run: `make(i)` is run i's plot clause without its style
+  const auto series = [&](const std::string& use, const std::string& what, const char* style) {
+    std::string out;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      out += (i ? ", " : "") + data[i] + " " + use + " w l lw 2 " + style + " lc rgb '" +
+             kPalette[i % kPalette.size()] + "' t " + quoted(names[i] + what) + " noenhanced";
+    }
+    return out;
+  };
+  std::string title = "Comparison of " + std::to_string(data.size()) + " runs";
+  std::ostringstream s;
+  s << preamble();
+
+  std::ostringstream errors;
+  errors << "  set multiplot layout 2,1 title " << quoted("Tracking errors: " + title) << "\n"
+         << "  set key outside right top\n  unset xlabel\n  set ylabel '|e_P| [m]'\n"
+         << "  plot "
+         << series("using (column(\"t_s\")):(sqrt(column(\"e_x_m\")**2+column(\"e_y_m\")**2))", "",
+                   "")
+         << "\n  set xlabel 'time [s]'\n  set ylabel 'heading error [deg]'\n  plot "
+         << series("using (column(\"t_s\")):" + degrees("e_th_rad"), "", "") << "\n"
+         << "  unset multiplot\n";
+  s << figure("compare_errors", errors.str());
+
+  std::string road_keys;
+  const std::string road = road_layers(recs.front(), road_keys);
+  std::ostringstream xy;
+  xy << "  set title " << quoted("Trajectories of C: " + title)
+     << "\n  set size ratio -1\n  set key outside right top\n"
+     << "  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n  plot " << series(cols("x_m", "y_m"), "", "")
+     << ", " << series(cols("ref_x_m", "ref_y_m"), " (reference)", "dt 2") << road_keys << "\n"
+     << "  set size noratio\n  unset title\n";
+  s << road << figure("compare_xy", xy.str()) << "unset object\n";
+
+  std::ostringstream speeds;
+  speeds << "  set multiplot layout 2,1 title " << quoted("Speeds: " + title) << "\n"
+         << "  set key outside right top\n  unset xlabel\n  set ylabel 'speed [m/s]'\n  plot "
+         << series(cols("t_s", "v_mps"), "", "") << ", "
+         << series(cols("t_s", "ref_v_mps"), " (reference)", "dt 2")
+         << "\n  set xlabel 'time [s]'\n  set ylabel 'yaw rate [deg/s]'\n  plot "
+         << series("using (column(\"t_s\")):" + degrees("w_radps"), "", "") << ", "
+         << series("using (column(\"t_s\")):" + degrees("ref_w_radps"), " (reference)", "dt 2")
+         << "\n  unset multiplot\n";
+  s << figure("compare_speeds", speeds.str());
+  return run_script(out_dir, "compare.gp", s.str(), gnuplot,
+                    {"compare_errors", "compare_xy", "compare_speeds"});
 }
 
 Result render_batch_figure(const std::filesystem::path& results_csv, const std::string& metric,
                            const std::string& parameter, const std::filesystem::path& out_png,
-                           const std::string& gnuplot) {
+                           const std::string& gnuplot, const std::string& group) {
   CsvTable table;
   std::string error;
   if (!check_columns(results_csv, {metric, parameter}, table, error))
     return Result::failure("batch figure: " + error);
-  const std::string data = quoted(std::filesystem::absolute(results_csv).string());
-  const auto out = std::filesystem::absolute(out_png);
+  // the grouping column: given, else the first other swept key
+  std::string by = group;
+  if (by.empty()) {
+    const int first = table.find("sample"), last = table.find("status");
+    for (int c = first + 1; first >= 0 && c < last; ++c) {
+      if (table.columns[c] != parameter) {
+        by = table.columns[c];
+        break;
+      }
+    }
+  } else if (table.find(by) < 0) {
+    return Result::failure("batch figure: " + results_csv.string() + ": missing column " + by);
+  }
+  const int status_col = table.find("status");
+  const int mc = table.find(metric);
+  const int gc = by.empty() ? -1 : table.find(by);
+  // the group values, and the lowest metric of the runs that have one (failed runs without
+  // a metric are marked there)
+  std::vector<double> groups;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    if (gc >= 0 && std::isfinite(table.at(r, gc))) groups.push_back(table.at(r, gc));
+    if (std::isfinite(table.at(r, mc))) lowest = std::min(lowest, table.at(r, mc));
+  }
+  std::sort(groups.begin(), groups.end());
+  groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+  if (!std::isfinite(lowest)) lowest = 0.0;
+
+  const auto folder =
+      out_png.parent_path().empty() ? std::filesystem::path(".") : out_png.parent_path();
+  const auto data = quoted(std::filesystem::relative(std::filesystem::absolute(results_csv),
+                                                     std::filesystem::absolute(folder))
+                               .string());
+  const std::string ok = status_col >= 0 ? "(strcol(\"status\") eq \"ok\")" : std::string("1");
+  const std::string m = "column(\"" + metric + "\")";
+  const std::string x = "(column(\"" + parameter + "\"))";
+  std::ostringstream body;
+  body << "  set title "
+       << quoted(metric + " vs " + parameter +
+                 (by.empty() ? std::string() : " (one line per " + by + ")"))
+       << " noenhanced\n"
+       << "  set xlabel " << quoted(parameter + " [" + unit_of_column(parameter) + "]")
+       << " noenhanced\n  set ylabel " << quoted(metric + " [" + unit_of_column(metric) + "]")
+       << " noenhanced\n  set key outside right top noenhanced\n"
+       << "  set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n  plot ";
+  std::string sep;
+  if (groups.empty()) groups.push_back(std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const char* colour = kPalette[g % kPalette.size()];
+    char value[64];
+    std::snprintf(value, sizeof value, "%.17g", groups[g]);
+    const std::string in_group =
+        gc >= 0 && std::isfinite(groups[g]) ? "(column(\"" + by + "\") == " + value + ")" : "1";
+    char name[128];
+    std::snprintf(name, sizeof name, "%s = %g", by.c_str(), groups[g]);
+    const std::string label = gc >= 0 ? std::string(name) : std::string("runs");
+    body << sep << data << " using " << x << ":((" << ok << " && " << in_group << ") ? " << m
+         << " : NaN) w p pt 7 ps 1.2 lc rgb '" << colour << "' t " << quoted(label) << ", '' using "
+         << x << ":((" << ok << " && " << in_group << ") ? " << m
+         << " : NaN) smooth unique w l lw 2 lc rgb '" << colour << "' t "
+         << quoted(label + " mean");
+    sep = ", ";
+  }
+  if (status_col >= 0) {
+    char low[64];
+    std::snprintf(low, sizeof low, "%.17g", lowest);
+    body << ", " << data << " using " << x << ":(" << ok << " ? NaN : (" << m << " == " << m
+         << " ? " << m << " : " << low
+         << ")) w p pt 2 ps 2 lw 2 lc rgb '#D55E00' t 'failed run (status not ok)'";
+  }
+  body << "\n";
   std::ostringstream s;
-  s << preamble() << "set output " << quoted(out.string()) << "\n"
-    << "set title " << quoted(metric + " vs " + parameter) << " noenhanced\n"
-    << "set xlabel " << quoted(parameter) << " noenhanced\nset ylabel " << quoted(metric)
-    << " noenhanced\n"
-    << "plot " << data << " " << cols(parameter, metric) << " w p pt 7 ps 1.2 t 'runs', '' "
-    << cols(parameter, metric) << " smooth unique w l lw 2 t 'mean per value'\n";
-  auto script = out;
+  s << preamble() << figure(stem(out_png), body.str());
+  auto script = out_png.filename();
   script.replace_extension(".gp");
-  return run_script(script, s.str(), gnuplot, {out});
+  Result r = run_script(folder, script.string(), s.str(), gnuplot, {stem(out_png)});
+  return r;
 }
 
 Result render_plan_figure(const std::filesystem::path& plan_csv,
@@ -184,24 +457,30 @@ Result render_plan_figure(const std::filesystem::path& plan_csv,
                                            "a_long_mps2", "a_lat_mps2", "jerk_mps3"};
   if (!check_columns(plan_csv, needed, table, error))
     return Result::failure("plan figure: " + error);
-  const std::string data = quoted(std::filesystem::absolute(plan_csv).string());
-  const auto out = std::filesystem::absolute(out_png);
+  const auto folder =
+      out_png.parent_path().empty() ? std::filesystem::path(".") : out_png.parent_path();
+  const std::string data = quoted(std::filesystem::relative(std::filesystem::absolute(plan_csv),
+                                                            std::filesystem::absolute(folder))
+                                      .string());
+  std::ostringstream body;
+  body << "  set multiplot layout 2,2 title 'Planned reference'\n"
+       << "  set size ratio -1\n  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n"
+       << "  plot " << data << " " << cols("x_m", "y_m")
+       << " w l lw 2 t 'path'\n  set size noratio\n"
+       << "  set xlabel 's [m]'\n  set ylabel 'speed [m/s]'\n"
+       << "  plot " << data << " " << cols("s_m", "v_mps") << " w l lw 2 t 'v'\n"
+       << "  set ylabel 'curvature [1/m]'\n"
+       << "  plot " << data << " " << cols("s_m", "curvature_1pm") << " w l lw 2 t '{/Symbol k}'\n"
+       << "  set ylabel 'acceleration [m/s^2]'\n"
+       << "  plot " << data << " " << cols("s_m", "a_long_mps2")
+       << " w l lw 2 t 'longitudinal', '' " << cols("s_m", "a_lat_mps2")
+       << " w l lw 2 t 'lateral'\n"
+       << "  unset multiplot\n";
   std::ostringstream s;
-  s << preamble() << "set output " << quoted(out.string()) << "\n"
-    << "set multiplot layout 2,2 title 'Planned reference'\n"
-    << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-    << "plot " << data << " " << cols("x_m", "y_m") << " w l lw 2 t 'path'\nset size noratio\n"
-    << "set xlabel 's [m]'\nset ylabel 'speed [m/s]'\n"
-    << "plot " << data << " " << cols("s_m", "v_mps") << " w l lw 2 t 'v'\n"
-    << "set ylabel 'curvature [1/m]'\n"
-    << "plot " << data << " " << cols("s_m", "curvature_1pm") << " w l lw 2 t '{/Symbol k}'\n"
-    << "set ylabel 'acceleration [m/s^2]'\n"
-    << "plot " << data << " " << cols("s_m", "a_long_mps2") << " w l lw 2 t 'longitudinal', '' "
-    << cols("s_m", "a_lat_mps2") << " w l lw 2 t 'lateral'\n"
-    << "unset multiplot\n";
-  auto script = out;
+  s << preamble() << figure(stem(out_png), body.str());
+  auto script = out_png.filename();
   script.replace_extension(".gp");
-  return run_script(script, s.str(), gnuplot, {out});
+  return run_script(folder, script.string(), s.str(), gnuplot, {stem(out_png)});
 }
 
 }  // namespace wheeltwin::render

@@ -19,13 +19,19 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxTracePoints = 150;  // per trace; older points are decimated
 constexpr double kTraceHeight_m = 0.01;
 constexpr double kTraceWidth_px = 3.0;
-constexpr Rgba kReferenceRed = {0.95f, 0.15f, 0.15f, 1.0f};
-constexpr Rgba kGhost = {1.0f, 0.15f, 0.15f, 0.35f};
-constexpr std::array<Rgba, 4> kRunColours = {{{0.10f, 0.35f, 1.00f, 1.0f},
-                                              {0.10f, 0.70f, 0.20f, 1.0f},
-                                              {0.95f, 0.55f, 0.05f, 1.0f},
-                                              {0.60f, 0.20f, 0.80f, 1.0f}}};
-constexpr Rgba kHeadingErrColour = {0.95f, 0.60f, 0.10f, 1.0f};
+constexpr double kOutlineWidth_px = 6.0;  // the dark line under each trace
+constexpr double kRunLift_m = 0.004;      // overlay: each further run this much higher
+constexpr double kSameGhost_m = 0.01;     // overlay: ghosts closer than this are drawn once
+constexpr int kFrameMargin_px = 8;        // free pixels around the fitted region
+// reference: white ghost and path; runs: the Okabe-Ito colour-blind-safe palette (orange,
+// sky blue, bluish green, reddish purple), none of them the chair's own colours
+constexpr Rgba kReference = {0.97f, 0.97f, 0.97f, 1.0f};
+constexpr Rgba kGhost = {0.97f, 0.97f, 0.97f, 0.45f};
+constexpr Rgba kTraceOutline = {0.05f, 0.05f, 0.05f, 1.0f};
+constexpr std::array<Rgba, 4> kRunColours = {{{0.902f, 0.624f, 0.0f, 1.0f},
+                                              {0.337f, 0.706f, 0.914f, 1.0f},
+                                              {0.0f, 0.620f, 0.451f, 1.0f},
+                                              {0.800f, 0.475f, 0.655f, 1.0f}}};
 
 // interpolates an angle across the +-pi wrap
 double interpolate_angle(const CsvTable& t, std::size_t col, std::size_t row, double frac) {
@@ -47,9 +53,10 @@ struct RunView {
   int c_x, c_y, c_th, c_rx, c_ry, c_rth, c_v, c_w, c_rv, c_rw, c_pe, c_eth, c_tr, c_tl, c_thr,
       c_thl;
   std::vector<std::size_t> trace_rows;
-  std::vector<double> t_s, pos_err_m, e_th_rad;
+  std::vector<double> t_s, pos_err_m, e_th_deg;
   Rgba colour{};
   std::string label;
+  double ghost_x = 0, ghost_y = 0, ghost_th = 0;  // the reference pose now
 };
 
 // a viewport with its own model, scene, context and camera
@@ -60,12 +67,17 @@ struct Tile {
   mjvOption opt{};
   mjvCamera cam{};
   mjrRect rect{};
+  TileLayout layout;  // screen areas, frame coordinates
   TopView view;
+  ChairExtent chair;
+  FloorLight light;
   std::vector<RunView> runs;
   RoadGeoms road;
-  bool has_road = false;
+  double base_theta = 1.0;
+  LegendSpec legend;
+  std::string title;
   int occupant_body = -1;  // left out of the reference ghost (-1: the model has none)
-  ErrorPlot plot;
+  ErrorPlot pos_plot, heading_plot;
 
   ~Tile() {
     for (auto& r : runs) {
@@ -178,7 +190,7 @@ bool prepare_run(const mjModel* m, const RunRecord& rec, RunView& r, std::string
   for (std::size_t i = 0; i < n; ++i) {
     r.t_s.push_back(ts.at(i, 0));
     r.pos_err_m.push_back(ts.at(i, r.c_pe));
-    r.e_th_rad.push_back(ts.at(i, r.c_eth));
+    r.e_th_deg.push_back(ts.at(i, r.c_eth) * 180.0 / kPi);
   }
   r.d = mj_makeData(m);
   r.ghost = mj_makeData(m);
@@ -187,14 +199,14 @@ bool prepare_run(const mjModel* m, const RunRecord& rec, RunView& r, std::string
 
 // trace of columns (cx, cy) up to time t, ending at the interpolated current point
 void add_trace(const RunView& r, int cx, int cy, double t, double z, const Rgba& rgba,
-               mjvScene& scn) {
+               double width_px, mjvScene& scn) {
   const CsvTable& ts = r.rec->timeseries;
   double prev[3] = {0, 0, z};
   bool have_prev = false;
   for (std::size_t i : r.trace_rows) {
     if (ts.at(i, 0) > t) break;
     const double p[3] = {ts.at(i, cx), ts.at(i, cy), z};
-    if (have_prev && !add_line(prev, p, rgba, kTraceWidth_px, scn)) return;
+    if (have_prev && !add_line(prev, p, rgba, width_px, scn)) return;
     mju_copy3(prev, p);
     have_prev = true;
   }
@@ -202,7 +214,7 @@ void add_trace(const RunView& r, int cx, int cy, double t, double z, const Rgba&
   double frac;
   locate_time(ts, t, row, frac);
   const double now[3] = {interpolate(ts, cx, row, frac), interpolate(ts, cy, row, frac), z};
-  if (have_prev) add_line(prev, now, rgba, kTraceWidth_px, scn);
+  if (have_prev) add_line(prev, now, rgba, width_px, scn);
 }
 
 HudSample sample_hud(const RunView& r, double t) {
@@ -212,7 +224,7 @@ HudSample sample_hud(const RunView& r, double t) {
   locate_time(ts, t, row, frac);
   const auto v = [&](int c) { return interpolate(ts, c, row, frac); };
   HudSample s;
-  s.label = r.label;
+  s.law = r.rec->controller.empty() ? "(unknown law)" : r.rec->controller;
   s.t_s = t;
   s.theta_r = v(r.c_thr);
   s.theta_l = v(r.c_thl);
@@ -304,21 +316,6 @@ bool FrameRenderer::init(std::span<const RunRecord> runs, const RenderOptions& o
   if (options.t_end_s >= 0.0) s.t1 = std::min(s.t1, options.t_end_s);
   if (s.t1 < s.t0) s.t1 = s.t0;
 
-  // floor region of everything drawn, shared by all tiles so that they compare
-  Bounds2 bounds;
-  for (const auto& r : runs) {
-    const CsvTable& ts = r.timeseries;
-    const int cx = ts.find("x_m"), cy = ts.find("y_m"), rx = ts.find("ref_x_m"),
-              ry = ts.find("ref_y_m");
-    for (std::size_t i = 0; i < ts.rows(); ++i) {
-      bounds.add(ts.at(i, cx), ts.at(i, cy));
-      bounds.add(ts.at(i, rx), ts.at(i, ry));
-    }
-    for (const auto& p : r.patches) {
-      for (std::size_t k = 0; k + 1 < p.xy_m.size(); k += 2) bounds.add(p.xy_m[k], p.xy_m[k + 1]);
-    }
-  }
-
   // tiles: one per run side by side, or one holding every run
   const int ntiles = s.overlay ? 1 : static_cast<int>(runs.size());
   const int tile_w = (options.width / ntiles) & ~1;
@@ -358,19 +355,22 @@ bool FrameRenderer::init(std::span<const RunRecord> runs, const RenderOptions& o
         if (s.overlay) error += " (overlay needs runs of one model; use side_by_side)";
         return false;
       }
-      r.colour = kRunColours[(s.overlay ? i : 0) % kRunColours.size()];
-      r.label = i < options.labels.size()     ? options.labels[i]
-                : !runs[i].controller.empty() ? runs[i].controller
-                                              : runs[i].dir.filename().string();
+      r.colour = kRunColours[i % kRunColours.size()];
+      r.label = i < options.labels.size() && !options.labels[i].empty() ? options.labels[i]
+                : !runs[i].scenario.empty()                             ? runs[i].scenario
+                                            : runs[i].dir.filename().string();
       t.runs.push_back(std::move(r));
     }
-    build_road_geoms(first.patches, first.ramps, first.obstacles, t.road);
-    t.has_road = !first.patches.empty();
+    const int root = find_root_joint(t.m);
+    t.chair = chair_extent(t.m, t.m->jnt_bodyid[root]);
+    t.light = floor_light(t.m);
+    t.base_theta = first.base_theta;
+    build_road_geoms(first.patches, first.ramps, first.obstacles, t.light, t.road);
 
-    // scene, options, context and camera
+    // scene, options, context
     const int maxgeom = t.m->ngeom * (2 * static_cast<int>(t.runs.size()) + 1) +
                         static_cast<int>(t.road.geoms.size()) +
-                        static_cast<int>(t.runs.size() * 2 * kMaxTracePoints) + 1000;
+                        static_cast<int>(t.runs.size() * 4 * kMaxTracePoints) + 1000;
     mjv_defaultScene(&t.scn);
     mjv_makeScene(t.m, &t.scn, maxgeom);
     t.scn.flags[mjRND_SHADOW] = s.pretty;
@@ -392,22 +392,73 @@ bool FrameRenderer::init(std::span<const RunRecord> runs, const RenderOptions& o
       error = "render: the off-screen framebuffer could not be created";
       return false;
     }
-    const double aspect = static_cast<double>(t.rect.width) / t.rect.height;
-    t.view = setup_camera(t.m, options.camera, bounds, aspect, options.fixed_camera, t.cam);
 
-    // inset plot lines: position and heading error of each run
-    std::vector<std::string> names;
-    std::vector<Rgba> colours;
+    // screen areas: the hud rows above the scene (a header and a row per run in overlay)
+    const int rows = s.overlay ? 1 + static_cast<int>(t.runs.size()) : 4;
+    t.layout = layout_tile(PixelRect{t.rect.left, t.rect.bottom, t.rect.width, t.rect.height},
+                           options.hud, hud_strip_height(t.con, rows));
+    const RunView& lead = t.runs.front();
+    t.title =
+        s.overlay ? (first.scenario.empty() ? std::string("overlay") : first.scenario) : lead.label;
+
+    // legend: ghost, reference, the runs' traces, the theta values on the road
+    t.legend.ghost = kGhost;
+    t.legend.reference = kReference;
     for (const auto& r : t.runs) {
-      const std::string prefix = s.overlay ? r.label + " " : "";
-      names.push_back(prefix + "pos err [m]");
-      names.push_back(prefix + "heading err [rad]");
-      colours.push_back(r.colour);
-      colours.push_back(s.overlay
-                            ? Rgba{r.colour[0] * 0.6f, r.colour[1] * 0.6f, r.colour[2] * 0.6f, 1.0f}
-                            : kHeadingErrColour);
+      t.legend.runs.push_back(r.colour);
+      t.legend.run_labels.push_back(s.overlay ? r.label : std::string());
     }
-    t.plot.setup(s.t0, s.t1, names, colours);
+    t.legend.thetas = road_theta_values(first.base_theta, first.patches);
+  }
+
+  // the region every tile frames: all runs' traces of C (the chair within |d| of them), and
+  // the ramps and obstacles, shared by the tiles so that they compare
+  std::vector<double> path, extra;
+  double reach = 0.0, extra_top = 0.0;
+  for (const auto& tile : s.tiles) {
+    for (const auto& r : tile->runs) {
+      const CsvTable& ts = r.rec->timeseries;
+      reach = std::max(reach, std::abs(r.d_m));
+      for (std::size_t i = 0; i < ts.rows(); ++i) {
+        path.insert(path.end(),
+                    {ts.at(i, r.c_x), ts.at(i, r.c_y), ts.at(i, r.c_rx), ts.at(i, r.c_ry)});
+      }
+      for (const auto* list : {&r.rec->ramps, &r.rec->obstacles}) {
+        for (const auto& o : *list) {
+          extra.insert(extra.end(), o.xy_m.begin(), o.xy_m.end());
+          extra_top = std::max(extra_top, o.height_m + o.length_m * std::sin(o.angle_rad));
+        }
+      }
+    }
+  }
+  // shared inset axes: time, position error from 0, heading error [deg]
+  double pe_max = 0.0, eth_min = 0.0, eth_max = 0.0;
+  for (const auto& tile : s.tiles) {
+    for (const auto& r : tile->runs) {
+      for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+        if (r.t_s[i] < s.t0 || r.t_s[i] > s.t1) continue;
+        if (std::isfinite(r.pos_err_m[i])) pe_max = std::max(pe_max, r.pos_err_m[i]);
+        if (std::isfinite(r.e_th_deg[i])) {
+          eth_min = std::min(eth_min, r.e_th_deg[i]);
+          eth_max = std::max(eth_max, r.e_th_deg[i]);
+        }
+      }
+    }
+  }
+  const NiceAxis time_axis = nice_axis(s.t0, s.t1, 6, 1.0);
+  const NiceAxis pos_axis = nice_axis(0.0, pe_max, 5, 0.01);
+  const NiceAxis heading_axis = nice_axis(eth_min, eth_max, 5, 1.0);
+
+  for (auto& tile : s.tiles) {
+    Tile& t = *tile;
+    // the top view fitted to the scene area; the other cameras start from it
+    t.view = fit_top_view(path, reach, t.chair, extra, extra_top, t.layout.scene,
+                          t.m->vis.global.fovy, kFrameMargin_px);
+    setup_camera(t.m, options.camera, t.view, options.fixed_camera, t.cam);
+    std::vector<Rgba> colours;
+    for (const auto& r : t.runs) colours.push_back(r.colour);
+    t.pos_plot.setup("position error |C - C_r| [m]", time_axis, pos_axis, colours);
+    t.heading_plot.setup("heading error [deg]", time_axis, heading_axis, colours);
   }
   return true;
 }
@@ -433,6 +484,18 @@ int FrameRenderer::height() const {
 TopView FrameRenderer::top_view(int tile) const {
   return impl_->tiles.at(tile)->view;
 }
+TileLayout FrameRenderer::layout(int tile) const {
+  return impl_->tiles.at(tile)->layout;
+}
+ChairExtent FrameRenderer::chair(int tile) const {
+  return impl_->tiles.at(tile)->chair;
+}
+std::string FrameRenderer::title(int tile) const {
+  return impl_->tiles.at(tile)->title;
+}
+HudSample FrameRenderer::hud_sample(int tile, double t_s) const {
+  return sample_hud(impl_->tiles.at(tile)->runs.front(), t_s);
+}
 
 std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
   Impl& s = *impl_;
@@ -454,6 +517,9 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
       r.ghost_valid = std::isfinite(ref_x) && std::isfinite(ref_y) && std::isfinite(ref_th) &&
                       std::isfinite(th);
       if (r.ghost_valid) pose_ghost(m, r, ref_x, ref_y, ref_th, th);
+      r.ghost_x = ref_x;
+      r.ghost_y = ref_y;
+      r.ghost_th = ref_th;
     }
     if (s.options.camera == CameraMode::chase) {
       const RunView& r = t.runs.front();
@@ -465,51 +531,85 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
                    interpolate_angle(ts, r.c_th, row, frac), t.cam);
     }
 
-    // scene: the first run with the world, the other runs tinted, ghosts, road, traces
+    // scene: the first run with the world (the floor coloured by the base theta), the other
+    // runs tinted and lifted a little, the ghosts (one per distinct reference pose), the road,
+    // the traces on dark outlines
     mjv_updateScene(m, t.runs.front().d, &t.opt, nullptr, &t.cam, mjCAT_ALL, &t.scn);
+    colour_floor(m, t.base_theta, t.light, 0, t.scn);
     for (std::size_t i = 1; i < t.runs.size(); ++i) {
       const int first = t.scn.ngeom;
       mjv_addGeoms(m, t.runs[i].d, &t.opt, nullptr, mjCAT_DYNAMIC, &t.scn);
       tint_geoms(first, t.runs[i].colour, 0.5f, t.scn);
+      lift_geoms(first, kRunLift_m * static_cast<double>(i), t.scn);
     }
-    for (auto& r : t.runs) {
+    for (std::size_t i = 0; i < t.runs.size(); ++i) {
+      RunView& r = t.runs[i];
       if (!r.ghost_valid) continue;
+      bool drawn = false;
+      for (std::size_t j = 0; j < i; ++j) {
+        const RunView& o = t.runs[j];
+        drawn = drawn || (o.ghost_valid &&
+                          std::hypot(o.ghost_x - r.ghost_x, o.ghost_y - r.ghost_y) < kSameGhost_m &&
+                          std::abs(std::remainder(o.ghost_th - r.ghost_th, 2 * kPi)) < 0.01);
+      }
+      if (drawn) continue;
       const int first = t.scn.ngeom;
       mjv_addGeoms(m, r.ghost, &t.opt, nullptr, mjCAT_DYNAMIC, &t.scn);
       // the ghost is the chair alone: the occupant's rounded shapes cost more than they show
       if (t.occupant_body >= 0) drop_body_geoms(m, t.occupant_body, first, t.scn);
       tint_geoms(first, kGhost, 1.0f, t.scn);
+      lift_geoms(first, kRunLift_m * static_cast<double>(t.runs.size() + i), t.scn);
     }
     append_road(t.road, t_s, t.scn);
-    for (const auto& r : t.runs) {
-      add_trace(r, r.c_rx, r.c_ry, t_s, kTraceHeight_m, kReferenceRed, t.scn);
-      add_trace(r, r.c_x, r.c_y, t_s, kTraceHeight_m + 0.002, r.colour, t.scn);
+    for (std::size_t i = 0; i < t.runs.size(); ++i) {
+      const RunView& r = t.runs[i];
+      const double z = kTraceHeight_m + 0.004 * static_cast<double>(i);
+      add_trace(r, r.c_rx, r.c_ry, t_s, z, kTraceOutline, kOutlineWidth_px, t.scn);
+      add_trace(r, r.c_rx, r.c_ry, t_s, z + 0.001, kReference, kTraceWidth_px, t.scn);
+      add_trace(r, r.c_x, r.c_y, t_s, z + 0.002, kTraceOutline, kOutlineWidth_px, t.scn);
+      add_trace(r, r.c_x, r.c_y, t_s, z + 0.003, r.colour, kTraceWidth_px, t.scn);
     }
 
-    // render into the window buffer (fast) or the multisampled off-screen buffer (pretty)
-    const mjrRect local = s.pretty ? mjrRect{0, 0, t.rect.width, t.rect.height} : t.rect;
+    // render the scene into its area of the window buffer (fast) or of the multisampled
+    // off-screen buffer (pretty, tile-local coordinates)
+    const int dx = s.pretty ? -t.rect.left : 0;
+    const auto local = [dx](PixelRect r) {
+      r.left += dx;
+      return r;
+    };
     mjr_setBuffer(s.pretty ? mjFB_OFFSCREEN : mjFB_WINDOW, &t.con);
-    mjr_render(local, &t.scn, &t.con);
-
-    // overlays: hud, labels, legend, inset plot
+    const PixelRect a = local(t.layout.scene);
+    mjr_render(mjrRect{a.left, a.bottom, a.width, a.height}, &t.scn, &t.con);
     if (s.options.hud) {
+      // the strips: title and hud above, legend and the two error plots below
+      std::vector<HudSample> samples;
+      for (const auto& r : t.runs) samples.push_back(sample_hud(r, t_s));
       if (s.overlay) {
-        std::vector<HudSample> samples;
-        for (const auto& r : t.runs) samples.push_back(sample_hud(r, t_s));
-        draw_overlay_hud(local, samples, t.con);
+        std::vector<std::string> labels;
+        std::vector<Rgba> colours;
+        for (const auto& r : t.runs) {
+          labels.push_back(r.label);
+          colours.push_back(r.colour);
+        }
+        draw_overlay_hud(local(t.layout.hud), t.title, labels, colours, samples, t.con);
       } else {
-        draw_hud(local, sample_hud(t.runs.front(), t_s), t.con);
-        if (s.tiles.size() > 1) draw_label(local, t.runs.front().label, t.con);
+        draw_hud(local(t.layout.hud), t.title, samples.front(), t.con);
       }
-      if (t.has_road) draw_road_legend(local, t.con);
-      int line = 0;
-      for (const auto& r : t.runs) {
-        t.plot.set_line(line++, r.t_s, r.pos_err_m, t_s);
-        t.plot.set_line(line++, r.t_s, r.e_th_rad, t_s);
+      const PixelRect in = local(t.layout.insets);
+      if (in.height > 0) {
+        const int legend_w = std::min(in.width * 36 / 100, 26 * t.con.charHeight);
+        const int plot_w = (in.width - legend_w) / 2;
+        draw_legend(PixelRect{in.left, in.bottom, legend_w, in.height}, t.legend, t.con);
+        int line = 0;
+        for (const auto& r : t.runs) {
+          t.pos_plot.set_line(line, r.t_s, r.pos_err_m, t_s);
+          t.heading_plot.set_line(line++, r.t_s, r.e_th_deg, t_s);
+        }
+        t.pos_plot.draw(PixelRect{in.left + legend_w, in.bottom, plot_w, in.height}, t.con);
+        t.heading_plot.draw(PixelRect{in.left + legend_w + plot_w, in.bottom,
+                                      in.width - legend_w - plot_w, in.height},
+                            t.con);
       }
-      const int pw = std::max(160, local.width * 35 / 100);
-      const int ph = std::max(120, local.height * 30 / 100);
-      t.plot.draw(mjrRect{local.left + local.width - pw, local.bottom, pw, ph}, t.con);
     }
     if (s.pretty) copy_tile(t, s.options.width, s.tile_rgb, s.composite);
   }

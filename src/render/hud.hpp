@@ -1,5 +1,5 @@
-// Overlays drawn over a rendered tile: the HUD text, run labels, the road legend and the
-// inset plot of tracking errors (mjvFigure + mjr_figure).
+// Overlays drawn in a tile's own screen areas (never over the scene): the title and HUD text
+// above the scene, the legend and the inset plots of tracking errors below it.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -9,39 +9,68 @@
 #include <vector>
 
 #include "scene_decor.hpp"
+#include "wheeltwin/render/framing.hpp"
+#include "wheeltwin/render/nice_axis.hpp"
 
 namespace wheeltwin::render {
 
 /// What the HUD shows for one run at one time.
 struct HudSample {
-  std::string label;
+  std::string law;  ///< The controller (the law) of the run.
   double t_s = 0, theta_r = 1, theta_l = 1, pos_err_m = 0, e_th_rad = 0;
   double v_mps = 0, ref_v_mps = 0, w_radps = 0, ref_w_radps = 0, tau_r_Nm = 0, tau_l_Nm = 0;
 };
 
-/// Draws the HUD text of one run (top left of `rect`).
-void draw_hud(const mjrRect& rect, const HudSample& s, const mjrContext& con);
-/// Draws a compact HUD with one line per run for an overlay (top left of `rect`).
-void draw_overlay_hud(const mjrRect& rect, const std::vector<HudSample>& runs,
-                      const mjrContext& con);
-/// Draws a label in large type at the top right of `rect`.
-void draw_label(const mjrRect& rect, const std::string& text, const mjrContext& con);
-/// Draws the road-condition legend at the bottom left of `rect`.
-void draw_road_legend(const mjrRect& rect, const mjrContext& con);
+/// A block of HUD text: row titles and values, one row per line.
+struct HudText {
+  std::string titles, values;
+};
 
-/// Inset plot of tracking errors over time: position error [m] and heading error [rad] of
-/// each run, drawn growing from t_begin to the current time over a fixed time axis.
+/// The HUD of one run in two blocks of four rows (time, law, theta, position error | heading
+/// error, speed, yaw rate, torques).
+std::vector<HudText> hud_blocks(const HudSample& s);
+
+/// The overlay HUD's table: a header row and one row per run, as columns (run, position
+/// error, heading error, speed); each column's text has one line per row.
+std::vector<std::string> overlay_hud_columns(const std::vector<std::string>& labels,
+                                             const std::vector<HudSample>& runs);
+
+/// Height of the strip above the scene [px] for `rows` rows of HUD text under the title.
+int hud_strip_height(const mjrContext& con, int rows);
+
+/// Draws the title (large type) and the HUD blocks into the strip `r`.
+void draw_hud(const PixelRect& r, const std::string& title, const HudSample& s,
+              const mjrContext& con);
+/// Draws the title and the overlay HUD table, each run's row with a swatch of its colour.
+void draw_overlay_hud(const PixelRect& r, const std::string& title,
+                      const std::vector<std::string>& labels, const std::vector<Rgba>& colours,
+                      const std::vector<HudSample>& runs, const mjrContext& con);
+
+/// What the legend shows: the ghost and reference colours, each run's trace colour and
+/// label, the theta values present on the road.
+struct LegendSpec {
+  Rgba ghost, reference;
+  std::vector<Rgba> runs;
+  std::vector<std::string> run_labels;
+  std::vector<double> thetas;
+};
+
+/// Draws the legend into `r` (left aligned, rows from the top).
+void draw_legend(const PixelRect& r, const LegendSpec& spec, const mjrContext& con);
+
+/// Inset plot of one tracking error over time, with fixed (shared) axes, drawn growing from
+/// the start to the current time.
 class ErrorPlot {
  public:
   ErrorPlot();
-  /// Sets the time axis and the line names (at most mjMAXLINE).
-  void setup(double t_begin_s, double t_end_s, const std::vector<std::string>& names,
+  /// Sets the title, the axes and the line colours (at most mjMAXLINE lines).
+  void setup(const std::string& title, const NiceAxis& time, const NiceAxis& value,
              const std::vector<Rgba>& colours);
   /// Sets line `line` to the points (t, value) with t <= t_now, at most mjMAXLINEPNT.
   void set_line(int line, const std::vector<double>& t_s, const std::vector<double>& value,
                 double t_now);
-  /// Draws the plot into `rect`.
-  void draw(const mjrRect& rect, const mjrContext& con);
+  /// Draws the plot into `r`.
+  void draw(const PixelRect& r, const mjrContext& con);
 
  private:
   std::unique_ptr<mjvFigure> fig_;

@@ -11,7 +11,7 @@
 
 namespace wheeltwin::render {
 
-bool run_program(const std::vector<std::string>& args, std::string& error) {
+bool run_program(const std::vector<std::string>& args, std::string& error, const std::string& cwd) {
   char log_template[] = "/tmp/wheeltwin_proc_XXXXXX";
   const int log_fd = mkstemp(log_template);
   if (log_fd < 0) {
@@ -29,6 +29,7 @@ bool run_program(const std::vector<std::string>& args, std::string& error) {
     ::dup2(null_fd, 0);
     ::dup2(log_fd, 1);
     ::dup2(log_fd, 2);
+    if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(126);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }

@@ -19,7 +19,7 @@ bool read_polygon(const nlohmann::json& j, std::vector<double>& xy) {
 }
 
 // road.json as contact::road_json writes it: patches with vertices_m and theta, ramps and
-// obstacles with footprint_m, obstacles with appear_s
+// obstacles with footprint_m and their sizes, obstacles with appear_s; the base theta
 bool load_road(const std::filesystem::path& file, RunRecord& out, std::string& error) {
   std::ifstream in(file);
   nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
@@ -38,6 +38,7 @@ bool load_road(const std::filesystem::path& file, RunRecord& out, std::string& e
   auto number = [](const nlohmann::json& e, const char* key, double fallback) {
     return e.contains(key) && e[key].is_number() ? e[key].get<double>() : fallback;
   };
+  out.base_theta = number(j, "theta", 1.0);
   if (j.contains("patches") && j["patches"].is_array()) {
     for (std::size_t i = 0; i < j["patches"].size(); ++i) {
       const auto& p = j["patches"][i];
@@ -53,7 +54,16 @@ bool load_road(const std::filesystem::path& file, RunRecord& out, std::string& e
     for (std::size_t i = 0; i < j[key].size(); ++i) {
       Outline outline;
       if (!polygon(key, i, j[key][i], "footprint_m", outline.xy_m)) return false;
-      outline.appear_s = number(j[key][i], "appear_s", 0.0);
+      const auto& e = j[key][i];
+      outline.appear_s = number(e, "appear_s", 0.0);
+      outline.x_m = number(e, "x_m", 0.0);
+      outline.y_m = number(e, "y_m", 0.0);
+      outline.heading_rad = number(e, "heading_rad", 0.0);
+      outline.height_m = number(e, "height_m", 0.0);
+      outline.angle_rad = number(e, "angle_rad", 0.0);
+      outline.length_m = number(e, "length_m", 0.0);
+      outline.width_m = number(e, "width_m", 0.0);
+      outline.top_length_m = number(e, "top_length_m", 0.0);
       list->push_back(std::move(outline));
     }
   }

@@ -148,7 +148,8 @@ TEST(FrameRenderer, OverlayDrawsEveryRunInOneScene) {
   ASSERT_TRUE(renderer.init(runs, options, error)) << error;
   const auto frame = renderer.render(0.0);
 
-  // both chassis show at their projected pixels (green, the second tinted green-blue)
+  // both chassis show at their projected pixels (green, the second tinted towards its run
+  // colour, sky blue)
   for (const SyntheticRunSpec* spec : {&a, &b}) {
     double x, y, z, u, w;
     box_top_at(*spec, 0.0, x, y, z);
@@ -156,7 +157,11 @@ TEST(FrameRenderer, OverlayDrawsEveryRunInOneScene) {
     const std::uint8_t* p = frame.data() + 4 * (static_cast<std::size_t>(std::lround(w)) * 320 +
                                                 static_cast<std::size_t>(std::lround(u)));
     EXPECT_GT(p[1], p[0] + 40) << "no chair at (" << u << ", " << w << ")";
-    EXPECT_GT(p[1], p[2] + 40) << "no chair at (" << u << ", " << w << ")";
+    if (spec == &a) {
+      EXPECT_GT(p[1], p[2] + 40) << "no chair at (" << u << ", " << w << ")";
+    } else {
+      EXPECT_GT(p[2], p[0] + 40) << "second chair not tinted at (" << u << ", " << w << ")";
+    }
   }
 }
 

@@ -1,5 +1,5 @@
 // The road a run writes (contact::road_json) is the road the renderer draws: patches,
-// ramp and obstacle footprints, and an appearing obstacle only from its time on.
+// ramps and obstacles as solids, and an appearing obstacle only from its time on.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -70,21 +70,32 @@ TEST(RoadJson, TheRendererReadsTheRoadARunWrites) {
     EXPECT_WITHIN(rec.obstacles[0].xy_m[k], box_corners[k], absolute(1e-9));
   EXPECT_EQ(rec.obstacles[0].appear_s, 2.0);
 
-  // the appearing obstacle's four outline segments are drawn from 2 s on, not before
+  EXPECT_WITHIN(rec.obstacles[0].height_m, 0.1, absolute(1e-12));
+  EXPECT_WITHIN(rec.ramps[0].length_m, 2.0, absolute(1e-12));
+  EXPECT_WITHIN(rec.ramps[0].angle_rad, 0.10472, absolute(1e-12));
+
+  // the ramp is two solid boxes (slope and top); the appearing obstacle a dashed footprint
+  // outline before 2 s and a solid box of its height from 2 s on
   RoadGeoms geoms;
-  build_road_geoms(rec.patches, rec.ramps, rec.obstacles, geoms);
+  build_road_geoms(rec.patches, rec.ramps, rec.obstacles, FloorLight{}, geoms);
   mjvScene scn;
   mjv_defaultScene(&scn);
   std::vector<mjvGeom> buffer(geoms.geoms.size());
   scn.geoms = buffer.data();
   scn.maxgeom = static_cast<int>(buffer.size());
-  scn.ngeom = 0;
-  append_road(geoms, 1.9, scn);
-  const int before = scn.ngeom;
-  scn.ngeom = 0;
-  append_road(geoms, 2.0, scn);
-  EXPECT_EQ(scn.ngeom, before + 4);
-  EXPECT_EQ(scn.ngeom, static_cast<int>(geoms.geoms.size()));
+  const auto shown = [&](double t, int type, double min_height_m) {
+    scn.ngeom = 0;
+    append_road(geoms, t, scn);
+    int n = 0;
+    for (int i = 0; i < scn.ngeom; ++i)
+      n += scn.geoms[i].type == type && 2 * scn.geoms[i].size[2] >= min_height_m - 1e-6;
+    return n;
+  };
+  // boxes at least 9 cm tall: the ramp's two, then the obstacle's too
+  EXPECT_EQ(shown(1.9, mjGEOM_BOX, 0.09), 2);
+  EXPECT_EQ(shown(2.0, mjGEOM_BOX, 0.09), 3);
+  EXPECT_GE(shown(1.9, mjGEOM_LINE, 0.0), 4) << "no footprint outline before it appears";
+  EXPECT_EQ(shown(2.0, mjGEOM_LINE, 0.0), 0);
 }
 
 TEST(RoadJson, AMalformedFootprintNamesTheFileTheEntryAndTheKey) {

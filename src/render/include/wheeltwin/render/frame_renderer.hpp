@@ -1,6 +1,6 @@
 // Renders frames of one or more runs off-screen (OSMesa, no X, no GPU) with MuJoCo's
-// renderer: the chair from replay.csv, the reference ghost, traces, road patches, HUD and an
-// inset plot of the tracking errors.
+// renderer: the chair from replay.csv, the reference ghost, traces, the road by theta, ramps
+// and obstacles, and in their own screen areas the title, HUD, legend and error insets.
 #pragma once
 
 #include <cstdint>
@@ -8,20 +8,13 @@
 #include <span>
 #include <string>
 
+#include "wheeltwin/render/framing.hpp"
 #include "wheeltwin/render/render_options.hpp"
 #include "wheeltwin/render/run_record.hpp"
 
 namespace wheeltwin::render {
 
-/// The top-down camera of a tile, for projecting world points into the image: a pinhole at
-/// height distance_m above (lookat_x_m, lookat_y_m, 0) looking down, +x to the right and +y up
-/// in the image, vertical field of view fovy_deg.
-struct TopView {
-  double lookat_x_m = 0.0;
-  double lookat_y_m = 0.0;
-  double distance_m = 1.0;
-  double fovy_deg = 45.0;
-};
+struct HudSample;
 
 /// Off-screen renderer of frames. It owns an OSMesa context made current in the constructing
 /// thread: build one per rendering thread and use it only there. Frames are RGBA, rows bottom
@@ -49,8 +42,17 @@ class FrameRenderer {
   /// Renders the frame at time t_s and returns its RGBA pixels, rows bottom first.
   std::span<const std::uint8_t> render(double t_s);
 
-  /// The top-down view of tile `tile` (valid for CameraMode::top_down after init()).
+  /// The top-down view of tile `tile` (valid for CameraMode::top_down after init()); its
+  /// viewport is the tile's scene area.
   TopView top_view(int tile) const;
+  /// The screen areas of tile `tile`.
+  TileLayout layout(int tile) const;
+  /// The chair extent the top view was fitted for.
+  ChairExtent chair(int tile) const;
+  /// The title of tile `tile`: the run's --label, else its scenario (overlay: the scenario).
+  std::string title(int tile) const;
+  /// What the HUD of tile `tile` shows for its first run at t_s [s].
+  HudSample hud_sample(int tile, double t_s) const;
 
   int width() const;
   int height() const;
