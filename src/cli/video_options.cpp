@@ -19,6 +19,8 @@ void add_video_options(CLI::App* cmd, VideoOptions& o) {
   cmd->add_flag("--png-fallback", o.png_fallback,
                 "Write PNG frames when ffmpeg is missing or fails");
   cmd->add_flag("--png-only", o.png_only, "Write PNG frames instead of an MP4");
+  cmd->add_option("--from", o.from_s, "First run time to render [s] (default: the start)");
+  cmd->add_option("--to", o.to_s, "Last run time to render [s] (default: the end)");
 }
 
 bool to_render_options(const VideoOptions& o, render::RenderOptions& out, std::string& error) {
@@ -42,6 +44,13 @@ bool to_render_options(const VideoOptions& o, render::RenderOptions& out, std::s
     error = "--layout " + o.layout + ": must be side_by_side or overlay";
     return false;
   }
+  if (o.from_s >= 0.0 && o.to_s >= 0.0 && o.to_s < o.from_s) {
+    error = "--to " + std::to_string(o.to_s) + ": must not be before --from " +
+            std::to_string(o.from_s);
+    return false;
+  }
+  out.t_begin_s = o.from_s;
+  out.t_end_s = o.to_s;
   out.fps = o.fps;
   out.labels = o.labels;
   out.png_fallback = o.png_fallback;

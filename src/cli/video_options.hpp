@@ -21,9 +21,12 @@ struct VideoOptions {
   std::vector<std::string> labels;
   bool png_fallback = false;
   bool png_only = false;
+  double from_s = -1.0;  ///< First time to render [s]; negative: the run's first.
+  double to_s = -1.0;    ///< Last time to render [s]; negative: the run's last.
 };
 
-/// Adds --camera, --size, --fps, --quality, --layout, --label, --png-fallback, --png-only.
+/// Adds --camera, --size, --fps, --quality, --layout, --label, --png-fallback, --png-only,
+/// --from, --to.
 void add_video_options(CLI::App* cmd, VideoOptions& o);
 
 /// Checks and converts; on a bad value writes "option: value: rule" to error and returns false.

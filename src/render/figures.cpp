@@ -80,6 +80,9 @@ std::string polygon(int tag, const std::vector<double>& xy, const std::string& f
 // theta, ramps and obstacles by their footprints
 std::string road_layers(const RunRecord& rec, std::string& keys) {
   std::ostringstream s;
+  // the base road fills the plot
+  s << "set object 99 rectangle from graph 0,0 to graph 1,1 fc rgb '" << theta_rgb(rec.base_theta)
+    << "' fs solid 0.75 noborder behind\n";
   int tag = 100;
   for (const auto& p : rec.patches) s << polygon(tag++, p.xy_m, theta_rgb(p.theta), 0.75, false);
   for (const auto& r : rec.ramps) s << polygon(tag++, r.xy_m, "#9e9480", 0.8, true);
@@ -94,6 +97,36 @@ std::string road_layers(const RunRecord& rec, std::string& keys) {
   if (!rec.ramps.empty()) k << ", keyentry w boxes fc rgb '#9e9480' fs solid 0.8 t 'ramp'";
   if (!rec.obstacles.empty()) k << ", keyentry w boxes fc rgb '#5c544d' fs solid 0.9 t 'obstacle'";
   keys = k.str();
+  return s.str();
+}
+
+// x and y ranges around the traces of C and C_r of `table` and the ramps and obstacles of
+// `rec`, padded by a chair's size (patches, which may be far larger, are clipped to them)
+std::string xy_ranges(const std::vector<const CsvTable*>& tables, const RunRecord& rec) {
+  constexpr double kPad_m = 1.0;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  const auto add = [&](double x, double y) {
+    if (!std::isfinite(x) || !std::isfinite(y)) return;
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  };
+  for (const CsvTable* t : tables) {
+    const int cx = t->find("x_m"), cy = t->find("y_m"), rx = t->find("ref_x_m"),
+              ry = t->find("ref_y_m");
+    for (std::size_t i = 0; i < t->rows(); ++i) {
+      add(t->at(i, cx), t->at(i, cy));
+      add(t->at(i, rx), t->at(i, ry));
+    }
+  }
+  for (const auto* list : {&rec.ramps, &rec.obstacles})
+    for (const auto& o : *list)
+      for (std::size_t k = 0; k + 1 < o.xy_m.size(); k += 2) add(o.xy_m[k], o.xy_m[k + 1]);
+  if (x0 > x1) return "";
+  std::ostringstream s;
+  s << "  set xrange [" << x0 - kPad_m << ":" << x1 + kPad_m << "]\n  set yrange [" << y0 - kPad_m
+    << ":" << y1 + kPad_m << "]\n";
   return s.str();
 }
 
@@ -221,7 +254,8 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
   std::ostringstream errors;
   errors << "  set multiplot layout 2,1 title " << quoted("Tracking errors: " + title)
          << " noenhanced\n"
-         << "  set key outside right top\n  set ylabel 'error [m]'\n  unset xlabel\n"
+         << "  set key outside right top\n  set rmargin at screen 0.80\n"
+         << "  set ylabel 'error [m]'\n  unset xlabel\n"
          << "  plot " << data << " " << cols("t_s", "e_x_m") << " w l lw 2 t 'e_x of P', '' "
          << cols("t_s", "e_y_m") << " w l lw 2 t 'e_y of P', '' "
          << "using (column(\"t_s\")):(sqrt(column(\"e_x_m\")**2+column(\"e_y_m\")**2)) w l lw 2 "
@@ -230,15 +264,15 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
          << "  set xlabel 'time [s]'\n  set ylabel 'heading error [deg]'\n"
          << "  plot " << data << " using (column(\"t_s\")):" << degrees("e_th_rad")
          << " w l lw 2 t 'e_{/Symbol q}'\n"
-         << "  unset multiplot\n";
+         << "  unset multiplot\n  set rmargin -1\n";
   s << figure("fig_errors", errors.str());
 
   // speed errors and wheel torques vs time
   std::ostringstream speeds;
   speeds << "  set multiplot layout 3,1 title "
          << quoted("Speed errors and wheel torques: " + title)
-         << " noenhanced\n  set key outside right top\n  unset xlabel\n"
-         << "  set ylabel 'v_r - v [m/s]'\n"
+         << " noenhanced\n  set key outside right top\n  set rmargin at screen 0.80\n"
+         << "  unset xlabel\n  set ylabel 'v_r - v [m/s]'\n"
          << "  plot " << data
          << " using (column(\"t_s\")):(column(\"ref_v_mps\")-column(\"v_mps\")) w l lw 2 t "
             "'linear speed error'\n"
@@ -249,7 +283,7 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
          << "  plot " << data << " " << cols("t_s", "tau_r_Nm")
          << " w l lw 2 t '{/Symbol t}_r', '' " << cols("t_s", "tau_l_Nm")
          << " w l lw 2 t '{/Symbol t}_l'\n"
-         << "  unset multiplot\n";
+         << "  unset multiplot\n  set rmargin -1\n";
   s << figure("fig_speeds_torques", speeds.str());
 
   // xy traces with start postures (fig. 4.2) over the road: arrows 0.5 m along the headings
@@ -268,24 +302,24 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
   xy << "  set title " << quoted("Trajectories of C (arrows: start postures): " + title)
      << " noenhanced\n  set size ratio -1\n  set key outside right top\n"
      << "  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n"
-     << arrow(1, cx, cy, cth, kPalette[0]) << arrow(2, rx, ry, rth, kReferenceColour) << "  plot "
-     << data << " " << cols("x_m", "y_m") << " w l lw 2 lc rgb '" << kPalette[0]
-     << "' t 'actual', '' " << cols("ref_x_m", "ref_y_m") << " w l lw 2 dt 2 lc rgb '"
-     << kReferenceColour << "' t 'reference'" << road_keys << "\n"
-     << "  unset arrow\n  set size noratio\n  unset title\n";
+     << xy_ranges({&table}, rec) << arrow(1, cx, cy, cth, kPalette[0])
+     << arrow(2, rx, ry, rth, kReferenceColour) << "  plot " << data << " " << cols("x_m", "y_m")
+     << " w l lw 2 lc rgb '" << kPalette[0] << "' t 'actual', '' " << cols("ref_x_m", "ref_y_m")
+     << " w l lw 2 dt 2 lc rgb '" << kReferenceColour << "' t 'reference'" << road_keys << "\n"
+     << "  unset arrow\n  set size noratio\n  unset title\n  set autoscale\n";
   s << road << figure("fig_xy", xy.str()) << "unset object\n";
 
   // slip speeds and normal loads per wheel
   std::ostringstream slip;
   slip << "  set multiplot layout 2,1 title " << quoted("Slip speeds and normal loads: " + title)
-       << " noenhanced\n  set key outside right top\n  unset xlabel\n"
-       << "  set ylabel 'slip speed [m/s]'\n"
+       << " noenhanced\n  set key outside right top\n  set rmargin at screen 0.80\n"
+       << "  unset xlabel\n  set ylabel 'slip speed [m/s]'\n"
        << "  plot " << data << " " << cols("t_s", "slip_r_mps") << " w l lw 2 t 'right', '' "
        << cols("t_s", "slip_l_mps") << " w l lw 2 t 'left'\n"
        << "  set xlabel 'time [s]'\n  set ylabel 'normal load [N]'\n"
        << "  plot " << data << " " << cols("t_s", "fn_r_N") << " w l lw 2 t 'right', '' "
        << cols("t_s", "fn_l_N") << " w l lw 2 t 'left'\n"
-       << "  unset multiplot\n";
+       << "  unset multiplot\n  set rmargin -1\n";
   s << figure("fig_slip_loads", slip.str());
 
   return run_script(run_dir, "figures.gp", s.str(), gnuplot,
@@ -300,8 +334,9 @@ Result render_comparison_figures(std::span<const std::filesystem::path> run_dirs
   const auto base = std::filesystem::absolute(out_dir);
   std::vector<std::string> data, names;
   std::vector<RunRecord> recs(run_dirs.size());
+  std::vector<CsvTable> tables(run_dirs.size());
   for (std::size_t i = 0; i < run_dirs.size(); ++i) {
-    CsvTable table;
+    CsvTable& table = tables[i];
     std::string error;
     const auto csv = run_dirs[i] / "timeseries.csv";
     if (!check_columns(csv,
@@ -314,7 +349,7 @@ Result render_comparison_figures(std::span<const std::filesystem::path> run_dirs
         quoted(std::filesystem::relative(std::filesystem::absolute(csv), base).string()));
     names.push_back(i < labels.size() && !labels[i].empty() ? labels[i] : run_title(recs[i]));
   }
-  // every series of every run: `make(i)` is run i's plot clause without its style
+  // one clause per run: `use` with the run's colour, `style` and name + `what`
   const auto series = [&](const std::string& use, const std::string& what, const char* style) {
     std::string out;
     for (std::size_t i = 0; i < data.size(); ++i) {
@@ -329,34 +364,38 @@ Result render_comparison_figures(std::span<const std::filesystem::path> run_dirs
 
   std::ostringstream errors;
   errors << "  set multiplot layout 2,1 title " << quoted("Tracking errors: " + title) << "\n"
-         << "  set key outside right top\n  unset xlabel\n  set ylabel '|e_P| [m]'\n"
+         << "  set key outside right top\n  set rmargin at screen 0.72\n  unset xlabel\n"
+         << "  set ylabel '|e_P| [m]'\n"
          << "  plot "
          << series("using (column(\"t_s\")):(sqrt(column(\"e_x_m\")**2+column(\"e_y_m\")**2))", "",
                    "")
          << "\n  set xlabel 'time [s]'\n  set ylabel 'heading error [deg]'\n  plot "
          << series("using (column(\"t_s\")):" + degrees("e_th_rad"), "", "") << "\n"
-         << "  unset multiplot\n";
+         << "  unset multiplot\n  set rmargin -1\n";
   s << figure("compare_errors", errors.str());
 
   std::string road_keys;
   const std::string road = road_layers(recs.front(), road_keys);
+  std::vector<const CsvTable*> table_list;
+  for (const auto& t : tables) table_list.push_back(&t);
   std::ostringstream xy;
   xy << "  set title " << quoted("Trajectories of C: " + title)
      << "\n  set size ratio -1\n  set key outside right top\n"
-     << "  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n  plot " << series(cols("x_m", "y_m"), "", "")
+     << "  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n"
+     << xy_ranges(table_list, recs.front()) << "  plot " << series(cols("x_m", "y_m"), "", "")
      << ", " << series(cols("ref_x_m", "ref_y_m"), " (reference)", "dt 2") << road_keys << "\n"
-     << "  set size noratio\n  unset title\n";
+     << "  set size noratio\n  unset title\n  set autoscale\n";
   s << road << figure("compare_xy", xy.str()) << "unset object\n";
 
   std::ostringstream speeds;
   speeds << "  set multiplot layout 2,1 title " << quoted("Speeds: " + title) << "\n"
-         << "  set key outside right top\n  unset xlabel\n  set ylabel 'speed [m/s]'\n  plot "
-         << series(cols("t_s", "v_mps"), "", "") << ", "
+         << "  set key outside right top\n  set rmargin at screen 0.72\n  unset xlabel\n"
+         << "  set ylabel 'speed [m/s]'\n  plot " << series(cols("t_s", "v_mps"), "", "") << ", "
          << series(cols("t_s", "ref_v_mps"), " (reference)", "dt 2")
          << "\n  set xlabel 'time [s]'\n  set ylabel 'yaw rate [deg/s]'\n  plot "
          << series("using (column(\"t_s\")):" + degrees("w_radps"), "", "") << ", "
          << series("using (column(\"t_s\")):" + degrees("ref_w_radps"), " (reference)", "dt 2")
-         << "\n  unset multiplot\n";
+         << "\n  unset multiplot\n  set rmargin -1\n";
   s << figure("compare_speeds", speeds.str());
   return run_script(out_dir, "compare.gp", s.str(), gnuplot,
                     {"compare_errors", "compare_xy", "compare_speeds"});
@@ -475,7 +514,7 @@ Result render_plan_figure(const std::filesystem::path& plan_csv,
        << "  plot " << data << " " << cols("s_m", "a_long_mps2")
        << " w l lw 2 t 'longitudinal', '' " << cols("s_m", "a_lat_mps2")
        << " w l lw 2 t 'lateral'\n"
-       << "  unset multiplot\n";
+       << "  unset multiplot\n  set rmargin -1\n";
   std::ostringstream s;
   s << preamble() << figure(stem(out_png), body.str());
   auto script = out_png.filename();

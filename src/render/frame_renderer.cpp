@@ -21,8 +21,10 @@ constexpr double kTraceHeight_m = 0.01;
 constexpr double kTraceWidth_px = 3.0;
 constexpr double kOutlineWidth_px = 6.0;  // the dark line under each trace
 constexpr double kRunLift_m = 0.004;      // overlay: each further run this much higher
-constexpr double kSameGhost_m = 0.01;     // overlay: ghosts closer than this are drawn once
-constexpr int kFrameMargin_px = 8;        // free pixels around the fitted region
+constexpr double kSameGhost_m = 0.01;
+constexpr float kOverlayAlpha = 0.75f;  // overlay: opacity of the further runs' chairs     //
+                                        // overlay: ghosts closer than this are drawn once
+constexpr int kFrameMargin_px = 8;      // free pixels around the fitted region
 // reference: white ghost and path; runs: the Okabe-Ito colour-blind-safe palette (orange,
 // sky blue, bluish green, reddish purple), none of them the chair's own colours
 constexpr Rgba kReference = {0.97f, 0.97f, 0.97f, 1.0f};
@@ -539,7 +541,9 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
     for (std::size_t i = 1; i < t.runs.size(); ++i) {
       const int first = t.scn.ngeom;
       mjv_addGeoms(m, t.runs[i].d, &t.opt, nullptr, mjCAT_DYNAMIC, &t.scn);
-      tint_geoms(first, t.runs[i].colour, 0.5f, t.scn);
+      // translucent, so that a chair on the same spot does not hide the first run's
+      const Rgba& c = t.runs[i].colour;
+      tint_geoms(first, Rgba{c[0], c[1], c[2], kOverlayAlpha}, 0.5f, t.scn);
       lift_geoms(first, kRunLift_m * static_cast<double>(i), t.scn);
     }
     for (std::size_t i = 0; i < t.runs.size(); ++i) {
@@ -597,7 +601,7 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
       }
       const PixelRect in = local(t.layout.insets);
       if (in.height > 0) {
-        const int legend_w = std::min(in.width * 36 / 100, 26 * t.con.charHeight);
+        const int legend_w = std::min(in.width * 38 / 100, 26 * t.con.charHeight);
         const int plot_w = (in.width - legend_w) / 2;
         draw_legend(PixelRect{in.left, in.bottom, legend_w, in.height}, t.legend, t.con);
         int line = 0;

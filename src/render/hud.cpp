@@ -38,13 +38,17 @@ mjrRect to_mjr(const PixelRect& r) {
   return mjrRect{r.left, r.bottom, r.width, r.height};
 }
 
+// text at the top left of `r` (mjr_overlay pads it and shades a box behind it)
+void text_at(const mjrRect& r, const std::string& text, const mjrContext& con, bool big = false) {
+  mjr_overlay(big ? mjFONT_BIG : mjFONT_NORMAL, mjGRID_TOPLEFT, r, text.c_str(), nullptr, &con);
+}
+
 // the title in large type at the top left of the strip; returns its height [px]
 int draw_title(const PixelRect& r, const std::string& title, const mjrContext& con) {
   mjr_rectangle(to_mjr(r), kStripGrey, kStripGrey, kStripGrey, 1.0f);
   if (title.empty()) return 0;
-  mjr_text(mjFONT_BIG, title.c_str(), &con, static_cast<float>(r.left + con.charHeight / 2),
-           static_cast<float>(r.bottom + r.height - con.charHeightBig), 1.0f, 1.0f, 1.0f);
-  return con.charHeightBig;
+  text_at(to_mjr(r), title, con, true);
+  return con.charHeightBig + con.charHeight / 2;
 }
 
 }  // namespace
@@ -76,7 +80,7 @@ std::vector<std::string> overlay_hud_columns(const std::vector<std::string>& lab
 }
 
 int hud_strip_height(const mjrContext& con, int rows) {
-  return con.charHeightBig + rows * con.charHeight + con.charHeight;
+  return con.charHeightBig + rows * con.charHeight + 2 * con.charHeight;
 }
 
 void draw_hud(const PixelRect& r, const std::string& title, const HudSample& s,
@@ -128,9 +132,7 @@ void draw_legend(const PixelRect& r, const LegendSpec& spec, const mjrContext& c
     const float a = c[3];
     mjr_rectangle(mjrRect{x, yy, swatch_w, h}, a * c[0] + (1 - a) * grey, a * c[1] + (1 - a) * grey,
                   a * c[2] + (1 - a) * grey, 1.0f);
-    mjr_text(mjFONT_NORMAL, text.c_str(), &con, static_cast<float>(x + swatch_w + pad),
-             static_cast<float>(y + (row - con.charHeight) / 2 + con.charHeight / 5), 0.95f, 0.95f,
-             0.95f);
+    text_at(mjrRect{x + swatch_w, y - row, r.left + r.width - x - swatch_w, 2 * row}, text, con);
     return x + swatch_w + 2 * pad + text_width(text, con);
   };
   const int x0 = r.left + pad;
@@ -147,12 +149,12 @@ void draw_legend(const PixelRect& r, const LegendSpec& spec, const mjrContext& c
   if (spec.thetas.empty()) return;
   // road condition: the values present, in one or two rows
   y -= row;
-  mjr_text(mjFONT_NORMAL, "road theta (1 dry, larger slippery):", &con, static_cast<float>(x0),
-           static_cast<float>(y + con.charHeight / 5), 0.95f, 0.95f, 0.95f);
+  text_at(mjrRect{x0 - pad, y - row, r.width, 2 * row}, "road theta (1 dry; larger: slippery)",
+          con);
   y -= row;
   int x = x0;
   for (double theta : spec.thetas) {
-    const std::string text = format("%g", theta);
+    const std::string text = format("%g", theta) + "  ";
     if (x + swatch_w + 3 * pad + text_width(text, con) > r.left + r.width) {
       x = x0;
       y -= row;
