@@ -9,7 +9,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kChaseDistance_m = 4.0;
 constexpr double kChaseElevation_deg = -22.0;
 constexpr double kChaseLookatHeight_m = 0.5;
-constexpr double kObliqueShare = 0.85;  // the oblique view's distance against the top view's
+constexpr double kObliqueShare = 0.75;  // the oblique view's distance against the top view's
 }  // namespace
 
 void setup_camera(const mjModel* m, CameraMode mode, const TopView& fitted,
@@ -34,7 +34,7 @@ void setup_camera(const mjModel* m, CameraMode mode, const TopView& fitted,
       return;
     }
     // oblique view from the south-west over the fitted region
-    cam.distance = kObliqueShare * fitted.distance_m + 1.0;
+    cam.distance = kObliqueShare * fitted.distance_m;
     cam.azimuth = 45.0;
     cam.elevation = -40.0;
     return;

@@ -18,6 +18,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxTracePoints = 150;  // per trace; older points are decimated
 constexpr double kTraceHeight_m = 0.01;
+constexpr double kTraceLayer_m = 0.006;  // height between the trace lines drawn on each other
 constexpr double kTraceWidth_px = 3.0;
 constexpr double kOutlineWidth_px = 6.0;  // the dark line under each trace
 constexpr double kRunLift_m = 0.004;      // overlay: each further run this much higher
@@ -567,11 +568,13 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
     append_road(t.road, t_s, t.scn);
     for (std::size_t i = 0; i < t.runs.size(); ++i) {
       const RunView& r = t.runs[i];
-      const double z = kTraceHeight_m + 0.004 * static_cast<double>(i);
+      // layers far enough apart (kTraceLayer_m) not to z-fight in oblique views either
+      const double z = kTraceHeight_m + 4 * kTraceLayer_m * static_cast<double>(i);
       add_trace(r, r.c_rx, r.c_ry, t_s, z, kTraceOutline, kOutlineWidth_px, t.scn);
-      add_trace(r, r.c_rx, r.c_ry, t_s, z + 0.001, kReference, kTraceWidth_px, t.scn);
-      add_trace(r, r.c_x, r.c_y, t_s, z + 0.002, kTraceOutline, kOutlineWidth_px, t.scn);
-      add_trace(r, r.c_x, r.c_y, t_s, z + 0.003, r.colour, kTraceWidth_px, t.scn);
+      add_trace(r, r.c_rx, r.c_ry, t_s, z + kTraceLayer_m, kReference, kTraceWidth_px, t.scn);
+      add_trace(r, r.c_x, r.c_y, t_s, z + 2 * kTraceLayer_m, kTraceOutline, kOutlineWidth_px,
+                t.scn);
+      add_trace(r, r.c_x, r.c_y, t_s, z + 3 * kTraceLayer_m, r.colour, kTraceWidth_px, t.scn);
     }
 
     // render the scene into its area of the window buffer (fast) or of the multisampled

@@ -9,17 +9,11 @@
 #include <vector>
 
 #include "scene_decor.hpp"
+#include "wheeltwin/render/frame_renderer.hpp"
 #include "wheeltwin/render/framing.hpp"
 #include "wheeltwin/render/nice_axis.hpp"
 
 namespace wheeltwin::render {
-
-/// What the HUD shows for one run at one time.
-struct HudSample {
-  std::string law;  ///< The controller (the law) of the run.
-  double t_s = 0, theta_r = 1, theta_l = 1, pos_err_m = 0, e_th_rad = 0;
-  double v_mps = 0, ref_v_mps = 0, w_radps = 0, ref_w_radps = 0, tau_r_Nm = 0, tau_l_Nm = 0;
-};
 
 /// A block of HUD text: row titles and values, one row per line.
 struct HudText {

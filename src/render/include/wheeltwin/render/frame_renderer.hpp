@@ -14,7 +14,13 @@
 
 namespace wheeltwin::render {
 
-struct HudSample;
+/// What the HUD shows for one run at one time (units in the names: s, m, rad, m/s, rad/s,
+/// N m).
+struct HudSample {
+  std::string law;  ///< The controller (the law) of the run.
+  double t_s = 0, theta_r = 1, theta_l = 1, pos_err_m = 0, e_th_rad = 0;
+  double v_mps = 0, ref_v_mps = 0, w_radps = 0, ref_w_radps = 0, tau_r_Nm = 0, tau_l_Nm = 0;
+};
 
 /// Off-screen renderer of frames. It owns an OSMesa context made current in the constructing
 /// thread: build one per rendering thread and use it only there. Frames are RGBA, rows bottom
