@@ -9,7 +9,49 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kChaseDistance_m = 4.0;
 constexpr double kChaseElevation_deg = -22.0;
 constexpr double kChaseLookatHeight_m = 0.5;
-constexpr double kObliqueShare = 0.75;  // the oblique view's distance against the top view's
+constexpr double kObliqueAzimuth_deg = 45.0;
+constexpr double kObliqueElevation_deg = -40.0;
+constexpr double kObliqueFill = 0.95;  // the fitted region fills at most this share of the view
+
+// the smallest distance at which a camera looking at the region's centre from azimuth and
+// elevation sees every corner of the region (floor to top) inside the viewport
+double fit_oblique(const TopView& v, double azimuth_deg, double elevation_deg) {
+  const double az = azimuth_deg * kPi / 180.0, el = elevation_deg * kPi / 180.0;
+  const double f[3] = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+  // right = f x z, up = right x f
+  double r[3] = {f[1], -f[0], 0.0};
+  const double rn = std::hypot(r[0], r[1]);
+  r[0] /= rn;
+  r[1] /= rn;
+  const double u[3] = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2],
+                       r[0] * f[1] - r[1] * f[0]};
+  const double tan_half = std::tan(0.5 * v.fovy_deg * kPi / 180.0);
+  const double aspect = static_cast<double>(v.viewport.width) / std::max(1, v.viewport.height);
+  const double c[3] = {v.lookat_x_m, v.lookat_y_m, 0.0};
+  const auto fits = [&](double dist) {
+    for (int k = 0; k < 8; ++k) {
+      const double p[3] = {k & 1 ? v.x_max_m : v.x_min_m, k & 2 ? v.y_max_m : v.y_min_m,
+                           k & 4 ? v.top_m : 0.0};
+      double d[3];
+      for (int i = 0; i < 3; ++i) d[i] = p[i] - (c[i] - dist * f[i]);
+      const double zc = d[0] * f[0] + d[1] * f[1] + d[2] * f[2];
+      if (zc <= 0.0) return false;
+      const double xc = d[0] * r[0] + d[1] * r[1] + d[2] * r[2];
+      const double yc = d[0] * u[0] + d[1] * u[1] + d[2] * u[2];
+      if (std::abs(yc) > kObliqueFill * zc * tan_half ||
+          std::abs(xc) > kObliqueFill * zc * tan_half * aspect)
+        return false;
+    }
+    return true;
+  };
+  double lo = 0.1, hi = 1.0;
+  while (!fits(hi) && hi < 1e4) hi *= 2.0;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
 }  // namespace
 
 void setup_camera(const mjModel* m, CameraMode mode, const TopView& fitted,
@@ -34,9 +76,9 @@ void setup_camera(const mjModel* m, CameraMode mode, const TopView& fitted,
       return;
     }
     // oblique view from the south-west over the fitted region
-    cam.distance = kObliqueShare * fitted.distance_m;
-    cam.azimuth = 45.0;
-    cam.elevation = -40.0;
+    cam.distance = fit_oblique(fitted, kObliqueAzimuth_deg, kObliqueElevation_deg);
+    cam.azimuth = kObliqueAzimuth_deg;
+    cam.elevation = kObliqueElevation_deg;
     return;
   }
   cam.distance = kChaseDistance_m;

@@ -56,6 +56,8 @@ struct RunView {
   int c_x, c_y, c_th, c_rx, c_ry, c_rth, c_v, c_w, c_rv, c_rw, c_pe, c_eth, c_tr, c_tl, c_thr,
       c_thl;
   std::vector<std::size_t> trace_rows;
+  std::vector<double> trace_ground_m;  // height of the chair's ground at each trace row
+  double axle_height_m = 0.0;          // P above the ground at qpos0
   std::vector<double> t_s, pos_err_m, e_th_deg;
   Rgba colour{};
   std::string label;
@@ -131,6 +133,16 @@ int find_root_joint(const mjModel* m) {
   return -1;
 }
 
+// height of the ground under the chair at time t [m]: its axle point's height above the
+// height it has on the floor (ramps lift it; traces are drawn on it)
+double ground_height(const RunView& r, double t) {
+  std::size_t row;
+  double frac;
+  locate_time(r.rec->replay, t, row, frac);
+  const double z = interpolate(r.rec->replay, r.root_adr + 3, row, frac) - r.axle_height_m;
+  return std::isfinite(z) ? std::max(z, 0.0) : 0.0;
+}
+
 // columns, quaternion addresses, d and decimated traces of one run
 bool prepare_run(const mjModel* m, const RunRecord& rec, RunView& r, std::string& error) {
   r.rec = &rec;
@@ -189,7 +201,11 @@ bool prepare_run(const mjModel* m, const RunRecord& rec, RunView& r, std::string
 
   // decimated trace rows and plot series
   const std::size_t tstep = std::max<std::size_t>(1, (n + kMaxTracePoints - 1) / kMaxTracePoints);
-  for (std::size_t i = 0; i < n; i += tstep) r.trace_rows.push_back(i);
+  r.axle_height_m = m->qpos0[r.root_adr + 2];
+  for (std::size_t i = 0; i < n; i += tstep) {
+    r.trace_rows.push_back(i);
+    r.trace_ground_m.push_back(ground_height(r, ts.at(i, 0)));
+  }
   for (std::size_t i = 0; i < n; ++i) {
     r.t_s.push_back(ts.at(i, 0));
     r.pos_err_m.push_back(ts.at(i, r.c_pe));
@@ -206,9 +222,10 @@ void add_trace(const RunView& r, int cx, int cy, double t, double z, const Rgba&
   const CsvTable& ts = r.rec->timeseries;
   double prev[3] = {0, 0, z};
   bool have_prev = false;
-  for (std::size_t i : r.trace_rows) {
+  for (std::size_t k = 0; k < r.trace_rows.size(); ++k) {
+    const std::size_t i = r.trace_rows[k];
     if (ts.at(i, 0) > t) break;
-    const double p[3] = {ts.at(i, cx), ts.at(i, cy), z};
+    const double p[3] = {ts.at(i, cx), ts.at(i, cy), z + r.trace_ground_m[k]};
     if (have_prev && !add_line(prev, p, rgba, width_px, scn)) return;
     mju_copy3(prev, p);
     have_prev = true;
@@ -216,7 +233,8 @@ void add_trace(const RunView& r, int cx, int cy, double t, double z, const Rgba&
   std::size_t row;
   double frac;
   locate_time(ts, t, row, frac);
-  const double now[3] = {interpolate(ts, cx, row, frac), interpolate(ts, cy, row, frac), z};
+  const double now[3] = {interpolate(ts, cx, row, frac), interpolate(ts, cy, row, frac),
+                         z + ground_height(r, t)};
   if (have_prev) add_line(prev, now, rgba, width_px, scn);
 }
 

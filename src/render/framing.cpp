@@ -105,6 +105,11 @@ TopView fit_top_view(std::span<const double> path_xy_m, double reach_m, const Ch
   TopView v;
   v.viewport = viewport;
   v.fovy_deg = fovy_deg;
+  v.x_min_m = x_min;
+  v.x_max_m = x_max;
+  v.y_min_m = y_min;
+  v.y_max_m = y_max;
+  v.top_m = std::max(chair.top_m, extra_top_m);
   v.lookat_x_m = 0.5 * (x_min + x_max);
   v.lookat_y_m = 0.5 * (y_min + y_max);
   // height: each point at most the free half-width or half-height away from the centre

@@ -174,14 +174,15 @@ TEST(FrameRenderer, PrettyChaseAndFixedCamerasRender) {
   ASSERT_TRUE(load_run(tmp.path / "run", runs[0], error)) << error;
   for (CameraMode cam : {CameraMode::chase, CameraMode::fixed}) {
     RenderOptions options;
-    options.width = 320;
-    options.height = 240;
+    // with the HUD strips, a frame of 640 x 480 leaves a scene area of about 640 x 230
+    options.width = 640;
+    options.height = 480;
     options.camera = cam;
     options.quality = Quality::pretty;
     FrameRenderer renderer;
     ASSERT_TRUE(renderer.init(runs, options, error)) << error;
     const auto frame = renderer.render(2.0);
-    const auto blob = green_blob(frame, 320, 240);
+    const auto blob = green_blob(frame, 640, 480);
     EXPECT_GT(blob.count, 100) << "chair not visible from camera " << static_cast<int>(cam);
   }
 }

@@ -172,6 +172,32 @@ TEST(FrameRenderer, TopViewKeepsTheChairInsideTheSceneAreaAtEveryFrame) {
   }
 }
 
+TEST(FrameRenderer, ChaseCameraKeepsTheChairInTheMiddleOfTheSceneArea) {
+  TempDir tmp("chase");
+  std::string error;
+  SyntheticRunSpec spec;
+  spec.road = false;
+  ASSERT_TRUE(write_synthetic_run(tmp.path / "run", spec, error)) << error;
+  std::vector<RunRecord> runs(1);
+  ASSERT_TRUE(load_run(tmp.path / "run", runs[0], error)) << error;
+  RenderOptions options;
+  options.width = 640;
+  options.height = 480;
+  options.camera = CameraMode::chase;
+  FrameRenderer renderer;
+  ASSERT_TRUE(renderer.init(runs, options, error)) << error;
+  const PixelRect scene = renderer.layout(0).scene;
+  for (double t : {0.0, 1.5, 3.0}) {
+    const auto frame = renderer.render(t);
+    const auto blob = test_support::green_blob(frame, 640, 480);
+    ASSERT_GT(blob.count, 200) << "no chair at t = " << t;
+    // the chassis straddles the vertical centre line of the scene area, inside the area
+    EXPECT_WITHIN(blob.x + 0.5, scene.left + 0.5 * scene.width, absolute(0.1 * scene.width))
+        << "t = " << t;
+    EXPECT_TRUE(scene.contains(blob.x, blob.y)) << "t = " << t;
+  }
+}
+
 TEST(FrameRenderer, RoadAndFloorShowTheLegendColoursOfTheirTheta) {
   TempDir tmp("colours");
   std::string error;

@@ -37,6 +37,8 @@ struct TopView {
   double distance_m = 1.0;
   double fovy_deg = 45.0;
   PixelRect viewport;
+  /// The floor region the view was fitted to [m] and the height of its highest point [m].
+  double x_min_m = 0.0, x_max_m = 0.0, y_min_m = 0.0, y_max_m = 0.0, top_m = 0.0;
 };
 
 /// Projects the world point (x, y, z) [m] through a top view to frame pixels (u right, v up,
