@@ -109,17 +109,31 @@ TEST(Hud, KeepsTheLawRowAndGivesTheOverlayTableColumnHeaders) {
   EXPECT_NE(cols[0].find("run B"), std::string::npos);
 }
 
+// one synthetic run written to dir/run and loaded back
+std::vector<RunRecord> one_run(const TempDir& dir, const SyntheticRunSpec& spec) {
+  std::string error;
+  std::vector<RunRecord> runs(1);
+  EXPECT_TRUE(write_synthetic_run(dir.path / "run", spec, error)) << error;
+  EXPECT_TRUE(load_run(dir.path / "run", runs[0], error)) << error;
+  return runs;
+}
+
+// options of a 640 x 480 frame
+RenderOptions frame_640x480() {
+  RenderOptions options;
+  options.width = 640;
+  options.height = 480;
+  return options;
+}
+
 TEST(FrameRenderer, LabelSetsThePaneTitleAndTheLawStaysInTheHud) {
   TempDir tmp("label");
   SyntheticRunSpec spec;
   spec.controller = "kanayama";
+  const std::vector<RunRecord> runs = one_run(tmp, spec);
+  ASSERT_FALSE(::testing::Test::HasFailure());
   std::string error;
-  ASSERT_TRUE(write_synthetic_run(tmp.path / "run", spec, error)) << error;
-  std::vector<RunRecord> runs(1);
-  ASSERT_TRUE(load_run(tmp.path / "run", runs[0], error)) << error;
-  RenderOptions options;
-  options.width = 640;
-  options.height = 480;
+  RenderOptions options = frame_640x480();
   options.labels = {"my pane"};
   FrameRenderer renderer;
   ASSERT_TRUE(renderer.init(runs, options, error)) << error;
@@ -174,15 +188,12 @@ TEST(FrameRenderer, TopViewKeepsTheChairInsideTheSceneAreaAtEveryFrame) {
 
 TEST(FrameRenderer, ChaseCameraKeepsTheChairInTheMiddleOfTheSceneArea) {
   TempDir tmp("chase");
-  std::string error;
   SyntheticRunSpec spec;
   spec.road = false;
-  ASSERT_TRUE(write_synthetic_run(tmp.path / "run", spec, error)) << error;
-  std::vector<RunRecord> runs(1);
-  ASSERT_TRUE(load_run(tmp.path / "run", runs[0], error)) << error;
-  RenderOptions options;
-  options.width = 640;
-  options.height = 480;
+  const std::vector<RunRecord> runs = one_run(tmp, spec);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  std::string error;
+  RenderOptions options = frame_640x480();
   options.camera = CameraMode::chase;
   FrameRenderer renderer;
   ASSERT_TRUE(renderer.init(runs, options, error)) << error;
@@ -200,14 +211,10 @@ TEST(FrameRenderer, ChaseCameraKeepsTheChairInTheMiddleOfTheSceneArea) {
 
 TEST(FrameRenderer, RoadAndFloorShowTheLegendColoursOfTheirTheta) {
   TempDir tmp("colours");
+  const std::vector<RunRecord> runs = one_run(tmp, SyntheticRunSpec{});
+  ASSERT_FALSE(::testing::Test::HasFailure());
   std::string error;
-  SyntheticRunSpec spec;
-  ASSERT_TRUE(write_synthetic_run(tmp.path / "run", spec, error)) << error;
-  std::vector<RunRecord> runs(1);
-  ASSERT_TRUE(load_run(tmp.path / "run", runs[0], error)) << error;
-  RenderOptions options;
-  options.width = 640;
-  options.height = 480;
+  RenderOptions options = frame_640x480();
   options.hud = false;
   FrameRenderer renderer;
   ASSERT_TRUE(renderer.init(runs, options, error)) << error;
