@@ -38,9 +38,8 @@ std::string cols(const std::string& x, const std::string& y) {
 
 // the header every script starts with
 std::string preamble() {
-  return "# run from this script's folder: gnuplot " + std::string("<this file>") +
-         "\nset datafile separator ','\nset datafile columnheaders\nset grid\n"
-         "set key top right\n";
+  return "# paths are relative to this script's folder: cd there, then run gnuplot on it\n"
+         "set datafile separator ','\nset datafile columnheaders\nset grid\nset key top right\n";
 }
 
 // one figure written twice, as NAME.png and NAME.pdf, by running `body` once per terminal
