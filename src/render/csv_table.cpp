@@ -10,21 +10,35 @@ namespace wheeltwin::render {
 
 namespace {
 
-// splits one CSV line on commas, trimming spaces and a trailing carriage return
+// splits one CSV line on commas outside double quotes ("" inside quotes is a quote),
+// trimming spaces and a trailing carriage return
 void split_line(const std::string& line, std::vector<std::string>& cells) {
   cells.clear();
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    std::string cell =
-        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const auto first = cell.find_first_not_of(" \t\r\"");
-    const auto last = cell.find_last_not_of(" \t\r\"");
+  std::string cell;
+  bool quoted = false;
+  const auto push = [&] {
+    const auto first = cell.find_first_not_of(" \t\r");
+    const auto last = cell.find_last_not_of(" \t\r");
     cells.push_back(first == std::string::npos ? std::string()
                                                : cell.substr(first, last - first + 1));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
+    cell.clear();
+  };
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '"') {
+      if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else {
+        quoted = !quoted;
+      }
+    } else if (c == ',' && !quoted) {
+      push();
+    } else {
+      cell += c;
+    }
   }
+  push();
 }
 
 }  // namespace
@@ -99,6 +113,31 @@ double interpolate(const CsvTable& table, std::size_t col, std::size_t row, doub
   const double a = table.at(row, col);
   if (frac <= 0.0 || row + 1 >= table.rows()) return a;
   return a + frac * (table.at(row + 1, col) - a);
+}
+
+bool read_csv_text_column(const std::filesystem::path& path, const std::string& column,
+                          std::vector<std::string>& out, std::string& error) {
+  out.clear();
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> cells;
+  if (!in || !std::getline(in, line)) {
+    error = path.string() + ": cannot be opened or has no header row";
+    return false;
+  }
+  split_line(line, cells);
+  const auto it = std::find(cells.begin(), cells.end(), column);
+  if (it == cells.end()) {
+    error = path.string() + ": missing column " + column;
+    return false;
+  }
+  const std::size_t col = static_cast<std::size_t>(it - cells.begin());
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    split_line(line, cells);
+    out.push_back(col < cells.size() ? cells[col] : std::string());
+  }
+  return true;
 }
 
 }  // namespace wheeltwin::render

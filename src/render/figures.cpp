@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
@@ -434,6 +436,33 @@ Result render_batch_figure(const std::filesystem::path& results_csv, const std::
   std::sort(groups.begin(), groups.end());
   groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
   if (!std::isfinite(lowest)) lowest = 0.0;
+  if (groups.empty()) groups.push_back(std::numeric_limits<double>::quiet_NaN());
+
+  // the mean of the ok runs per group and parameter value, as data blocks of the script
+  // (gnuplot's smooth unique breaks the line at every run of another group)
+  std::vector<std::string> status;
+  if (status_col >= 0 && (!read_csv_text_column(results_csv, "status", status, error) ||
+                          status.size() != table.rows()))
+    return Result::failure("batch figure: " + results_csv.string() + ": unreadable status column");
+  const int pc = table.find(parameter);
+  std::ostringstream blocks;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    std::map<double, std::pair<double, int>> sums;
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+      const bool in_group = gc < 0 || !std::isfinite(groups[g]) || table.at(r, gc) == groups[g];
+      const bool run_ok = status.empty() || status[r] == "ok";
+      if (!in_group || !run_ok || !std::isfinite(table.at(r, mc)) ||
+          !std::isfinite(table.at(r, pc)))
+        continue;
+      auto& [sum, n] = sums[table.at(r, pc)];
+      sum += table.at(r, mc);
+      ++n;
+    }
+    // comma-separated with a header row, as the script reads every table
+    blocks << "$mean" << g << " << EOD\nparameter,mean\n";
+    for (const auto& [px, sn] : sums) blocks << px << "," << sn.first / sn.second << "\n";
+    blocks << "EOD\n";
+  }
 
   const auto folder =
       out_png.parent_path().empty() ? std::filesystem::path(".") : out_png.parent_path();
@@ -453,7 +482,6 @@ Result render_batch_figure(const std::filesystem::path& results_csv, const std::
        << " noenhanced\n  set key outside right top noenhanced\n"
        << "  set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n  plot ";
   std::string sep;
-  if (groups.empty()) groups.push_back(std::numeric_limits<double>::quiet_NaN());
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const char* colour = kPalette[g % kPalette.size()];
     char value[64];
@@ -464,13 +492,13 @@ Result render_batch_figure(const std::filesystem::path& results_csv, const std::
     std::snprintf(name, sizeof name, "%s = %g", by.c_str(), groups[g]);
     const std::string label = gc >= 0 ? std::string(name) : std::string("runs");
     body << sep << data << " using " << x << ":((" << ok << " && " << in_group << ") ? " << m
-         << " : NaN) w p pt 7 ps 1.2 lc rgb '" << colour << "' t " << quoted(label) << ", '' using "
-         << x << ":((" << ok << " && " << in_group << ") ? " << m
-         << " : NaN) smooth unique w l lw 2 lc rgb '" << colour << "' t "
-         << quoted(label + " mean");
+         << " : NaN) w p pt 7 ps 1.2 lc rgb '" << colour << "' t " << quoted(label) << ", $mean"
+         << g << " using 1:2 w l lw 2 lc rgb '" << colour << "' t " << quoted(label + " mean");
     sep = ", ";
   }
-  if (status_col >= 0) {
+  const bool any_failed =
+      std::any_of(status.begin(), status.end(), [](const std::string& w) { return w != "ok"; });
+  if (any_failed) {
     char low[64];
     std::snprintf(low, sizeof low, "%.17g", lowest);
     body << ", " << data << " using " << x << ":(" << ok << " ? NaN : (" << m << " == " << m
@@ -479,7 +507,7 @@ Result render_batch_figure(const std::filesystem::path& results_csv, const std::
   }
   body << "\n";
   std::ostringstream s;
-  s << preamble() << figure(stem(out_png), body.str());
+  s << preamble() << blocks.str() << figure(stem(out_png), body.str());
   auto script = out_png.filename();
   script.replace_extension(".gp");
   Result r = run_script(folder, script.string(), s.str(), gnuplot, {stem(out_png)});

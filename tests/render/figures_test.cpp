@@ -177,8 +177,8 @@ TEST(Figures, BatchMetricIsGroupedByTheSecondSweptKeyWithFailedRunsMarked) {
       for (double k : {1.0, 2.0, 3.0}) {
         const bool failed = v == 0.4 && k == 3.0;
         csv << "r" << point << ",s.yaml,s," << point << ",-1," << v << "," << k << ","
-            << (failed ? "diverged,NaN in qacc,false," : "ok,,true,") << (failed ? "nan" : "0.01")
-            << "\n";
+            << (failed ? "diverged,\"NaN in qacc, at t = 1 s\",false," : "ok,,true,")
+            << (failed ? "nan" : std::to_string(0.01 * k)) << "\n";
         ++point;
       }
   }
@@ -192,6 +192,11 @@ TEST(Figures, BatchMetricIsGroupedByTheSecondSweptKeyWithFailedRunsMarked) {
        {"controller.gains.k_x = 1'", "controller.gains.k_x = 2'", "controller.gains.k_x = 3'"})
     EXPECT_NE(script.find(g), std::string::npos) << g;
   EXPECT_NE(script.find("failed run"), std::string::npos);
+  // the mean lines: ok runs only (k_x = 3 has no ok run at 0.4 m/s)
+  EXPECT_NE(script.find("$mean0 << EOD\nparameter,mean\n0.2,0.01\n0.4,0.01\nEOD"),
+            std::string::npos)
+      << script;
+  EXPECT_NE(script.find("$mean2 << EOD\nparameter,mean\n0.2,0.03\nEOD"), std::string::npos);
   EXPECT_NE(script.find("'rms_pos_err_m [m]'"), std::string::npos);
   EXPECT_NE(script.find("'reference.v_mps [m/s]'"), std::string::npos);
   EXPECT_NE(script.find("set offsets graph"), std::string::npos) << "markers at the ends clip";

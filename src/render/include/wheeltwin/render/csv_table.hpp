@@ -24,6 +24,12 @@ struct CsvTable {
 /// line) when the file cannot be read, has no header, or a row has the wrong cell count.
 bool read_csv(const std::filesystem::path& path, CsvTable& out, std::string& error);
 
+/// Reads the cells of column `column` of a CSV file as text, one per data row (e.g. a batch
+/// table's status words). False with an error naming the file when it cannot be read or the
+/// column is absent.
+bool read_csv_text_column(const std::filesystem::path& path, const std::string& column,
+                          std::vector<std::string>& out, std::string& error);
+
 /// Index of the last row whose column 0 (time) is <= t, and the fraction towards the next
 /// row in [0, 1]; column 0 must be non-decreasing. Clamps outside the table's time range.
 void locate_time(const CsvTable& table, double t, std::size_t& row, double& frac);
