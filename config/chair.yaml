@@ -2,8 +2,9 @@
 # Every key is optional; the values shown are the defaults.
 controller:
   type: kanayama            # a law of the controller library
-  gains:                    # the law's GainSpec names; best_gains.yaml from `wheeltwin tune`
-    k_x: 1.5                # can be layered on top with --gains
+  gains:                    # the law's GainSpec names, or a gains file of this law (relative
+    k_x: 1.5                # to this file): gains: best_gains.yaml; `wheeltwin tune` writes
+                            # one (law: + gains:); --gains FILE layers one on top
     k_y: 2.0
     k_th: 3.0
     servo_kp: 60.0

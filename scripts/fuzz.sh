@@ -21,7 +21,7 @@ fi
 
 mkdir -p "$out"
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
-  -fno-sanitize-recover=undefined -I"$root/src/runtime/include" -I"$root/src/runtime"
+  -fno-sanitize-recover=undefined -I"$root/src/runtime/include" -I"$root/src/runtime" -I"$root/src/gains/include"
   -I"$root/controllers/include" -I/usr/include/eigen3)
 runtime_src="$root/src/runtime"
 mapfile -t control_src < <(find "$root/controllers/src" -name '*.cpp' | sort)
@@ -33,7 +33,7 @@ clang++ "${flags[@]}" -o "$out/fuzz_frame" "$root/fuzz/fuzz_frame.cpp" \
 frame_build=$!
 clang++ "${flags[@]}" -o "$out/fuzz_config" "$root/fuzz/fuzz_config.cpp" \
   "$runtime_src/runtime_config.cpp" "$runtime_src/safety_supervisor.cpp" \
-  "$runtime_src/sensor_monitor.cpp" "${control_src[@]}" -lyaml-cpp
+  "$runtime_src/sensor_monitor.cpp" "$root/src/gains/gains_file.cpp" "${control_src[@]}" -lyaml-cpp
 wait "$frame_build"
 
 # bounded runs, each on a scratch copy of its seed corpus

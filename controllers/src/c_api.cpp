@@ -114,6 +114,10 @@ wt_command wt_controller_step(wt_controller* c, const wt_measurements* meas,
   return out;
 }
 
+int wt_abi_version(void) {
+  return WT_ABI_VERSION;
+}
+
 const char* wt_status_string(int status) {
   return wheeltwin::control::to_string(static_cast<Status>(status));
 }

@@ -21,7 +21,7 @@ target_include_directories(wheeltwin_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(wheeltwin_runtime PUBLIC wheeltwin::controllers PkgConfig::SODIUM
-  PRIVATE yaml-cpp)
+  PRIVATE wheeltwin_gains yaml-cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(wheeltwin_runtime PUBLIC Threads::Threads)
 target_compile_options(wheeltwin_runtime PRIVATE ${WHEELTWIN_WARNINGS})
@@ -30,6 +30,15 @@ set_target_properties(wheeltwin_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(wheeltwin-controller main.cpp)
 target_link_libraries(wheeltwin-controller PRIVATE wheeltwin_runtime)
 target_compile_options(wheeltwin-controller PRIVATE ${WHEELTWIN_WARNINGS})
+# --version: the project's version and the build (commit at configure time, build type, arch)
+execute_process(COMMAND git -C ${WHEELTWIN_SOURCE_DIR} rev-parse --short=12 HEAD
+  OUTPUT_VARIABLE WHEELTWIN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT WHEELTWIN_GIT_COMMIT)
+  set(WHEELTWIN_GIT_COMMIT "no-git")
+endif()
+target_compile_definitions(wheeltwin-controller PRIVATE
+  WHEELTWIN_VERSION="${PROJECT_VERSION}"
+  WHEELTWIN_BUILD="${WHEELTWIN_GIT_COMMIT} ${CMAKE_BUILD_TYPE} ${CMAKE_SYSTEM_PROCESSOR}")
 
 # install and .deb packaging (amd64 here; arm64 with scripts/package_debs.sh)
 install(TARGETS wheeltwin-controller RUNTIME DESTINATION bin COMPONENT runtime)

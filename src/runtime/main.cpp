@@ -1,6 +1,8 @@
 // wheeltwin-controller: the chair's main controller. A fixed-rate loop drives the library's
 // ControlLoop through the safety supervisor and a hardware backend (sim or link), takes
 // automatic commands from a host over the authenticated link and sends telemetry back.
+#include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "wheeltwin/control/c_api.h"
 #include "wheeltwin/runtime/chair_controller.hpp"
 #include "wheeltwin/runtime/command_link.hpp"
 #include "wheeltwin/runtime/link_hardware.hpp"
@@ -28,39 +31,96 @@ void on_signal(int) {
 struct Options {
   std::string config;
   std::string gains;
-  double duration_s = 0.0;
+  double duration_s = 0.0;  // 0: until SIGINT/SIGTERM
+  bool sim = false;
   double sim_joystick_y = 0.0;
   int fifo_priority = 80;
+  bool help = false;
+  bool version = false;
 };
 
-void usage() {
-  std::fprintf(stderr,
-               "usage: wheeltwin-controller [--config FILE] [--gains best_gains.yaml]\n"
-               "         [--duration S] [--sim-joystick Y] [--fifo-priority P]\n"
-               "  --duration S      stop after S seconds (default: until SIGINT/SIGTERM)\n"
-               "  --sim-joystick Y  sim backend: joystick forward deflection after 1 s\n"
-               "  type 'reset' + Enter on stdin for the local over-temperature reset\n");
+constexpr const char* kUsage =
+    "usage: wheeltwin-controller [--config FILE] [--gains FILE] [--sim] [--duration S]\n"
+    "         [--sim-joystick Y] [--fifo-priority P] | --help | --version\n"
+    "  --config FILE     runtime configuration (YAML, e.g. /usr/share/wheeltwin/chair.yaml);\n"
+    "                    without it the built-in defaults apply\n"
+    "  --gains FILE      gains file (law: + gains:, as `wheeltwin tune` writes best_gains.yaml)\n"
+    "                    on top of the configuration's; its law must be the configuration's\n"
+    "  --sim             run the internal simulated plant (the sim backend); required unless\n"
+    "                    the configuration sets hardware.backend: sim explicitly\n"
+    "  --duration S      stop after S seconds, 0 < S <= 1e7 (default: until SIGINT/SIGTERM)\n"
+    "  --sim-joystick Y  sim backend: joystick forward deflection in [-1, 1] after 1 s\n"
+    "  --fifo-priority P SCHED_FIFO priority of the loop, 1 to 99 (default 80)\n"
+    "  --help            print this help and exit\n"
+    "  --version         print the build and the controller library's ABI version and exit\n"
+    "  type 'reset' + Enter on stdin for the local over-temperature reset\n"
+    "exit codes: 0 ran and stopped cleanly; 1 could not start (a link endpoint);\n"
+    "  2 bad command line, configuration, gains or key file\n";
+
+// a number that is the whole of text, finite and in [lo, hi]
+bool strict_number(const char* text, double lo, double hi, double* out) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v < lo || v > hi)
+    return false;
+  *out = v;
+  return true;
 }
 
-bool parse(int argc, char** argv, Options* o) {
+// parses argv into o; on a bad command line, writes the reason to *error
+bool parse(int argc, char** argv, Options* o, std::string* error) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (a == "--config" && has_value) {
-      o->config = argv[++i];
-    } else if (a == "--gains" && has_value) {
-      o->gains = argv[++i];
-    } else if (a == "--duration" && has_value) {
-      o->duration_s = std::atof(argv[++i]);
-    } else if (a == "--sim-joystick" && has_value) {
-      o->sim_joystick_y = std::atof(argv[++i]);
-    } else if (a == "--fifo-priority" && has_value) {
-      o->fifo_priority = std::atoi(argv[++i]);
+    auto value = [&](const char** v) {
+      if (i + 1 >= argc) {
+        *error = a + ": needs a value";
+        return false;
+      }
+      *v = argv[++i];
+      return true;
+    };
+    const char* v = nullptr;
+    if (a == "--help" || a == "-h") {
+      o->help = true;
+    } else if (a == "--version") {
+      o->version = true;
+    } else if (a == "--sim") {
+      o->sim = true;
+    } else if (a == "--config" || a == "--gains") {
+      if (!value(&v)) return false;
+      (a == "--config" ? o->config : o->gains) = v;
+    } else if (a == "--duration") {
+      if (!value(&v)) return false;
+      if (!strict_number(v, 0.0, 1e7, &o->duration_s) || o->duration_s <= 0.0) {
+        *error = std::string("--duration ") + v + ": must be a number of seconds in (0, 1e7]";
+        return false;
+      }
+    } else if (a == "--sim-joystick") {
+      if (!value(&v)) return false;
+      if (!strict_number(v, -1.0, 1.0, &o->sim_joystick_y)) {
+        *error = std::string("--sim-joystick ") + v + ": must be a number in [-1, 1]";
+        return false;
+      }
+    } else if (a == "--fifo-priority") {
+      if (!value(&v)) return false;
+      double p = 0.0;
+      if (!strict_number(v, 1.0, 99.0, &p) || p != std::floor(p)) {
+        *error = std::string("--fifo-priority ") + v + ": must be an integer in [1, 99]";
+        return false;
+      }
+      o->fifo_priority = static_cast<int>(p);
     } else {
+      *error = a + ": unknown option";
       return false;
     }
   }
   return true;
+}
+
+std::string endpoint_text(const wheeltwin::runtime::EndpointConfig& e) {
+  return "listening on " + e.bind_host + ":" + std::to_string(e.bind_port) + ", peer " +
+         e.peer_host + ":" + std::to_string(e.peer_port);
 }
 
 }  // namespace
@@ -68,24 +128,51 @@ bool parse(int argc, char** argv, Options* o) {
 int main(int argc, char** argv) {
   using namespace wheeltwin::runtime;
   Options opt;
-  if (!parse(argc, argv, &opt)) {
-    usage();
+  std::string parse_error;
+  if (!parse(argc, argv, &opt, &parse_error)) {
+    std::fprintf(stderr, "wheeltwin-controller: %s\n%s", parse_error.c_str(), kUsage);
     return 2;
+  }
+  if (opt.help) {
+    std::printf("wheeltwin-controller: the chair's 200 Hz controller runtime\n%s", kUsage);
+    return 0;
+  }
+  if (opt.version) {
+    std::printf("wheeltwin-controller %s (build %s), controller library ABI %d (header %d)\n",
+                WHEELTWIN_VERSION, WHEELTWIN_BUILD, wt_abi_version(), WT_ABI_VERSION);
+    return 0;
   }
 
   // configuration
   RuntimeConfig cfg;
   try {
-    cfg = opt.config.empty() ? parse_config("", "(defaults)") : load_config(opt.config);
+    cfg = opt.config.empty() ? parse_config("", "built-in defaults") : load_config(opt.config);
     if (!opt.gains.empty()) apply_gains_file(opt.gains, &cfg);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return 1;
+    return 2;
+  }
+  // the simulated plant only when asked for: a chair left on it would report success
+  if (opt.sim && cfg.backend == Backend::kLink) {
+    std::fprintf(stderr,
+                 "wheeltwin-controller: --sim conflicts with hardware.backend: link of %s\n",
+                 cfg.source.c_str());
+    return 2;
+  }
+  if (opt.sim) cfg.backend = Backend::kSim;
+  if (cfg.backend == Backend::kSim && !opt.sim && !cfg.backend_explicit) {
+    std::fprintf(stderr,
+                 "wheeltwin-controller: no hardware backend chosen (%s): the chair's motors would "
+                 "not be driven.\n  Set hardware.backend: link in the configuration to drive the "
+                 "chair, or pass --sim (or hardware.backend: sim) to run the internal simulated "
+                 "plant.\n",
+                 cfg.source.c_str());
+    return 2;
   }
   ChairController controller;
   if (controller.configure(cfg) != wheeltwin::control::Status::kOk) {
     std::fprintf(stderr, "wheeltwin-controller: the library rejected the configuration\n");
-    return 1;
+    return 2;
   }
 
   // link key, host link and hardware backend
@@ -93,7 +180,7 @@ int main(int argc, char** argv) {
   std::string err;
   if (!cfg.key_file.empty() && !load_key_file(cfg.key_file, &key, &err)) {
     std::fprintf(stderr, "%s\n", err.c_str());
-    return 1;
+    return 2;
   }
   std::unique_ptr<CommandLink> host;
   if (!cfg.key_file.empty()) {
@@ -139,8 +226,31 @@ int main(int argc, char** argv) {
   // real time, then the loop
   const RealtimeSetup rt = setup_realtime(opt.fifo_priority);
   std::fprintf(stderr, "%s", rt.report.c_str());
-  std::fprintf(stderr, "wheeltwin-controller: law %s, %.0f Hz, backend %s\n", cfg.law.c_str(),
-               cfg.loop.rate_hz, hw->name());
+  // what runs: the configuration, the gains, the backend and the key, named
+  std::fprintf(stderr, "wheeltwin-controller %s (build %s), controller library ABI %d\n",
+               WHEELTWIN_VERSION, WHEELTWIN_BUILD, wt_abi_version());
+  std::fprintf(stderr, "configuration: %s\n",
+               opt.config.empty() ? "built-in defaults (no --config)" : cfg.source.c_str());
+  std::fprintf(stderr, "law %s, %.0f Hz, gains from %s\n", cfg.law.c_str(), cfg.loop.rate_hz,
+               cfg.gains_source.c_str());
+  for (std::size_t i = 0; i < cfg.gains.size(); ++i) {
+    std::fprintf(stderr, "  %.*s = %.17g\n", static_cast<int>(cfg.gains.name(i).size()),
+                 cfg.gains.name(i).data(), cfg.gains.value(i));
+  }
+  if (cfg.backend == Backend::kLink) {
+    std::fprintf(stderr, "backend link: the sub-controller, %s\n",
+                 endpoint_text(cfg.chair_link).c_str());
+  } else {
+    std::fprintf(stderr, "backend sim: the internal simulated plant (%s); no motor is driven\n",
+                 opt.sim ? "--sim" : "hardware.backend: sim");
+  }
+  if (cfg.key_file.empty()) {
+    std::fprintf(stderr, "key file: none (host link disabled)\n");
+  } else {
+    std::fprintf(stderr, "key file: %s (key id %u), host link %s\n", cfg.key_file.c_str(),
+                 static_cast<unsigned>(cfg.host_link.session.key_id),
+                 endpoint_text(cfg.host_link).c_str());
+  }
   const std::uint64_t cycles =
       opt.duration_s > 0.0 ? static_cast<std::uint64_t>(opt.duration_s * cfg.loop.rate_hz) : 0;
   LoopStats stats;

@@ -3,13 +3,37 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <vector>
 
+#include "wheeltwin/gains/gains_file.hpp"
+
 namespace wheeltwin::runtime {
 namespace {
+
+// gains of law into a GainSet, whose names view the law's static GainSpec names
+void set_gains(const std::vector<gains::GainValue>& values, const std::string& law,
+               control::GainSet* out) {
+  const auto made = control::make_law(law);
+  for (const gains::GainValue& v : values) {
+    const control::GainSpec* spec = control::find_gain(made->gain_specs(), v.name);
+    if (!out->set(spec->name, v.value)) throw ConfigError(law + ": too many gains");
+  }
+}
+
+// a gains file on top of c: its law must be c's (context names where c's law comes from)
+void apply_gains_document(const std::string& path, const std::string& context, RuntimeConfig* c) {
+  try {
+    const gains::GainsDocument doc = gains::load_gains_file(path);
+    gains::require_law(doc, c->law, context);
+    set_gains(doc.gains, c->law, &c->gains);
+  } catch (const gains::GainsFileError& e) {
+    throw ConfigError(e.what());
+  }
+}
 
 // reads one YAML document, turning every problem into "file:line:column: key = value: rule"
 class Reader {
@@ -90,20 +114,28 @@ class Reader {
   std::string name_;
 };
 
-// gains: each key must be a gain of the law, each value in its range
+// gains given inline: the one reader of the gains format, its first issue as the error
 void read_gains(const Reader& r, const YAML::Node& node, const std::string& path,
                 const std::string& law, control::GainSet* gains) {
-  const auto made = control::make_law(law);
-  if (!node.IsMap()) r.fail(node, path, "must be a mapping of gain name to number");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    const control::GainSpec* spec = control::find_gain(made->gain_specs(), key);
-    if (spec == nullptr)
-      r.fail(kv.first, Reader::join(path, key), "not a gain of law '" + law + "'");
-    double v = 0.0;
-    r.number(node, path, spec->name, spec->min_value, spec->max_value, &v);
-    if (!gains->set(spec->name, v)) r.fail(kv.second, Reader::join(path, key), "too many gains");
+  std::vector<gains::GainValue> values;
+  const auto issues = gains::read_gain_mapping(node, law, path, &values);
+  if (!issues.empty()) throw ConfigError(gains::issue_text(r.name(), issues.front()));
+  set_gains(values, law, gains);
+}
+
+// controller.gains: a mapping, or a gains file (relative to the configuration's folder)
+// whose law must be the configuration's
+void read_controller_gains(const Reader& r, const YAML::Node& node, RuntimeConfig* c) {
+  if (node.IsScalar() && !node.IsNull()) {
+    const std::filesystem::path file =
+        std::filesystem::path(r.name()).parent_path() / node.Scalar();
+    const std::string where = "controller.type of " + r.name();
+    c->gains_source = file.string() + " (controller.gains of " + r.name() + ")";
+    apply_gains_document(file.string(), where, c);
+    return;
   }
+  read_gains(r, node, "controller.gains", c->law, &c->gains);
+  c->gains_source = r.name() + " controller.gains";
 }
 
 void read_endpoint(const Reader& r, const YAML::Node& node, const std::string& path,
@@ -219,6 +251,7 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   const Reader r(name);
   const YAML::Node root = parse_yaml(text, name);
   RuntimeConfig c;
+  c.source = name;
   c.host_link.bind_port = 47810;
   c.host_link.peer_port = 47811;
   c.chair_link.bind_port = 47812;
@@ -236,9 +269,12 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
     r.mapping(ctl, "controller", {"type", "gains"});
     r.string(ctl, "controller", "type", &c.law);
     if (!control::make_law(c.law)) r.fail(ctl["type"], "controller.type", "unknown law");
-    if (ctl["gains"]) read_gains(r, ctl["gains"], "controller.gains", c.law, &c.gains);
+    if (ctl["gains"]) read_controller_gains(r, ctl["gains"], &c);
   }
-  if (root["gains"]) read_gains(r, root["gains"], "gains", c.law, &c.gains);
+  if (root["gains"]) {
+    read_gains(r, root["gains"], "gains", c.law, &c.gains);
+    c.gains_source = r.name() + " gains";
+  }
 
   // the numeric sections, each number in range, then the sections checked as a whole
   for (const ConfigSection& section : numeric_sections()) {
@@ -262,6 +298,7 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
     r.mapping(n, "hardware", {"backend"});
     std::string b = "sim";
     r.string(n, "hardware", "backend", &b);
+    c.backend_explicit = static_cast<bool>(n["backend"]);
     if (b == "sim") {
       c.backend = Backend::kSim;
     } else if (b == "link") {
@@ -298,14 +335,6 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   return c;
 }
 
-void apply_gains_text(const std::string& text, const std::string& path, RuntimeConfig* config) {
-  const Reader r(path);
-  const YAML::Node root = parse_yaml(text, path);
-  // other keys a tuner may add (objective, provenance) are ignored; gains are checked
-  if (!root.IsMap() || !root["gains"]) r.fail(root, "gains", "missing");
-  read_gains(r, root["gains"], "gains", config->law, &config->gains);
-}
-
 }  // namespace
 
 std::span<const ConfigSection> numeric_sections() noexcept {
@@ -321,11 +350,9 @@ RuntimeConfig load_config(const std::string& path) {
 }
 
 void apply_gains_file(const std::string& path, RuntimeConfig* config) {
-  const std::string text = read_file(path);
-  positioned(path, [&] {
-    apply_gains_text(text, path, config);
-    return 0;
-  });
+  const std::string context = "the configuration's law (controller.type of " + config->source + ")";
+  apply_gains_document(path, context, config);
+  config->gains_source = path + " (--gains)";
 }
 
 }  // namespace wheeltwin::runtime

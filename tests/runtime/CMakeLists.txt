@@ -38,3 +38,15 @@ add_test(NAME packet_parser_and_config_loader_survive_bounded_fuzzing
   COMMAND ${WHEELTWIN_SOURCE_DIR}/scripts/fuzz.sh 20 ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(packet_parser_and_config_loader_survive_bounded_fuzzing PROPERTIES
   LABELS fuzz TIMEOUT 900)
+
+# the runtime's command line: help, version, strict numbers, the backend chosen explicitly,
+# the start-up report (docs/gains-and-cli.md)
+foreach(case help_goes_to_stdout_and_exits_0 version_names_the_build_and_the_library_abi
+    numbers_on_the_command_line_are_parsed_strictly refuses_the_sim_backend_unless_asked
+    start_up_names_configuration_gains_backend_and_key)
+  add_test(NAME controller_${case}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/controller_cli.sh ${case}
+            $<TARGET_FILE:wheeltwin-controller> ${WHEELTWIN_SOURCE_DIR}/config
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(controller_${case} PROPERTIES LABELS runtime TIMEOUT 120)
+endforeach()

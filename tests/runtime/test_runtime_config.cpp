@@ -54,7 +54,8 @@ TEST(RuntimeConfig, ErrorsNameFileLineColumnKeyValueAndRule) {
 TEST(RuntimeConfig, UnknownKeysAndGainsOfAnotherLawAreErrors) {
   EXPECT_EQ(error_of("loop:\n  rate: 200\n"), "chair.yaml:2:3: loop.rate = rate: unknown key");
   EXPECT_EQ(error_of("gains:\n  k_q: 1\n"),
-            "chair.yaml:2:3: gains.k_q = k_q: not a gain of law 'kanayama'");
+            "chair.yaml:2:3: gains.k_q: unknown key: not a gain of law 'kanayama' (k_x, k_y, "
+            "k_th, servo_kp, servo_ki, feedforward)");
   EXPECT_NE(
       error_of("controller:\n  type: nonsense\n").find("controller.type = nonsense: unknown law"),
       std::string::npos);
@@ -80,27 +81,85 @@ TEST(RuntimeConfig, SyntaxErrorsCarryTheirPosition) {
   EXPECT_TRUE(std::regex_search(e, std::regex("^chair\\.yaml:[0-9]+:[0-9]+: "))) << e;
 }
 
+// writes text to a scratch file named name and returns its path
+std::string scratch_file(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream f(path, std::ios::trunc);
+  f << text;
+  return path;
+}
+
 TEST(RuntimeConfig, AGainsFileAsTuneWritesItOverridesTheConfiguration) {
-  const std::string path = ::testing::TempDir() + "wheeltwin_best_gains.yaml";
-  {
-    std::ofstream f(path);
-    f << "gains:\n  k_x: 2.5\n  servo_kp: 80\n";
-  }
+  const std::string path = scratch_file(
+      "wheeltwin_best_gains.yaml", "# tuned\nlaw: kanayama\ngains:\n  k_x: 2.5\n  servo_kp: 80\n");
   RuntimeConfig c = parse_config("", "defaults");
   apply_gains_file(path, &c);
   EXPECT_WITHIN(c.gains.get("k_x", 0.0), 2.5, absolute(0.0));
   EXPECT_WITHIN(c.gains.get("servo_kp", 0.0), 80.0, absolute(0.0));
-  {
-    std::ofstream f(path, std::ios::trunc);
-    f << "gains:\n  k_x: 500\n";
-  }
+  EXPECT_EQ(c.gains_source, path + " (--gains)");
+  scratch_file("wheeltwin_best_gains.yaml", "law: kanayama\ngains:\n  k_x: 500\n");
   try {
     apply_gains_file(path, &c);
     ADD_FAILURE() << "out-of-range gain accepted";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ":2:8: gains.k_x = 500: must be in [0, 100]");
+    EXPECT_EQ(std::string(e.what()), path + ":3:8: gains.k_x = 500: must be in [0, 100]");
   }
   std::remove(path.c_str());
+}
+
+TEST(RuntimeConfig, AGainsFileOfAnotherLawIsRefusedAtItsLawLine) {
+  const std::string path =
+      scratch_file("wheeltwin_slip_gains.yaml", "law: backstepping_slip\ngains:\n  k_x: 2.5\n");
+  RuntimeConfig c = parse_config("", "defaults");
+  try {
+    apply_gains_file(path, &c);
+    ADD_FAILURE() << "gains of backstepping_slip loaded into kanayama";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ":1:6: law = backstepping_slip: ", 0), 0u)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("kanayama"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+TEST(RuntimeConfig, AGainsFileWithoutItsLawIsRefused) {
+  // the flat file `wheeltwin tune` used to write: the law it belongs to is unknown
+  const std::string path = scratch_file("wheeltwin_flat_gains.yaml", "k_x: 2.5\n");
+  RuntimeConfig c = parse_config("", "defaults");
+  try {
+    apply_gains_file(path, &c);
+    ADD_FAILURE() << "a gains file without law: accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":1:1: k_x: unknown key"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("law: is required"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+TEST(RuntimeConfig, ControllerGainsMayNameAGainsFileBesideTheConfiguration) {
+  scratch_file("wheeltwin_tuned.yaml", "law: kanayama\ngains: {k_y: 4.5}\n");
+  const std::string config = scratch_file(
+      "wheeltwin_chair.yaml", "controller:\n  type: kanayama\n  gains: wheeltwin_tuned.yaml\n");
+  const RuntimeConfig c = load_config(config);
+  EXPECT_WITHIN(c.gains.get("k_y", 0.0), 4.5, absolute(0.0));
+  EXPECT_NE(c.gains_source.find("wheeltwin_tuned.yaml"), std::string::npos) << c.gains_source;
+  EXPECT_FALSE(c.backend_explicit);
+  scratch_file("wheeltwin_tuned.yaml", "law: sliding_mode\ngains: {}\n");
+  try {
+    load_config(config);
+    ADD_FAILURE() << "gains of another law accepted in controller.gains";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("wheeltwin_tuned.yaml:1:6: law = sliding_mode"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(RuntimeConfig, TheConfigurationRecordsWhetherItChoseTheBackend) {
+  EXPECT_FALSE(parse_config("", "defaults").backend_explicit);
+  EXPECT_TRUE(parse_config("hardware:\n  backend: sim\n", "c.yaml").backend_explicit);
+  EXPECT_EQ(parse_config("", "built-in defaults").source, "built-in defaults");
 }
 
 }  // namespace

@@ -9,6 +9,9 @@
 extern "C" {
 #endif
 
+/* Version of this ABI: raised whenever a struct below or a function's meaning changes. */
+#define WT_ABI_VERSION 1
+
 /* Platform parameters, the dissertation's symbols (see types.hpp for meanings). */
 typedef struct wt_platform {
   double m_kg, m_w_kg, I_kgm2, I_w_kgm2, R_m, r_m, d_m, g_mps2;
@@ -67,6 +70,8 @@ int wt_controller_reset(wt_controller* c, const double start_pose_P[3], double t
 /* One control period; oracle may be NULL unless use_oracle is set. */
 wt_command wt_controller_step(wt_controller* c, const wt_measurements* meas,
                               const wt_oracle* oracle, const wt_reference* ref);
+/* WT_ABI_VERSION of the library as it was built (compare with the header's). */
+int wt_abi_version(void);
 /* Short name of a status code. */
 const char* wt_status_string(int status);
 void wt_controller_destroy(wt_controller* c);

@@ -20,13 +20,16 @@ enum class Backend { kSim, kLink };
 
 /// The resolved configuration. Gain names in `gains` view the law's static GainSpec names.
 struct RuntimeConfig {
-  std::string law = "kanayama";     ///< controller.type: a name of control::law_names().
-  control::GainSet gains{};         ///< controller.gains, then the top-level gains: override.
-  control::LoopConfig loop{};       ///< platform: and loop: sections.
-  MotorParams motor{};              ///< motor: section.
-  SafetyLimits safety{};            ///< safety: section.
-  SensorLimits sensors{};           ///< sensors: section (plausibility bounds).
-  Backend backend = Backend::kSim;  ///< hardware.backend: sim or link.
+  std::string source;            ///< The configuration's file (or the name given to parse).
+  std::string law = "kanayama";  ///< controller.type: a name of control::law_names().
+  control::GainSet gains{};      ///< controller.gains, then the top-level gains: override.
+  std::string gains_source = "the law's defaults";  ///< Where the gains in effect come from.
+  control::LoopConfig loop{};                       ///< platform: and loop: sections.
+  MotorParams motor{};                              ///< motor: section.
+  SafetyLimits safety{};                            ///< safety: section.
+  SensorLimits sensors{};                           ///< sensors: section (plausibility bounds).
+  Backend backend = Backend::kSim;                  ///< hardware.backend: sim or link.
+  bool backend_explicit = false;                    ///< True when the file names hardware.backend.
   std::string key_file;         ///< link.key_file (required by the link backend and the host link).
   EndpointConfig host_link{};   ///< link.host: commands in, telemetry out.
   EndpointConfig chair_link{};  ///< link.chair: sensors in, actuation out (link backend).
@@ -60,8 +63,9 @@ class ConfigError : public std::runtime_error {
 RuntimeConfig parse_config(const std::string& text, const std::string& name);
 /// Reads and parses the file at path. Throws ConfigError.
 RuntimeConfig load_config(const std::string& path);
-/// Applies a gains file (`gains:` mapping name -> number, as `wheeltwin tune` writes
-/// best_gains.yaml) on top of config. Throws ConfigError.
+/// Applies a gains file (the gains format of wheeltwin/gains/gains_file.hpp, as `wheeltwin
+/// tune` writes best_gains.yaml) on top of config. The file's law must be config's law.
+/// Throws ConfigError.
 void apply_gains_file(const std::string& path, RuntimeConfig* config);
 
 }  // namespace wheeltwin::runtime
