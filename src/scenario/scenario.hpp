@@ -24,10 +24,11 @@ struct PhysicsSpec {
 
 /// The controller and its limits.
 struct ControllerSpec {
-  std::string type = "kanayama";           ///< Law name (wheeltwin::control::law_names()).
-  double rate_hz = 200.0;                  ///< Control rate [Hz].
-  std::map<std::string, double> gains;     ///< Gains by GainSpec name; others take defaults.
-  double torque_limit_Nm = 60.0;           ///< Per-wheel torque limit [N m].
+  std::string type = "kanayama";        ///< Law name (wheeltwin::control::law_names()).
+  double rate_hz = 200.0;               ///< Control rate [Hz].
+  std::map<std::string, double> gains;  ///< Gains by GainSpec name; others take defaults.
+  std::string gains_file;               ///< Absolute path when controller.gains names a gains file.
+  double torque_limit_Nm = 60.0;        ///< Per-wheel torque limit [N m].
   double torque_rate_limit_Nmps = 4000.0;  ///< Per-wheel torque slew limit [N m/s].
   std::string state_source = "estimated";  ///< "estimated" (encoders + AHRS) or "oracle".
   double assumed_theta = 1.0;  ///< Road condition slip laws assume on estimated states [-].

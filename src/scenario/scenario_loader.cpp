@@ -11,6 +11,7 @@
 #include "scenario/road_loader.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
+#include "wheeltwin/gains/gains_file.hpp"
 
 namespace wheeltwin::scenario {
 namespace {
@@ -30,7 +31,7 @@ std::string sha256_hex(const std::string& bytes) {
   return s;
 }
 
-ControllerSpec read_controller(MapReader& parent) {
+ControllerSpec read_controller(MapReader& parent, const fs::path& base_dir) {
   ControllerSpec c;
   MapReader r(parent.node("controller"), "controller", parent.log());
   std::vector<std::string> names(control::law_names().begin(), control::law_names().end());
@@ -42,19 +43,32 @@ ControllerSpec read_controller(MapReader& parent) {
   c.state_source = r.string("state_source", c.state_source, {"estimated", "oracle"});
   c.assumed_theta = r.number("assumed_theta", c.assumed_theta, in_range(0.1, 100.0));
 
-  // gains: checked against the law's own table of names and ranges
+  // gains: a mapping, or a gains file (relative to the scenario) of the same law, both read
+  // by the one reader of the gains format
   YAML::Node g = r.node("gains");
   if (g.IsDefined() && !g.IsNull()) {
-    const auto law = control::make_law(c.type);
-    MapReader gr(g, "controller.gains", parent.log());
-    if (law && g.IsMap()) {
-      for (const control::GainSpec& spec : law->gain_specs()) {
-        if (!gr.has(spec.name)) continue;
-        const auto v = gr.optional_number(spec.name, in_range(spec.min_value, spec.max_value));
-        if (v) c.gains[spec.name] = *v;
+    std::vector<gains::GainValue> values;
+    if (g.IsScalar()) {
+      const fs::path file = base_dir / g.Scalar();
+      c.gains_file = fs::absolute(file).string();
+      try {
+        const gains::GainsDocument doc = gains::load_gains_file(file);
+        gains::require_law(doc, c.type,
+                           "the scenario's controller.type (" + parent.log().file() + ")");
+        values = doc.gains;
+      } catch (const gains::GainsFileError& e) {
+        parent.log().add(g, "controller.gains", e.what());
+      }
+    } else {
+      for (const gains::GainIssue& i :
+           gains::read_gain_mapping(g, c.type, "controller.gains", &values)) {
+        YAML::Mark m;
+        m.line = i.line - 1;
+        m.column = i.column - 1;
+        parent.log().add_at(m, i.key_path, i.value, i.rule);
       }
     }
-    gr.done();
+    for (const gains::GainValue& v : values) c.gains[v.name] = v.value;
   }
   r.done();
   return c;
@@ -152,7 +166,7 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
     r.node("initial_pose");
   }
   s.reference = read_reference(r, s.initial_pose);
-  s.controller = read_controller(r);
+  s.controller = read_controller(r, base_dir);
   s.road = read_road(r);
   {
     MapReader p(r.node("plant"), "plant", log);
@@ -205,12 +219,36 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
   return s;
 }
 
-Scenario load_scenario(const fs::path& path) {
+namespace {
+
+std::string read_scenario_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open scenario file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_scenario(text.str(), path.string(), path.parent_path());
+  return text.str();
+}
+
+}  // namespace
+
+Scenario load_scenario(const fs::path& path) {
+  return parse_scenario(read_scenario_text(path), path.string(), path.parent_path());
+}
+
+Scenario load_base_scenario(const fs::path& path, bool* family) {
+  const std::string text = read_scenario_text(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception&) {
+    return parse_scenario(text, path.string(), path.parent_path());  // reports the syntax error
+  }
+  *family = root.IsMap() && (root["sweep"].IsDefined() || root["monte_carlo"].IsDefined());
+  if (*family) {
+    root.remove("sweep");
+    root.remove("monte_carlo");
+  }
+  return parse_scenario_node(root, path.string(), path.parent_path(), text);
 }
 
 }  // namespace wheeltwin::scenario

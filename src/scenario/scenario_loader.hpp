@@ -16,6 +16,11 @@ namespace wheeltwin::scenario {
 /// std::runtime_error (unreadable file, YAML syntax error, with file and line).
 Scenario load_scenario(const std::filesystem::path& path);
 
+/// The base scenario of a run family: the file at path with its sweep and monte_carlo
+/// blocks left out (a plain scenario file loads as load_scenario does). *family tells
+/// whether there was such a block. Throws ValidationError or std::runtime_error.
+Scenario load_base_scenario(const std::filesystem::path& path, bool* family);
+
 /// Validates scenario text; file_label names it in messages, base_dir resolves relative paths.
 Scenario parse_scenario(const std::string& text, const std::string& file_label,
                         const std::filesystem::path& base_dir);

@@ -10,6 +10,7 @@
 
 #include "run/run_outputs.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
+#include "wheeltwin/gains/gains_file.hpp"
 
 namespace wheeltwin::tune {
 namespace {
@@ -241,13 +242,16 @@ void write_tune_outputs(const std::filesystem::path& dir, const TuneSpec& spec,
   }
   run::write_file_atomic(dir / "history.csv", h);
 
-  // best_gains.yaml: usable as a scenario's controller.gains and by the robot's config
-  std::string g = "# " + spec.law + " gains tuned by `wheeltwin tune " + spec.file.string() +
-                  "`\n# (" + spec.algorithm + ", seed " + std::to_string(spec.seed) +
-                  "): objective " + num(result.best_objective) + ", default " +
-                  num(result.default_tuning.objective) + "\n";
+  // best_gains.yaml in the one gains format: a scenario's controller.gains file, and the
+  // runtime's --gains or controller.gains
+  std::vector<gains::GainValue> best;
   for (std::size_t i = 0; i < spec.gains.size(); ++i)
-    g += spec.gains[i].name + ": " + num(result.best_gains[i]) + "\n";
+    best.push_back({spec.gains[i].name, result.best_gains[i]});
+  const std::string g = gains::format_gains_document(
+      spec.law, best,
+      spec.law + " gains tuned by `wheeltwin tune " + spec.file.string() + "`\n(" + spec.algorithm +
+          ", seed " + std::to_string(spec.seed) + "): objective " + num(result.best_objective) +
+          ", default " + num(result.default_tuning.objective));
   run::write_file_atomic(dir / "best_gains.yaml", g);
 
   // report: default vs tuned on the tuning and held-out sets

@@ -36,7 +36,7 @@ struct TuneResult {
 TuneResult tune(const TuneSpec& spec, int jobs,
                 const std::function<void(const Evaluation&)>& on_evaluation);
 
-/// Writes history.csv, best_gains.yaml (a controller.gains mapping), report.md and
+/// Writes history.csv, best_gains.yaml (a gains file: law and gains), report.md and
 /// report.json into dir. Throws std::runtime_error on I/O failure.
 void write_tune_outputs(const std::filesystem::path& dir, const TuneSpec& spec,
                         const TuneResult& result);

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -161,6 +162,54 @@ TEST(ScenarioLoader, EveryBundledScenarioIsValid) {
     ++n;
   }
   EXPECT_GE(n, 4);
+}
+
+// a scratch folder holding a gains file called tuned.yaml with text
+fs::path folder_with_gains_file(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "tuned.yaml") << text;
+  return dir;
+}
+
+TEST(ScenarioLoader, ControllerGainsMayNameAGainsFileRelativeToTheScenario) {
+  const fs::path dir = folder_with_gains_file("wheeltwin_gains_same_law",
+                                              "# from tune\nlaw: kanayama\ngains:\n  k_x: 2.25\n");
+  const scenario::Scenario s =
+      scenario::parse_scenario(with_line(8, "  gains: out/tuned.yaml"), "g.yaml", dir);
+  ASSERT_EQ(s.controller.gains.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.controller.gains.at("k_x"), 2.25);
+  EXPECT_EQ(s.controller.gains_file, (dir / "out" / "tuned.yaml").string());
+}
+
+TEST(ScenarioLoader, AGainsFileOfAnotherLawIsAnErrorAtItsLawLine) {
+  const fs::path dir = folder_with_gains_file("wheeltwin_gains_other_law",
+                                              "law: backstepping_slip\ngains:\n  k_x: 2.25\n");
+  try {
+    scenario::parse_scenario(with_line(8, "  gains: out/tuned.yaml"), "g.yaml", dir);
+    FAIL() << "gains of backstepping_slip loaded into kanayama";
+  } catch (const scenario::ValidationError& e) {
+    const std::string what = e.what();
+    // located at the scenario's key and at the gains file's law
+    EXPECT_EQ(what.rfind("g.yaml:8:10: controller.gains = out/tuned.yaml: ", 0), 0u) << what;
+    EXPECT_NE(what.find("tuned.yaml:1:6: law = backstepping_slip: these gains belong to law "
+                        "backstepping_slip"),
+              std::string::npos)
+        << what;
+  }
+}
+
+TEST(ScenarioLoader, AGainsFileOutOfRangeIsReportedAtItsOwnLine) {
+  const fs::path dir =
+      folder_with_gains_file("wheeltwin_gains_range", "law: kanayama\ngains:\n  k_x: -4\n");
+  try {
+    scenario::parse_scenario(with_line(8, "  gains: out/tuned.yaml"), "g.yaml", dir);
+    FAIL() << "gain out of range accepted";
+  } catch (const scenario::ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("tuned.yaml:3:8: gains.k_x = -4: must be in [0, 100]"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

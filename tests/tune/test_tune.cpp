@@ -100,13 +100,12 @@ TEST(Tune, BestGainsFileIsUsableAsAScenariosControllerGains) {
   const TuneSpec spec = load_tune_spec(tuning_file(dir, "sbplx", 3));
   const TuneResult r = tune(spec, 2, {});
   write_tune_outputs(dir / "out", spec, r);
-  // indent the file under controller.gains of a scenario and load it
-  std::string gains;
-  std::istringstream in(read(dir / "out" / "best_gains.yaml"));
-  for (std::string line; std::getline(in, line);) gains += "    " + line + "\n";
+  // the file records its law, and a scenario names it as its controller.gains
+  const std::string file = read(dir / "out" / "best_gains.yaml");
+  EXPECT_NE(file.find("\nlaw: " + spec.law + "\ngains:\n"), std::string::npos) << file;
   std::string text = straight_scenario();
   const std::string marker = "  state_source: oracle\n";
-  text.insert(text.find(marker) + marker.size(), "  gains:\n" + gains);
+  text.insert(text.find(marker) + marker.size(), "  gains: out/best_gains.yaml\n");
   const scenario::Scenario s = scenario::parse_scenario(text, "with_gains.yaml", dir);
   ASSERT_EQ(s.controller.gains.size(), 2u);
   EXPECT_WITHIN(s.controller.gains.at("k_y"), r.best_gains[0],
