@@ -89,7 +89,10 @@ BatchOutcome run_batch(const RunPlan& plan, const BatchOptions& opt) {
       continue;
     }
     set.rows.push_back(row_from_summary(r, *summary));
-    if (set.rows.back().status != "ok") ++out.failed;
+    const ResultRow& row = set.rows.back();
+    if (row.status != "ok") ++out.failed;
+    if (row.failed_expectation())
+      out.failed_expectations.push_back(row.id + ": " + row.failed_expectations);
   }
   const std::string stem = results_stem(opt.shard);
   write_results(opt.out_dir, stem, set);

@@ -30,7 +30,9 @@ struct BatchOutcome {
   std::size_t already_done = 0;  ///< Complete before this call (resumed).
   std::size_t ran = 0;           ///< Run by this call.
   std::size_t failed = 0;        ///< Rows of the share whose status is not ok.
-  bool interrupted = false;      ///< Stopped before every run of the share was complete.
+  /// Rows of the share that ended ok but failed an expectation: "id: names".
+  std::vector<std::string> failed_expectations;
+  bool interrupted = false;  ///< Stopped before every run of the share was complete.
   std::filesystem::path results_json;
 };
 

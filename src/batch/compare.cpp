@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 #include <tuple>
+#include <utility>
 
 namespace wheeltwin::batch {
 
@@ -17,16 +19,24 @@ std::string compare_table(const ResultsSet& a, const ResultsSet& b, const std::s
     for (const ResultRow& r : s.rows) n += r.status != "ok";
     return n;
   };
+  auto met = [](const ResultsSet& s) {
+    std::size_t n = 0;
+    for (const ResultRow& r : s.rows) n += r.expectations_met;
+    return n;
+  };
+  auto percent = [](std::size_t n, std::size_t of) { return of > 0 ? 100.0 * n / of : 0.0; };
 
   // sums over pairs ok on both sides, per metric in A's order
   std::vector<std::string> names;
   std::map<std::string, std::tuple<double, double, int>> sums;
-  std::size_t paired = 0;
+  std::size_t paired = 0, paired_met_a = 0, paired_met_b = 0;
   for (const ResultRow& ra : a.rows) {
     const auto it = rows_b.find(Key{ra.scenario, ra.point, ra.sample});
     if (it == rows_b.end()) continue;
     ++paired;
     const ResultRow& rb = *it->second;
+    paired_met_a += ra.expectations_met;
+    paired_met_b += rb.expectations_met;
     if (ra.status != "ok" || rb.status != "ok") continue;
     for (const auto& [name, va] : ra.metrics) {
       for (const auto& [name_b, vb] : rb.metrics) {
@@ -39,13 +49,26 @@ std::string compare_table(const ResultsSet& a, const ResultsSet& b, const std::s
       }
     }
   }
+  if (paired == 0) {
+    throw std::runtime_error("compare: no run of " + label_a + " (" +
+                             std::to_string(a.rows.size()) + " runs) pairs with one of " + label_b +
+                             " (" + std::to_string(b.rows.size()) +
+                             " runs): runs pair by (scenario name, sweep point, sample)");
+  }
   std::string out;
-  char line[512];
-  std::snprintf(line, sizeof(line), "A = %s: %zu runs, %zu failed\nB = %s: %zu runs, %zu failed\n",
-                label_a.c_str(), a.rows.size(), failed(a), label_b.c_str(), b.rows.size(),
-                failed(b));
-  out += line;
-  std::snprintf(line, sizeof(line), "%zu runs paired by (scenario, point, sample)\n\n", paired);
+  char line[1024];
+  for (const auto& [name, set] : {std::pair{&label_a, &a}, std::pair{&label_b, &b}}) {
+    std::snprintf(line, sizeof(line),
+                  "%s = %s: %zu runs, %zu failed, %zu met expectations (%.1f %%)\n",
+                  name == &label_a ? "A" : "B", name->c_str(), set->rows.size(), failed(*set),
+                  met(*set), percent(met(*set), set->rows.size()));
+    out += line;
+  }
+  std::snprintf(line, sizeof(line),
+                "%zu runs paired by (scenario, point, sample); expectations met on the pairs: "
+                "A %zu (%.1f %%), B %zu (%.1f %%)\n\n",
+                paired, paired_met_a, percent(paired_met_a, paired), paired_met_b,
+                percent(paired_met_b, paired));
   out += line;
   std::snprintf(line, sizeof(line), "%-30s %6s %14s %14s %14s %9s\n", "metric (mean)", "runs", "A",
                 "B", "B - A", "change");

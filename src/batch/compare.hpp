@@ -9,8 +9,10 @@
 
 namespace wheeltwin::batch {
 
-/// The table: run counts and failures of each side, then per metric the mean over the
-/// paired runs that are ok on both sides, of A and of B, B - A and the change in percent.
+/// The table: run counts, failures and expectation pass rates of each side (overall and on
+/// the paired runs), then per metric the mean over the paired runs that are ok on both
+/// sides, of A and of B, B - A and the change in percent. Throws std::runtime_error when no
+/// run pairs.
 std::string compare_table(const ResultsSet& a, const ResultsSet& b, const std::string& label_a,
                           const std::string& label_b);
 

@@ -110,6 +110,15 @@ ResultRow row_from_summary(const RunSpec& spec, const json& summary) {
   row.cause = summary.value("cause", "");
   const auto met = summary.find("expectations_met");
   row.expectations_met = met != summary.end() && met->is_boolean() && met->get<bool>();
+  // failed_expectations from the checks themselves (summaries of older runs lack the key)
+  if (const auto checks = summary.find("expectations");
+      checks != summary.end() && checks->is_array()) {
+    for (const json& c : *checks) {
+      if (c.value("pass", true)) continue;
+      row.failed_expectations +=
+          (row.failed_expectations.empty() ? "" : ", ") + c.value("name", std::string("?"));
+    }
+  }
   if (summary.contains("metrics")) {
     for (const auto& [name, v] : summary.at("metrics").items()) {
       if (!deterministic_metric(name)) continue;
@@ -144,6 +153,7 @@ std::vector<PointAggregate> aggregate_points(const std::vector<ResultRow>& rows)
     ++p.runs;
     if (r.status != "ok") continue;
     ++p.ok;
+    p.expectations_met += r.expectations_met;
     for (std::size_t m = 0; m < names.size(); ++m) {
       const double v = metric_of(r, names[m]);
       if (!std::isfinite(v)) continue;
@@ -167,7 +177,7 @@ std::string results_csv(const std::vector<ResultRow>& rows) {
   const auto mkeys = metric_keys(rows);
   std::string out = "id,file,scenario,point,sample";
   for (const auto& k : vkeys) field(out, csv_field(k));
-  out += ",status,cause,expectations_met";
+  out += ",status,cause,expectations_met,failed_expectations";
   for (const auto& k : mkeys) field(out, k);
   out += '\n';
   for (const ResultRow& r : rows) {
@@ -180,6 +190,7 @@ std::string results_csv(const std::vector<ResultRow>& rows) {
     field(out, r.status);
     field(out, csv_field(r.cause));
     field(out, r.expectations_met ? "true" : "false");
+    field(out, csv_field(r.failed_expectations));
     for (const auto& k : mkeys) field(out, number_text(metric_of(r, k)));
     out += '\n';
   }
@@ -195,7 +206,7 @@ std::string points_csv(const std::vector<PointAggregate>& points) {
       points.empty() ? std::vector<std::string>{} : points.front().metric_names;
   std::string out = "file,scenario,point";
   for (const auto& k : vkeys) field(out, csv_field(k));
-  out += ",runs,ok";
+  out += ",runs,ok,expectations_met,expectations_pass_rate";
   for (const auto& n : names) {
     field(out, "mean_" + n);
     field(out, "max_" + n);
@@ -213,6 +224,8 @@ std::string points_csv(const std::vector<PointAggregate>& points) {
     }
     field(out, std::to_string(p.runs));
     field(out, std::to_string(p.ok));
+    field(out, std::to_string(p.expectations_met));
+    field(out, number_text(p.runs > 0 ? static_cast<double>(p.expectations_met) / p.runs : kNaN));
     for (std::size_t m = 0; m < names.size(); ++m) {
       field(out, number_text(p.mean[m]));
       field(out, number_text(p.max[m]));
@@ -241,6 +254,7 @@ json results_json(const ResultsSet& set) {
                     {"status", r.status},
                     {"cause", r.cause},
                     {"expectations_met", r.expectations_met},
+                    {"failed_expectations", r.failed_expectations},
                     {"metrics", m}});
   }
   j["runs"] = runs;
@@ -257,11 +271,38 @@ json results_json(const ResultsSet& set) {
                       {"sweep", values_json(p.sweep_values)},
                       {"runs", p.runs},
                       {"ok", p.ok},
+                      {"expectations_met", p.expectations_met},
                       {"mean", mean},
                       {"max", max}});
   }
   j["points"] = points;
   return j;
+}
+
+std::string check_figure_columns(const RunPlan& plan, const std::string& metric,
+                                 const std::string& parameter) {
+  // the metric columns of a run's row, from the summary of an empty run
+  ResultRow empty = row_from_summary(RunSpec{}, run::summary_json({}, {}));
+  std::vector<std::string> metrics;
+  for (const auto& kv : empty.metrics) metrics.push_back(kv.first);
+  std::vector<ResultRow> rows;
+  for (const RunSpec& r : plan.runs) rows.push_back(row_from_summary(r, json::object()));
+  std::vector<std::string> params{"point", "sample"};
+  for (const std::string& k : value_keys(rows)) params.push_back(k);
+  auto list = [](const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  };
+  std::string out;
+  if (std::find(metrics.begin(), metrics.end(), metric) == metrics.end())
+    out = "unknown metric " + metric + " (metrics: " + list(metrics) + ")";
+  if (std::find(params.begin(), params.end(), parameter) == params.end()) {
+    out +=
+        (out.empty() ? "" : "; ") + ("unknown parameter " + parameter +
+                                     " (the batch's swept and sampled keys: " + list(params) + ")");
+  }
+  return out;
 }
 
 ResultsSet read_results_json(const fs::path& path) {
@@ -292,6 +333,7 @@ ResultsSet read_results_json(const fs::path& path) {
       row.status = r.at("status").get<std::string>();
       row.cause = r.at("cause").get<std::string>();
       row.expectations_met = r.at("expectations_met").get<bool>();
+      row.failed_expectations = r.value("failed_expectations", std::string());
       for (const auto& [k, v] : r.at("metrics").items())
         row.metrics.emplace_back(k, v.is_number() ? v.get<double>() : kNaN);
       set.rows.push_back(std::move(row));

@@ -25,8 +25,12 @@ struct ResultRow {
   Values sample_values;
   std::string status;  ///< ok | diverged | error.
   std::string cause;
-  bool expectations_met = false;
+  bool expectations_met = false;    ///< The run ended ok and met every expectation.
+  std::string failed_expectations;  ///< Names of the failed expectations, ", " joined.
   std::vector<std::pair<std::string, double>> metrics;  ///< By name, sorted; NaN when absent.
+
+  /// The run ended ok but failed an expectation.
+  bool failed_expectation() const { return status == "ok" && !expectations_met; }
 };
 
 /// Aggregates of one sweep point over its samples (ok runs, finite values only).
@@ -37,6 +41,7 @@ struct PointAggregate {
   Values sweep_values;
   int runs = 0;
   int ok = 0;
+  int expectations_met = 0;  ///< Runs that ended ok and met every expectation.
   std::vector<std::string> metric_names;
   std::vector<double> mean, max;  ///< NaN when no ok run has the metric.
 };
@@ -57,12 +62,19 @@ ResultRow row_from_summary(const RunSpec& spec, const nlohmann::json& summary);
 std::vector<PointAggregate> aggregate_points(const std::vector<ResultRow>& rows);
 
 /// results.csv text: id, file, scenario, point, sample, every value key, status, cause,
-/// expectations_met, every metric.
+/// expectations_met, failed_expectations, every metric.
 std::string results_csv(const std::vector<ResultRow>& rows);
-/// points.csv text: file, scenario, point, sweep values, runs, ok, mean_ and max_ per metric.
+/// points.csv text: file, scenario, point, sweep values, runs, ok, expectations_met,
+/// expectations_pass_rate (expectations_met / runs), mean_ and max_ per metric.
 std::string points_csv(const std::vector<PointAggregate>& points);
 /// results.json document (rows and points).
 nlohmann::json results_json(const ResultsSet& set);
+
+/// Checks a `--metric-figure METRIC:PARAMETER` request against the columns results.csv of
+/// plan will have: METRIC a metric, PARAMETER a swept or sampled key (or point, sample).
+/// Returns "" when both exist, else the reason listing the names that do.
+std::string check_figure_columns(const RunPlan& plan, const std::string& metric,
+                                 const std::string& parameter);
 
 /// Reads a results.json document written by results_json. Throws std::runtime_error naming
 /// the file when it cannot be read or is not a results document.

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "batch/batch_runner.hpp"
+#include "batch/results.hpp"
 #include "batch/run_plan.hpp"
 #include "batch/shard.hpp"
 #include "cli/commands.hpp"
@@ -77,6 +78,24 @@ Action add_batch(CLI::App& app) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;
     }
+    if (plan.runs.empty()) {
+      std::cerr << "batch: no scenario in";
+      for (const std::string& in : o->inputs) std::cerr << ' ' << in;
+      std::cerr << " (a folder must hold *.yaml or *.yml scenario files)\n";
+      return kExitInvalidInput;
+    }
+    // --metric-figure names, checked before anything runs
+    for (const std::string& spec : o->metric_figures) {
+      const auto colon = spec.find(':');
+      const std::string why =
+          colon == std::string::npos
+              ? "must be METRIC:PARAMETER"
+              : batch::check_figure_columns(plan, spec.substr(0, colon), spec.substr(colon + 1));
+      if (!why.empty()) {
+        std::cerr << "batch: --metric-figure " << spec << ": " << why << '\n';
+        return kExitInvalidInput;
+      }
+    }
     for (const std::string& id : plan.duplicates)
       std::cerr << "note: run " << id << " appears more than once; it runs once\n";
     const auto share = batch::shard_indices(plan.runs.size(), shard);
@@ -110,16 +129,23 @@ Action add_batch(CLI::App& app) {
     const batch::BatchOutcome r = batch::run_batch(plan, opt);
     if (!o->quiet) {
       std::printf(
-          "%zu runs%s: %zu already done, %zu ran now, %zu failed%s; results in %s\n", r.in_shard,
+          "%zu runs%s: %zu already done, %zu ran now, %zu failed, %zu failed expectations%s; "
+          "results in %s\n",
+          r.in_shard,
           shard.count > 1
               ? (" in share " + std::to_string(shard.index) + "/" + std::to_string(shard.count))
                     .c_str()
               : "",
-          r.already_done, r.ran, r.failed, r.interrupted ? ", INTERRUPTED (rerun to resume)" : "",
-          r.results_json.string().c_str());
+          r.already_done, r.ran, r.failed, r.failed_expectations.size(),
+          r.interrupted ? ", INTERRUPTED (rerun to resume)" : "", r.results_json.string().c_str());
+    }
+    // runs that ended ok but missed an expectation: always named, even with --quiet
+    if (!r.failed_expectations.empty()) {
+      std::printf("%zu runs failed expectations:\n", r.failed_expectations.size());
+      for (const std::string& f : r.failed_expectations) std::printf("  %s\n", f.c_str());
     }
     if (r.interrupted) return kExitIncomplete;
-    int code = r.failed > 0 ? kExitRunFailed : kExitOk;
+    int code = r.failed > 0 || !r.failed_expectations.empty() ? kExitRunFailed : kExitOk;
 
     // outputs people look at, from the files just written (skipped runs keep theirs)
     render::RenderOptions ro;
@@ -138,10 +164,6 @@ Action add_batch(CLI::App& app) {
     }
     for (const std::string& spec : o->metric_figures) {
       const auto colon = spec.find(':');
-      if (colon == std::string::npos) {
-        std::cerr << "batch: --metric-figure " << spec << ": must be METRIC:PARAMETER\n";
-        return kExitInvalidInput;
-      }
       const std::string metric = spec.substr(0, colon), param = spec.substr(colon + 1);
       const auto png = std::filesystem::path(o->out) / (metric + "_vs_" + param + ".png");
       const render::Result f = render::render_batch_figure(

@@ -31,7 +31,12 @@ Action add_compare(CLI::App& app) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;
     }
-    std::cout << batch::compare_table(a, b, o->a, o->b);
+    try {
+      std::cout << batch::compare_table(a, b, o->a, o->b);
+    } catch (const std::runtime_error& e) {
+      std::cerr << e.what() << '\n';
+      return kExitInvalidInput;
+    }
     return kExitOk;
   };
 }

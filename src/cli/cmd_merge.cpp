@@ -43,17 +43,20 @@ Action add_merge(CLI::App& app) {
     for (const auto& id : m.duplicates) std::cerr << "duplicate: " << id << '\n';
     for (const auto& id : m.missing) std::cerr << "missing: " << id << '\n';
     for (const auto& id : m.unknown) std::cerr << "not in the plan: " << id << '\n';
-    std::size_t failed = 0;
-    for (const auto& r : m.merged.rows) failed += r.status != "ok";
+    std::size_t failed = 0, missed = 0;
+    for (const auto& r : m.merged.rows) {
+      failed += r.status != "ok";
+      missed += r.failed_expectation();
+    }
     if (!o->quiet) {
       std::printf(
-          "merged %zu inputs: %zu of %zu runs, %zu duplicates, %zu missing, %zu failed; "
-          "results in %s\n",
+          "merged %zu inputs: %zu of %zu runs, %zu duplicates, %zu missing, %zu failed, %zu failed "
+          "expectations; results in %s\n",
           sets.size(), m.merged.rows.size(), m.merged.plan.size(), m.duplicates.size(),
-          m.missing.size(), failed, (out / "results.json").string().c_str());
+          m.missing.size(), failed, missed, (out / "results.json").string().c_str());
     }
     if (!m.duplicates.empty() || !m.missing.empty() || !m.unknown.empty()) return kExitIncomplete;
-    return failed > 0 ? kExitRunFailed : kExitOk;
+    return failed > 0 || missed > 0 ? kExitRunFailed : kExitOk;
   };
 }
 

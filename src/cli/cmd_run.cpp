@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/video_options.hpp"
+#include "run/metrics.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_scenario.hpp"
 #include "scenario/scenario_error.hpp"
@@ -78,7 +79,13 @@ Action add_run(CLI::App& app) {
         std::printf("  outputs in %s\n", o->out.c_str());
       }
       // figures and video from the files just written (a diverged run still gets them)
-      int code = r.status == run::RunStatus::kOk ? kExitOk : kExitRunFailed;
+      // a run that ended ok but missed an expectation fails too (its status stays ok)
+      const std::string missed = run::failed_check_names(r.checks);
+      if (r.status == run::RunStatus::kOk && !missed.empty()) {
+        std::fprintf(stderr, "%s: expectations not met: %s (exit %d)\n", s.name.c_str(),
+                     missed.c_str(), kExitRunFailed);
+      }
+      int code = r.status == run::RunStatus::kOk && missed.empty() ? kExitOk : kExitRunFailed;
       if (!render_run_extras(o->out, o->figures, o->video, ro, "run")) code = kExitInternal;
       return code;
     } catch (const std::exception& e) {

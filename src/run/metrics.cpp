@@ -163,4 +163,12 @@ std::vector<Check> evaluate_expectations(const scenario::ExpectSpec& expect,
   return out;
 }
 
+std::string failed_check_names(const std::vector<Check>& checks) {
+  std::string out;
+  for (const Check& c : checks) {
+    if (!c.pass) out += (out.empty() ? "" : ", ") + c.name;
+  }
+  return out;
+}
+
 }  // namespace wheeltwin::run

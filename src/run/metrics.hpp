@@ -68,6 +68,9 @@ Metrics compute_metrics(const std::vector<Row>& rows);
 /// Computes every metric of rows with the wheel radius and limits of the run.
 Metrics compute_metrics(const std::vector<Row>& rows, const MetricLimits& limits);
 
+/// Names of the checks that failed, in order ("" joined by ", "; empty when all pass).
+std::string failed_check_names(const std::vector<Check>& checks);
+
 /// Evaluates the scenario's expect block on rows.
 std::vector<Check> evaluate_expectations(const scenario::ExpectSpec& expect,
                                          const std::vector<Row>& rows);

@@ -142,6 +142,8 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
                    {"seed", s.seed}};
   j["model"] = r.model_path;
   j["controller"] = s.controller.type;
+  j["gains"] = s.controller.gains;  // the scenario's (others: the law's defaults)
+  j["gains_file"] = s.controller.gains_file;
   j["state_source"] = s.controller.state_source;
   j["deploy"] = s.deploy.mode;
   j["contact_model"] = r.contact_model;
@@ -183,6 +185,7 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
   j["expectations"] = checks;
   // a run that did not finish ok was not checked: null, not true
   j["expectations_met"] = r.status == RunStatus::kOk ? nlohmann::json(all) : nlohmann::json();
+  j["failed_expectations"] = failed_check_names(r.checks);
   const control::PlatformParams& p = r.nominal;
   j["platform"] = {
       {"m_kg", p.m_kg}, {"m_w_kg", p.m_w_kg}, {"I_kgm2", p.I_kgm2}, {"I_w_kgm2", p.I_w_kgm2},
