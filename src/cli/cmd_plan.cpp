@@ -22,7 +22,9 @@ Action add_plan(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
-      "plan", "Write a scenario's reference table (plan.csv), its summary and its figure");
+      "plan",
+      "Write a scenario's reference table (plan.csv), its summary and its figure (a sweep or "
+      "Monte Carlo file: its base scenario)");
   cmd->add_option("SCENARIO", o->scenario, "Scenario YAML file")
       ->required()
       ->check(CLI::ExistingFile);
@@ -33,8 +35,15 @@ Action add_plan(CLI::App& app) {
   cmd->add_flag("--no-figure", o->no_figure, "Skip plan.png");
   return [o] {
     scenario::Scenario s;
+    bool family = false;
     try {
-      s = scenario::load_scenario(o->scenario);
+      s = scenario::load_base_scenario(o->scenario, &family);
+      if (family) {
+        std::printf(
+            "%s: a run family: planning its base scenario (sweep and monte_carlo values "
+            "not applied)\n",
+            o->scenario.c_str());
+      }
     } catch (const std::exception& e) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;

@@ -31,6 +31,11 @@ Action add_render(CLI::App& app) {
       std::cerr << "render: give --out FILE.mp4 and/or --figures\n";
       return kExitInvalidInput;
     }
+    if (!o->video.labels.empty() && o->video.labels.size() != o->runs.size()) {
+      std::cerr << "render: --label given " << o->video.labels.size() << " times for "
+                << o->runs.size() << " runs: give one label per RUN_DIR, in order, or none\n";
+      return kExitInvalidInput;
+    }
     render::RenderOptions ro;
     std::string error;
     if (!to_render_options(o->video, ro, error)) {

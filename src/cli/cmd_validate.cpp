@@ -1,3 +1,6 @@
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -7,26 +10,68 @@
 #include "cli/exit_codes.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "tune/tune_spec.hpp"
+#include "wheeltwin/gains/gains_file.hpp"
 
 namespace wheeltwin::cli {
+namespace {
+
+enum class FileKind { kScenario, kTuning, kGains };
+
+// what a file holds, from its top-level keys: a tuning file names its scenario sets, a gains
+// file its law; anything else (unparsable YAML included) is checked as a scenario
+FileKind kind_of(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec) ||
+      std::filesystem::file_size(file, ec) > (16u << 20) || ec)
+    return FileKind::kScenario;
+  try {
+    const YAML::Node root = YAML::LoadFile(file);
+    if (!root.IsMap()) return FileKind::kScenario;
+    if (root["scenarios"].IsDefined() && !root["duration_s"].IsDefined()) return FileKind::kTuning;
+    if (root["law"].IsDefined() && !root["duration_s"].IsDefined()) return FileKind::kGains;
+  } catch (const YAML::Exception&) {
+  }
+  return FileKind::kScenario;
+}
+
+// checks one file; the text after "FILE: ok"
+std::string validate_file(const std::string& f) {
+  switch (kind_of(f)) {
+    case FileKind::kTuning: {
+      const tune::TuneSpec t = tune::load_tune_spec(f);
+      return " (tuning file: law " + t.law + ", " + std::to_string(t.gains.size()) +
+             " tuned gains, " + std::to_string(t.tuning.runs.size()) + " tuning runs, " +
+             std::to_string(t.held_out.runs.size()) + " held out)";
+    }
+    case FileKind::kGains: {
+      const gains::GainsDocument g = gains::load_gains_file(f);
+      return " (gains file: law " + g.law + ", " + std::to_string(g.gains.size()) + " gains)";
+    }
+    case FileKind::kScenario:
+      break;
+  }
+  // expanded as the batch expands it: every sweep point and sample is checked
+  const std::size_t runs = batch::make_plan({f}).runs.size();
+  return runs != 1 ? " (" + std::to_string(runs) + " runs)" : "";
+}
+
+}  // namespace
 
 Action add_validate(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "validate", "Check scenario files (sweeps and Monte Carlo expanded) without running them");
+      "validate",
+      "Check scenario files (sweeps and Monte Carlo expanded), tuning files and gains files "
+      "without running them");
   auto files = std::make_shared<std::vector<std::string>>();
-  cmd->add_option("FILE", *files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("FILE", *files, "Scenario, tuning or gains YAML files")
+      ->required()
+      ->check(CLI::ExistingFile);
   return [files] {
     int code = kExitOk;
     for (const std::string& f : *files) {
       try {
-        // expanded as the batch expands it: every sweep point and sample is checked
-        const std::size_t runs = batch::make_plan({f}).runs.size();
-        std::cout << f << ": ok";
-        if (runs != 1) std::cout << " (" << runs << " runs)";
-        std::cout << '\n';
-      } catch (const scenario::ValidationError& e) {
-        std::cerr << e.what() << '\n';
-        code = kExitInvalidInput;
+        std::cout << f << ": ok" << validate_file(f) << '\n';
       } catch (const std::exception& e) {
         std::cerr << e.what() << '\n';
         code = kExitInvalidInput;

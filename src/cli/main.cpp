@@ -22,6 +22,15 @@ int main(int argc, char** argv) {
   actions["render"] = add_render(app);
   actions["mesh"] = add_mesh(app);
   actions["plan"] = add_plan(app);
+  // a first word that is no option and no command: name it (CLI11 would say a subcommand is
+  // required)
+  if (argc > 1 && argv[1][0] != '-' && actions.count(argv[1]) == 0) {
+    std::string names;
+    for (const auto& [name, action] : actions) names += (names.empty() ? "" : ", ") + name;
+    std::cerr << "wheeltwin: unknown command '" << argv[1] << "' (commands: " << names
+              << "; wheeltwin --help)\n";
+    return kExitInvalidInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -22,3 +22,19 @@ add_test(NAME cli_batch_writes_run_figures_and_metric_figure
   COMMAND sh -c "rm -rf batch_fig && $<TARGET_FILE:wheeltwin> batch ${WHEELTWIN_SOURCE_DIR}/scenarios/sweeps/straight_speed_gain.yaml --out batch_fig -q -j 2 --figures --metric-figure rms_position_error_m:controller.gains.k_x && test -s batch_fig/rms_position_error_m_vs_controller.gains.k_x.png && test $(ls batch_fig/runs/*/fig_errors.png | wc -l) -eq 6"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_batch_writes_run_figures_and_metric_figure PROPERTIES LABELS cli)
+# conventions of the command line (docs/gains-and-cli.md), one behaviour per test
+if(TARGET wheeltwin-controller)
+  foreach(case run_failed_expectation_exits_1_with_status_ok
+      batch_counts_lists_and_rates_failed_expectations
+      compare_shows_pass_rates_and_refuses_unpaired_batches batch_over_an_empty_folder_is_an_error
+      unknown_command_is_named every_help_goes_to_stdout_and_exits_0
+      metric_figure_names_are_checked_before_the_batch_runs render_label_count_must_match_the_runs
+      plan_works_on_a_sweeps_base_scenario validate_knows_tuning_and_gains_files
+      gains_round_trip_tune_scenario_sil_runtime)
+    add_test(NAME cli_${case}
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_cases.sh ${case} $<TARGET_FILE:wheeltwin>
+              $<TARGET_FILE:wheeltwin-controller> ${WHEELTWIN_SOURCE_DIR}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(cli_${case} PROPERTIES LABELS cli TIMEOUT 300)
+  endforeach()
+endif()

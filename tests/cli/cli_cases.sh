@@ -1,0 +1,205 @@
+#!/bin/sh
+# The twin's command line as a user runs it, one behaviour per case:
+#   cli_cases.sh CASE WHEELTWIN WHEELTWIN_CONTROLLER SOURCE_DIR
+# Each case works in its own scratch folder under the current directory and exits non-zero
+# with a message on the first broken expectation.
+set -u
+case_name="$1" wt="$2" ctl="$3" src="$4"
+dir="$PWD/cli_case_$case_name"
+rm -rf "$dir" && mkdir -p "$dir" && cd "$dir" || exit 1
+
+fail() {
+  echo "FAIL ($case_name): $*" >&2
+  exit 1
+}
+# runs "$@" with stdout in out.txt, stderr in err.txt; sets rc
+run() {
+  "$@" >out.txt 2>err.txt
+  rc=$?
+}
+expect_rc() {
+  [ "$rc" -eq "$1" ] || { cat out.txt err.txt >&2; fail "exit $rc, expected $1: $2"; }
+}
+expect_in() {
+  grep -q -- "$2" "$1" || { cat "$1" >&2; fail "$1 lacks '$2'"; }
+}
+
+# a 1.5 s straight line on the oracle state; its bound is the argument
+straight() {
+  cat <<YAML
+name: straight_$1
+duration_s: 1.5
+initial_pose: {x_m: 0.0, y_m: 0.02, heading_deg: 0}
+reference: {type: constant, v_mps: 0.2, w_radps: 0.0, start: {x_m: 0, y_m: 0, heading_deg: 0}}
+controller: {type: kanayama, state_source: oracle}
+road: {friction: 0.8}
+expect: {position_error_below_m: $2}
+YAML
+}
+
+case "$case_name" in
+  run_failed_expectation_exits_1_with_status_ok)
+    straight tight 1e-9 >tight.yaml
+    run "$wt" run tight.yaml --out r -q
+    expect_rc 1 "a run that misses its expectation"
+    expect_in err.txt "straight_tight: expectations not met: position_error_below_m"
+    expect_in r/summary.json '"status": "ok"'
+    expect_in r/summary.json '"expectations_met": false'
+    expect_in r/summary.json '"failed_expectations": "position_error_below_m"'
+    straight loose 10 >loose.yaml
+    run "$wt" run loose.yaml --out l -q
+    expect_rc 0 "a run that meets its expectation"
+    expect_in l/summary.json '"expectations_met": true'
+    ;;
+  batch_counts_lists_and_rates_failed_expectations)
+    { straight sweep 1e-9; echo "sweep: {expect.position_error_below_m: [1e-9, 10]}"; } >sweep.yaml
+    run "$wt" batch sweep.yaml --out b -q -j 1
+    expect_rc 1 "a batch whose runs miss expectations"
+    expect_in out.txt "1 runs failed expectations:"
+    expect_in out.txt "position_error_below_m"
+    head -1 b/points.csv | grep -q ',runs,ok,expectations_met,expectations_pass_rate,' ||
+      fail "points.csv header: $(head -1 b/points.csv)"
+    [ "$(cut -d, -f5-8 b/points.csv | sed -n 2,3p | tr '\n' ' ')" = "1,1,0,0 1,1,1,1 " ] ||
+      fail "points.csv runs,ok,met,rate: $(cut -d, -f5-8 b/points.csv | tr '\n' ' ')"
+    head -1 b/results.csv | grep -q ',expectations_met,failed_expectations,' ||
+      fail "results.csv header: $(head -1 b/results.csv)"
+    ;;
+  compare_shows_pass_rates_and_refuses_unpaired_batches)
+    { straight sweep 1e-9; echo "sweep: {expect.position_error_below_m: [1e-9, 10]}"; } >sweep.yaml
+    "$wt" batch sweep.yaml --out a -q -j 1 >/dev/null
+    straight other 10 >other.yaml
+    "$wt" batch other.yaml --out o -q -j 1 >/dev/null || fail "batch of other.yaml"
+    run "$wt" compare a a
+    expect_rc 0 "compare of a batch with itself"
+    expect_in out.txt "A = a: 2 runs, 0 failed, 1 met expectations (50.0 %)"
+    expect_in out.txt "expectations met on the pairs: A 1 (50.0 %), B 1 (50.0 %)"
+    run "$wt" compare a o
+    expect_rc 2 "compare of batches with no run in common"
+    expect_in err.txt "compare: no run of a (2 runs) pairs with one of o (1 runs)"
+    ;;
+  batch_over_an_empty_folder_is_an_error)
+    mkdir empty
+    run "$wt" batch empty --out b
+    expect_rc 2 "batch over an empty folder"
+    expect_in err.txt "batch: no scenario in empty"
+    ;;
+  unknown_command_is_named)
+    run "$wt" frobnicate x.yaml
+    expect_rc 2 "an unknown command"
+    expect_in err.txt "wheeltwin: unknown command 'frobnicate'"
+    ;;
+  every_help_goes_to_stdout_and_exits_0)
+    for sub in "" run validate batch merge compare tune controllers render mesh plan; do
+      # shellcheck disable=SC2086
+      run "$wt" $sub --help
+      expect_rc 0 "wheeltwin $sub --help"
+      [ -s out.txt ] || fail "wheeltwin $sub --help: nothing on stdout"
+      [ ! -s err.txt ] || fail "wheeltwin $sub --help: wrote to stderr: $(cat err.txt)"
+    done
+    run "$wt" --version
+    expect_rc 0 "wheeltwin --version"
+    expect_in out.txt "wheeltwin 0.1.0"
+    ;;
+  metric_figure_names_are_checked_before_the_batch_runs)
+    run "$wt" batch "$src/scenarios/sweeps/straight_speed_gain.yaml" --out b -q \
+      --metric-figure rms_pos_err:controller.gains.k_x
+    expect_rc 2 "an unknown metric"
+    expect_in err.txt "unknown metric rms_pos_err (metrics: "
+    expect_in err.txt "rms_position_error_m"
+    [ ! -e b/runs ] || fail "runs were started before the figure was checked"
+    run "$wt" batch "$src/scenarios/sweeps/straight_speed_gain.yaml" --out b -q \
+      --metric-figure rms_position_error_m:controller.gains.k_y
+    expect_rc 2 "an unknown parameter"
+    expect_in err.txt "unknown parameter controller.gains.k_y"
+    expect_in err.txt "controller.gains.k_x"
+    ;;
+  render_label_count_must_match_the_runs)
+    straight loose 10 >loose.yaml
+    "$wt" run loose.yaml --out r -q || fail "run loose.yaml"
+    run "$wt" render r --out v.mp4 --label a --label b
+    expect_rc 2 "two labels for one run"
+    expect_in err.txt "render: --label given 2 times for 1 runs"
+    [ ! -e v.mp4 ] || fail "rendered despite the label count"
+    ;;
+  plan_works_on_a_sweeps_base_scenario)
+    run "$wt" plan "$src/scenarios/sweeps/straight_speed_gain.yaml" --out p --no-figure
+    expect_rc 0 "plan of a sweep file"
+    expect_in out.txt "planning its base scenario"
+    [ -s p/plan.csv ] || fail "no plan.csv"
+    ;;
+  validate_knows_tuning_and_gains_files)
+    run "$wt" validate "$src/scenarios/tuning/slip_backstepping_t51.yaml"
+    expect_rc 0 "validate of the bundled tuning file"
+    expect_in out.txt "ok (tuning file: law backstepping_slip, 7 tuned gains"
+    printf 'law: kanayama\ngains: {k_x: 2}\n' >g.yaml
+    run "$wt" validate g.yaml
+    expect_rc 0 "validate of a gains file"
+    expect_in out.txt "g.yaml: ok (gains file: law kanayama, 1 gains)"
+    printf 'law: kanayama\ngains: {k_x: 200}\n' >bad.yaml
+    run "$wt" validate bad.yaml
+    expect_rc 2 "validate of a bad gains file"
+    expect_in err.txt "bad.yaml:2:14: gains.k_x = 200: must be in \[0, 100\]"
+    ;;
+  gains_round_trip_tune_scenario_sil_runtime)
+    # tune a tiny set, load best_gains.yaml in a scenario, run it through the SIL runtime,
+    # and start the chair's runtime with the same file
+    cat >set.yaml <<YAML
+name: set
+duration_s: 1.5
+initial_pose: {x_m: 0.0, y_m: 0.03, heading_deg: 0}
+reference: {type: constant, v_mps: 0.2, w_radps: 0.0, start: {x_m: 0, y_m: 0, heading_deg: 0}}
+controller: {type: kanayama, state_source: estimated}
+road: {friction: 0.8}
+YAML
+    cat >tune.yaml <<YAML
+name: tiny
+scenarios: [set.yaml]
+gains:
+  k_y: {min: 1, max: 8}
+  k_th: {min: 1, max: 8}
+algorithm: sbplx
+budget: 4
+seed: 1
+YAML
+    run "$wt" tune tune.yaml --out t -j 1
+    expect_rc 0 "tune of a tiny set"
+    expect_in t/best_gains.yaml "^law: kanayama$"
+    k_y="$(sed -n 's/^  k_y: //p' t/best_gains.yaml)"
+    [ -n "$k_y" ] || fail "best_gains.yaml has no k_y"
+    cat >sil.yaml <<YAML
+name: sil_with_tuned_gains
+duration_s: 1.5
+initial_pose: {x_m: 0.0, y_m: 0.03, heading_deg: 0}
+reference: {type: constant, v_mps: 0.2, w_radps: 0.0, start: {x_m: 0, y_m: 0, heading_deg: 0}}
+controller: {type: kanayama, state_source: estimated, gains: t/best_gains.yaml}
+road: {friction: 0.8}
+deploy: {config: $src/config/chair.yaml}
+YAML
+    run "$wt" run sil.yaml --deploy sil --out s -q
+    expect_rc 0 "SIL run with the tuned gains"
+    expect_in s/summary.json '"deploy": "sil"'
+    # the very number the tuner wrote (JSON writes the shortest text of the same double)
+    sil_k_y="$(sed -n 's/^ *"k_y": \([-0-9.e+]*\),*$/\1/p' s/summary.json)"
+    awk -v a="$k_y" -v b="$sil_k_y" 'BEGIN { exit !(a + 0 == b + 0 && b != "") }' ||
+      fail "SIL ran k_y = '$sil_k_y', the tuner wrote $k_y"
+    expect_in s/summary.json "best_gains.yaml"
+    run "$ctl" --config "$src/config/chair.yaml" --gains t/best_gains.yaml --duration 0.3 \
+      --fifo-priority 1
+    expect_rc 0 "the runtime with the tuned gains"
+    expect_in err.txt "gains from t/best_gains.yaml (--gains)"
+    expect_in err.txt "  k_y = $k_y"
+    # the same file claimed by another law: refused by the scenario and the runtime
+    sed 's/^law: kanayama$/law: backstepping_slip/' t/best_gains.yaml >t/other.yaml
+    sed 's|t/best_gains.yaml|t/other.yaml|' sil.yaml >other.yaml
+    run "$wt" validate other.yaml
+    expect_rc 2 "a scenario naming gains of another law"
+    expect_in err.txt "other.yaml:[0-9]*:6: law = backstepping_slip: these gains belong to law"
+    run "$ctl" --config "$src/config/chair.yaml" --gains t/other.yaml --duration 0.3
+    expect_rc 2 "the runtime given gains of another law"
+    expect_in err.txt "t/other.yaml:[0-9]*:6: law = backstepping_slip: "
+    ;;
+  *)
+    fail "unknown case"
+    ;;
+esac
+echo "ok ($case_name)"
