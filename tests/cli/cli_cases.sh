@@ -1,28 +1,11 @@
 #!/bin/sh
 # The twin's command line as a user runs it, one behaviour per case:
 #   cli_cases.sh CASE WHEELTWIN WHEELTWIN_CONTROLLER SOURCE_DIR
-# Each case works in its own scratch folder under the current directory and exits non-zero
-# with a message on the first broken expectation.
 set -u
 case_name="$1" wt="$2" ctl="$3" src="$4"
-dir="$PWD/cli_case_$case_name"
-rm -rf "$dir" && mkdir -p "$dir" && cd "$dir" || exit 1
-
-fail() {
-  echo "FAIL ($case_name): $*" >&2
-  exit 1
-}
-# runs "$@" with stdout in out.txt, stderr in err.txt; sets rc
-run() {
-  "$@" >out.txt 2>err.txt
-  rc=$?
-}
-expect_rc() {
-  [ "$rc" -eq "$1" ] || { cat out.txt err.txt >&2; fail "exit $rc, expected $1: $2"; }
-}
-expect_in() {
-  grep -q -- "$2" "$1" || { cat "$1" >&2; fail "$1 lacks '$2'"; }
-}
+case_prefix=cli_case
+# shellcheck source=../case_helpers.sh
+. "$(dirname "$0")/../case_helpers.sh"
 
 # a 1.5 s straight line on the oracle state; its bound is the argument
 straight() {

@@ -3,24 +3,9 @@
 #   controller_cli.sh CASE WHEELTWIN_CONTROLLER CONFIG_DIR
 set -u
 case_name="$1" ctl="$2" config_dir="$3"
-dir="$PWD/controller_cli_$case_name"
-rm -rf "$dir" && mkdir -p "$dir" && cd "$dir" || exit 1
-
-fail() {
-  echo "FAIL ($case_name): $*" >&2
-  exit 1
-}
-# runs "$@" (at most 10 s) with stdout in out.txt, stderr in err.txt; sets rc
-run() {
-  timeout 10 "$@" </dev/null >out.txt 2>err.txt
-  rc=$?
-}
-expect_rc() {
-  [ "$rc" -eq "$1" ] || { cat out.txt err.txt >&2; fail "exit $rc, expected $1: $2"; }
-}
-expect_in() {
-  grep -q -- "$2" "$1" || { cat "$1" >&2; fail "$1 lacks '$2'"; }
-}
+case_prefix=controller_cli
+# shellcheck source=../case_helpers.sh
+. "$(dirname "$0")/../case_helpers.sh"
 
 case "$case_name" in
   help_goes_to_stdout_and_exits_0)

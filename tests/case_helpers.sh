@@ -1,0 +1,21 @@
+# Helpers of the command-line case scripts (tests/cli/cli_cases.sh,
+# tests/runtime/controller_cli.sh), sourced after they set case_name: each case works in its
+# own scratch folder under the current directory and stops at the first broken expectation.
+dir="$PWD/${case_prefix}_$case_name"
+rm -rf "$dir" && mkdir -p "$dir" && cd "$dir" || exit 1
+
+fail() {
+  echo "FAIL ($case_name): $*" >&2
+  exit 1
+}
+# runs "$@" (at most 120 s, no stdin) with stdout in out.txt, stderr in err.txt; sets rc
+run() {
+  timeout 120 "$@" </dev/null >out.txt 2>err.txt
+  rc=$?
+}
+expect_rc() {
+  [ "$rc" -eq "$1" ] || { cat out.txt err.txt >&2; fail "exit $rc, expected $1: $2"; }
+}
+expect_in() {
+  grep -q -- "$2" "$1" || { cat "$1" >&2; fail "$1 lacks '$2'"; }
+}
