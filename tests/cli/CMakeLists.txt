@@ -5,7 +5,7 @@ add_test(NAME cli_validate_broken_file_exits_2_with_file_and_line
 set_tests_properties(cli_validate_broken_file_exits_2_with_file_and_line PROPERTIES
   LABELS cli PASS_REGULAR_EXPRESSION "broken_cli_case.yaml:2:13: duration_s = -2: must be in")
 add_test(NAME cli_validate_bundled_scenarios_exits_0
-  COMMAND sh -c "find ${WHEELTWIN_SOURCE_DIR}/scenarios -name '*.yaml' ! -path '*/tuning/*' | xargs $<TARGET_FILE:wheeltwin> validate")
+  COMMAND sh -c "find ${WHEELTWIN_SOURCE_DIR}/scenarios -name '*.yaml' | xargs $<TARGET_FILE:wheeltwin> validate")
 set_tests_properties(cli_validate_bundled_scenarios_exits_0 PROPERTIES LABELS cli)
 add_test(NAME cli_run_writes_timeseries_and_summary
   COMMAND sh -c "$<TARGET_FILE:wheeltwin> run ${WHEELTWIN_SOURCE_DIR}/scenarios/dissertation/E9.1_straight_0p2.yaml --out run_e91 -q && test -s run_e91/timeseries.csv && test -s run_e91/replay.csv && grep -q '\"status\": \"ok\"' run_e91/summary.json"
