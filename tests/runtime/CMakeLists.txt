@@ -4,7 +4,7 @@
 # (they need a quiet machine): `ctest -L realtime` runs them.
 file(GLOB WHEELTWIN_RUNTIME_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_runtime ${WHEELTWIN_RUNTIME_TESTS})
-target_link_libraries(test_runtime PRIVATE wheeltwin_runtime wheeltwin_testing GTest::gtest
+target_link_libraries(test_runtime PRIVATE wheeltwin_runtime wheeltwin_gains wheeltwin_testing GTest::gtest
   GTest::gtest_main)
 target_compile_options(test_runtime PRIVATE ${WHEELTWIN_WARNINGS})
 target_compile_definitions(test_runtime PRIVATE
