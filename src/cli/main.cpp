@@ -22,6 +22,13 @@ int main(int argc, char** argv) {
   actions["render"] = add_render(app);
   actions["mesh"] = add_mesh(app);
   actions["plan"] = add_plan(app);
+  // every --help ends with the exit codes
+  const std::string codes =
+      "Exit codes: 0 ok (every run ok, every expectation met); 1 a run failed or missed an "
+      "expectation (outputs written); 2 bad command line or input file; 3 I/O or internal "
+      "error; 4 batch interrupted or merge incomplete. Per command: docs/gains-and-cli.md";
+  app.footer(codes);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) sub->footer(codes);
   // a first word that is no option and no command: name it (CLI11 would say a subcommand is
   // required)
   if (argc > 1 && argv[1][0] != '-' && actions.count(argv[1]) == 0) {

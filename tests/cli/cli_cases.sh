@@ -76,7 +76,7 @@ case "$case_name" in
       # shellcheck disable=SC2086
       run "$wt" $sub --help
       expect_rc 0 "wheeltwin $sub --help"
-      [ -s out.txt ] || fail "wheeltwin $sub --help: nothing on stdout"
+      expect_in out.txt "^Exit codes: 0 ok"
       [ ! -s err.txt ] || fail "wheeltwin $sub --help: wrote to stderr: $(cat err.txt)"
     done
     run "$wt" --version
