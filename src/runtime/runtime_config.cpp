@@ -131,7 +131,12 @@ void read_controller_gains(const Reader& r, const YAML::Node& node, RuntimeConfi
         std::filesystem::path(r.name()).parent_path() / node.Scalar();
     const std::string where = "controller.type of " + r.name();
     c->gains_source = file.string() + " (controller.gains of " + r.name() + ")";
-    apply_gains_document(file.string(), where, c);
+    // located at the configuration's key first, then in the gains file
+    try {
+      apply_gains_document(file.string(), where, c);
+    } catch (const ConfigError& e) {
+      r.fail(node, "controller.gains", e.what());
+    }
     return;
   }
   read_gains(r, node, "controller.gains", c->law, &c->gains);

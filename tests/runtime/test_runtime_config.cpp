@@ -150,9 +150,10 @@ TEST(RuntimeConfig, ControllerGainsMayNameAGainsFileBesideTheConfiguration) {
     load_config(config);
     ADD_FAILURE() << "gains of another law accepted in controller.gains";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("wheeltwin_tuned.yaml:1:6: law = sliding_mode"),
-              std::string::npos)
-        << e.what();
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(config + ":3:10: controller.gains = wheeltwin_tuned.yaml: ", 0), 0u)
+        << what;
+    EXPECT_NE(what.find("wheeltwin_tuned.yaml:1:6: law = sliding_mode"), std::string::npos) << what;
   }
 }
 
