@@ -4,9 +4,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
 #include <thread>
 
 #include "batch/batch_runner.hpp"
+#include "batch/results.hpp"
 #include "batch/run_plan.hpp"
 #include "batch/shard.hpp"
 #include "cli/commands.hpp"
@@ -18,6 +21,23 @@
 
 namespace wheeltwin::cli {
 namespace {
+
+// a --metric-figure METRIC:PARAMETER[:GROUP]
+struct MetricFigure {
+  std::string metric, param, group;
+};
+
+std::optional<MetricFigure> parse_metric_figure(const std::string& spec) {
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size()) return std::nullopt;
+  MetricFigure m{spec.substr(0, colon), spec.substr(colon + 1), ""};
+  if (const auto second = m.param.find(':'); second != std::string::npos) {
+    m.group = m.param.substr(second + 1);
+    m.param = m.param.substr(0, second);
+  }
+  if (m.param.empty()) return std::nullopt;
+  return m;
+}
 
 std::atomic<bool> g_stop{false};
 
@@ -79,6 +99,24 @@ Action add_batch(CLI::App& app) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;
     }
+    if (plan.runs.empty()) {
+      std::cerr << "batch: no scenario in";
+      for (const std::string& in : o->inputs) std::cerr << ' ' << in;
+      std::cerr << " (a folder must hold *.yaml or *.yml scenario files)\n";
+      return kExitInvalidInput;
+    }
+    // --metric-figure names, checked before anything runs
+    for (const std::string& spec : o->metric_figures) {
+      const std::optional<MetricFigure> f = parse_metric_figure(spec);
+      std::string why = f ? batch::check_figure_columns(plan, f->metric, f->param)
+                          : "must be METRIC:PARAMETER[:GROUP]";
+      if (why.empty() && !f->group.empty())
+        why = batch::check_figure_columns(plan, f->metric, f->group);
+      if (!why.empty()) {
+        std::cerr << "batch: --metric-figure " << spec << ": " << why << '\n';
+        return kExitInvalidInput;
+      }
+    }
     for (const std::string& id : plan.duplicates)
       std::cerr << "note: run " << id << " appears more than once; it runs once\n";
     const auto share = batch::shard_indices(plan.runs.size(), shard);
@@ -112,16 +150,23 @@ Action add_batch(CLI::App& app) {
     const batch::BatchOutcome r = batch::run_batch(plan, opt);
     if (!o->quiet) {
       std::printf(
-          "%zu runs%s: %zu already done, %zu ran now, %zu failed%s; results in %s\n", r.in_shard,
+          "%zu runs%s: %zu already done, %zu ran now, %zu failed, %zu failed expectations%s; "
+          "results in %s\n",
+          r.in_shard,
           shard.count > 1
               ? (" in share " + std::to_string(shard.index) + "/" + std::to_string(shard.count))
                     .c_str()
               : "",
-          r.already_done, r.ran, r.failed, r.interrupted ? ", INTERRUPTED (rerun to resume)" : "",
-          r.results_json.string().c_str());
+          r.already_done, r.ran, r.failed, r.failed_expectations.size(),
+          r.interrupted ? ", INTERRUPTED (rerun to resume)" : "", r.results_json.string().c_str());
+    }
+    // runs that ended ok but missed an expectation: always named, even with --quiet
+    if (!r.failed_expectations.empty()) {
+      std::printf("%zu runs failed expectations:\n", r.failed_expectations.size());
+      for (const std::string& f : r.failed_expectations) std::printf("  %s\n", f.c_str());
     }
     if (r.interrupted) return kExitIncomplete;
-    int code = r.failed > 0 ? kExitRunFailed : kExitOk;
+    int code = r.failed > 0 || !r.failed_expectations.empty() ? kExitRunFailed : kExitOk;
 
     // outputs people look at, from the files just written (skipped runs keep theirs)
     render::RenderOptions ro;
@@ -139,21 +184,12 @@ Action add_batch(CLI::App& app) {
       if (!render_run_extras(dir.path(), figures, video, ro, "batch")) code = kExitInternal;
     }
     for (const std::string& spec : o->metric_figures) {
-      // METRIC:PARAMETER[:GROUP]
-      const auto colon = spec.find(':');
-      if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size()) {
-        std::cerr << "batch: --metric-figure " << spec << ": must be METRIC:PARAMETER[:GROUP]\n";
-        return kExitInvalidInput;
-      }
-      const std::string metric = spec.substr(0, colon);
-      std::string param = spec.substr(colon + 1), group;
-      if (const auto second = param.find(':'); second != std::string::npos) {
-        group = param.substr(second + 1);
-        param = param.substr(0, second);
-      }
-      const auto png = std::filesystem::path(o->out) / (metric + "_vs_" + param + ".png");
-      const render::Result f = render::render_batch_figure(
-          std::filesystem::path(o->out) / "results.csv", metric, param, png, "gnuplot", group);
+      // parsed and checked before the batch ran
+      const MetricFigure m = *parse_metric_figure(spec);
+      const auto png = std::filesystem::path(o->out) / (m.metric + "_vs_" + m.param + ".png");
+      const render::Result f =
+          render::render_batch_figure(std::filesystem::path(o->out) / "results.csv", m.metric,
+                                      m.param, png, "gnuplot", m.group);
       if (!f) {
         std::cerr << "batch: --metric-figure " << spec << ": " << f.error << '\n';
         code = kExitInternal;

@@ -4,7 +4,7 @@
 # (they need a quiet machine): `ctest -L realtime` runs them.
 file(GLOB WHEELTWIN_RUNTIME_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_runtime ${WHEELTWIN_RUNTIME_TESTS})
-target_link_libraries(test_runtime PRIVATE wheeltwin_runtime wheeltwin_testing GTest::gtest
+target_link_libraries(test_runtime PRIVATE wheeltwin_runtime wheeltwin_gains wheeltwin_testing GTest::gtest
   GTest::gtest_main)
 target_compile_options(test_runtime PRIVATE ${WHEELTWIN_WARNINGS})
 target_compile_definitions(test_runtime PRIVATE
@@ -50,3 +50,15 @@ if(WHEELTWIN_PYTHON3)
   set_tests_properties(link_protocol_page_implemented_from_the_page_alone_agrees PROPERTIES
     LABELS runtime SKIP_RETURN_CODE 77 TIMEOUT 30)
 endif()
+
+# the runtime's command line: help, version, strict numbers, the backend chosen explicitly,
+# the start-up report (docs/gains-and-cli.md)
+foreach(case help_goes_to_stdout_and_exits_0 version_names_the_build_and_the_library_abi
+    numbers_on_the_command_line_are_parsed_strictly refuses_the_sim_backend_unless_asked
+    start_up_names_configuration_gains_backend_and_key)
+  add_test(NAME controller_${case}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/controller_cli.sh ${case}
+            $<TARGET_FILE:wheeltwin-controller> ${WHEELTWIN_SOURCE_DIR}/config
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(controller_${case} PROPERTIES LABELS runtime TIMEOUT 120)
+endforeach()
