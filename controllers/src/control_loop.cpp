@@ -76,6 +76,7 @@ void ControlLoop::clear(double t_s) noexcept {
 
 Command ControlLoop::stop(Status why) noexcept {
   last_torque_Nm_.setZero();
+  law_torque_Nm_.setZero();
   return Command{Eigen::Vector2d::Zero(), why};
 }
 
@@ -120,6 +121,7 @@ Command ControlLoop::step(const Measurements& meas, const Oracle* oracle,
   const double dt = 1.0 / config_.rate_hz;
   Eigen::Vector2d tau = Eigen::Vector2d::Zero();
   const Status law_status = law_->compute(state_, ref, dt, &tau);
+  law_torque_Nm_ = tau;
   if (!is_usable(law_status)) return stop(law_status);
   if (!tau.allFinite()) return stop(Status::kNumericalFailure);
 

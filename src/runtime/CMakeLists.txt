@@ -1,9 +1,34 @@
+# The flight-log format, writer and reader: standard library and threads only, so that the
+# runtime, its tools and the twin all link the same code (docs/log-format.md).
+add_library(wheeltwin_flightlog STATIC log_format.cpp log_reader.cpp log_writer.cpp)
+target_include_directories(wheeltwin_flightlog PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+find_package(Threads REQUIRED)
+target_link_libraries(wheeltwin_flightlog PUBLIC Threads::Threads)
+target_compile_options(wheeltwin_flightlog PRIVATE ${WHEELTWIN_WARNINGS})
+set_target_properties(wheeltwin_flightlog PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# the build id written into flight logs: version and commit when CMake configured
+execute_process(COMMAND git -C ${WHEELTWIN_SOURCE_DIR} rev-parse --short=12 HEAD
+  OUTPUT_VARIABLE WHEELTWIN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git -C ${WHEELTWIN_SOURCE_DIR} status --porcelain --untracked-files=no
+  OUTPUT_VARIABLE WHEELTWIN_GIT_DIRTY OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set(WHEELTWIN_BUILD_ID "${PROJECT_VERSION}")
+if(WHEELTWIN_GIT_COMMIT)
+  string(APPEND WHEELTWIN_BUILD_ID "+g${WHEELTWIN_GIT_COMMIT}")
+  if(WHEELTWIN_GIT_DIRTY)
+    string(APPEND WHEELTWIN_BUILD_ID ".dirty")
+  endif()
+endif()
+
 # The chair's runtime: a static library (loop, hardware abstraction, safety supervisor,
 # link) and the executable wheeltwin-controller. Links the controller library, libsodium
 # and yaml-cpp only: never MuJoCo nor another layer of the twin.
 add_library(wheeltwin_runtime STATIC
   chair_controller.cpp
   command_link.cpp
+  flight_recorder.cpp
   frame.cpp
   link_endpoint.cpp
   link_hardware.cpp
@@ -20,9 +45,10 @@ add_library(wheeltwin_runtime STATIC
 target_include_directories(wheeltwin_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(wheeltwin_runtime PUBLIC wheeltwin::controllers PkgConfig::SODIUM
-  PRIVATE yaml-cpp)
-find_package(Threads REQUIRED)
+target_link_libraries(wheeltwin_runtime PUBLIC wheeltwin::controllers wheeltwin_flightlog
+  PkgConfig::SODIUM PRIVATE yaml-cpp)
+set_source_files_properties(flight_recorder.cpp PROPERTIES
+  COMPILE_DEFINITIONS "WHEELTWIN_BUILD_ID=\"${WHEELTWIN_BUILD_ID}\"")
 target_link_libraries(wheeltwin_runtime PUBLIC Threads::Threads)
 target_compile_options(wheeltwin_runtime PRIVATE ${WHEELTWIN_WARNINGS})
 set_target_properties(wheeltwin_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -11,6 +11,7 @@
 
 #include "wheeltwin/runtime/chair_controller.hpp"
 #include "wheeltwin/runtime/command_link.hpp"
+#include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/runtime/link_hardware.hpp"
 #include "wheeltwin/runtime/link_key.hpp"
 #include "wheeltwin/runtime/realtime_loop.hpp"
@@ -28,6 +29,7 @@ void on_signal(int) {
 struct Options {
   std::string config;
   std::string gains;
+  std::string log;
   double duration_s = 0.0;
   double sim_joystick_y = 0.0;
   int fifo_priority = 80;
@@ -36,9 +38,11 @@ struct Options {
 void usage() {
   std::fprintf(stderr,
                "usage: wheeltwin-controller [--config FILE] [--gains best_gains.yaml]\n"
-               "         [--duration S] [--sim-joystick Y] [--fifo-priority P]\n"
+               "         [--duration S] [--sim-joystick Y] [--fifo-priority P] [--log FILE|DIR]\n"
                "  --duration S      stop after S seconds (default: until SIGINT/SIGTERM)\n"
                "  --sim-joystick Y  sim backend: joystick forward deflection after 1 s\n"
+               "  --log FILE|DIR    flight recorder: every period into FILE, or a new file in DIR\n"
+               "                    (overrides logging.path; docs/log-format.md)\n"
                "  type 'reset' + Enter on stdin for the local over-temperature reset\n");
 }
 
@@ -50,6 +54,8 @@ bool parse(int argc, char** argv, Options* o) {
       o->config = argv[++i];
     } else if (a == "--gains" && has_value) {
       o->gains = argv[++i];
+    } else if (a == "--log" && has_value) {
+      o->log = argv[++i];
     } else if (a == "--duration" && has_value) {
       o->duration_s = std::atof(argv[++i]);
     } else if (a == "--sim-joystick" && has_value) {
@@ -125,6 +131,15 @@ int main(int argc, char** argv) {
     hw = std::move(s);
   }
 
+  // flight recorder: opened before the loop, written from it without blocking
+  if (!opt.log.empty()) cfg.logging.path = opt.log;
+  FlightRecorder recorder;
+  if (!cfg.logging.path.empty() && !recorder.open(cfg.logging.path, runtime_identity(cfg),
+                                                  runtime_channels(), cfg.logging.writer, &err)) {
+    std::fprintf(stderr, "%s\n", err.c_str());
+    return 1;
+  }
+
   // local console: the only way to reset a latched over-temperature shutdown
   std::thread console([] {
     std::string line;
@@ -165,11 +180,25 @@ int main(int argc, char** argv) {
         last = controller.step(sample, ok, cmd, t);
         hw->write(last.actuation);
         if (host && ++k % 10 == 0) host->send_telemetry(t, last, controller);
+        if (recorder.is_open()) {
+          PeriodRecord r;
+          fill_period(controller, last, sample, ok, cmd, &r);
+          r.timing = period_timing(t, t_abs, stats);
+          recorder.record(r);
+        }
       },
       &stats);
 
-  // leave the drive stopped and unpowered
+  // leave the drive stopped and unpowered, then close the log
   hw->write(Actuation{});
+  if (recorder.is_open()) {
+    recorder.close();
+    std::fprintf(stderr, "flight log: %llu records written, %llu lost%s%s\n",
+                 static_cast<unsigned long long>(recorder.writer().records_written()),
+                 static_cast<unsigned long long>(recorder.writer().records_lost()),
+                 recorder.writer().write_error().empty() ? "" : "; ",
+                 recorder.writer().write_error().c_str());
+  }
   std::printf("cycles %llu, deadline misses %llu, jitter p99 %.1f us, p99.9 %.1f us, max %.1f us\n",
               static_cast<unsigned long long>(stats.cycles),
               static_cast<unsigned long long>(stats.deadline_misses),

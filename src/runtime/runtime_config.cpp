@@ -229,7 +229,7 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   if (!root || root.IsNull()) return c;
   r.mapping(root, "",
             {"controller", "gains", "platform", "loop", "motor", "safety", "sensors", "hardware",
-             "link"});
+             "link", "logging"});
 
   // controller: type first, gains checked against that law
   if (const YAML::Node ctl = root["controller"]) {
@@ -286,6 +286,23 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
     read_endpoint(r, n["host"], "link.host", &c.host_link);
     read_endpoint(r, n["chair"], "link.chair", &c.chair_link);
   }
+  // logging: the flight recorder's target, file size cap, files kept and ring size
+  if (const YAML::Node n = root["logging"]) {
+    r.mapping(n, "logging", {"path", "max_file_mb", "max_files", "ring_records"});
+    r.string(n, "logging", "path", &c.logging.path);
+    flightlog::WriterOptions& w = c.logging.writer;
+    r.number(n, "logging", "max_file_mb", 0.01, 1e6, &w.max_file_mb);
+    double files = w.max_files;
+    r.number(n, "logging", "max_files", 0, 1e6, &files);
+    if (files != std::floor(files))
+      r.fail(n["max_files"], "logging.max_files", "must be an integer");
+    w.max_files = static_cast<int>(files);
+    double ring = static_cast<double>(w.ring_records);
+    r.number(n, "logging", "ring_records", 16, 1 << 22, &ring);
+    if (ring != std::floor(ring))
+      r.fail(n["ring_records"], "logging.ring_records", "must be an integer");
+    w.ring_records = static_cast<std::size_t>(ring);
+  }
   if (c.backend == Backend::kLink && c.key_file.empty()) {
     r.fail(root["hardware"]["backend"], "link.key_file", "required by the link backend");
   }
@@ -313,7 +330,10 @@ std::span<const ConfigSection> numeric_sections() noexcept {
 }
 
 RuntimeConfig parse_config(const std::string& text, const std::string& name) {
-  return positioned(name, [&] { return parse_config_unguarded(text, name); });
+  RuntimeConfig c = positioned(name, [&] { return parse_config_unguarded(text, name); });
+  c.config_name = name;
+  c.config_text = text;
+  return c;
 }
 
 RuntimeConfig load_config(const std::string& path) {
@@ -326,6 +346,7 @@ void apply_gains_file(const std::string& path, RuntimeConfig* config) {
     apply_gains_text(text, path, config);
     return 0;
   });
+  config->gains_file_text = text;
 }
 
 }  // namespace wheeltwin::runtime

@@ -49,6 +49,9 @@ class ControlLoop {
   Command step(const Measurements& meas, const Oracle* oracle, const Reference& ref) noexcept;
 
   const PlantState& state() const noexcept { return state_; }
+  /// The law's torque [right, left] [N m] of the last step, before the slew and magnitude
+  /// limits (zero when the step returned an error status).
+  const Eigen::Vector2d& law_torque_Nm() const noexcept { return law_torque_Nm_; }
   const TrackingLaw* law() const noexcept { return law_.get(); }
   const LoopConfig& config() const noexcept { return config_; }
   /// True when the slip-state estimator feeds the law (estimated states, slip law).
@@ -67,6 +70,7 @@ class ControlLoop {
   bool estimate_slip_ = false;
   PlantState state_{};
   Eigen::Vector2d last_torque_Nm_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d law_torque_Nm_ = Eigen::Vector2d::Zero();
   double last_t_s_ = 0.0;
   bool ready_ = false;
   bool have_last_ = false;

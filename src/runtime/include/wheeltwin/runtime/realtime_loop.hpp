@@ -43,6 +43,7 @@ class JitterStats {
 struct LoopStats {
   std::uint64_t cycles = 0;
   std::uint64_t deadline_misses = 0;  ///< Periods whose step ended after the next deadline.
+  std::int64_t last_late_ns = 0;      ///< How late the current (or last) period woke [ns].
   JitterStats jitter{};
 };
 
@@ -65,6 +66,7 @@ void run_fixed_rate(double period_s, std::uint64_t cycles, const std::atomic<boo
     }
     clock_gettime(CLOCK_MONOTONIC, &now);
     const std::int64_t woke = static_cast<std::int64_t>(now.tv_sec) * 1000000000LL + now.tv_nsec;
+    stats->last_late_ns = woke - deadline;
     stats->jitter.add(woke - deadline);
     step(static_cast<double>(deadline) * 1e-9);
     ++stats->cycles;

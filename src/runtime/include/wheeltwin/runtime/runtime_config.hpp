@@ -9,6 +9,7 @@
 
 #include "wheeltwin/control/control_loop.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"
+#include "wheeltwin/runtime/log_writer.hpp"
 #include "wheeltwin/runtime/motor_model.hpp"
 #include "wheeltwin/runtime/safety_supervisor.hpp"
 #include "wheeltwin/runtime/sensor_monitor.hpp"
@@ -17,6 +18,12 @@ namespace wheeltwin::runtime {
 
 /// Which hardware backend the runtime drives.
 enum class Backend { kSim, kLink };
+
+/// The flight recorder (logging: section; flight_recorder.hpp, docs/log-format.md).
+struct LoggingConfig {
+  std::string path;                   ///< logging.path: file or directory; empty: no log.
+  flightlog::WriterOptions writer{};  ///< max_file_mb, max_files, ring_records.
+};
 
 /// The resolved configuration. Gain names in `gains` view the law's static GainSpec names.
 struct RuntimeConfig {
@@ -30,6 +37,10 @@ struct RuntimeConfig {
   std::string key_file;         ///< link.key_file (required by the link backend and the host link).
   EndpointConfig host_link{};   ///< link.host: commands in, telemetry out.
   EndpointConfig chair_link{};  ///< link.chair: sensors in, actuation out (link backend).
+  LoggingConfig logging{};      ///< logging: the flight recorder.
+  std::string config_name;      ///< The name the configuration was parsed under (its file).
+  std::string config_text;      ///< The text it was parsed from (for the flight log's header).
+  std::string gains_file_text;  ///< The text of the gains file applied on top, if any.
 };
 
 /// One number of a numeric configuration section: its key, its allowed range and where it
