@@ -76,3 +76,9 @@ link:
     bind_port: 47812
     peer_host: 127.0.0.1
     peer_port: 47813
+
+logging:                    # flight recorder (docs/log-format.md); --log FILE|DIR overrides path
+  path: ""                  # a file, or a directory for flight-<UTC time>.wtlog; "": no log
+  max_file_mb: 64.0         # a file is closed and the next begun at this size (~300 MB/h at 200 Hz)
+  max_files: 0              # files kept, oldest deleted first (0: keep all)
+  ring_records: 4096        # periods the writer thread may fall behind before records drop

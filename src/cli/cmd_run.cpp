@@ -20,6 +20,7 @@ Action add_run(CLI::App& app) {
     bool video = false;
     bool figures = false;
     std::string deploy;
+    std::string log;
     VideoOptions video_options;
   };
   auto o = std::make_shared<Options>();
@@ -35,6 +36,9 @@ Action add_run(CLI::App& app) {
                   "Run through the chair runtime: sil (in process) or hil (a wheeltwin-controller "
                   "process over the link); overrides the scenario's deploy.mode")
       ->check(CLI::IsMember({"sil", "hil"}));
+  cmd->add_option("--log", o->log,
+                  "Flight log of every control period (a file, or a new file in a directory), "
+                  "in the runtime's format: wheeltwin log info|export reads it");
   add_video_options(cmd, o->video_options);
   return [o] {
     render::RenderOptions ro;
@@ -59,7 +63,7 @@ Action add_run(CLI::App& app) {
       s.deploy.mode = o->deploy;
     }
     try {
-      const run::RunResult r = run::run_scenario(s);
+      const run::RunResult r = run::run_scenario(s, o->log);
       run::write_run_outputs(o->out, s, r);
       if (!o->quiet) {
         const run::Metrics& m = r.metrics;
@@ -71,6 +75,7 @@ Action add_run(CLI::App& app) {
             m.settle_time_0p1m_s, m.control_energy_J, m.peak_torque_Nm,
             r.wall_time_s > 0 ? r.t_end_s / r.wall_time_s : 0.0);
         if (!r.deploy_report.empty()) std::printf("  %s\n", r.deploy_report.c_str());
+        if (!r.flight_log_report.empty()) std::printf("  %s\n", r.flight_log_report.c_str());
         for (const run::Check& c : r.checks) {
           std::printf("  expect %-24s from %.1f s: measured %.4g, bound %.4g: %s\n", c.name.c_str(),
                       s.expect.from_s, c.measured, c.bound, c.pass ? "pass" : "FAIL");

@@ -19,5 +19,6 @@ Action add_controllers(CLI::App& app);
 Action add_render(CLI::App& app);
 Action add_mesh(CLI::App& app);
 Action add_plan(CLI::App& app);
+Action add_log(CLI::App& app);
 
 }  // namespace wheeltwin::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   actions["render"] = add_render(app);
   actions["mesh"] = add_mesh(app);
   actions["plan"] = add_plan(app);
+  actions["log"] = add_log(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

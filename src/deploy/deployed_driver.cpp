@@ -36,6 +36,9 @@ control::Status DeployedDriver::control(double t_s, const control::Oracle&,
 
   // the runtime decides; its actuation is held until the next period
   runtime::Actuation actuation{};
+  sample_ok_ = sample_ok;
+  command_ = command;
+  command_sent_ = command_sent;
   const control::Status status =
       port_.exchange(t_s, sample_, sample_ok, command, command_sent, &actuation, abort_cause);
   io_.apply(actuation);

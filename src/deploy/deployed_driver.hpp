@@ -34,12 +34,20 @@ class DeployedDriver final : public sim::TwinDriver {
   /// Periods whose sample or command the fault hook withheld.
   std::uint64_t samples_withheld() const noexcept { return samples_withheld_; }
   std::uint64_t commands_withheld() const noexcept { return commands_withheld_; }
+  /// The last period's sample and command as they reached the runtime (after the fault hook).
+  const runtime::SensorSample& last_sample() const noexcept { return sample_; }
+  bool last_sample_ok() const noexcept { return sample_ok_; }
+  const runtime::MotionCommand& last_command() const noexcept { return command_; }
+  bool last_command_sent() const noexcept { return command_sent_; }
 
  private:
   ChairIo io_;
   RuntimePort& port_;
   FaultHook* hook_;
   runtime::SensorSample sample_{};
+  bool sample_ok_ = false;
+  runtime::MotionCommand command_{};
+  bool command_sent_ = false;
   std::uint64_t command_id_ = 0;
   std::uint64_t samples_withheld_ = 0;
   std::uint64_t commands_withheld_ = 0;

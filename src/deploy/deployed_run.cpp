@@ -2,9 +2,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
 #include "deploy/deployed_driver.hpp"
+#include "deploy/flight_log_hooks.hpp"
 #include "deploy/sil_runtime.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
@@ -78,7 +80,10 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   DeployedDriver driver(sim, io, *port, hook);
   if (!driver.prepare(&out.error)) return out;
   const sim::TwinSchedule schedule{s.duration_s, s.controller.rate_hz, s.log.rate_hz};
-  out.twin = sim::run_twin(sim, driver, reference, schedule, sink);
+  std::optional<DeployedLogHook> log_hook;
+  if (options.recorder != nullptr)
+    log_hook.emplace(driver, hil ? nullptr : &sil, *options.recorder);
+  out.twin = sim::run_twin(sim, driver, reference, schedule, sink, log_hook ? &*log_hook : nullptr);
   char line[384];
   std::snprintf(line, sizeof line,
                 "%s: %ld control periods, %llu samples and %llu commands withheld by faults",

@@ -9,6 +9,7 @@
 #include "deploy/hil_runtime.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/twin_loop.hpp"
+#include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
 namespace wheeltwin::deploy {
@@ -16,6 +17,7 @@ namespace wheeltwin::deploy {
 /// Options of a deployed run.
 struct DeployOptions {
   HilOptions hil{};
+  runtime::FlightRecorder* recorder = nullptr;  ///< Open: every period is logged into it.
 };
 
 /// How a deployed run went.

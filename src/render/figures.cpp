@@ -204,4 +204,39 @@ Result render_plan_figure(const std::filesystem::path& plan_csv,
   return run_script(script, s.str(), gnuplot, {out});
 }
 
+Result render_log_figure(const std::filesystem::path& log_csv, const std::filesystem::path& out_png,
+                         const std::string& gnuplot) {
+  CsvTable table;
+  std::string error;
+  const std::vector<std::string> needed = {
+      "t_s",         "est_x_m",        "est_y_m",   "ref_x_m",         "ref_y_m",
+      "est_v_mps",   "setpoint_v_mps", "cmd_v_mps", "law_torque_r_Nm", "law_torque_l_Nm",
+      "torque_r_Nm", "torque_l_Nm",    "step_us",   "wake_late_us"};
+  if (!check_columns(log_csv, needed, table, error)) return Result::failure("log figure: " + error);
+  const std::string data = quoted(std::filesystem::absolute(log_csv).string());
+  const auto out = std::filesystem::absolute(out_png);
+  std::ostringstream s;
+  s << preamble() << "set output " << quoted(out.string()) << "\n"
+    << "set multiplot layout 2,2 title 'Flight log'\n"
+    << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+    << "plot " << data << " " << cols("ref_x_m", "ref_y_m") << " w l lw 2 t 'reference', '' "
+    << cols("est_x_m", "est_y_m") << " w l lw 2 t 'estimate'\nset size noratio\n"
+    << "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\n"
+    << "plot " << data << " " << cols("t_s", "cmd_v_mps") << " w l lw 1 t 'host command', '' "
+    << cols("t_s", "setpoint_v_mps") << " w l lw 2 t 'setpoint', '' " << cols("t_s", "est_v_mps")
+    << " w l lw 2 t 'estimate'\n"
+    << "set ylabel 'torque [N m]'\n"
+    << "plot " << data << " " << cols("t_s", "law_torque_r_Nm") << " w l lw 1 t 'law right', '' "
+    << cols("t_s", "law_torque_l_Nm") << " w l lw 1 t 'law left', '' " << cols("t_s", "torque_r_Nm")
+    << " w l lw 2 t 'applied right', '' " << cols("t_s", "torque_l_Nm")
+    << " w l lw 2 t 'applied left'\n"
+    << "set ylabel 'time [us]'\n"
+    << "plot " << data << " " << cols("t_s", "step_us") << " w l lw 1 t 'step', '' "
+    << cols("t_s", "wake_late_us") << " w l lw 1 t 'wake-up lateness'\n"
+    << "unset multiplot\n";
+  auto script = out;
+  script.replace_extension(".gp");
+  return run_script(script, s.str(), gnuplot, {out});
+}
+
 }  // namespace wheeltwin::render

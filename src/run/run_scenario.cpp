@@ -7,6 +7,7 @@
 #include "contact/contact_factory.hpp"
 #include "contact/road_map.hpp"
 #include "deploy/deployed_run.hpp"
+#include "deploy/flight_log_hooks.hpp"
 #ifdef WHEELTWIN_HAVE_FAULTS
 #include "faults/fault_injector.hpp"
 #endif
@@ -66,7 +67,7 @@ std::unique_ptr<deploy::FaultHook> fault_hook(const scenario::Scenario& s) {
 }  // namespace
 
 RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
-                       const control::PlatformParams& nominal) {
+                       const control::PlatformParams& nominal, const std::string& flight_log) {
   RunResult out;
   out.model_path = plant.path.string();
   out.nominal = nominal;
@@ -102,6 +103,25 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
       std::round(1.0 / (s.log.rate_hz * plant.model->opt.timestep)) * plant.model->opt.timestep);
   out.recorder.reserve(static_cast<std::size_t>(s.duration_s / log_dt) + 2, plant.model->nq);
 
+  // the flight recorder, when asked for: the runtime's log format, the twin's truth added
+  runtime::FlightRecorder recorder;
+  if (!flight_log.empty()) {
+    std::string error;
+    try {
+      if (!recorder.open(flight_log, deploy::twin_log_identity(s), runtime::twin_channels(), {},
+                         &error)) {
+        out.status = RunStatus::kError;
+        out.cause = error;
+        return out;
+      }
+    } catch (const std::exception& e) {
+      out.status = RunStatus::kError;
+      out.cause = std::string("flight log: ") + e.what();
+      return out;
+    }
+  }
+  deploy::PlainLogHook log_hook(sim, controller, recorder);
+
   const auto wall0 = std::chrono::steady_clock::now();
   const sim::StepCheck settled =
       sim.reset(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad);
@@ -109,8 +129,10 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   if (settled.ok && deployed) {
     // through the chair runtime: in process (SIL) or a controller process over the link (HIL)
     const auto hook = fault_hook(s);
+    deploy::DeployOptions options;
+    options.recorder = recorder.is_open() ? &recorder : nullptr;
     const deploy::DeployedRun d =
-        deploy::run_deployed(s, sim, *reference, out.recorder, hook.get());
+        deploy::run_deployed(s, sim, *reference, out.recorder, hook.get(), options);
     if (!d.error.empty()) {
       out.status = RunStatus::kError;
       out.cause = d.error;
@@ -121,12 +143,21 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
     out.deploy_report = d.report;
     out.hil = d.hil;
   } else if (settled.ok) {
-    tr = sim::run_twin(sim, controller, *reference, schedule, out.recorder);
+    tr = sim::run_twin(sim, controller, *reference, schedule, out.recorder,
+                       recorder.is_open() ? &log_hook : nullptr);
   } else {
     tr.diverged = true;
     tr.cause = settled.cause;
   }
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (recorder.is_open()) {
+    recorder.close();
+    const auto& w = recorder.writer();
+    out.flight_log_report = "flight log " + w.files().back() + ": " +
+                            std::to_string(w.records_written()) + " records, " +
+                            std::to_string(w.records_lost()) + " lost" +
+                            (w.write_error().empty() ? "" : "; " + w.write_error());
+  }
 
   out.t_end_s = tr.t_end_s;
   out.control_errors = tr.control_errors;
@@ -157,9 +188,9 @@ sim::ChairModel load_plant(const scenario::Scenario& s) {
   return contact::prepare_chair(sim::load_chair_model(s.model, plant_changes(s)), s.road);
 }
 
-RunResult run_scenario(const scenario::Scenario& s) {
+RunResult run_scenario(const scenario::Scenario& s, const std::string& flight_log) {
   const sim::ChairModel nominal = sim::load_chair_model(s.model);
-  return run_scenario(s, load_plant(s), nominal.platform);
+  return run_scenario(s, load_plant(s), nominal.platform, flight_log);
 }
 
 }  // namespace wheeltwin::run

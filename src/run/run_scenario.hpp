@@ -37,6 +37,7 @@ struct RunResult {
   control::PlatformParams nominal;  ///< Parameters the controller was configured with.
   std::string deploy_report;        ///< SIL/HIL: one line on the runtime's side of the run.
   deploy::HilStats hil;             ///< HIL: what the link did (zeros otherwise).
+  std::string flight_log_report;    ///< With a flight log: its files, records and losses.
 };
 
 /// Plant changes the scenario asks for (the key of a distinct shared model).
@@ -52,11 +53,13 @@ std::unique_ptr<control::ReferenceTrajectory> make_reference(const scenario::Sce
 
 /// Runs scenario s on plant (loaded with plant_changes(s)); nominal is the controller's
 /// model of the chair (the unmodified model's platform). Never throws for numerical
-/// problems: those end the run with status diverged.
+/// problems: those end the run with status diverged. A non-empty flight_log (file or
+/// directory) records every control period in the runtime's flight-log format
+/// (docs/log-format.md).
 RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
-                       const control::PlatformParams& nominal);
+                       const control::PlatformParams& nominal, const std::string& flight_log = {});
 
 /// Loads the models and runs s (convenience for one run).
-RunResult run_scenario(const scenario::Scenario& s);
+RunResult run_scenario(const scenario::Scenario& s, const std::string& flight_log = {});
 
 }  // namespace wheeltwin::run

@@ -1,6 +1,6 @@
 # The flight-log format, writer and reader: standard library and threads only, so that the
 # runtime, its tools and the twin all link the same code (docs/log-format.md).
-add_library(wheeltwin_flightlog STATIC log_format.cpp log_reader.cpp log_writer.cpp)
+add_library(wheeltwin_flightlog STATIC log_format.cpp log_reader.cpp log_summary.cpp log_writer.cpp)
 target_include_directories(wheeltwin_flightlog PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

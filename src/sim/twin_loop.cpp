@@ -56,14 +56,14 @@ control::Oracle make_oracle(const Simulation& sim, const contact::WheelContact& 
 
 TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink) noexcept {
+                    SampleSink& sink, PeriodHook* hook) noexcept {
   LibraryDriver driver(sim, controller);
-  return run_twin(sim, driver, reference, schedule, sink);
+  return run_twin(sim, driver, reference, schedule, sink, hook);
 }
 
 TwinResult run_twin(Simulation& sim, TwinDriver& driver,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink) noexcept {
+                    SampleSink& sink, PeriodHook* hook) noexcept {
   TwinResult result;
   const mjModel* m = sim.model();
   const ChairIds& ids = sim.chair().ids;
@@ -105,6 +105,7 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
       }
     }
     const Eigen::Vector2d tau = driver.begin_step();
+    if (control_now && hook != nullptr) hook->on_period(t, truth, ref, status, tau);
 
     // log the state at t with the torque held from t on
     if (log_now) {

@@ -57,15 +57,26 @@ class TwinDriver {
   virtual void end_step(double dt_s) noexcept { (void)dt_s; }
 };
 
-/// Runs the loop from the simulation's current (reset) state with driver. Never allocates;
-/// sink and driver must not.
+/// Called once per control period, after the driver decided (the flight recorder's hook).
+/// Must not allocate or throw.
+class PeriodHook {
+ public:
+  virtual ~PeriodHook() = default;
+  /// The period at t_s: ground truth and reference at that instant, the period's status and
+  /// the wheel torque [right, left] [N m] held from now on.
+  virtual void on_period(double t_s, const control::Oracle& truth, const control::Reference& ref,
+                         control::Status status, const Eigen::Vector2d& torque_Nm) noexcept = 0;
+};
+
+/// Runs the loop from the simulation's current (reset) state with driver; hook (may be null)
+/// sees every control period. Never allocates; sink, driver and hook must not.
 TwinResult run_twin(Simulation& sim, TwinDriver& driver,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink) noexcept;
+                    SampleSink& sink, PeriodHook* hook = nullptr) noexcept;
 
 /// The same with the library's ControlLoop as the driver (torque held over each period).
 TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink) noexcept;
+                    SampleSink& sink, PeriodHook* hook = nullptr) noexcept;
 
 }  // namespace wheeltwin::sim

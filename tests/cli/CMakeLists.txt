@@ -22,3 +22,10 @@ add_test(NAME cli_batch_writes_run_figures_and_metric_figure
   COMMAND sh -c "rm -rf batch_fig && $<TARGET_FILE:wheeltwin> batch ${WHEELTWIN_SOURCE_DIR}/scenarios/sweeps/straight_speed_gain.yaml --out batch_fig -q -j 2 --figures --metric-figure rms_position_error_m:controller.gains.k_x && test -s batch_fig/rms_position_error_m_vs_controller.gains.k_x.png && test $(ls batch_fig/runs/*/fig_errors.png | wc -l) -eq 6"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_batch_writes_run_figures_and_metric_figure PROPERTIES LABELS cli)
+add_test(NAME cli_flight_logs_of_runtime_and_twin_read_back_with_log_info_and_export
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/log_roundtrip.sh $<TARGET_FILE:wheeltwin>
+    $<TARGET_FILE:wheeltwin-controller>
+    ${WHEELTWIN_SOURCE_DIR}/scenarios/dissertation/E9.1_straight_0p2.yaml
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_flight_logs_of_runtime_and_twin_read_back_with_log_info_and_export
+  PROPERTIES LABELS "cli;runtime" PASS_REGULAR_EXPRESSION "log round trip: ok" TIMEOUT 300)

@@ -9,10 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 
 #include "runtime_rig.hpp"
 #include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/runtime/log_reader.hpp"
+#include "wheeltwin/runtime/log_summary.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -315,6 +317,42 @@ TEST(FlightLog, TheRecordHoldsWhatThePeriodDecided) {
   EXPECT_WITHIN(d.at(299, static_cast<std::size_t>(v)), 0.5, absolute(1e-12));
   EXPECT_WITHIN(d.at(299, static_cast<std::size_t>(est_v)), 0.5, absolute(0.02));
   EXPECT_GT(std::abs(d.at(299, static_cast<std::size_t>(pwm)) - kPwmStop), 5.0);
+}
+
+TEST(FlightLog, FaultNamesFollowTheSupervisorsBits) {
+  EXPECT_EQ(fault_names(kFaultNone), "none");
+  EXPECT_EQ(fault_names(kFaultEstop), "estop");
+  EXPECT_EQ(fault_names(kFaultOverTemperature), "over_temperature");
+  EXPECT_EQ(fault_names(kFaultObstacle), "obstacle");
+  EXPECT_EQ(fault_names(kFaultWatchdog), "watchdog");
+  EXPECT_EQ(fault_names(kFaultOverrun), "overrun");
+  EXPECT_EQ(fault_names(kFaultJoystickNotNeutral), "joystick_not_neutral");
+  EXPECT_EQ(fault_names(kFaultStartup), "startup");
+  EXPECT_EQ(fault_names(kFaultSensor | kFaultEstop), "estop+sensor");
+}
+
+TEST(FlightLog, SummaryAndCsvSayWhatTheLogHolds) {
+  const fs::path dir = scratch_dir("summary");
+  const fs::path p = write_runtime_log(dir / "s.wtlog", 50);
+  const LogData d = read_log(p.string());
+  const LogSummary s = summarize(d);
+  EXPECT_EQ(s.records, 50u);
+  EXPECT_EQ(s.lost, 0u);
+  EXPECT_TRUE(s.clean_end);
+  EXPECT_WITHIN(s.t_last_s - s.t_first_s, 49 * 0.005, absolute(1e-9));
+  ASSERT_FALSE(s.events.empty());
+  EXPECT_NE(s.events.front().raised & kFaultStartup, 0u);
+  std::ostringstream csv;
+  write_csv(d, csv);
+  std::istringstream in(csv.str());
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  EXPECT_EQ(header.substr(0, 37), "t_s,cycle,wake_late_us,step_us,deadli");
+  EXPECT_EQ(first.substr(0, 8), "0.005,0,");  // shortest round-trip text
+  std::size_t rows = 1;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 50u);
 }
 
 TEST(RuntimeConfig, TheLoggingSectionIsReadAndChecked) {

@@ -35,4 +35,11 @@ Result render_plan_figure(const std::filesystem::path& plan_csv,
                           const std::filesystem::path& out_png,
                           const std::string& gnuplot = "gnuplot");
 
+/// Plots a flight log exported as CSV (`wheeltwin log export`, docs/log-format.md) into
+/// `out_png`: the estimated and reference XY paths, body speeds (estimate, supervisor
+/// setpoint, host command), wheel torques (the law's and the applied) and the period timing
+/// (step time, wake-up lateness) vs time. The script is written beside it (.gp).
+Result render_log_figure(const std::filesystem::path& log_csv, const std::filesystem::path& out_png,
+                         const std::string& gnuplot = "gnuplot");
+
 }  // namespace wheeltwin::render

@@ -5,6 +5,7 @@
 // truth, for plain, SIL and HIL runs.
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <string>
 #include <vector>
