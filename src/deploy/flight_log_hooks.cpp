@@ -48,6 +48,8 @@ void PlainLogHook::on_period(double t_s, const control::Oracle& truth,
   r.sample.meas = sim::read_measurements(sim_.model(), sim_.data(), sim_.chair().ids, t_s,
                                          sim_.start_heading_rad());
   r.sample.safety.range_m = r.sample.meas.range_m;
+  // no host: the command columns carry the reference speeds a host would send
+  r.command = runtime::MotionCommand{t_s, ref.eta.x(), ref.eta.y(), cycle_};
   r.ref = ref;
   r.state = controller_.state();
   r.estimates_slip = controller_.estimates_slip();

@@ -204,6 +204,33 @@ Result render_plan_figure(const std::filesystem::path& plan_csv,
   return run_script(script, s.str(), gnuplot, {out});
 }
 
+// the log figure's last panel: the period timing of a runtime log; a twin log (simulated
+// time, no timing) shows the estimate's position error against the twin's truth instead
+std::string timing_or_truth_panel(const CsvTable& table, const std::string& data) {
+  const int step = table.find("step_us");
+  bool timed = false;
+  for (std::size_t i = 0; i < table.rows() && !timed; ++i) {
+    timed = std::isfinite(table.at(i, static_cast<std::size_t>(step)));
+  }
+  std::ostringstream s;
+  if (timed) {
+    s << "set ylabel 'time [us]'\n"
+      << "plot " << data << " " << cols("t_s", "step_us") << " w l lw 1 t 'step', '' "
+      << cols("t_s", "wake_late_us") << " w l lw 1 t 'wake-up lateness'\n";
+  } else if (table.find("true_x_m") >= 0 && table.find("true_y_m") >= 0) {
+    s << "set ylabel 'estimate - truth [m]'\n"
+      << "plot " << data
+      << " using (column(\"t_s\")):(column(\"est_x_m\") - column(\"true_x_m\")) w l lw 2 t "
+         "'x', '' using (column(\"t_s\")):(column(\"est_y_m\") - column(\"true_y_m\")) w l "
+         "lw 2 t 'y'\n";
+  } else {
+    s << "set ylabel 'position [m]'\n"
+      << "plot " << data << " " << cols("t_s", "est_x_m") << " w l lw 2 t 'x', '' "
+      << cols("t_s", "est_y_m") << " w l lw 2 t 'y'\n";
+  }
+  return s.str();
+}
+
 Result render_log_figure(const std::filesystem::path& log_csv, const std::filesystem::path& out_png,
                          const std::string& gnuplot) {
   CsvTable table;
@@ -230,10 +257,8 @@ Result render_log_figure(const std::filesystem::path& log_csv, const std::filesy
     << cols("t_s", "law_torque_l_Nm") << " w l lw 1 t 'law left', '' " << cols("t_s", "torque_r_Nm")
     << " w l lw 2 t 'applied right', '' " << cols("t_s", "torque_l_Nm")
     << " w l lw 2 t 'applied left'\n"
-    << "set ylabel 'time [us]'\n"
-    << "plot " << data << " " << cols("t_s", "step_us") << " w l lw 1 t 'step', '' "
-    << cols("t_s", "wake_late_us") << " w l lw 1 t 'wake-up lateness'\n"
-    << "unset multiplot\n";
+    << timing_or_truth_panel(table, data);
+  s << "unset multiplot\n";
   auto script = out;
   script.replace_extension(".gp");
   return run_script(script, s.str(), gnuplot, {out});

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 
 #ifndef WHEELTWIN_BUILD_ID
 #define WHEELTWIN_BUILD_ID "unknown"
@@ -144,15 +143,6 @@ std::string gains_text(const std::string& law, const control::GainSet& gains) {
   return s;
 }
 
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 }  // namespace
 
 PeriodTiming period_timing(double t_s, double deadline_s, const LoopStats& stats) noexcept {
@@ -223,11 +213,16 @@ std::vector<flightlog::LogMeta> header_meta(const LogIdentity& id) {
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.17g", id.rate_hz);
   std::vector<flightlog::LogMeta> m = {
-      {"build_id", build_id()},   {"source", id.source},
-      {"created_utc", utc_now()}, {"law", id.law},
-      {"rate_hz", rate},          {"config_name", id.config_name},
-      {"config", id.config_text}, {"config_blake2b256", blake2b256_hex(id.config_text)},
-      {"gains", gains},           {"gains_blake2b256", blake2b256_hex(gains)},
+      {"build_id", build_id()},
+      {"source", id.source},
+      {"created_utc", flightlog::utc_time("%Y-%m-%dT%H:%M:%SZ")},
+      {"law", id.law},
+      {"rate_hz", rate},
+      {"config_name", id.config_name},
+      {"config", id.config_text},
+      {"config_blake2b256", blake2b256_hex(id.config_text)},
+      {"gains", gains},
+      {"gains_blake2b256", blake2b256_hex(gains)},
   };
   if (!id.gains_file_text.empty()) m.push_back({"gains_file", id.gains_file_text});
   m.insert(m.end(), id.extra.begin(), id.extra.end());

@@ -2,7 +2,7 @@
 
 #include <sodium.h>
 
-#include "byte_io.hpp"
+#include "wheeltwin/runtime/byte_io.hpp"
 
 namespace wheeltwin::runtime {
 

@@ -1,6 +1,7 @@
 #include "wheeltwin/runtime/log_format.hpp"
 
 #include <cmath>
+#include <ctime>
 #include <limits>
 
 namespace wheeltwin::runtime::flightlog {
@@ -129,6 +130,15 @@ std::uint32_t crc32(const void* data, std::size_t n, std::uint32_t crc) noexcept
   std::uint32_t c = crc ^ 0xFFFFFFFFu;
   for (std::size_t i = 0; i < n; ++i) c = kCrcTable[(c ^ p[i]) & 0xFFu] ^ (c >> 8);
   return c ^ 0xFFFFFFFFu;
+}
+
+std::string utc_time(const char* format) {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, format, &tm);
+  return buf;
 }
 
 void frame_record(RecordKind kind, std::uint64_t seq, const std::uint8_t* payload,

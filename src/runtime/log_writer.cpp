@@ -1,6 +1,8 @@
 #include "wheeltwin/runtime/log_writer.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <sched.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -9,7 +11,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 
 namespace wheeltwin::runtime::flightlog {
@@ -35,16 +36,6 @@ void append_u32(std::vector<std::uint8_t>* out, std::uint32_t v) {
   std::uint8_t b[4];
   put_u32(b, v);
   append(out, b, 4);
-}
-
-// the UTC time now as 20261217T031500Z
-std::string utc_stamp() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &tm);
-  return buf;
 }
 
 }  // namespace
@@ -113,9 +104,10 @@ bool LogWriter::open(const std::string& target, std::vector<LogMeta> meta,
       *error = "flight log: " + target + ": cannot create the directory: " + ec.message();
       return false;
     }
-    first = fs::path(target) / ("flight-" + utc_stamp() + ".wtlog");
+    first = fs::path(target) / ("flight-" + utc_time("%Y%m%dT%H%M%SZ") + ".wtlog");
     for (int k = 2; fs::exists(first, ec); ++k) {
-      first = fs::path(target) / ("flight-" + utc_stamp() + "-run" + std::to_string(k) + ".wtlog");
+      first = fs::path(target) /
+              ("flight-" + utc_time("%Y%m%dT%H%M%SZ") + "-run" + std::to_string(k) + ".wtlog");
     }
   } else {
     first = target;
@@ -266,6 +258,10 @@ void LogWriter::emit(RecordKind kind, std::uint64_t seq, const std::uint8_t* pay
 }
 
 void LogWriter::run() noexcept {
+  // below the control loop: a thread started from a SCHED_FIFO thread would inherit its
+  // policy and compete with the loop for the CPU
+  sched_param normal{};
+  pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
   using clock = std::chrono::steady_clock;
   auto last_sync = clock::now();
   for (;;) {

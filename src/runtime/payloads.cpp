@@ -1,6 +1,6 @@
 #include "wheeltwin/runtime/payloads.hpp"
 
-#include "byte_io.hpp"
+#include "wheeltwin/runtime/byte_io.hpp"
 
 namespace wheeltwin::runtime {
 namespace {

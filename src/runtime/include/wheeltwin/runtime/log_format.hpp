@@ -2,7 +2,8 @@
 // a header (metadata text entries and a channel table, with its own CRC-32) followed by
 // framed records, each with a sync word, a length, a kind, a sequence number, a payload and
 // a CRC-32. Everything is little-endian. This header holds the constants and the encoding
-// helpers shared by the writer and the reader; it depends on nothing but the standard library.
+// helpers shared by the writer and the reader (byte_io.hpp: the little-endian loads and
+// stores); it depends on nothing but the standard library.
 #pragma once
 
 #include <array>
@@ -11,6 +12,8 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+
+#include "wheeltwin/runtime/byte_io.hpp"
 
 namespace wheeltwin::runtime::flightlog {
 
@@ -59,30 +62,8 @@ double get_value(ChannelType t, const std::uint8_t* p) noexcept;
 /// of n bytes, continuing from crc (0 for a fresh checksum).
 std::uint32_t crc32(const void* data, std::size_t n, std::uint32_t crc = 0) noexcept;
 
-/// Little-endian stores and loads.
-inline void put_u16(std::uint8_t* p, std::uint16_t v) noexcept {
-  p[0] = static_cast<std::uint8_t>(v);
-  p[1] = static_cast<std::uint8_t>(v >> 8);
-}
-inline void put_u32(std::uint8_t* p, std::uint32_t v) noexcept {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-inline void put_u64(std::uint8_t* p, std::uint64_t v) noexcept {
-  for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-inline std::uint16_t get_u16(const std::uint8_t* p) noexcept {
-  return static_cast<std::uint16_t>(p[0] | (p[1] << 8));
-}
-inline std::uint32_t get_u32(const std::uint8_t* p) noexcept {
-  std::uint32_t v = 0;
-  for (int i = 3; i >= 0; --i) v = (v << 8) | p[i];
-  return v;
-}
-inline std::uint64_t get_u64(const std::uint8_t* p) noexcept {
-  std::uint64_t v = 0;
-  for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
-  return v;
-}
+/// The UTC time now, formatted by strftime format.
+std::string utc_time(const char* format);
 
 /// Frames one record into out (kRecordOverhead + payload_bytes bytes): sync, body length,
 /// kind, seq, payload, CRC-32 of the length and body.

@@ -1,8 +1,8 @@
 // The flight-log writer: the control period hands it one record per period through a
 // preallocated lock-free ring (push() never allocates, blocks or touches the disk); a writer
-// thread frames the records (docs/log-format.md), writes them, syncs the file once a second
-// and rotates files at a size cap. A full ring drops the record and counts it; the count is
-// written into the log.
+// thread under the normal scheduler (never the loop's SCHED_FIFO) frames the records
+// (docs/log-format.md), writes them, syncs the file once a second and rotates files at a size cap.
+// A full ring drops the record and counts it; the count is written into the log.
 #pragma once
 
 #include <atomic>
