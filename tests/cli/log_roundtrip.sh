@@ -11,7 +11,7 @@ rm -rf "$dir" && mkdir -p "$dir"
 
 # the runtime: 2 s at 200 Hz into a new file in a directory (--sim where the CLI asks for it)
 sim=""
-if "$ctl" --help 2>&1 | grep -q -- "--sim "; then sim="--sim"; fi
+if "$ctl" --help 2>&1 | grep -qE -- "--sim([^-]|$)"; then sim="--sim"; fi
 "$ctl" $sim --duration 2 --sim-joystick 0.5 --log "$dir/chair/" > "$dir/ctl.out" 2>&1
 grep -q "flight log: 400 records written, 0 lost" "$dir/ctl.out"
 log=$(ls "$dir"/chair/flight-*.wtlog)
