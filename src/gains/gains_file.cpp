@@ -152,7 +152,9 @@ std::vector<GainIssue> read_gain_mapping(const YAML::Node& node, const std::stri
 
 GainsDocument parse_gains_document(const std::string& text, const std::string& file) {
   try {
-    return parse_unguarded(text, file);
+    GainsDocument doc = parse_unguarded(text, file);
+    doc.text = text;
+    return doc;
   } catch (const YAML::Exception& e) {
     throw_issues(file, {issue_at(e.mark, "<document>", "", e.msg)});
   }

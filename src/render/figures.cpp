@@ -549,4 +549,64 @@ Result render_plan_figure(const std::filesystem::path& plan_csv,
   return run_script(folder, script.string(), s.str(), gnuplot, {stem(out_png)});
 }
 
+// the log figure's last panel: the period timing of a runtime log; a twin log (simulated
+// time, no timing) shows the estimate's position error against the twin's truth instead
+std::string timing_or_truth_panel(const CsvTable& table, const std::string& data) {
+  const int step = table.find("step_us");
+  bool timed = false;
+  for (std::size_t i = 0; i < table.rows() && !timed; ++i) {
+    timed = std::isfinite(table.at(i, static_cast<std::size_t>(step)));
+  }
+  std::ostringstream s;
+  if (timed) {
+    s << "set ylabel 'time [us]'\n"
+      << "plot " << data << " " << cols("t_s", "step_us") << " w l lw 1 t 'step', '' "
+      << cols("t_s", "wake_late_us") << " w l lw 1 t 'wake-up lateness'\n";
+  } else if (table.find("true_x_m") >= 0 && table.find("true_y_m") >= 0) {
+    s << "set ylabel 'estimate - truth [m]'\n"
+      << "plot " << data
+      << " using (column(\"t_s\")):(column(\"est_x_m\") - column(\"true_x_m\")) w l lw 2 t "
+         "'x', '' using (column(\"t_s\")):(column(\"est_y_m\") - column(\"true_y_m\")) w l "
+         "lw 2 t 'y'\n";
+  } else {
+    s << "set ylabel 'position [m]'\n"
+      << "plot " << data << " " << cols("t_s", "est_x_m") << " w l lw 2 t 'x', '' "
+      << cols("t_s", "est_y_m") << " w l lw 2 t 'y'\n";
+  }
+  return s.str();
+}
+
+Result render_log_figure(const std::filesystem::path& log_csv, const std::filesystem::path& out_png,
+                         const std::string& gnuplot) {
+  CsvTable table;
+  std::string error;
+  const std::vector<std::string> needed = {
+      "t_s",         "est_x_m",        "est_y_m",   "ref_x_m",         "ref_y_m",
+      "est_v_mps",   "setpoint_v_mps", "cmd_v_mps", "law_torque_r_Nm", "law_torque_l_Nm",
+      "torque_r_Nm", "torque_l_Nm",    "step_us",   "wake_late_us"};
+  if (!check_columns(log_csv, needed, table, error)) return Result::failure("log figure: " + error);
+  const std::string data = quoted(std::filesystem::absolute(log_csv).string());
+  const auto out = std::filesystem::absolute(out_png);
+  std::ostringstream s;
+  s << preamble() << "set output " << quoted(out.string()) << "\n"
+    << "set multiplot layout 2,2 title 'Flight log'\n"
+    << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+    << "plot " << data << " " << cols("ref_x_m", "ref_y_m") << " w l lw 2 t 'reference', '' "
+    << cols("est_x_m", "est_y_m") << " w l lw 2 t 'estimate'\nset size noratio\n"
+    << "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\n"
+    << "plot " << data << " " << cols("t_s", "cmd_v_mps") << " w l lw 1 t 'host command', '' "
+    << cols("t_s", "setpoint_v_mps") << " w l lw 2 t 'setpoint', '' " << cols("t_s", "est_v_mps")
+    << " w l lw 2 t 'estimate'\n"
+    << "set ylabel 'torque [N m]'\n"
+    << "plot " << data << " " << cols("t_s", "law_torque_r_Nm") << " w l lw 1 t 'law right', '' "
+    << cols("t_s", "law_torque_l_Nm") << " w l lw 1 t 'law left', '' " << cols("t_s", "torque_r_Nm")
+    << " w l lw 2 t 'applied right', '' " << cols("t_s", "torque_l_Nm")
+    << " w l lw 2 t 'applied left'\n"
+    << timing_or_truth_panel(table, data);
+  s << "unset multiplot\n";
+  auto script = out;
+  script.replace_extension(".gp");
+  return run_script(script, s.str(), gnuplot, {out});
+}
+
 }  // namespace wheeltwin::render

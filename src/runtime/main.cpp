@@ -14,6 +14,7 @@
 #include "wheeltwin/control/c_api.h"
 #include "wheeltwin/runtime/chair_controller.hpp"
 #include "wheeltwin/runtime/command_link.hpp"
+#include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/runtime/link_hardware.hpp"
 #include "wheeltwin/runtime/link_key.hpp"
 #include "wheeltwin/runtime/local_reset.hpp"
@@ -32,6 +33,7 @@ void on_signal(int) {
 struct Options {
   std::string config;
   std::string gains;
+  std::string log;          // flight recorder file or folder (overrides logging.path)
   double duration_s = 0.0;  // 0: until SIGINT/SIGTERM
   bool sim = false;
   double sim_joystick_y = 0.0;
@@ -42,7 +44,8 @@ struct Options {
 
 constexpr const char* kUsage =
     "usage: wheeltwin-controller [--config FILE] [--gains FILE] [--sim] [--duration S]\n"
-    "         [--sim-joystick Y] [--fifo-priority P] | --help | --version\n"
+    "         [--sim-joystick Y] [--fifo-priority P] [--log FILE|DIR]\n"
+    "         | --help | --version\n"
     "  --config FILE     runtime configuration (YAML, e.g. /usr/share/wheeltwin/chair.yaml);\n"
     "                    without it the built-in defaults apply\n"
     "  --gains FILE      gains file (law: + gains:, as `wheeltwin tune` writes best_gains.yaml)\n"
@@ -52,6 +55,8 @@ constexpr const char* kUsage =
     "  --duration S      stop after S seconds, 0 < S <= 1e7 (default: until SIGINT/SIGTERM)\n"
     "  --sim-joystick Y  sim backend: joystick forward deflection in [-1, 1] after 1 s\n"
     "  --fifo-priority P SCHED_FIFO priority of the loop, 1 to 99 (default 80)\n"
+    "  --log FILE|DIR    flight recorder: every period into FILE, or a new file in DIR\n"
+    "                    (overrides logging.path; docs/log-format.md)\n"
     "  --help            print this help and exit\n"
     "  --version         print the build and the controller library's ABI version and exit\n"
     "  local reset (over-temperature, sensor faults): the configuration's local_reset:\n"
@@ -89,9 +94,9 @@ bool parse(int argc, char** argv, Options* o, std::string* error) {
       o->version = true;
     } else if (a == "--sim") {
       o->sim = true;
-    } else if (a == "--config" || a == "--gains") {
+    } else if (a == "--config" || a == "--gains" || a == "--log") {
       if (!value(&v)) return false;
-      (a == "--config" ? o->config : o->gains) = v;
+      (a == "--config" ? o->config : a == "--gains" ? o->gains : o->log) = v;
     } else if (a == "--duration") {
       if (!value(&v)) return false;
       if (!strict_number(v, 0.0, 1e7, &o->duration_s) || o->duration_s <= 0.0) {
@@ -214,6 +219,15 @@ int main(int argc, char** argv) {
     hw = std::move(s);
   }
 
+  // flight recorder: opened before the loop, written from it without blocking
+  if (!opt.log.empty()) cfg.logging.path = opt.log;
+  FlightRecorder recorder;
+  if (!cfg.logging.path.empty() && !recorder.open(cfg.logging.path, runtime_identity(cfg),
+                                                  runtime_channels(), cfg.logging.writer, &err)) {
+    std::fprintf(stderr, "%s\n", err.c_str());
+    return 1;
+  }
+
   // the local reset: console, named pipe, GPIO (never a link frame)
   std::unique_ptr<LocalResetInput> reset_input;
   if (!cfg.local_reset.fifo.empty() || !cfg.local_reset.gpio_value.empty()) {
@@ -290,11 +304,25 @@ int main(int argc, char** argv) {
         last = controller.step(sample, ok, cmd, t);
         hw->write(last.actuation);
         if (host && ++k % 10 == 0) host->send_telemetry(t, last, controller);
+        if (recorder.is_open()) {
+          PeriodRecord r;
+          fill_period(controller, last, sample, ok, cmd, &r);
+          r.timing = period_timing(t, t_abs, stats);
+          recorder.record(r);
+        }
       },
       &stats);
 
-  // leave the drive stopped and unpowered
+  // leave the drive stopped and unpowered, then close the log
   hw->write(Actuation{});
+  if (recorder.is_open()) {
+    recorder.close();
+    std::fprintf(stderr, "flight log: %llu records written, %llu lost%s%s\n",
+                 static_cast<unsigned long long>(recorder.writer().records_written()),
+                 static_cast<unsigned long long>(recorder.writer().records_lost()),
+                 recorder.writer().write_error().empty() ? "" : "; ",
+                 recorder.writer().write_error().c_str());
+  }
   std::printf("cycles %llu, deadline misses %llu, jitter p99 %.1f us, p99.9 %.1f us, max %.1f us\n",
               static_cast<unsigned long long>(stats.cycles),
               static_cast<unsigned long long>(stats.deadline_misses),

@@ -38,3 +38,11 @@ if(TARGET wheeltwin-controller)
     set_tests_properties(cli_${case} PROPERTIES LABELS cli TIMEOUT 300)
   endforeach()
 endif()
+
+add_test(NAME cli_flight_logs_of_runtime_and_twin_read_back_with_log_info_and_export
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/log_roundtrip.sh $<TARGET_FILE:wheeltwin>
+    $<TARGET_FILE:wheeltwin-controller>
+    ${WHEELTWIN_SOURCE_DIR}/scenarios/dissertation/E9.1_straight_0p2.yaml
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_flight_logs_of_runtime_and_twin_read_back_with_log_info_and_export
+  PROPERTIES LABELS "cli;runtime" PASS_REGULAR_EXPRESSION "log round trip: ok" TIMEOUT 300)

@@ -41,6 +41,7 @@ struct GainsDocument {
   int law_line = 0;    ///< Position of the law's value (1-based; 0 when unknown).
   int law_column = 0;  ///< Column of the law's value.
   std::vector<GainValue> gains;
+  std::string text;  ///< The document as read (recorded in flight logs).
 };
 
 /// A gains file error; what() lists "file:line:column: key.path = value: rule", one a line.
