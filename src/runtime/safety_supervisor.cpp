@@ -8,13 +8,44 @@
 namespace wheeltwin::runtime {
 namespace {
 
-// moves x towards target by at most step, landing exactly on it
-double approach(double x, double target, double step) noexcept {
+// moves x towards target by at most step, landing exactly on it; *limited when it could not
+double approach(double x, double target, double step, bool* limited) noexcept {
+  *limited = false;
   if (std::abs(target - x) <= step * (1.0 + 1e-9)) return target;
+  *limited = true;
   return x + std::clamp(target - x, -step, step);
 }
 
 }  // namespace
+
+const char* fault_name(std::uint32_t bit) noexcept {
+  switch (bit) {
+    case kFaultEstop:
+      return "estop";
+    case kFaultOverTemperature:
+      return "over_temperature";
+    case kFaultObstacle:
+      return "obstacle_stop";
+    case kFaultWatchdog:
+      return "watchdog_stop";
+    case kFaultOverrun:
+      return "overrun";
+    case kFaultJoystickNotNeutral:
+      return "joystick_not_neutral";
+    case kFaultStartup:
+      return "startup";
+    case kFaultSensor:
+      return "sensor_fault";
+    case kFaultAccelClipped:
+      return "accel_clipped";
+    case kFaultYawAccelClipped:
+      return "yaw_accel_clipped";
+    case kFaultCommandRange:
+      return "command_out_of_range";
+    default:
+      return "unknown";
+  }
+}
 
 const char* validate(const SafetyLimits& l) noexcept {
   if (!control::positive_finite(l.obstacle_stop_m)) return "obstacle_stop_m must be > 0";
@@ -54,15 +85,18 @@ const char* validate(const SafetyLimits& l) noexcept {
   return nullptr;
 }
 
-bool SafetySupervisor::command_usable(const MotionCommand* c, double t_s) noexcept {
+bool SafetySupervisor::command_usable(const MotionCommand* c, double t_s,
+                                      bool* out_of_range) noexcept {
+  *out_of_range = false;
   if (c == nullptr || c->id == 0) {
     watchdog_tripped_ = true;
     return false;
   }
   const double age_s = t_s - c->received_t_s;
-  const bool valid = std::isfinite(c->v_mps) && std::isfinite(c->w_radps) &&
-                     std::abs(c->v_mps) <= limits_.speed_limit_mps &&
-                     std::abs(c->w_radps) <= limits_.yaw_rate_limit_radps;
+  const bool finite = std::isfinite(c->v_mps) && std::isfinite(c->w_radps);
+  *out_of_range = finite && (std::abs(c->v_mps) > limits_.speed_limit_mps ||
+                             std::abs(c->w_radps) > limits_.yaw_rate_limit_radps);
+  const bool valid = finite && !*out_of_range;
   const bool fresh = std::isfinite(age_s) && age_s >= 0.0 && age_s <= limits_.command_timeout_s;
   // a new valid command feeds the watchdog, and re-arms it after a trip
   if (valid && fresh && c->id != last_command_id_) {
@@ -151,12 +185,16 @@ SafetyOutput SafetySupervisor::step(const SafetyInputs& in, const MotionCommand*
     } else {
       target << in.joystick.y() * l.speed_limit_mps, -in.joystick.x() * l.yaw_rate_limit_radps;
     }
-  } else if (command_usable(command, in.t_s)) {
-    target << command->v_mps, command->w_radps;
-    ++counters_.automatic_commands_applied;
   } else {
-    out.faults |= kFaultWatchdog;
-    emergency = true;
+    bool out_of_range = false;
+    if (command_usable(command, in.t_s, &out_of_range)) {
+      target << command->v_mps, command->w_radps;
+      ++counters_.automatic_commands_applied;
+    } else {
+      out.faults |= kFaultWatchdog;
+      out.faults |= out_of_range ? kFaultCommandRange : kFaultNone;
+      emergency = true;
+    }
   }
 
   // obstacle stop overrides every command
@@ -174,8 +212,14 @@ SafetyOutput SafetySupervisor::step(const SafetyInputs& in, const MotionCommand*
   const double a_v = emergency && braking_v ? l.emergency_decel_mps2 : l.accel_limit_mps2;
   const double a_w =
       emergency && braking_w ? l.yaw_emergency_decel_radps2 : l.yaw_accel_limit_radps2;
-  setpoint_.x() = approach(setpoint_.x(), target.x(), a_v * dt);
-  setpoint_.y() = approach(setpoint_.y(), target.y(), a_w * dt);
+  bool lag_v = false, lag_w = false;
+  setpoint_.x() = approach(setpoint_.x(), target.x(), a_v * dt, &lag_v);
+  setpoint_.y() = approach(setpoint_.y(), target.y(), a_w * dt, &lag_w);
+  // a setpoint held back from what was asked is a clip, unless stopping for a fault
+  if (!emergency && (out.faults & kFaultJoystickNotNeutral) == 0) {
+    out.faults |= lag_v ? kFaultAccelClipped : kFaultNone;
+    out.faults |= lag_w ? kFaultYawAccelClipped : kFaultNone;
+  }
 
   // loop overrun: this period's PWM is stop, and motion restarts from rest
   if (!(dt_s <= l.loop_overrun_s)) {

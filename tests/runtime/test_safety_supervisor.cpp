@@ -268,6 +268,58 @@ TEST(SafetySupervisor, SetpointObeysTheAccelerationAndEmergencyDecelerationLimit
   EXPECT_WITHIN(max_decel, rig.config.safety.emergency_decel_mps2, absolute(1e-9));
 }
 
+// automatic mode, past start-up, with one command per period
+struct AutomaticSupervisor {
+  SafetySupervisor sup;
+  SafetyInputs in;
+  MotionCommand cmd;
+  AutomaticSupervisor() {
+    in.automatic = true;
+    for (int i = 0; i < 3; ++i) step(0.0, 0.0);
+  }
+  SafetyOutput step(double v, double w) {
+    in.t_s += kPeriod;
+    cmd = MotionCommand{in.t_s, v, w, cmd.id + 1};
+    return sup.step(in, &cmd, kPeriod);
+  }
+};
+
+TEST(SafetySupervisor, ACommandBeyondTheSpeedOrYawLimitIsFlaggedOutOfRangeBesidesTheWatchdog) {
+  AutomaticSupervisor a;
+  const SafetyOutput ok = a.step(0.0, 0.0);
+  EXPECT_EQ(ok.faults & (kFaultWatchdog | kFaultCommandRange), 0u);
+  const SafetyOutput fast = a.step(1.2, 0.0);
+  EXPECT_TRUE(fast.faults & kFaultWatchdog);
+  EXPECT_TRUE(fast.faults & kFaultCommandRange);
+  const SafetyOutput turning = a.step(0.0, -1.26);
+  EXPECT_TRUE(turning.faults & kFaultCommandRange);
+  // a stale command trips the watchdog but is not out of range
+  a.in.t_s += 1.0;
+  const SafetyOutput stale = a.sup.step(a.in, &a.cmd, kPeriod);
+  EXPECT_TRUE(stale.faults & kFaultWatchdog);
+  EXPECT_FALSE(stale.faults & kFaultCommandRange);
+  EXPECT_STREQ(fault_name(kFaultCommandRange), "command_out_of_range");
+}
+
+TEST(SafetySupervisor, ASetpointHeldBackByTheAccelerationLimitsIsFlaggedClipped) {
+  AutomaticSupervisor a;
+  // within the limits: 1 m/s^2 and 2 rad/s^2 are 0.005 m/s and 0.01 rad/s per period
+  SafetyOutput o = a.step(0.005, 0.01);
+  EXPECT_EQ(o.faults & (kFaultAccelClipped | kFaultYawAccelClipped), 0u);
+  o = a.step(0.5, 0.01);
+  EXPECT_TRUE(o.faults & kFaultAccelClipped);
+  EXPECT_FALSE(o.faults & kFaultYawAccelClipped);
+  EXPECT_WITHIN(o.setpoint.x(), 0.01, absolute(1e-12));
+  o = a.step(o.setpoint.x(), 0.5);
+  EXPECT_FALSE(o.faults & kFaultAccelClipped);
+  EXPECT_TRUE(o.faults & kFaultYawAccelClipped);
+  // stopping for a fault is the fault's, not a clip
+  a.in.range_m[0] = 0.2;
+  o = a.step(0.5, 0.0);
+  EXPECT_TRUE(o.faults & kFaultObstacle);
+  EXPECT_EQ(o.faults & (kFaultAccelClipped | kFaultYawAccelClipped), 0u);
+}
+
 TEST(SafetySupervisor, LimitsThatCannotStopWithinTheWatchdogTimeAreInvalid) {
   SafetyLimits l;
   EXPECT_EQ(validate(l), nullptr);

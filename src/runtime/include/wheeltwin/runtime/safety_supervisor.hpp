@@ -46,7 +46,16 @@ enum SafetyFault : std::uint32_t {
   kFaultJoystickNotNeutral = 1u << 5,  ///< Waiting for the joystick to return to neutral.
   kFaultStartup = 1u << 6,             ///< Start-up: PWM reset to stop before drive power.
   kFaultSensor = 1u << 7,              ///< Latched implausible sensor reading: PWM stop, drive off.
+  kFaultAccelClipped = 1u << 8,        ///< The speed setpoint lags the wanted speed: it changes at
+                                       ///< accel_limit_mps2 (not while stopping for a fault).
+  kFaultYawAccelClipped = 1u << 9,     ///< The yaw-rate setpoint lags the wanted yaw rate: it
+                                       ///< changes at yaw_accel_limit_radps2.
+  kFaultCommandRange = 1u << 10,       ///< The automatic command is beyond speed_limit_mps or
+                                       ///< yaw_rate_limit_radps: rejected (the watchdog stops).
 };
+
+/// The name of one SafetyFault bit ("estop", "watchdog", ...), "unknown" for any other value.
+const char* fault_name(std::uint32_t bit) noexcept;
 
 /// What the chair's local inputs say this period. There is no network path into any field.
 struct SafetyInputs {
@@ -106,7 +115,7 @@ class SafetySupervisor {
   const SafetyLimits& limits() const noexcept { return limits_; }
 
  private:
-  bool command_usable(const MotionCommand* command, double t_s) noexcept;
+  bool command_usable(const MotionCommand* command, double t_s, bool* out_of_range) noexcept;
 
   SafetyLimits limits_{};
   Mode mode_ = Mode::kManual;
