@@ -158,3 +158,32 @@ TEST(PathTrajectory, InfeasibleLimitsAreErrors) {
   EXPECT_GE(e.error().segment, 0);
   EXPECT_NE(e.error().rule.find("caps the speed"), std::string::npos) << e.error().rule;
 }
+
+TEST(PathTrajectory, YawRateAndYawAccelerationCapsHoldOnRandomPaths) {
+  // caps below what the same paths reach without them (checked), so the caps do the work
+  wc::SpeedLimits free;
+  free.v_max_mps = 1.2;
+  free.a_lat_max_mps2 = 1.5;
+  wc::SpeedLimits capped = free;
+  capped.w_max_radps = 0.6;
+  capped.w_dot_max_radps2 = 1.0;
+  int binding = 0;
+  for (int n = 0; n < std::min(wt::random_path_count(), 6); ++n) {
+    const auto w = wt::random_waypoints(700 + n);
+    const wc::PathTrajectory loose = plan(w, free);
+    const wc::PathTrajectory tight = plan(w, capped);
+    double w_loose = 0.0, wd_loose = 0.0, w_tight = 0.0, wd_tight = 0.0;
+    for (double t = 0.0; t <= loose.duration_s(); t += 0.005) {
+      w_loose = std::max(w_loose, std::abs(loose.at(t).eta.y()));
+      wd_loose = std::max(wd_loose, std::abs(loose.at(t).eta_dot.y()));
+    }
+    for (double t = 0.0; t <= tight.duration_s(); t += 0.0005) {
+      w_tight = std::max(w_tight, std::abs(tight.at(t).eta.y()));
+      wd_tight = std::max(wd_tight, std::abs(tight.at(t).eta_dot.y()));
+    }
+    EXPECT_LE(w_tight, capped.w_max_radps * (1.0 + 1e-6)) << "path " << n;
+    EXPECT_LE(wd_tight, capped.w_dot_max_radps2 * (1.0 + 1e-6)) << "path " << n;
+    binding += w_loose > capped.w_max_radps || wd_loose > capped.w_dot_max_radps2;
+  }
+  EXPECT_GT(binding, 0) << "no path needed the caps";
+}

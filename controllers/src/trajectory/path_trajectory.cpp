@@ -18,13 +18,51 @@ std::string num(double v) {
 
 }  // namespace
 
+namespace {
+
+// the largest |w| and |dw/dt| of a plan, sampled every 1 ms
+std::pair<double, double> peak_yaw(const PathTrajectory& p) {
+  double w = 0.0, wd = 0.0;
+  const double T = p.duration_s();
+  for (double t = 0.0; t <= T + 1e-3; t += 1e-3) {
+    const Reference r = p.at(std::min(t, T));
+    w = std::max(w, std::abs(r.eta.y()));
+    wd = std::max(wd, std::abs(r.eta_dot.y()));
+  }
+  return {w, wd};
+}
+
+}  // namespace
+
 TrajectoryResult<PathTrajectory> PathTrajectory::plan(BezierPath path, const SpeedLimits& limits) {
   const auto bad = [](double v) { return !std::isfinite(v) || v <= 0.0; };
   if (bad(limits.a_lat_max_mps2))
     return TrajectoryError{-1, "a_lat_max_mps2 = " + num(limits.a_lat_max_mps2) + ": must be > 0"};
   if (bad(limits.cell_m))
     return TrajectoryError{-1, "cell_m = " + num(limits.cell_m) + ": must be > 0"};
+  if (!(limits.w_max_radps > 0.0) || !(limits.w_dot_max_radps2 > 0.0))
+    return TrajectoryError{-1, "w_max_radps and w_dot_max_radps2 must be > 0"};
+  const bool yaw_capped =
+      std::isfinite(limits.w_max_radps) || std::isfinite(limits.w_dot_max_radps2);
+  if (!yaw_capped) return plan_within(std::move(path), limits, 1.0);
 
+  // yaw caps: the bounds per cell hold between samples to first order only; the plan is
+  // checked, and the caps tightened until it holds them
+  double margin = 1.0;
+  for (int attempt = 0; attempt < 40; ++attempt, margin *= 0.95) {
+    auto planned = plan_within(path, limits, margin);
+    if (!planned.ok()) return planned;
+    const auto [w, wd] = peak_yaw(planned.value());
+    if (w <= limits.w_max_radps * (1.0 + 1e-9) && wd <= limits.w_dot_max_radps2 * (1.0 + 1e-9))
+      return planned;
+  }
+  return TrajectoryError{-1, "no plan keeps w_max_radps = " + num(limits.w_max_radps) +
+                                 " and w_dot_max_radps2 = " + num(limits.w_dot_max_radps2)};
+}
+
+TrajectoryResult<PathTrajectory> PathTrajectory::plan_within(BezierPath path,
+                                                             const SpeedLimits& limits,
+                                                             double yaw_margin) {
   // curvature cap per cell: the smallest sqrt(a_lat / |kappa|) over the cell and a margin
   const double L = path.length_m();
   const std::size_t cells = std::max<std::size_t>(1, static_cast<std::size_t>(L / limits.cell_m));
@@ -32,13 +70,35 @@ TrajectoryResult<PathTrajectory> PathTrajectory::plan(BezierPath path, const Spe
   const double ds = std::min(0.0025, cell / 4.0);
   std::vector<double> cap(cells, limits.v_max_mps > 0.0 ? limits.v_max_mps : 0.0);
   const auto samples = static_cast<std::size_t>(std::ceil(L / ds));
+  // yaw caps: w = kappa v <= w_max; |dw/dt| <= |kappa_s| v^2 + |kappa| a <= w_dot_max with the
+  // acceleration held to half of w_dot_max / max |kappa| and the speed capped for the rest
+  const double w_max = limits.w_max_radps * yaw_margin;
+  const double wd_max = limits.w_dot_max_radps2 * yaw_margin;
+  double a_max = limits.a_long_max_mps2;
+  if (std::isfinite(wd_max)) {
+    double kappa_peak = 0.0;
+    for (std::size_t i = 0; i <= samples; ++i) {
+      const PathPoint pt = path.at(std::min(L, static_cast<double>(i) * ds));
+      kappa_peak = std::max(kappa_peak, std::abs(pt.curvature_1pm) +
+                                            std::abs(pt.dcurvature_ds_1pm2) * ds);
+    }
+    if (kappa_peak > 0.0) a_max = std::min(a_max, 0.5 * wd_max / kappa_peak);
+  }
   for (std::size_t i = 0; i <= samples; ++i) {
     const double s = std::min(L, static_cast<double>(i) * ds);
     // |kappa| between samples is bounded by the sample plus its slope over one sample step
     const PathPoint pt = path.at(s);
     const double kappa = std::abs(pt.curvature_1pm) + std::abs(pt.dcurvature_ds_1pm2) * ds;
+    const double kappa_s =
+        std::abs(pt.dcurvature_ds_1pm2) + std::abs(pt.d2curvature_ds2_1pm3) * ds;
+    if (kappa_s > 0.0 && std::isfinite(wd_max)) {
+      const double c = std::sqrt(std::max(0.0, wd_max - kappa * a_max) / kappa_s);
+      const auto lo = static_cast<std::size_t>(std::max(0.0, (s - ds) / cell));
+      const auto hi = std::min(cells - 1, static_cast<std::size_t>((s + ds) / cell));
+      for (std::size_t k = lo; k <= hi && k < cells; ++k) cap[k] = std::min(cap[k], c);
+    }
     if (kappa <= 0.0) continue;
-    const double c = std::sqrt(limits.a_lat_max_mps2 / kappa);
+    const double c = std::min(std::sqrt(limits.a_lat_max_mps2 / kappa), w_max / kappa);
     if (c < 1e-3)
       return TrajectoryError{static_cast<int>(path.segment_at(s)),
                              "curvature " + num(kappa) + " 1/m at s = " + num(s) +
@@ -53,7 +113,7 @@ TrajectoryResult<PathTrajectory> PathTrajectory::plan(BezierPath path, const Spe
   // speed profile along s
   MotionLimits ml;
   ml.v_max = limits.v_max_mps;
-  ml.a_max = limits.a_long_max_mps2;
+  ml.a_max = a_max;
   ml.j_max = limits.jerk_max_mps3;
   auto prof = SpeedProfile::plan(L, cap, ml, limits.speed_quantum_mps);
   if (!prof.ok()) return prof.error();

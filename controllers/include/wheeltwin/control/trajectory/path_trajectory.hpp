@@ -2,6 +2,8 @@
 // the time-indexed reference of the axle midpoint P (dissertation ch. 7).
 #pragma once
 
+#include <limits>
+
 #include <Eigen/Core>
 #include <cmath>
 #include <utility>
@@ -28,6 +30,13 @@ struct SpeedLimits {
   double a_lat_max_mps2 = 0.8;      ///< Cap on v^2 |kappa| [m/s^2].
   double cell_m = 0.05;             ///< Length over which the curvature cap is taken as one [m].
   double speed_quantum_mps = 0.05;  ///< Plateau speeds are multiples of this [m/s]; 0 = exact.
+  /// Cap on the yaw rate |kappa v| [rad/s]; infinite: none (a deployed scenario defaults it
+  /// to the runtime's safety.yaw_rate_limit_radps).
+  double w_max_radps = std::numeric_limits<double>::infinity();
+  /// Cap on |dw/dt| = |kappa_s v^2 + kappa a| [rad/s^2]; infinite: none (deployed: the
+  /// runtime's safety.yaw_accel_limit_radps2). Where it binds, the plan also lowers the
+  /// longitudinal acceleration on the whole path to at most w_dot_max / (2 max |kappa|).
+  double w_dot_max_radps2 = std::numeric_limits<double>::infinity();
 };
 
 /// Drives P along a BezierPath from rest to rest. At time t the profile gives the arc length
@@ -66,6 +75,10 @@ class PathTrajectory final : public ReferenceTrajectory {
   const SpeedLimits& limits() const noexcept { return limits_; }
 
  private:
+  // plan() with the yaw caps scaled by yaw_margin (<= 1)
+  static TrajectoryResult<PathTrajectory> plan_within(BezierPath path, const SpeedLimits& limits,
+                                                      double yaw_margin);
+
   PathTrajectory(BezierPath path, SpeedProfile profile, const SpeedLimits& limits)
       : path_(std::move(path)), profile_(std::move(profile)), limits_(limits) {}
 
