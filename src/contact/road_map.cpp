@@ -29,7 +29,8 @@ std::string quat_text(double yaw_rad, double pitch_rad) {
   return num(cy * cp) + " " + num(-sy * sp) + " " + num(cy * sp) + " " + num(sy * cp);
 }
 
-const char* kGroundAttrs = R"( contype="1" conaffinity="2" condim="3" friction="1 0.005 0.0001")";
+// the floor's contact classes, plus the chair body geoms' bit (sim::kObstacleContactBit = 4)
+const char* kGroundAttrs = R"( contype="1" conaffinity="6" condim="3" friction="1 0.005 0.0001")";
 
 }  // namespace
 

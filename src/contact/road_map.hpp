@@ -30,7 +30,8 @@ double signed_distance(const scenario::RoadPatch& patch, double x_m, double y_m)
 
 /// MJCF <geom> elements for the road's ramps and obstacles, to add to <worldbody> (through
 /// sim::PlantChanges::extra_world_xml). Ground geoms collide like the floor (contype 1,
-/// conaffinity 2). Empty when the road has none.
+/// conaffinity 2) and with the chair's body geoms (conaffinity bit sim::kObstacleContactBit,
+/// see sim/collision_monitor.hpp). Empty when the road has none.
 std::string road_world_xml(const scenario::RoadSpec& road);
 
 /// The road as JSON text, for a run's road.json: contact model, tyre, theta, slope, patches

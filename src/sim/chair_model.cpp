@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/collision_monitor.hpp"
+
 namespace wheeltwin::sim {
 namespace {
 
@@ -210,6 +212,7 @@ ChairModel load_chair_model(const std::filesystem::path& path, const PlantChange
   ChairModel out;
   out.path = path;
   out.ids = resolve_ids(m.get(), path.string());
+  enable_obstacle_contacts(m.get(), out.ids);
 
   // plant changes: masses first, then constants that depend on them
   if (changes.occupant_kg >= 0.0) {

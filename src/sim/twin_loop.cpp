@@ -56,14 +56,14 @@ control::Oracle make_oracle(const Simulation& sim, const contact::WheelContact& 
 
 TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink) noexcept {
+                    SampleSink& sink, CollisionMonitor* collisions) noexcept {
   LibraryDriver driver(sim, controller);
-  return run_twin(sim, driver, reference, schedule, sink);
+  return run_twin(sim, driver, reference, schedule, sink, collisions);
 }
 
 TwinResult run_twin(Simulation& sim, TwinDriver& driver,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink) noexcept {
+                    SampleSink& sink, CollisionMonitor* collisions) noexcept {
   TwinResult result;
   const mjModel* m = sim.model();
   const ChairIds& ids = sim.chair().ids;
@@ -151,6 +151,7 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
       return result;
     }
     driver.end_step(dt);
+    if (collisions != nullptr) collisions->observe(m, sim.data(), t);  // contacts of the state at t
     // a physical end: the chair went over (rolled, or pitched past its anti-tip rollers)
     if (k % log_every == 0) {
       const ChassisState cs = chassis_state(m, sim.data(), ids);

@@ -3,6 +3,7 @@
 // ControlLoop the chair runs, and sees only measurements (plus the oracle if configured).
 #pragma once
 
+#include "sim/collision_monitor.hpp"
 #include "sim/sample.hpp"
 #include "sim/simulation.hpp"
 #include "wheeltwin/control/control_loop.hpp"
@@ -58,14 +59,14 @@ class TwinDriver {
 };
 
 /// Runs the loop from the simulation's current (reset) state with driver. Never allocates;
-/// sink and driver must not.
+/// sink and driver must not. collisions (may be null) observes every physics step.
 TwinResult run_twin(Simulation& sim, TwinDriver& driver,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink) noexcept;
+                    SampleSink& sink, CollisionMonitor* collisions = nullptr) noexcept;
 
 /// The same with the library's ControlLoop as the driver (torque held over each period).
 TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink) noexcept;
+                    SampleSink& sink, CollisionMonitor* collisions = nullptr) noexcept;
 
 }  // namespace wheeltwin::sim
