@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "deploy/deployed_run.hpp"
 #include "run/run_outputs.hpp"
 #include "scenario/reference_builder.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -39,7 +40,7 @@ Action add_plan(CLI::App& app) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;
     }
-    auto built = scenario::build_reference(s.reference, s.initial_pose);
+    auto built = scenario::build_reference(deploy::deployed_reference(s), s.initial_pose);
     if (!built.ok()) {
       std::cerr << o->scenario << ": reference: " << built.error().message() << '\n';
       return kExitInvalidInput;

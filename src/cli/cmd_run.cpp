@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/video_options.hpp"
+#include "deploy/reference_feasibility.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_scenario.hpp"
 #include "scenario/scenario_error.hpp"
@@ -58,6 +59,13 @@ Action add_run(CLI::App& app) {
       }
       s.deploy.mode = o->deploy;
     }
+    // a deployed reference the runtime's limits cannot follow is refused before the run
+    try {
+      deploy::require_feasible(s);
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << '\n';
+      return kExitInvalidInput;
+    }
     try {
       const run::RunResult r = run::run_scenario(s);
       run::write_run_outputs(o->out, s, r);
@@ -71,6 +79,10 @@ Action add_run(CLI::App& app) {
             m.settle_time_0p1m_s, m.control_energy_J, m.peak_torque_Nm,
             r.wall_time_s > 0 ? r.t_end_s / r.wall_time_s : 0.0);
         if (!r.deploy_report.empty()) std::printf("  %s\n", r.deploy_report.c_str());
+        for (const run::RunEvent& e : r.events) {
+          std::printf("  event %s%s\n", run::describe(e).c_str(),
+                      e.explained_by.empty() ? " [UNEXPLAINED]" : "");
+        }
         for (const run::Check& c : r.checks) {
           std::printf("  expect %-24s from %.1f s: measured %.4g, bound %.4g: %s\n", c.name.c_str(),
                       s.expect.from_s, c.measured, c.bound, c.pass ? "pass" : "FAIL");

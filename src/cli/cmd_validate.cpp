@@ -5,6 +5,7 @@
 #include "batch/run_plan.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "deploy/reference_feasibility.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -20,7 +21,10 @@ Action add_validate(CLI::App& app) {
     for (const std::string& f : *files) {
       try {
         // expanded as the batch expands it: every sweep point and sample is checked
-        const std::size_t runs = batch::make_plan({f}).runs.size();
+        const batch::RunPlan plan = batch::make_plan({f});
+        const std::size_t runs = plan.runs.size();
+        // deployed runs: the reference against the runtime configuration's limits
+        for (const batch::RunSpec& r : plan.runs) deploy::require_feasible(r.scenario);
         std::cout << f << ": ok";
         if (runs != 1) std::cout << " (" << runs << " runs)";
         std::cout << '\n';

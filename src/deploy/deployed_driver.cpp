@@ -39,6 +39,7 @@ control::Status DeployedDriver::control(double t_s, const control::Oracle&,
   const control::Status status =
       port_.exchange(t_s, sample_, sample_ok, command, command_sent, &actuation, abort_cause);
   io_.apply(actuation);
+  if (log_ != nullptr) log_->observe(t_s, port_.faults(), command, command_sent);
   return status;
 }
 

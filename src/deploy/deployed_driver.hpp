@@ -8,6 +8,7 @@
 
 #include "deploy/chair_io.hpp"
 #include "deploy/fault_hook.hpp"
+#include "deploy/intervention_log.hpp"
 #include "deploy/runtime_port.hpp"
 #include "sim/twin_loop.hpp"
 
@@ -30,6 +31,10 @@ class DeployedDriver final : public sim::TwinDriver {
   Eigen::Vector2d begin_step() noexcept override { return io_.begin_step(); }
   void end_step(double dt_s) noexcept override { io_.end_step(dt_s); }
 
+  /// Every period's supervisor faults go to log from now on (null: none). log must outlive
+  /// the driver's runs.
+  void record_interventions(InterventionLog* log) noexcept { log_ = log; }
+
   const ChairIo& io() const noexcept { return io_; }
   /// Periods whose sample or command the fault hook withheld.
   std::uint64_t samples_withheld() const noexcept { return samples_withheld_; }
@@ -39,6 +44,7 @@ class DeployedDriver final : public sim::TwinDriver {
   ChairIo io_;
   RuntimePort& port_;
   FaultHook* hook_;
+  InterventionLog* log_ = nullptr;
   runtime::SensorSample sample_{};
   std::uint64_t command_id_ = 0;
   std::uint64_t samples_withheld_ = 0;

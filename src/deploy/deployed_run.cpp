@@ -1,5 +1,6 @@
 #include "deploy/deployed_run.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -44,6 +45,17 @@ runtime::RuntimeConfig deployed_config(const scenario::Scenario& s) {
   return c;
 }
 
+scenario::ReferenceSpec deployed_reference(const scenario::Scenario& s) {
+  scenario::ReferenceSpec r = s.reference;
+  if (s.deploy.mode != "sil" && s.deploy.mode != "hil") return r;
+  const fs::path file = s.deploy.config.empty() ? default_config_path() : s.deploy.config;
+  const runtime::SafetyLimits safety = runtime::load_config(file.string()).safety;
+  if (std::isinf(r.limits.w_max_radps)) r.limits.w_max_radps = safety.yaw_rate_limit_radps;
+  if (std::isinf(r.limits.w_dot_max_radps2))
+    r.limits.w_dot_max_radps2 = safety.yaw_accel_limit_radps2;
+  return r;
+}
+
 DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
                          const control::ReferenceTrajectory& reference, sim::SampleSink& sink,
                          FaultHook* hook, const DeployOptions& options) {
@@ -56,6 +68,12 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
     return out;
   }
   out.platform = config.loop.platform;
+  out.safety = config.safety;
+  out.feasibility = check_feasibility(reference, s.duration_s, s.controller.rate_hz, config);
+  if (!out.feasibility.ok && !s.deploy.allow_limited) {
+    out.error = feasibility_issue(s, out.feasibility).to_string();
+    return out;
+  }
 
   // the runtime: in process, or a controller process over the link
   SilRuntime sil;
@@ -77,8 +95,12 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   const ChairIoParams io{config.motor, runtime::MotorThermalParams{}};
   DeployedDriver driver(sim, io, *port, hook);
   if (!driver.prepare(&out.error)) return out;
+  InterventionLog log(config.safety);
+  driver.record_interventions(&log);
   const sim::TwinSchedule schedule{s.duration_s, s.controller.rate_hz, s.log.rate_hz};
-  out.twin = sim::run_twin(sim, driver, reference, schedule, sink);
+  out.twin = sim::run_twin(sim, driver, reference, schedule, sink, options.collisions);
+  out.interventions = log.intervals();
+  out.interventions_dropped = log.dropped();
   char line[384];
   std::snprintf(line, sizeof line,
                 "%s: %ld control periods, %llu samples and %llu commands withheld by faults",

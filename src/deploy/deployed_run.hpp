@@ -4,9 +4,12 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "deploy/fault_hook.hpp"
 #include "deploy/hil_runtime.hpp"
+#include "deploy/intervention_log.hpp"
+#include "deploy/reference_feasibility.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/twin_loop.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
@@ -16,6 +19,7 @@ namespace wheeltwin::deploy {
 /// Options of a deployed run.
 struct DeployOptions {
   HilOptions hil{};
+  sim::CollisionMonitor* collisions = nullptr;  ///< Observes every physics step (may be null).
 };
 
 /// How a deployed run went.
@@ -26,6 +30,10 @@ struct DeployedRun {
   HilStats hil{};                      ///< Link figures (HIL only).
   std::string controller_exit;         ///< How the HIL controller ended, with its output.
   std::string report;                  ///< One line: mode, link figures, the controller's end.
+  runtime::SafetyLimits safety{};      ///< The runtime's safety limits (its configuration).
+  std::vector<Intervention> interventions;  ///< What the safety supervisor did, in order.
+  std::size_t interventions_dropped = 0;    ///< Interventions beyond the log's capacity.
+  Feasibility feasibility{};  ///< The reference against the runtime's limits, before the run.
 };
 
 /// The runtime configuration file used when a scenario names none: config/chair.yaml of the
@@ -38,9 +46,16 @@ std::filesystem::path default_config_path();
 /// file and std::runtime_error for a controller the runtime cannot run (state_source oracle).
 runtime::RuntimeConfig deployed_config(const scenario::Scenario& s);
 
+/// The reference of a deployed scenario: s.reference with the planner's yaw caps
+/// (limits.w_max_radps, limits.w_dot_max_radps2) the scenario leaves open set to the runtime
+/// configuration's safety.yaw_rate_limit_radps and safety.yaw_accel_limit_radps2, so plans
+/// stay within what the runtime follows. Other scenarios' references are returned as they are.
+scenario::ReferenceSpec deployed_reference(const scenario::Scenario& s);
+
 /// Runs s through the runtime (s.deploy.mode "sil" or "hil") on sim, which the caller has
 /// reset to the initial pose; samples go to sink, faults through hook (may be null).
-/// Set-up failures are returned in DeployedRun::error, never thrown.
+/// Set-up failures, and a reference the runtime's limits cannot follow (unless
+/// deploy.allow_limited), are returned in DeployedRun::error, never thrown.
 DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
                          const control::ReferenceTrajectory& reference, sim::SampleSink& sink,
                          FaultHook* hook, const DeployOptions& options = {});

@@ -77,6 +77,9 @@ class HilRuntime final : public RuntimePort {
   control::Status exchange(double t_s, const runtime::SensorSample& sample, bool sample_ok,
                            const runtime::MotionCommand& command, bool command_sent,
                            runtime::Actuation* out, const char** abort_cause) noexcept override;
+  std::uint32_t faults() const noexcept override {
+    return have_telemetry_ ? telemetry_.faults : 0u;
+  }
   const char* name() const noexcept override { return "hil"; }
 
   const HilStats& stats() const noexcept { return stats_; }

@@ -4,6 +4,7 @@
 // hil_runtime.hpp).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "wheeltwin/control/types.hpp"
@@ -28,6 +29,10 @@ class RuntimePort {
   virtual control::Status exchange(double t_s, const runtime::SensorSample& sample, bool sample_ok,
                                    const runtime::MotionCommand& command, bool command_sent,
                                    runtime::Actuation* out, const char** abort_cause) noexcept = 0;
+
+  /// The safety supervisor's SafetyFault bits after the last exchange (HIL: of the newest
+  /// telemetry frame; 0 before any).
+  virtual std::uint32_t faults() const noexcept = 0;
 
   /// "sil" or "hil".
   virtual const char* name() const noexcept = 0;

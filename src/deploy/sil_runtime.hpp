@@ -22,6 +22,7 @@ class SilRuntime final : public RuntimePort {
   control::Status exchange(double t_s, const runtime::SensorSample& sample, bool sample_ok,
                            const runtime::MotionCommand& command, bool command_sent,
                            runtime::Actuation* out, const char** abort_cause) noexcept override;
+  std::uint32_t faults() const noexcept override { return last_.safety.faults; }
   const char* name() const noexcept override { return "sil"; }
 
   const runtime::ChairController& controller() const noexcept { return controller_; }

@@ -181,6 +181,21 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
     all = all && c.pass;
   }
   j["expectations"] = checks;
+  nlohmann::json events = nlohmann::json::array();
+  for (const RunEvent& e : r.events) {
+    nlohmann::json x = {{"t_s", e.t_s},
+                        {"end_s", e.end_s >= 0.0 ? nlohmann::json(e.end_s) : nlohmann::json()},
+                        {"kind", e.kind},
+                        {"cause", e.cause},
+                        {"explained_by", e.explained_by.empty() ? nlohmann::json()
+                                                                : nlohmann::json(e.explained_by)}};
+    if (e.kind == "collision") {
+      x["bodies"] = e.bodies;
+      x["peak_force_N"] = num(e.peak_force_N);
+    }
+    events.push_back(std::move(x));
+  }
+  j["events"] = events;
   // a run that did not finish ok was not checked: null, not true
   j["expectations_met"] = r.status == RunStatus::kOk ? nlohmann::json(all) : nlohmann::json();
   const control::PlatformParams& p = r.nominal;

@@ -1,6 +1,8 @@
 #include "run/run_scenario.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,6 +31,10 @@ const char* to_string(RunStatus s) noexcept {
       return "tipped";
     case RunStatus::kError:
       return "error";
+    case RunStatus::kLimited:
+      return "limited";
+    case RunStatus::kCollided:
+      return "collided";
   }
   return "error";
 }
@@ -46,7 +52,8 @@ sim::PlantChanges plant_changes(const scenario::Scenario& s) {
 }
 
 std::unique_ptr<control::ReferenceTrajectory> make_reference(const scenario::Scenario& s) {
-  auto built = scenario::build_reference(s.reference, s.initial_pose);
+  // deployed: the planner keeps within the runtime's yaw limits
+  auto built = scenario::build_reference(deploy::deployed_reference(s), s.initial_pose);
   if (!built.ok()) throw std::runtime_error("reference: " + built.error().message());
   return std::move(built).value();
 }
@@ -106,11 +113,15 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   const sim::StepCheck settled =
       sim.reset(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad);
   sim::TwinResult tr;
+  sim::CollisionMonitor collisions(plant.model.get(), plant.ids);
   if (settled.ok && deployed) {
     // through the chair runtime: in process (SIL) or a controller process over the link (HIL)
     const auto hook = fault_hook(s);
+    deploy::DeployOptions options;
+    options.collisions = &collisions;
     const deploy::DeployedRun d =
-        deploy::run_deployed(s, sim, *reference, out.recorder, hook.get());
+        deploy::run_deployed(s, sim, *reference, out.recorder, hook.get(), options);
+    out.feasibility = d.feasibility;
     if (!d.error.empty()) {
       out.status = RunStatus::kError;
       out.cause = d.error;
@@ -120,8 +131,9 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
     out.nominal = d.platform;
     out.deploy_report = d.report;
     out.hil = d.hil;
+    out.events = supervisor_events(d.interventions, s, d.safety, d.feasibility.start_ramp_end_s);
   } else if (settled.ok) {
-    tr = sim::run_twin(sim, controller, *reference, schedule, out.recorder);
+    tr = sim::run_twin(sim, controller, *reference, schedule, out.recorder, &collisions);
   } else {
     tr.diverged = true;
     tr.cause = settled.cause;
@@ -148,8 +160,39 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
       out.recorder.rows(), MetricLimits{.wheel_radius_m = nominal.r_m,
                                         .torque_limit_Nm = s.controller.torque_limit_Nm,
                                         .stop_from_s = scenario::earliest_fault_onset_s(s.faults)});
-  if (out.status == RunStatus::kOk)
+  // collisions join the supervisor's events; either can make an ok run a failed one
+  for (const sim::CollisionEvent& c : collisions.events()) {
+    RunEvent e;
+    e.t_s = c.start_s;
+    e.end_s = c.end_s;
+    e.kind = "collision";
+    e.bodies = sim::collision_bodies(plant.model.get(), c);
+    e.peak_force_N = c.peak_force_N;
+    char line[96];
+    std::snprintf(line, sizeof line, "contact force peaks at %.0f N at t = %.3f s", c.peak_force_N,
+                  c.peak_t_s);
+    e.cause = line;
+    if (s.expect.collision) e.explained_by = "expect.collision";
+    out.events.push_back(std::move(e));
+  }
+  std::stable_sort(out.events.begin(), out.events.end(),
+                   [](const RunEvent& a, const RunEvent& b) { return a.t_s < b.t_s; });
+  if (out.status == RunStatus::kOk) {
+    if (const RunEvent* e = first_unexplained(out.events, nullptr, true)) {
+      out.status = RunStatus::kCollided;
+      out.cause = "collision at " + describe(*e);
+    } else if (const RunEvent* e2 = first_unexplained(out.events, nullptr, false)) {
+      out.status = RunStatus::kLimited;
+      out.cause = "the runtime intervened at " + describe(*e2) + "; no scripted fault explains it";
+    }
+  }
+  if (out.status == RunStatus::kOk) {
     out.checks = evaluate_expectations(s.expect, out.recorder.rows());
+    if (s.expect.collision) {
+      const bool hit = !collisions.events().empty();
+      out.checks.push_back(Check{"collision", 1.0, hit ? 1.0 : 0.0, hit});
+    }
+  }
   return out;
 }
 

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "deploy/hil_runtime.hpp"
+#include "deploy/reference_feasibility.hpp"
 #include "run/metrics.hpp"
+#include "run/run_events.hpp"
 #include "run/recorder.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/chair_model.hpp"
@@ -16,11 +18,18 @@
 
 namespace wheeltwin::run {
 
-/// How a run ended.
+/// How a run ended: the one list of run statuses (summary.json's "status", batch results).
 /// ok; diverged (numerical: NaN, MuJoCo bad qpos/qvel/qacc); tipped (the chair went over,
-/// a physical outcome); error (the run could not be set up).
-enum class RunStatus { kOk, kDiverged, kTipped, kError };
+/// a physical outcome); error (the run could not be set up); limited (deployed: the chair
+/// runtime's safety supervisor intervened where no scripted fault explains it, so the run
+/// is not the one asked for); collided (the chair hit an obstacle or a ramp's side, and the
+/// scenario does not expect it).
+enum class RunStatus { kOk, kDiverged, kTipped, kError, kLimited, kCollided };
 const char* to_string(RunStatus s) noexcept;
+/// Every status, in the order of the enum.
+inline constexpr RunStatus kAllRunStatuses[] = {RunStatus::kOk,      RunStatus::kDiverged,
+                                                RunStatus::kTipped,  RunStatus::kError,
+                                                RunStatus::kLimited, RunStatus::kCollided};
 
 /// Everything a run produced, in memory.
 struct RunResult {
@@ -37,6 +46,8 @@ struct RunResult {
   control::PlatformParams nominal;  ///< Parameters the controller was configured with.
   std::string deploy_report;        ///< SIL/HIL: one line on the runtime's side of the run.
   deploy::HilStats hil;             ///< HIL: what the link did (zeros otherwise).
+  std::vector<RunEvent> events;     ///< Supervisor interventions and collisions, by time.
+  deploy::Feasibility feasibility;  ///< Deployed: the reference against the runtime's limits.
 };
 
 /// Plant changes the scenario asks for (the key of a distinct shared model).

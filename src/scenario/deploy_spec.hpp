@@ -12,6 +12,10 @@ namespace wheeltwin::scenario {
 struct DeploySpec {
   std::string mode = "none";     ///< "none" (library only), "sil" or "hil".
   std::filesystem::path config;  ///< Runtime configuration (empty: config/chair.yaml).
+  /// Run a reference the runtime's limits cannot follow (its status will say `limited`)
+  /// instead of refusing it before the run.
+  bool allow_limited = false;
+  int line = 0;  ///< Line of the `deploy` key in the file (0: not given), for errors.
 };
 
 }  // namespace wheeltwin::scenario

@@ -20,6 +20,9 @@ control::SpeedLimits read_limits(MapReader& parent) {
   l.a_long_max_mps2 = r.number("a_long_max_mps2", l.a_long_max_mps2, in_range(0.01, 5.0));
   l.jerk_max_mps3 = r.number("jerk_max_mps3", l.jerk_max_mps3, in_range(0.01, 50.0));
   l.a_lat_max_mps2 = r.number("a_lat_max_mps2", l.a_lat_max_mps2, in_range(0.01, 5.0));
+  l.w_max_radps = r.optional_number("w_max_radps", in_range(0.01, 6.0)).value_or(l.w_max_radps);
+  l.w_dot_max_radps2 =
+      r.optional_number("w_dot_max_radps2", in_range(0.01, 20.0)).value_or(l.w_dot_max_radps2);
   r.done();
   return l;
 }

@@ -60,6 +60,7 @@ struct ReferenceSpec {
   // limits of the planned types (straight, path, bezier, sequence) and of turns
   control::SpeedLimits limits{};
   control::MotionLimits turn_limits{0.8, 1.0, 3.0};
+  int line = 0;  ///< Line of the `reference` key in the file (0: unknown), for errors.
 };
 
 }  // namespace wheeltwin::scenario

@@ -45,6 +45,9 @@ struct ExpectSpec {
   std::optional<double> position_error_below_m;   ///< Bound on |C - C_r| [m].
   std::optional<double> heading_error_below_rad;  ///< Bound on |e_th| [rad].
   std::optional<double> speed_error_below_mps;    ///< Bound on |v - v_r| [m/s].
+  /// The run is meant to hit an obstacle or ramp side: a collision is then no failure
+  /// (true), or its absence is one (true and no collision happened: a failed check).
+  bool collision = false;
 };
 
 /// Logging.

@@ -65,6 +65,8 @@ DeploySpec read_deploy(MapReader& parent, const fs::path& base_dir, const Contro
   DeploySpec d;
   MapReader r(parent.node("deploy"), "deploy", parent.log());
   d.mode = r.string("mode", d.mode, {"none", "sil", "hil"});
+  d.allow_limited = r.boolean("allow_limited", false);
+  if (const YAML::Node n = parent.self()["deploy"]; n.IsDefined()) d.line = n.Mark().line + 1;
   const std::string config = r.string("config", "");
   if (!config.empty()) {
     d.config = fs::absolute(base_dir / config);
@@ -152,6 +154,7 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
     r.node("initial_pose");
   }
   s.reference = read_reference(r, s.initial_pose);
+  if (root["reference"].IsDefined()) s.reference.line = root["reference"].Mark().line + 1;
   s.controller = read_controller(r);
   s.road = read_road(r);
   {
@@ -167,6 +170,7 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
         p.optional_number("position_error_below_m", greater_than(0.0));
     if (auto a = p.angle("heading_error_below", false)) s.expect.heading_error_below_rad = a;
     s.expect.speed_error_below_mps = p.optional_number("speed_error_below_mps", greater_than(0.0));
+    s.expect.collision = p.boolean("collision", false);
     p.done();
   }
   {

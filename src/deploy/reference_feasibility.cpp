@@ -1,0 +1,117 @@
+#include "deploy/reference_feasibility.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "deploy/deployed_run.hpp"
+#include "scenario/reference_builder.hpp"
+
+namespace wheeltwin::deploy {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+Feasibility infeasible(double t_s, const char* limit, double value, double bound,
+                       const char* quantity, const char* unit) {
+  Feasibility f;
+  f.ok = false;
+  f.t_s = t_s;
+  f.limit = limit;
+  f.value = value;
+  f.bound = bound;
+  char line[256];
+  std::snprintf(line, sizeof line, "%s = %.6g %s is beyond %s = %.6g", quantity, value, unit,
+                limit, bound);
+  f.what = line;
+  return f;
+}
+
+}  // namespace
+
+Feasibility check_feasibility(const control::ReferenceTrajectory& reference, double duration_s,
+                              double rate_hz, const runtime::RuntimeConfig& config) {
+  const runtime::SafetyLimits& l = config.safety;
+  const double dt = 1.0 / rate_hz;
+  // what the watchdog and the overrun stop imply for the host's command period
+  if (dt > l.command_timeout_s) {
+    return infeasible(0.0, "safety.command_timeout_s", dt, l.command_timeout_s,
+                      "the command period 1/controller.rate_hz", "s");
+  }
+  if (dt > l.loop_overrun_s) {
+    return infeasible(0.0, "safety.loop_overrun_s", dt, l.loop_overrun_s,
+                      "the control period 1/controller.rate_hz", "s");
+  }
+
+  // the supervisor's limiter on the commands, from rest (the runtime starts standing)
+  Feasibility out;
+  double sp_v = 0.0, sp_w = 0.0, prev_v = 0.0, prev_w = 0.0;
+  bool caught_up = false;
+  const long n = std::lround(duration_s * rate_hz);
+  for (long k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const control::Reference r = reference.at(t);
+    const double v = r.eta.x(), w = r.eta.y();
+    if (!std::isfinite(v) || !std::isfinite(w)) {
+      return infeasible(t, "finite speeds", v, 0.0, "v_r", "m/s");
+    }
+    if (std::abs(v) > l.speed_limit_mps) {
+      return infeasible(t, "safety.speed_limit_mps", v, l.speed_limit_mps, "v_r", "m/s");
+    }
+    if (std::abs(w) > l.yaw_rate_limit_radps) {
+      return infeasible(t, "safety.yaw_rate_limit_radps", w, l.yaw_rate_limit_radps, "w_r",
+                        "rad/s");
+    }
+    // the setpoint follows within one period's step at the acceleration limits
+    const double step_v = l.accel_limit_mps2 * dt, step_w = l.yaw_accel_limit_radps2 * dt;
+    const bool lag_v = std::abs(v - sp_v) > step_v * (1.0 + 1e-9);
+    const bool lag_w = std::abs(w - sp_w) > step_w * (1.0 + 1e-9);
+    if (caught_up && (lag_v || lag_w)) {
+      return lag_v ? infeasible(t, "safety.accel_limit_mps2", (v - prev_v) / dt,
+                                l.accel_limit_mps2, "dv_r/dt", "m/s^2")
+                   : infeasible(t, "safety.yaw_accel_limit_radps2", (w - prev_w) / dt,
+                                l.yaw_accel_limit_radps2, "dw_r/dt", "rad/s^2");
+    }
+    sp_v = lag_v ? sp_v + std::copysign(step_v, v - sp_v) : v;
+    sp_w = lag_w ? sp_w + std::copysign(step_w, w - sp_w) : w;
+    if (!caught_up && !lag_v && !lag_w) {
+      caught_up = true;
+      out.start_ramp_end_s = t;
+    }
+    prev_v = v;
+    prev_w = w;
+  }
+  return out;
+}
+
+Feasibility check_feasibility(const scenario::Scenario& s,
+                              const control::ReferenceTrajectory& reference) {
+  return check_feasibility(reference, s.duration_s, s.controller.rate_hz, deployed_config(s));
+}
+
+scenario::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility& f) {
+  const fs::path config = s.deploy.config.empty() ? default_config_path() : s.deploy.config;
+  char at[64];
+  std::snprintf(at, sizeof at, "%.3f", f.t_s);
+  scenario::Issue i;
+  i.file = s.file.string();
+  i.line = s.reference.line;
+  i.key_path = "reference";
+  i.value = s.reference.type;
+  i.rule = "the chair runtime cannot follow it (deploy.mode " + s.deploy.mode + "): at t = " + at +
+           " s " + f.what + " (" + config.string() +
+           "); set deploy.allow_limited: true to run it anyway (its status will be limited)";
+  return i;
+}
+
+void require_feasible(const scenario::Scenario& s) {
+  if (s.deploy.mode != "sil" && s.deploy.mode != "hil") return;
+  if (s.deploy.allow_limited) return;
+  auto built = scenario::build_reference(deployed_reference(s), s.initial_pose);
+  if (!built.ok()) throw std::runtime_error("reference: " + built.error().message());
+  const Feasibility f = check_feasibility(s, *built.value());
+  if (!f.ok) throw scenario::ValidationError({feasibility_issue(s, f)});
+}
+
+}  // namespace wheeltwin::deploy
