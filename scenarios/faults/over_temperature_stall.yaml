@@ -24,3 +24,5 @@ deploy: {mode: sil}
 log: {rate_hz: 20}
 faults:
   - {target: motor, kind: fan_blocked, gain_scale: 10}
+# the chair stalls against the kerb (its footplates touch it): an expected collision
+expect: {collision: true}

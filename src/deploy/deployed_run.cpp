@@ -69,7 +69,9 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   }
   out.platform = config.loop.platform;
   out.safety = config.safety;
-  out.feasibility = check_feasibility(reference, s.duration_s, s.controller.rate_hz, config);
+  out.feasibility =
+      check_feasibility(reference, s.duration_s, s.controller.rate_hz, config,
+                        {s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad});
   if (!out.feasibility.ok && !s.deploy.allow_limited) {
     out.error = feasibility_issue(s, out.feasibility).to_string();
     return out;

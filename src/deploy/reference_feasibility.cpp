@@ -31,7 +31,8 @@ Feasibility infeasible(double t_s, const char* limit, double value, double bound
 }  // namespace
 
 Feasibility check_feasibility(const control::ReferenceTrajectory& reference, double duration_s,
-                              double rate_hz, const runtime::RuntimeConfig& config) {
+                              double rate_hz, const runtime::RuntimeConfig& config,
+                              const Eigen::Vector3d& start_pose_P) {
   const runtime::SafetyLimits& l = config.safety;
   const double dt = 1.0 / rate_hz;
   // what the watchdog and the overrun stop imply for the host's command period
@@ -48,6 +49,7 @@ Feasibility check_feasibility(const control::ReferenceTrajectory& reference, dou
   Feasibility out;
   double sp_v = 0.0, sp_w = 0.0, prev_v = 0.0, prev_w = 0.0;
   bool caught_up = false;
+  Eigen::Vector3d pose = start_pose_P;  // where the reference speeds lead, as the runtime
   const long n = std::lround(duration_s * rate_hz);
   for (long k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -55,6 +57,20 @@ Feasibility check_feasibility(const control::ReferenceTrajectory& reference, dou
     const double v = r.eta.x(), w = r.eta.y();
     if (!std::isfinite(v) || !std::isfinite(w)) {
       return infeasible(t, "finite speeds", v, 0.0, "v_r", "m/s");
+    }
+    // the pose the speeds lead to (the runtime integrates them; it never sees the pose)
+    if (k > 0) {
+      pose.x() += dt * prev_v * std::cos(pose.z());
+      pose.y() += dt * prev_v * std::sin(pose.z());
+      pose.z() += dt * prev_w;
+    }
+    const double off_m = (r.pose.head<2>() - pose.head<2>()).norm();
+    if (off_m > kPoseReachTolerance_m) {
+      Feasibility f = infeasible(t, "velocity-command mode", off_m, kPoseReachTolerance_m,
+                                 "the reference pose's distance from where its speeds lead", "m");
+      f.what += " (the runtime receives body speeds only; a reference pose that its speeds do "
+                "not lead to, e.g. a hold at another pose, cannot be reached)";
+      return f;
     }
     if (std::abs(v) > l.speed_limit_mps) {
       return infeasible(t, "safety.speed_limit_mps", v, l.speed_limit_mps, "v_r", "m/s");
@@ -87,7 +103,8 @@ Feasibility check_feasibility(const control::ReferenceTrajectory& reference, dou
 
 Feasibility check_feasibility(const scenario::Scenario& s,
                               const control::ReferenceTrajectory& reference) {
-  return check_feasibility(reference, s.duration_s, s.controller.rate_hz, deployed_config(s));
+  return check_feasibility(reference, s.duration_s, s.controller.rate_hz, deployed_config(s),
+                           {s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad});
 }
 
 scenario::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility& f) {

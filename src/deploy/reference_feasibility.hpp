@@ -27,10 +27,17 @@ struct Feasibility {
   double start_ramp_end_s = 0.0;
 };
 
-/// Checks reference over [0, duration_s] at rate_hz against config's loop and safety limits.
-/// Set-up only.
+/// The runtime receives body speeds only (velocity-command mode) and integrates its own
+/// reference pose from them: a reference pose further than this from where its speeds lead,
+/// starting from the chair's initial pose, cannot be followed [m].
+inline constexpr double kPoseReachTolerance_m = 0.02;
+
+/// Checks reference over [0, duration_s] at rate_hz against config's loop and safety limits,
+/// and that its speeds lead from start_pose_P (the chair's initial pose of P) along its
+/// poses within kPoseReachTolerance_m. Set-up only.
 Feasibility check_feasibility(const control::ReferenceTrajectory& reference, double duration_s,
-                              double rate_hz, const runtime::RuntimeConfig& config);
+                              double rate_hz, const runtime::RuntimeConfig& config,
+                              const Eigen::Vector3d& start_pose_P);
 
 /// The scenario's reference against the configuration it deploys with (deployed_config).
 Feasibility check_feasibility(const scenario::Scenario& s,

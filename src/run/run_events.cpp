@@ -47,10 +47,10 @@ std::string cause_of(const deploy::Intervention& iv, const runtime::SafetyLimits
                     "safety.yaw_accel_limit_radps2 = %.4g rad/s^2",
                     l.yaw_accel_limit_radps2);
     case runtime::kFaultCommandRange:
-      return iv.yaw ? format("command w = %.4g rad/s beyond safety.yaw_rate_limit_radps = %.4g: "
+      return iv.yaw ? format("command w = %.6g rad/s beyond safety.yaw_rate_limit_radps = %.4g: "
                              "rejected (the watchdog stops the chair)",
                              iv.value, iv.limit)
-                    : format("command v = %.4g m/s beyond safety.speed_limit_mps = %.4g: "
+                    : format("command v = %.6g m/s beyond safety.speed_limit_mps = %.4g: "
                              "rejected (the watchdog stops the chair)",
                              iv.value, iv.limit);
     default:
