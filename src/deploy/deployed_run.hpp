@@ -24,13 +24,13 @@ struct DeployOptions {
 
 /// How a deployed run went.
 struct DeployedRun {
-  sim::TwinResult twin{};              ///< The loop's outcome (when error is empty).
-  std::string error;                   ///< Non-empty: the runtime could not be brought up.
-  control::PlatformParams platform{};  ///< The runtime's platform (its configuration).
-  HilStats hil{};                      ///< Link figures (HIL only).
-  std::string controller_exit;         ///< How the HIL controller ended, with its output.
-  std::string report;                  ///< One line: mode, link figures, the controller's end.
-  runtime::SafetyLimits safety{};      ///< The runtime's safety limits (its configuration).
+  sim::TwinResult twin{};                   ///< The loop's outcome (when error is empty).
+  std::string error;                        ///< Non-empty: the runtime could not be brought up.
+  control::PlatformParams platform{};       ///< The runtime's platform (its configuration).
+  HilStats hil{};                           ///< Link figures (HIL only).
+  std::string controller_exit;              ///< How the HIL controller ended, with its output.
+  std::string report;                       ///< One line: mode, link figures, the controller's end.
+  runtime::SafetyLimits safety{};           ///< The runtime's safety limits (its configuration).
   std::vector<Intervention> interventions;  ///< What the safety supervisor did, in order.
   std::size_t interventions_dropped = 0;    ///< Interventions beyond the log's capacity.
   Feasibility feasibility{};  ///< The reference against the runtime's limits, before the run.

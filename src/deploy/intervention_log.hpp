@@ -13,12 +13,12 @@ namespace wheeltwin::deploy {
 
 /// One supervisor intervention: a SafetyFault bit set from start_s until end_s.
 struct Intervention {
-  std::uint32_t bit = 0;     ///< The SafetyFault bit (one bit).
-  double start_s = 0.0;      ///< First period it was set, twin time [s].
-  double end_s = -1.0;       ///< First period it was clear again [s]; negative: to the end.
-  double value = 0.0;        ///< kFaultCommandRange: the command value beyond its limit.
-  double limit = 0.0;        ///< kFaultCommandRange: that limit.
-  bool yaw = false;          ///< kFaultCommandRange: the yaw rate (else the speed) broke it.
+  std::uint32_t bit = 0;  ///< The SafetyFault bit (one bit).
+  double start_s = 0.0;   ///< First period it was set, twin time [s].
+  double end_s = -1.0;    ///< First period it was clear again [s]; negative: to the end.
+  double value = 0.0;     ///< kFaultCommandRange: the command value beyond its limit.
+  double limit = 0.0;     ///< kFaultCommandRange: that limit.
+  bool yaw = false;       ///< kFaultCommandRange: the yaw rate (else the speed) broke it.
 };
 
 /// The SafetyFault bits that count as interventions (the start-up sequence and the manual
@@ -47,8 +47,8 @@ class InterventionLog {
  private:
   runtime::SafetyLimits limits_{};
   std::vector<Intervention> intervals_;
-  std::uint32_t active_ = 0;        // bits set in the previous period
-  std::size_t open_[32] = {};       // index + 1 of each bit's open interval (0: none kept)
+  std::uint32_t active_ = 0;   // bits set in the previous period
+  std::size_t open_[32] = {};  // index + 1 of each bit's open interval (0: none kept)
   std::size_t dropped_ = 0;
 };
 

@@ -22,8 +22,8 @@ Feasibility infeasible(double t_s, const char* limit, double value, double bound
   f.value = value;
   f.bound = bound;
   char line[256];
-  std::snprintf(line, sizeof line, "%s = %.6g %s is beyond %s = %.6g", quantity, value, unit,
-                limit, bound);
+  std::snprintf(line, sizeof line, "%s = %.6g %s is beyond %s = %.6g", quantity, value, unit, limit,
+                bound);
   f.what = line;
   return f;
 }
@@ -68,8 +68,9 @@ Feasibility check_feasibility(const control::ReferenceTrajectory& reference, dou
     if (off_m > kPoseReachTolerance_m) {
       Feasibility f = infeasible(t, "velocity-command mode", off_m, kPoseReachTolerance_m,
                                  "the reference pose's distance from where its speeds lead", "m");
-      f.what += " (the runtime receives body speeds only; a reference pose that its speeds do "
-                "not lead to, e.g. a hold at another pose, cannot be reached)";
+      f.what +=
+          " (the runtime receives body speeds only; a reference pose that its speeds do "
+          "not lead to, e.g. a hold at another pose, cannot be reached)";
       return f;
     }
     if (std::abs(v) > l.speed_limit_mps) {
@@ -84,8 +85,8 @@ Feasibility check_feasibility(const control::ReferenceTrajectory& reference, dou
     const bool lag_v = std::abs(v - sp_v) > step_v * (1.0 + 1e-9);
     const bool lag_w = std::abs(w - sp_w) > step_w * (1.0 + 1e-9);
     if (caught_up && (lag_v || lag_w)) {
-      return lag_v ? infeasible(t, "safety.accel_limit_mps2", (v - prev_v) / dt,
-                                l.accel_limit_mps2, "dv_r/dt", "m/s^2")
+      return lag_v ? infeasible(t, "safety.accel_limit_mps2", (v - prev_v) / dt, l.accel_limit_mps2,
+                                "dv_r/dt", "m/s^2")
                    : infeasible(t, "safety.yaw_accel_limit_radps2", (w - prev_w) / dt,
                                 l.yaw_accel_limit_radps2, "dw_r/dt", "rad/s^2");
     }

@@ -22,37 +22,44 @@ std::string cause_of(const deploy::Intervention& iv, const runtime::SafetyLimits
     case runtime::kFaultEstop:
       return "e-stop pressed: PWM stop, drive power off";
     case runtime::kFaultOverTemperature:
-      return format("a motor reached safety.over_temperature_C = %.4g deg C (or its reading was "
-                    "unusable): drive power off until the local reset",
-                    l.over_temperature_C);
+      return format(
+          "a motor reached safety.over_temperature_C = %.4g deg C (or its reading was "
+          "unusable): drive power off until the local reset",
+          l.over_temperature_C);
     case runtime::kFaultObstacle:
-      return format("a range below safety.obstacle_stop_m = %.4g m: braking to rest at "
-                    "safety.emergency_decel_mps2 = %.4g m/s^2",
-                    l.obstacle_stop_m, l.emergency_decel_mps2);
+      return format(
+          "a range below safety.obstacle_stop_m = %.4g m: braking to rest at "
+          "safety.emergency_decel_mps2 = %.4g m/s^2",
+          l.obstacle_stop_m, l.emergency_decel_mps2);
     case runtime::kFaultWatchdog:
-      return format("no fresh valid command within safety.command_timeout_s = %.4g s: braking "
-                    "to rest within safety.watchdog_stop_s = %.4g s",
-                    l.command_timeout_s, l.watchdog_stop_s);
+      return format(
+          "no fresh valid command within safety.command_timeout_s = %.4g s: braking "
+          "to rest within safety.watchdog_stop_s = %.4g s",
+          l.command_timeout_s, l.watchdog_stop_s);
     case runtime::kFaultOverrun:
       return format("the loop did not run for safety.loop_overrun_s = %.4g s: PWM stop",
                     l.loop_overrun_s);
     case runtime::kFaultSensor:
       return "implausible sensor reading: PWM stop, drive power off until the local reset";
     case runtime::kFaultAccelClipped:
-      return format("the speed setpoint lags the command: it changes at most at "
-                    "safety.accel_limit_mps2 = %.4g m/s^2",
-                    l.accel_limit_mps2);
+      return format(
+          "the speed setpoint lags the command: it changes at most at "
+          "safety.accel_limit_mps2 = %.4g m/s^2",
+          l.accel_limit_mps2);
     case runtime::kFaultYawAccelClipped:
-      return format("the yaw-rate setpoint lags the command: it changes at most at "
-                    "safety.yaw_accel_limit_radps2 = %.4g rad/s^2",
-                    l.yaw_accel_limit_radps2);
+      return format(
+          "the yaw-rate setpoint lags the command: it changes at most at "
+          "safety.yaw_accel_limit_radps2 = %.4g rad/s^2",
+          l.yaw_accel_limit_radps2);
     case runtime::kFaultCommandRange:
-      return iv.yaw ? format("command w = %.6g rad/s beyond safety.yaw_rate_limit_radps = %.4g: "
-                             "rejected (the watchdog stops the chair)",
-                             iv.value, iv.limit)
-                    : format("command v = %.6g m/s beyond safety.speed_limit_mps = %.4g: "
-                             "rejected (the watchdog stops the chair)",
-                             iv.value, iv.limit);
+      return iv.yaw ? format(
+                          "command w = %.6g rad/s beyond safety.yaw_rate_limit_radps = %.4g: "
+                          "rejected (the watchdog stops the chair)",
+                          iv.value, iv.limit)
+                    : format(
+                          "command v = %.6g m/s beyond safety.speed_limit_mps = %.4g: "
+                          "rejected (the watchdog stops the chair)",
+                          iv.value, iv.limit);
     default:
       return "unknown intervention";
   }
@@ -89,9 +96,9 @@ std::vector<RunEvent> supervisor_events(const std::vector<deploy::Intervention>&
     e.kind = runtime::fault_name(iv.bit);
     e.cause = cause_of(iv, limits);
     for (const scenario::FaultSpec& f : s.faults) {
-      if (target_explains(f.target, iv.bit) && iv.start_s >= f.start_s - scenario::kFaultTimeEps_s) {
-        e.explained_by = "fault " + f.target + "." + f.kind + format(" from t = %.3f s",
-                                                                     f.start_s);
+      if (target_explains(f.target, iv.bit) &&
+          iv.start_s >= f.start_s - scenario::kFaultTimeEps_s) {
+        e.explained_by = "fault " + f.target + "." + f.kind + format(" from t = %.3f s", f.start_s);
         break;
       }
     }

@@ -14,12 +14,12 @@ namespace wheeltwin::run {
 
 /// One event of a run.
 struct RunEvent {
-  double t_s = 0.0;    ///< When it began, twin time [s].
-  double end_s = -1;   ///< When it ended [s]; negative: it lasted to the end of the run.
-  std::string kind;    ///< watchdog_stop, command_out_of_range, accel_clipped,
-                       ///< yaw_accel_clipped, obstacle_stop, sensor_fault, estop,
-                       ///< over_temperature, overrun, or collision.
-  std::string cause;   ///< What happened, with the numbers and the limit.
+  double t_s = 0.0;          ///< When it began, twin time [s].
+  double end_s = -1;         ///< When it ended [s]; negative: it lasted to the end of the run.
+  std::string kind;          ///< watchdog_stop, command_out_of_range, accel_clipped,
+                             ///< yaw_accel_clipped, obstacle_stop, sensor_fault, estop,
+                             ///< over_temperature, overrun, or collision.
+  std::string cause;         ///< What happened, with the numbers and the limit.
   std::string explained_by;  ///< The scripted fault, road obstacle or start that explains
                              ///< it; empty: nothing does (the run is limited or collided).
   std::string bodies;        ///< collision: "chair geom (body) against other geom".

@@ -35,7 +35,8 @@ scenario::Scenario constant_sil(double v_mps, const std::string& deploy_extra,
                            "road: {contact: lugre, theta: 1.0}\n"
                            "deploy: {mode: sil" +
                            deploy_extra + "}\n" + extra;
-  return scenario::parse_scenario(text, "events.yaml", fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios");
+  return scenario::parse_scenario(text, "events.yaml",
+                                  fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios");
 }
 
 const run::RunEvent* find_kind(const run::RunResult& r, const std::string& kind) {

@@ -63,8 +63,8 @@ TEST(Collisions, AnExpectedCollisionIsNoFailureAndItsAbsenceIs) {
 }
 
 TEST(Collisions, ClimbingTheShowcaseRampIsNoCollision) {
-  const scenario::Scenario s =
-      scenario::load_scenario(fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios/showcase/ramp_climb_and_stop.yaml");
+  const scenario::Scenario s = scenario::load_scenario(
+      fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios/showcase/ramp_climb_and_stop.yaml");
   const RunResult r = run_scenario(s);
   EXPECT_EQ(r.status, RunStatus::kOk) << r.cause;
   for (const RunEvent& e : r.events) ADD_FAILURE() << describe(e);

@@ -79,8 +79,8 @@ TrajectoryResult<PathTrajectory> PathTrajectory::plan_within(BezierPath path,
     double kappa_peak = 0.0;
     for (std::size_t i = 0; i <= samples; ++i) {
       const PathPoint pt = path.at(std::min(L, static_cast<double>(i) * ds));
-      kappa_peak = std::max(kappa_peak, std::abs(pt.curvature_1pm) +
-                                            std::abs(pt.dcurvature_ds_1pm2) * ds);
+      kappa_peak =
+          std::max(kappa_peak, std::abs(pt.curvature_1pm) + std::abs(pt.dcurvature_ds_1pm2) * ds);
     }
     if (kappa_peak > 0.0) a_max = std::min(a_max, 0.5 * wd_max / kappa_peak);
   }
@@ -89,8 +89,7 @@ TrajectoryResult<PathTrajectory> PathTrajectory::plan_within(BezierPath path,
     // |kappa| between samples is bounded by the sample plus its slope over one sample step
     const PathPoint pt = path.at(s);
     const double kappa = std::abs(pt.curvature_1pm) + std::abs(pt.dcurvature_ds_1pm2) * ds;
-    const double kappa_s =
-        std::abs(pt.dcurvature_ds_1pm2) + std::abs(pt.d2curvature_ds2_1pm3) * ds;
+    const double kappa_s = std::abs(pt.dcurvature_ds_1pm2) + std::abs(pt.d2curvature_ds2_1pm3) * ds;
     if (kappa_s > 0.0 && std::isfinite(wd_max)) {
       const double c = std::sqrt(std::max(0.0, wd_max - kappa * a_max) / kappa_s);
       const auto lo = static_cast<std::size_t>(std::max(0.0, (s - ds) / cell));

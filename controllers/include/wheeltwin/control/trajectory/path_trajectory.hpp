@@ -2,10 +2,9 @@
 // the time-indexed reference of the axle midpoint P (dissertation ch. 7).
 #pragma once
 
-#include <limits>
-
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "wheeltwin/control/trajectory/bezier_path.hpp"
