@@ -79,6 +79,11 @@ Action add_run(CLI::App& app) {
             m.settle_time_0p1m_s, m.control_energy_J, m.peak_torque_Nm,
             r.wall_time_s > 0 ? r.t_end_s / r.wall_time_s : 0.0);
         if (!r.deploy_report.empty()) std::printf("  %s\n", r.deploy_report.c_str());
+        if (r.feasibility.start_ramp_end_s > 0.0) {
+          std::printf("  start from rest: the runtime reaches the reference speeds at %.3f s, "
+                      "%.3f m behind the reference (it does not catch up: velocity commands)\n",
+                      r.feasibility.start_ramp_end_s, r.feasibility.start_ramp_lag_m);
+        }
         for (const run::RunEvent& e : r.events) {
           std::printf("  event %s%s\n", run::describe(e).c_str(),
                       e.explained_by.empty() ? " [UNEXPLAINED]" : "");

@@ -90,6 +90,7 @@ Feasibility check_feasibility(const control::ReferenceTrajectory& reference, dou
                    : infeasible(t, "safety.yaw_accel_limit_radps2", (w - prev_w) / dt,
                                 l.yaw_accel_limit_radps2, "dw_r/dt", "rad/s^2");
     }
+    if (!caught_up) out.start_ramp_lag_m += dt * std::abs(v - sp_v);
     sp_v = lag_v ? sp_v + std::copysign(step_v, v - sp_v) : v;
     sp_w = lag_w ? sp_w + std::copysign(step_w, w - sp_w) : w;
     if (!caught_up && !lag_v && !lag_w) {

@@ -25,6 +25,10 @@ struct Feasibility {
   /// The runtime starts at rest: a reference that starts moving is reached after a ramp at
   /// the acceleration limits, ending here [s] (0: no ramp). Not an infeasibility.
   double start_ramp_end_s = 0.0;
+  /// How far the runtime's setpoint falls behind the reference over that ramp [m]: the
+  /// runtime integrates its own reference from the setpoint, so this lag stays (velocity-
+  /// command mode).
+  double start_ramp_lag_m = 0.0;
 };
 
 /// The runtime receives body speeds only (velocity-command mode) and integrates its own

@@ -133,7 +133,10 @@ const RunEvent* first_unexplained(const std::vector<RunEvent>& events, const cha
   for (const RunEvent& e : events) {
     if (!e.explained_by.empty() || (e.kind == "collision") != collisions) continue;
     if (kind_or_null != nullptr && e.kind != kind_or_null) continue;
-    if (first == nullptr || e.t_s < first->t_s) first = &e;
+    // at the same instant, the cause (a rejected command) names it better than the stop
+    if (first == nullptr || e.t_s < first->t_s ||
+        (e.t_s == first->t_s && first->kind == "watchdog_stop"))
+      first = &e;
   }
   return first;
 }

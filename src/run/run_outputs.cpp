@@ -196,6 +196,16 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
     events.push_back(std::move(x));
   }
   j["events"] = events;
+  if (s.deploy.mode == "sil" || s.deploy.mode == "hil") {
+    j["feasibility"] = {{"ok", r.feasibility.ok},
+                        {"start_ramp_end_s", r.feasibility.start_ramp_end_s},
+                        {"start_ramp_lag_m", r.feasibility.start_ramp_lag_m}};
+    if (!r.feasibility.ok) {
+      j["feasibility"]["t_s"] = r.feasibility.t_s;
+      j["feasibility"]["limit"] = r.feasibility.limit;
+      j["feasibility"]["what"] = r.feasibility.what;
+    }
+  }
   // a run that did not finish ok was not checked: null, not true
   j["expectations_met"] = r.status == RunStatus::kOk ? nlohmann::json(all) : nlohmann::json();
   const control::PlatformParams& p = r.nominal;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "deploy/deployed_run.hpp"
 #include "deploy/reference_feasibility.hpp"
 #include "deploy_fixture.hpp"
 #include "run/run_outputs.hpp"
@@ -68,6 +69,8 @@ TEST(DeployedFeasibility, AStartFromRestIsARampNotAnInfeasibility) {
   const Feasibility f = check_feasibility(s, *built.value());
   EXPECT_TRUE(f.ok) << f.what;
   EXPECT_WITHIN(f.start_ramp_end_s, 0.5, absolute(0.0051));
+  // the lag v^2 / (2 a) = 0.125 m, to one period's step
+  EXPECT_WITHIN(f.start_ramp_lag_m, 0.125, absolute(0.0051));
 }
 
 TEST(DeployedFeasibility, AYawAccelerationStepAfterTheStartIsInfeasible) {

@@ -294,6 +294,7 @@ TEST(SafetySupervisor, ACommandBeyondTheSpeedOrYawLimitIsFlaggedOutOfRangeBeside
   const SafetyOutput turning = a.step(0.0, -1.26);
   EXPECT_TRUE(turning.faults & kFaultCommandRange);
   // a stale command trips the watchdog but is not out of range
+  a.step(0.0, 0.0);
   a.in.t_s += 1.0;
   const SafetyOutput stale = a.sup.step(a.in, &a.cmd, kPeriod);
   EXPECT_TRUE(stale.faults & kFaultWatchdog);
