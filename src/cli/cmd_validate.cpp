@@ -8,6 +8,7 @@
 #include "batch/run_plan.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "deploy/reference_feasibility.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "tune/tune_spec.hpp"
@@ -51,8 +52,11 @@ std::string validate_file(const std::string& f) {
     case FileKind::kScenario:
       break;
   }
-  // expanded as the batch expands it: every sweep point and sample is checked
-  const std::size_t runs = batch::make_plan({f}).runs.size();
+  // expanded as the batch expands it: every sweep point and sample is checked, deployed runs
+  // also against the runtime configuration's limits
+  const batch::RunPlan plan = batch::make_plan({f});
+  for (const batch::RunSpec& r : plan.runs) deploy::require_feasible(r.scenario);
+  const std::size_t runs = plan.runs.size();
   return runs != 1 ? " (" + std::to_string(runs) + " runs)" : "";
 }
 

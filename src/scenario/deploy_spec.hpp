@@ -16,6 +16,10 @@ struct DeploySpec {
   /// addresses, its controller and gains) instead of a generated copy with the scenario's
   /// controller; the twin plays the sub-controller and the host at the file's peer addresses.
   bool config_as_is = false;
+  /// Run a reference the runtime's limits cannot follow (its status will say `limited`)
+  /// instead of refusing it before the run.
+  bool allow_limited = false;
+  int line = 0;  ///< Line of the `deploy` key in the file (0: not given), for errors.
 };
 
 }  // namespace wheeltwin::scenario

@@ -54,14 +54,14 @@ control::Oracle make_oracle(const Simulation& sim, const contact::WheelContact& 
 
 TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink, PeriodHook* hook) noexcept {
+                    SampleSink& sink, const TwinObservers& observers) noexcept {
   LibraryDriver driver(sim, controller);
-  return run_twin(sim, driver, reference, schedule, sink, hook);
+  return run_twin(sim, driver, reference, schedule, sink, observers);
 }
 
 TwinResult run_twin(Simulation& sim, TwinDriver& driver,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink, PeriodHook* hook) noexcept {
+                    SampleSink& sink, const TwinObservers& observers) noexcept {
   TwinResult result;
   const mjModel* m = sim.model();
   const ChairIds& ids = sim.chair().ids;
@@ -103,7 +103,8 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
       }
     }
     const Eigen::Vector2d tau = driver.begin_step();
-    if (control_now && hook != nullptr) hook->on_period(t, truth, ref, status, tau);
+    if (control_now && observers.period != nullptr)
+      observers.period->on_period(t, truth, ref, status, tau);
 
     // log the state at t with the torque held from t on
     if (log_now) {
@@ -150,6 +151,8 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
       return result;
     }
     driver.end_step(dt);
+    if (observers.collisions != nullptr)
+      observers.collisions->observe(m, sim.data(), t);  // contacts of the state at t
     // a physical end: the chair went over (rolled, or pitched past its anti-tip rollers)
     if (k % log_every == 0) {
       const ChassisState cs = chassis_state(m, sim.data(), ids);

@@ -3,6 +3,7 @@
 // ControlLoop the chair runs, and sees only measurements (plus the oracle if configured).
 #pragma once
 
+#include "sim/collision_monitor.hpp"
 #include "sim/sample.hpp"
 #include "sim/simulation.hpp"
 #include "wheeltwin/control/control_loop.hpp"
@@ -68,15 +69,21 @@ class PeriodHook {
                          control::Status status, const Eigen::Vector2d& torque_Nm) noexcept = 0;
 };
 
-/// Runs the loop from the simulation's current (reset) state with driver; hook (may be null)
-/// sees every control period. Never allocates; sink, driver and hook must not.
+/// What watches a run besides its sample sink; each may be null. Neither may allocate.
+struct TwinObservers {
+  PeriodHook* period = nullptr;            ///< Sees every control period (flight recorder).
+  CollisionMonitor* collisions = nullptr;  ///< Sees the contacts of every physics step.
+};
+
+/// Runs the loop from the simulation's current (reset) state with driver. Never allocates;
+/// sink, driver and observers must not.
 TwinResult run_twin(Simulation& sim, TwinDriver& driver,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink, PeriodHook* hook = nullptr) noexcept;
+                    SampleSink& sink, const TwinObservers& observers = {}) noexcept;
 
 /// The same with the library's ControlLoop as the driver (torque held over each period).
 TwinResult run_twin(Simulation& sim, control::ControlLoop& controller,
                     const control::ReferenceTrajectory& reference, const TwinSchedule& schedule,
-                    SampleSink& sink, PeriodHook* hook = nullptr) noexcept;
+                    SampleSink& sink, const TwinObservers& observers = {}) noexcept;
 
 }  // namespace wheeltwin::sim
