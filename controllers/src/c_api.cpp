@@ -8,6 +8,7 @@
 
 using wheeltwin::control::Command;
 using wheeltwin::control::ControlLoop;
+using wheeltwin::control::EstimatorKind;
 using wheeltwin::control::GainSet;
 using wheeltwin::control::LoopConfig;
 using wheeltwin::control::Measurements;
@@ -47,7 +48,13 @@ wt_controller* wt_controller_create(const wt_config* config, int* status) {
   try {
     LoopConfig lc;
     const wt_platform& p = config->platform;
-    lc.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m, p.r_m, p.d_m, p.g_mps2};
+    lc.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m,
+                   p.r_m,  p.d_m,    p.g_mps2, p.h_cg_m,   p.wheelbase_m};
+    if (config->estimator != 0 && config->estimator != 1) {
+      delete c;
+      return fail(Status::kInvalidParameter);
+    }
+    lc.estimator = config->estimator == 1 ? EstimatorKind::kEkf : EstimatorKind::kChain;
     lc.rate_hz = config->rate_hz;
     lc.torque_limit_Nm = config->torque_limit_Nm;
     lc.torque_rate_limit_Nmps = config->torque_rate_limit_Nmps;
@@ -112,6 +119,32 @@ wt_command wt_controller_step(wt_controller* c, const wt_measurements* meas,
   out.torque_Nm[1] = cmd.torque_Nm.y();
   out.status = static_cast<int>(cmd.status);
   return out;
+}
+
+int wt_controller_estimate(const wt_controller* c, wt_estimate* out) {
+  if (!c || !out || !c->loop.ekf()) return static_cast<int>(Status::kInvalidParameter);
+  const wheeltwin::control::SlipEkfEstimate& e = c->loop.ekf()->estimate();
+  auto pair = [](const Eigen::Vector2d& v, double(&a)[2]) {
+    a[0] = v.x();
+    a[1] = v.y();
+  };
+  out->v_mps = e.v_mps;
+  out->w_radps = e.w_radps;
+  pair(e.slip_speed_mps, out->slip_speed_mps);
+  pair(e.bristle_m, out->bristle_m);
+  pair(e.normal_load_N, out->normal_load_N);
+  out->theta = e.theta;
+  out->gyro_bias_radps = e.gyro_bias_radps;
+  pair(e.accel_bias_mps2, out->accel_bias_mps2);
+  out->v_var = e.v_var;
+  out->w_var = e.w_var;
+  pair(e.slip_speed_var, out->slip_speed_var);
+  pair(e.bristle_var, out->bristle_var);
+  pair(e.normal_load_var, out->normal_load_var);
+  out->theta_var = e.theta_var;
+  out->friction_use = e.friction_use;
+  out->theta_updated = e.theta_updated ? 1 : 0;
+  return static_cast<int>(Status::kOk);
 }
 
 const char* wt_status_string(int status) {

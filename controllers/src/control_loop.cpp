@@ -40,6 +40,14 @@ Status ControlLoop::configure(const LoopConfig& config, std::string_view law_nam
   const Status s = law_->configure(p, gains);
   if (s != Status::kOk) return s;
 
+  // the EKF, with the slip law's tyre when it has one
+  use_ekf_ = config.estimator == EstimatorKind::kEkf;
+  estimate_slip_ = false;
+  if (use_ekf_) {
+    const lugre::Params& tyre = law_->tyre_model() ? *law_->tyre_model() : config.ekf.tyre;
+    return ekf_.configure(p, tyre, config.ekf);
+  }
+
   // slip laws on the chair's own sensors need the friction state estimated
   estimate_slip_ = config.state_source == StateSource::kEstimated && law_->needs_friction_state();
   if (estimate_slip_) {
@@ -68,6 +76,7 @@ Status ControlLoop::restart(double t_s) noexcept {
 void ControlLoop::clear(double t_s) noexcept {
   law_->reset();
   if (estimate_slip_) slip_estimator_.reset(Eigen::Vector2d::Zero());
+  if (use_ekf_) ekf_.reset();
   last_torque_Nm_.setZero();
   last_t_s_ = t_s;
   have_last_ = false;
@@ -96,8 +105,18 @@ Command ControlLoop::step(const Measurements& meas, const Oracle* oracle,
   last_t_s_ = meas.t_s;
   have_last_ = true;
 
-  // state: odometry (with the slip-state estimate for slip laws), or the twin's ground truth
-  if (estimate_slip_) {
+  // state: odometry (with the EKF's or the chain's slip-state estimate), or the ground truth
+  if (use_ekf_) {
+    PlantState est;
+    if (ekf_.update(meas, last_torque_Nm_, age, &est) != Status::kOk) {
+      return stop(Status::kNumericalFailure);
+    }
+    state_ = odometry_.update(meas, est.eta.x());
+    state_.eta = est.eta;
+    state_.bristle_m = est.bristle_m;
+    state_.normal_load_N = est.normal_load_N;
+    state_.theta = est.theta;
+  } else if (estimate_slip_) {
     PlantState est;
     slip_estimator_.update(meas, last_torque_Nm_, age, &est);
     state_ = odometry_.update(meas, est.eta.x());

@@ -30,7 +30,8 @@ TEST(CApi, RoundTripMatchesControlLoopForEveryLaw) {
       const double values[] = {g0_value};
 
       wt_config cfg{};
-      cfg.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m, p.r_m, p.d_m, p.g_mps2};
+      cfg.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m,
+                      p.r_m,  p.d_m,    p.g_mps2, p.h_cg_m,   p.wheelbase_m};
       cfg.rate_hz = 200.0;
       cfg.torque_limit_Nm = 60.0;
       cfg.torque_rate_limit_Nmps = 4000.0;
@@ -111,7 +112,8 @@ TEST(CApi, RoundTripMatchesControlLoopForEveryLaw) {
 TEST(CApi, CreateRejectsUnknownLawAndBadGain) {
   const wc::PlatformParams p = wc::models::example_platform();
   wt_config cfg{};
-  cfg.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m, p.r_m, p.d_m, p.g_mps2};
+  cfg.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m,
+                  p.r_m,  p.d_m,    p.g_mps2, p.h_cg_m,   p.wheelbase_m};
   cfg.rate_hz = 200.0;
   cfg.torque_limit_Nm = 60.0;
   cfg.torque_rate_limit_Nmps = 4000.0;

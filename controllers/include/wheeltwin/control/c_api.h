@@ -9,9 +9,11 @@
 extern "C" {
 #endif
 
-/* Platform parameters, the dissertation's symbols (see types.hpp for meanings). */
+/* Platform parameters, the dissertation's symbols (see types.hpp for meanings); h_cg_m and
+ * wheelbase_m (0: unknown) are needed by the EKF's load transfer. */
 typedef struct wt_platform {
   double m_kg, m_w_kg, I_kgm2, I_w_kgm2, R_m, r_m, d_m, g_mps2;
+  double h_cg_m, wheelbase_m;
 } wt_platform;
 
 /* Controller configuration. gain_names/gain_values hold n_gains entries; names are copied. */
@@ -26,6 +28,7 @@ typedef struct wt_config {
   int n_gains;
   const char* const* gain_names;
   const double* gain_values;
+  int estimator; /* 0: the dissertation's chain, 1: the slip-model EKF (default settings) */
 } wt_config;
 
 typedef struct wt_measurements {
@@ -58,6 +61,24 @@ typedef struct wt_command {
   int status; /* wheeltwin::control::Status; negative means zero torque */
 } wt_command;
 
+/* The EKF's estimate and variances (the fields of SlipEkfEstimate, slip_ekf.hpp). */
+typedef struct wt_estimate {
+  double v_mps, w_radps;
+  double slip_speed_mps[2];
+  double bristle_m[2];
+  double normal_load_N[2];
+  double theta;
+  double gyro_bias_radps;
+  double accel_bias_mps2[2];
+  double v_var, w_var;
+  double slip_speed_var[2];
+  double bristle_var[2];
+  double normal_load_var[2];
+  double theta_var;
+  double friction_use;
+  int theta_updated;
+} wt_estimate;
+
 typedef struct wt_controller wt_controller;
 
 /* Creates a controller; returns NULL and writes a negative status to *status on failure. */
@@ -67,6 +88,9 @@ int wt_controller_reset(wt_controller* c, const double start_pose_P[3], double t
 /* One control period; oracle may be NULL unless use_oracle is set. */
 wt_command wt_controller_step(wt_controller* c, const wt_measurements* meas,
                               const wt_oracle* oracle, const wt_reference* ref);
+/* Copies the EKF's last estimate to *out; kInvalidParameter (-4) unless the controller was
+ * created with estimator 1. */
+int wt_controller_estimate(const wt_controller* c, wt_estimate* out);
 /* Short name of a status code. */
 const char* wt_status_string(int status);
 void wt_controller_destroy(wt_controller* c);

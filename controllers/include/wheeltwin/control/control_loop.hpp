@@ -7,6 +7,7 @@
 
 #include "wheeltwin/control/gains.hpp"
 #include "wheeltwin/control/odometry.hpp"
+#include "wheeltwin/control/slip_ekf.hpp"
 #include "wheeltwin/control/slip_state_estimator.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 #include "wheeltwin/control/types.hpp"
@@ -20,6 +21,15 @@ enum class StateSource {
   kOracle,     ///< The twin's ground truth (studies and tests only).
 };
 
+/// Which estimator gives the plant state.
+enum class EstimatorKind {
+  kChain,  ///< The dissertation's chain: odometry, and for slip laws on estimated states the
+           ///< filtered IMU speed, the bristle observer, static loads and the assumed theta.
+  kEkf,    ///< The slip-model EKF (slip_ekf.hpp) for every law: body speeds, bristles, loads
+           ///< and theta with covariances; odometry integrates its speed. On oracle states it
+           ///< runs alongside, for comparison.
+};
+
 /// Constant configuration of a ControlLoop.
 struct LoopConfig {
   PlatformParams platform{};
@@ -30,6 +40,10 @@ struct LoopConfig {
   StateSource state_source = StateSource::kEstimated;
   /// Friction-state estimation for slip laws with estimated states.
   SlipEstimatorConfig slip_estimator{};
+  EstimatorKind estimator = EstimatorKind::kChain;  ///< Which estimator runs.
+  /// The EKF's noise and road-condition settings (estimator kEkf). Its tyre is the slip law's
+  /// when the law has one; platform.h_cg_m and platform.wheelbase_m must be set.
+  SlipEkfConfig ekf{};
 };
 
 /// One controller instance. configure() allocates; reset() and step() do not, and never throw.
@@ -54,6 +68,8 @@ class ControlLoop {
   /// True when the slip-state estimator feeds the law (estimated states, slip law).
   bool estimates_slip() const noexcept { return estimate_slip_; }
   const SlipStateEstimator& slip_estimator() const noexcept { return slip_estimator_; }
+  /// The EKF when the configuration selects it (EstimatorKind::kEkf), else nullptr.
+  const SlipEkf* ekf() const noexcept { return use_ekf_ ? &ekf_ : nullptr; }
 
  private:
   Command stop(Status why) noexcept;
@@ -64,7 +80,9 @@ class ControlLoop {
   std::unique_ptr<TrackingLaw> law_;
   Odometry odometry_;
   SlipStateEstimator slip_estimator_;
+  SlipEkf ekf_;
   bool estimate_slip_ = false;
+  bool use_ekf_ = false;
   PlantState state_{};
   Eigen::Vector2d last_torque_Nm_ = Eigen::Vector2d::Zero();
   double last_t_s_ = 0.0;

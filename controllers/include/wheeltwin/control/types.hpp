@@ -47,6 +47,12 @@ struct PlatformParams {
   double r_m = 0.0;  ///< Drive-wheel rolling radius [m].
   double d_m = 0.0;  ///< Distance of the body centre of mass C ahead of the axle midpoint P [m].
   double g_mps2 = 9.81;  ///< Gravitational acceleration [m/s^2].
+  /// Height of the whole chair's centre of mass (wheels and occupant included) above the
+  /// floor [m]; 0 when unknown. Used for load transfer (the model-based estimator).
+  double h_cg_m = 0.0;
+  /// Distance from the drive axle to the caster contacts along the heading [m]; 0 when
+  /// unknown. Used for load transfer (the model-based estimator).
+  double wheelbase_m = 0.0;
 };
 
 /// What the chair's sensors give at one control instant.

@@ -1,0 +1,155 @@
+// A model-based state estimator for the slip laws: an extended Kalman filter over the
+// platform, wheel and bristle states of the slip model (the dissertation, ch. 3.3), sensor
+// biases, body disturbances and the road condition theta, fusing the encoders, the gyro, the
+// accelerometer and the AHRS yaw. Normal loads come from the estimated accelerations, the
+// AHRS attitude and the chair's geometry (load transfer, load_transfer.hpp). See
+// docs/estimator.md for the model, the noise parameters and the measured figures.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "wheeltwin/control/kalman_filter.hpp"
+#include "wheeltwin/control/load_transfer.hpp"
+#include "wheeltwin/control/lugre.hpp"
+#include "wheeltwin/control/models/slip_model.hpp"
+#include "wheeltwin/control/types.hpp"
+
+namespace wheeltwin::control {
+
+/// Configuration of a SlipEkf. Measurement noise is the standard deviation of one sample;
+/// process noise is the standard deviation of a white-noise rate, so that over a period dt the
+/// state's variance grows by (noise^2 dt).
+struct SlipEkfConfig {
+  // measurement noise, one sample
+  double encoder_noise_radps = 0.02;  ///< Encoder wheel speed [rad/s].
+  double gyro_noise_radps = 0.01;     ///< Gyro yaw rate [rad/s].
+  double accel_noise_mps2 = 0.1;      ///< Accelerometer x and y [m/s^2].
+  double yaw_noise_rad = 0.02;        ///< AHRS yaw [rad].
+  // process noise, white rates
+  double wheel_accel_noise = 5.0;    ///< Unmodelled wheel acceleration [rad/s^2 sqrt(s)].
+  double body_accel_noise = 0.05;    ///< Unmodelled body acceleration [m/s^2 sqrt(s)].
+  double yaw_accel_noise = 0.05;     ///< Unmodelled yaw acceleration [rad/s^2 sqrt(s)].
+  double bristle_rate_noise = 1e-3;  ///< Unmodelled bristle rate [m/s sqrt(s)].
+  double heading_rate_noise = 1e-3;  ///< Heading [rad/s sqrt(s)].
+  double gyro_bias_walk = 1e-4;      ///< Gyro bias random walk [rad/s / sqrt(s)].
+  double accel_bias_walk = 2e-3;     ///< Accelerometer bias random walk [m/s^2 / sqrt(s)].
+  double disturbance_walk = 0.1;     ///< Body and yaw disturbance walk [m/s^3 sqrt(s)].
+  double theta_walk = 0.5;           ///< Road condition random walk [1 / sqrt(s)].
+  // initial uncertainty
+  double initial_speed_sigma_mps = 0.05;   ///< v and w x R at start [m/s].
+  double initial_gyro_bias_sigma = 0.02;   ///< Gyro bias at start [rad/s].
+  double initial_accel_bias_sigma = 0.2;   ///< Accelerometer bias at start [m/s^2].
+  double initial_disturbance_sigma = 0.5;  ///< Disturbances at start [m/s^2, rad/s^2].
+  // road condition
+  double theta_prior = 1.0;        ///< Prior road condition, the value held when unexcited [-].
+  double theta_prior_sigma = 1.0;  ///< Prior standard deviation; the variance never exceeds it.
+  double theta_min = 0.2;          ///< Lower clamp of the estimate [-] (> 0).
+  double theta_max = 10.0;         ///< Upper clamp of the estimate [-].
+  /// theta is updated only while a tyre uses more than this share of the friction the road
+  /// may have, sigma0 |z| (theta + 2 sigma_theta) / h(v_s) (1 = sliding at the slippery end
+  /// of the belief) [-]; otherwise its gain is zeroed (a consider update) and it holds.
+  double theta_gate = 0.5;
+  /// Share of the roll moment on the drive axle (load_transfer.hpp); 0: its static share.
+  double roll_share = 0.0;
+  /// Accelerometer position relative to P in the chassis frame (x ahead, y left) [m].
+  Eigen::Vector2d imu_position_m = Eigen::Vector2d::Zero();
+  /// Tyre model; the ControlLoop replaces it with the slip law's own when the law has one.
+  lugre::Params tyre{};
+};
+
+/// One estimate with its variances.
+struct SlipEkfEstimate {
+  double v_mps = 0.0;                                           ///< Body speed [m/s].
+  double w_radps = 0.0;                                         ///< Yaw rate [rad/s].
+  double heading_rad = 0.0;                                     ///< Heading since reset [rad].
+  Eigen::Vector2d wheel_speed_radps = Eigen::Vector2d::Zero();  ///< [w_r, w_l] [rad/s].
+  Eigen::Vector2d slip_speed_mps = Eigen::Vector2d::Zero();     ///< [v_sr, v_sl] [m/s].
+  Eigen::Vector2d bristle_m = Eigen::Vector2d::Zero();          ///< [z_r, z_l] [m].
+  Eigen::Vector2d normal_load_N = Eigen::Vector2d::Zero();      ///< [F_n,r, F_n,l] [N].
+  double theta = 1.0;                                           ///< Road condition [-].
+  double gyro_bias_radps = 0.0;                                 ///< Gyro z bias [rad/s].
+  Eigen::Vector2d accel_bias_mps2 = Eigen::Vector2d::Zero();    ///< Accelerometer x, y bias.
+  /// Unmodelled body accelerations [v' m/s^2, w' rad/s^2] (casters, slopes, mismatch).
+  Eigen::Vector2d disturbance = Eigen::Vector2d::Zero();
+  // variances of the fields above
+  double v_var = 0.0;                                         ///< [(m/s)^2].
+  double w_var = 0.0;                                         ///< [(rad/s)^2].
+  Eigen::Vector2d slip_speed_var = Eigen::Vector2d::Zero();   ///< [(m/s)^2].
+  Eigen::Vector2d bristle_var = Eigen::Vector2d::Zero();      ///< [m^2].
+  Eigen::Vector2d normal_load_var = Eigen::Vector2d::Zero();  ///< [N^2].
+  double theta_var = 0.0;                                     ///< [-].
+  double gyro_bias_var = 0.0;                                 ///< [(rad/s)^2].
+  Eigen::Vector2d accel_bias_var = Eigen::Vector2d::Zero();   ///< [(m/s^2)^2].
+  double friction_use = 0.0;   ///< Largest share of available friction in use [-].
+  bool theta_updated = false;  ///< True when the last update moved theta (excited).
+  double nis = 0.0;            ///< Normalised innovation squared of the last update [-].
+};
+
+/// The slip-model EKF. configure() validates; reset() and update() never allocate or throw.
+///
+/// State x (13): [w_r, w_l, w, v, z_r, z_l] (the slip model's order), heading th, gyro bias
+/// b_g, accelerometer biases b_ax, b_ay, disturbances d_v, d_w, road condition theta.
+/// Process: the slip model's ODE with the applied torques and the estimated loads, plus
+/// v' += d_v, w' += d_w, th' = w; biases, disturbances and theta are random walks. It is
+/// discretised over each period by one matrix exponential of the augmented Jacobian
+/// [[A, f], [0, 0]] dt, which gives both the transition Phi = e^(A dt) and the
+/// exponential-Euler state step (exact for a linear model, stable for the stiff tyre).
+/// Measurements (6): encoder speeds, gyro yaw rate (w_y sin(roll) + w_z cos(roll)) /
+/// cos(pitch) = w + b_g, accelerometer x and y at the IMU position with gravity from the AHRS
+/// roll and pitch, and the AHRS yaw = th.
+class SlipEkf {
+ public:
+  static constexpr int kN = 13, kM = 6;
+  static constexpr int kWheelR = 0, kWheelL = 1, kYawRate = 2, kSpeed = 3, kBristleR = 4,
+                       kBristleL = 5, kHeading = 6, kGyroBias = 7, kAccelBiasX = 8, kAccelBiasY = 9,
+                       kDistV = 10, kDistW = 11, kTheta = 12;
+  using Filter = KalmanFilter<kN, kM>;
+  using StateVector = Filter::StateVector;
+  using StateMatrix = Filter::StateMatrix;
+
+  /// Needs h_cg_m and wheelbase_m in platform. Returns kInvalidParameter for a bad value.
+  Status configure(const PlatformParams& platform, const lugre::Params& tyre,
+                   const SlipEkfConfig& config) noexcept;
+  /// Forgets the estimate: the next update() starts from its measurement (wheel speeds,
+  /// rolling body speeds, relaxed bristles, zero biases, the theta prior).
+  void reset() noexcept;
+  /// One period: meas is the new sample, applied_torque_Nm the torque held over the period
+  /// that ends now, dt_s [s] its length (> 0). Fills eta, wheel speeds, bristles, loads and
+  /// theta of *state when state is not null. Returns kOk, or kNumericalFailure when the
+  /// filter broke down (a singular update, a non-finite covariance, or a speed above 1000
+  /// rad/s or m/s); it then restarts from the next measurement.
+  Status update(const Measurements& meas, const Eigen::Vector2d& applied_torque_Nm, double dt_s,
+                PlantState* state) noexcept;
+
+  const SlipEkfEstimate& estimate() const noexcept { return est_; }
+  const StateVector& x() const noexcept { return kf_.x(); }
+  const StateMatrix& P() const noexcept { return kf_.P(); }
+  const SlipEkfConfig& config() const noexcept { return cfg_; }
+
+  /// The continuous model x' = f(x) and its Jacobian A = df/dx for wheel torques tau_Nm and
+  /// normal loads normal_load_N (inputs). Public for tests.
+  void dynamics(const StateVector& x, const Eigen::Vector2d& tau_Nm,
+                const Eigen::Vector2d& normal_load_N, StateVector* f, StateMatrix* A) noexcept;
+
+ private:
+  using MeasVector = Filter::MeasVector;
+  void initialise(const Measurements& meas) noexcept;
+  void publish(PlantState* state) noexcept;
+  Eigen::Vector2d loads_from(const StateVector& x, const StateVector& f, double roll_rad,
+                             double pitch_rad) const noexcept;
+
+  PlatformParams p_{};
+  SlipEkfConfig cfg_{};
+  LoadGeometry geometry_{};
+  models::SlipModel model_;
+  Filter kf_;
+  StateMatrix Qc_ = StateMatrix::Zero();  // continuous process noise densities
+  Eigen::Matrix<double, kM, kM> R_ = Eigen::Matrix<double, kM, kM>::Zero();
+  Eigen::Vector2d loads_N_ = Eigen::Vector2d::Zero();
+  StateVector f_ = StateVector::Zero();  // model rates at the estimate
+  StateMatrix A_ = StateMatrix::Zero();  // Jacobian at the estimate
+  SlipEkfEstimate est_{};
+  bool initialised_ = false;
+};
+
+}  // namespace wheeltwin::control

@@ -1,0 +1,333 @@
+#include "wheeltwin/control/slip_ekf.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "wheeltwin/control/tracking_error.hpp"
+
+namespace wheeltwin::control {
+namespace {
+
+constexpr int kN = SlipEkf::kN;
+// largest plausible wheel spin rate [rad/s], yaw rate [rad/s] and body speed [m/s]
+constexpr double kMaxSpeed = 1e3;
+using Augmented = Eigen::Matrix<double, kN + 1, kN + 1>;
+
+double sq(double x) noexcept {
+  return x * x;
+}
+
+double sign(double x) noexcept {
+  return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+}
+
+// one tyre's friction force per unit load and bristle rate with their partial derivatives
+struct TyrePartials {
+  double dF_ds = 0.0, dF_dz = 0.0, dF_dth = 0.0;     // per unit load
+  double dzd_ds = 0.0, dzd_dz = 0.0, dzd_dth = 0.0;  // bristle rate
+};
+
+TyrePartials tyre_partials(const lugre::Params& t, double theta, double z, double s) noexcept {
+  // a = theta sigma0 |s| / h(s), z' = s - a z, F / F_n = sigma0 z + sigma1 z' + sigma2 s
+  const double h = lugre::g(t, s);
+  const double a = theta * t.sigma0_per_m * std::abs(s) / h;
+  const double e = std::exp(-std::abs(s / t.v_s_mps));
+  const bool floored = h <= lugre::kMinG;
+  const double dh_ds = floored ? 0.0 : -(t.mu_s - t.mu_c) * e / t.v_s_mps * sign(s);
+  const double da_ds = theta * t.sigma0_per_m * (sign(s) / h - std::abs(s) * dh_ds / (h * h));
+  TyrePartials d;
+  d.dzd_ds = 1.0 - z * da_ds;
+  d.dzd_dz = -a;
+  d.dzd_dth = -t.sigma0_per_m * std::abs(s) * z / h;
+  d.dF_ds = t.sigma1_s_per_m * d.dzd_ds + t.sigma2_s_per_m;
+  d.dF_dz = t.sigma0_per_m + t.sigma1_s_per_m * d.dzd_dz;
+  d.dF_dth = t.sigma1_s_per_m * d.dzd_dth;
+  return d;
+}
+
+}  // namespace
+
+Status SlipEkf::configure(const PlatformParams& platform, const lugre::Params& tyre,
+                          const SlipEkfConfig& c) noexcept {
+  const bool noise_ok =
+      positive_finite(c.encoder_noise_radps) && positive_finite(c.gyro_noise_radps) &&
+      positive_finite(c.accel_noise_mps2) && positive_finite(c.yaw_noise_rad) &&
+      positive_finite(c.wheel_accel_noise) && positive_finite(c.body_accel_noise) &&
+      positive_finite(c.yaw_accel_noise) && positive_finite(c.bristle_rate_noise) &&
+      positive_finite(c.heading_rate_noise) && positive_finite(c.gyro_bias_walk) &&
+      positive_finite(c.accel_bias_walk) && positive_finite(c.disturbance_walk) &&
+      positive_finite(c.theta_walk) && positive_finite(c.initial_speed_sigma_mps) &&
+      positive_finite(c.initial_gyro_bias_sigma) && positive_finite(c.initial_accel_bias_sigma) &&
+      positive_finite(c.initial_disturbance_sigma);
+  const bool theta_ok = positive_finite(c.theta_min) && std::isfinite(c.theta_max) &&
+                        c.theta_max > c.theta_min && c.theta_prior >= c.theta_min &&
+                        c.theta_prior <= c.theta_max && positive_finite(c.theta_prior_sigma) &&
+                        std::isfinite(c.theta_gate) && c.theta_gate >= 0.0 && c.theta_gate <= 1.0;
+  const bool tyre_ok = positive_finite(tyre.sigma0_per_m) && std::isfinite(tyre.sigma1_s_per_m) &&
+                       std::isfinite(tyre.sigma2_s_per_m) && positive_finite(tyre.mu_c) &&
+                       positive_finite(tyre.mu_s) && positive_finite(tyre.v_s_mps);
+  const bool platform_ok = positive_finite(platform.m_kg) && positive_finite(platform.I_kgm2) &&
+                           positive_finite(platform.I_w_kgm2) && positive_finite(platform.R_m) &&
+                           positive_finite(platform.r_m) && std::isfinite(platform.d_m) &&
+                           positive_finite(platform.g_mps2);
+  if (!noise_ok || !theta_ok || !tyre_ok || !platform_ok || !c.imu_position_m.allFinite()) {
+    return Status::kInvalidParameter;
+  }
+  LoadGeometry geometry;
+  if (make_load_geometry(platform, c.roll_share, &geometry) != Status::kOk) {
+    return Status::kInvalidParameter;
+  }
+  p_ = platform;
+  cfg_ = c;
+  cfg_.tyre = tyre;
+  geometry_ = geometry;
+  model_ = models::SlipModel(platform, tyre, Eigen::Vector2d::Zero());
+
+  // continuous process noise densities and measurement noise
+  StateVector q = StateVector::Zero();
+  q[kWheelR] = q[kWheelL] = sq(c.wheel_accel_noise);
+  q[kYawRate] = sq(c.yaw_accel_noise);
+  q[kSpeed] = sq(c.body_accel_noise);
+  q[kBristleR] = q[kBristleL] = sq(c.bristle_rate_noise);
+  q[kHeading] = sq(c.heading_rate_noise);
+  q[kGyroBias] = sq(c.gyro_bias_walk);
+  q[kAccelBiasX] = q[kAccelBiasY] = sq(c.accel_bias_walk);
+  q[kDistV] = q[kDistW] = sq(c.disturbance_walk);
+  q[kTheta] = sq(c.theta_walk);
+  Qc_ = q.asDiagonal();
+  R_.setZero();
+  R_.diagonal() << sq(c.encoder_noise_radps), sq(c.encoder_noise_radps), sq(c.gyro_noise_radps),
+      sq(c.accel_noise_mps2), sq(c.accel_noise_mps2), sq(c.yaw_noise_rad);
+  reset();
+  return Status::kOk;
+}
+
+void SlipEkf::reset() noexcept {
+  initialised_ = false;
+  est_ = SlipEkfEstimate{};
+}
+
+void SlipEkf::dynamics(const StateVector& x, const Eigen::Vector2d& tau_Nm,
+                       const Eigen::Vector2d& normal_load_N, StateVector* f,
+                       StateMatrix* A) noexcept {
+  const lugre::Params& t = cfg_.tyre;
+  const double r = p_.r_m, R = p_.R_m;
+  const double m = p_.m_kg, J = model_.yaw_inertia_kgm2();
+  const double md = (p_.m_kg - 2.0 * p_.m_w_kg) * p_.d_m;
+  const double theta = x[kTheta];
+  model_.set_normal_load_N(normal_load_N);
+
+  // the slip model's ODE, then the added states
+  const models::SlipModel::State x6 = x.head<6>();
+  f->setZero();
+  f->head<6>() = model_.xdot(x6, tau_Nm, Eigen::Vector2d::Constant(theta));
+  (*f)[kSpeed] += x[kDistV];
+  (*f)[kYawRate] += x[kDistW];
+  (*f)[kHeading] = x[kYawRate];
+
+  // Jacobian: each tyre's force and bristle rate through its slip speed, bristle and theta
+  A->setZero();
+  const Eigen::Vector2d vs = model_.slip_speed(x6);
+  const double side[2] = {1.0, -1.0};
+  Eigen::Matrix<double, 2, kN> dF = Eigen::Matrix<double, 2, kN>::Zero();  // [N] per state
+  for (int i = 0; i < 2; ++i) {
+    const int wi = i == 0 ? kWheelR : kWheelL, zi = i == 0 ? kBristleR : kBristleL;
+    const TyrePartials d = tyre_partials(t, theta, x[zi], vs[i]);
+    const double Fn = normal_load_N[i];
+    // slip speed s_i = r w_i - v - side_i R w
+    dF(i, wi) = Fn * d.dF_ds * r;
+    dF(i, kSpeed) = -Fn * d.dF_ds;
+    dF(i, kYawRate) = -side[i] * R * Fn * d.dF_ds;
+    dF(i, zi) = Fn * d.dF_dz;
+    dF(i, kTheta) = Fn * d.dF_dth;
+    (*A)(zi, wi) = d.dzd_ds * r;
+    (*A)(zi, kSpeed) = -d.dzd_ds;
+    (*A)(zi, kYawRate) = -side[i] * R * d.dzd_ds;
+    (*A)(zi, zi) = d.dzd_dz;
+    (*A)(zi, kTheta) = d.dzd_dth;
+    A->row(wi) = -r / p_.I_w_kgm2 * dF.row(i);
+  }
+  // body: m v' = md w^2 + F_r + F_l, J w' = -md w v + R (F_r - F_l)
+  A->row(kSpeed) = (dF.row(0) + dF.row(1)) / m;
+  (*A)(kSpeed, kYawRate) += 2.0 * md * x[kYawRate] / m;
+  (*A)(kSpeed, kDistV) = 1.0;
+  A->row(kYawRate) = R * (dF.row(0) - dF.row(1)) / J;
+  (*A)(kYawRate, kYawRate) += -md * x[kSpeed] / J;
+  (*A)(kYawRate, kSpeed) += -md * x[kYawRate] / J;
+  (*A)(kYawRate, kDistW) = 1.0;
+  (*A)(kHeading, kYawRate) = 1.0;
+}
+
+Eigen::Vector2d SlipEkf::loads_from(const StateVector& x, const StateVector& f, double roll_rad,
+                                    double pitch_rad) const noexcept {
+  const Eigen::Vector3d sf = com_specific_force(geometry_, x[kSpeed], x[kYawRate], f[kSpeed],
+                                                f[kYawRate], roll_rad, pitch_rad, p_.g_mps2);
+  return drive_wheel_loads(geometry_, sf);
+}
+
+void SlipEkf::initialise(const Measurements& meas) noexcept {
+  const Eigen::Vector2d& w = meas.wheel_speed_radps;
+  StateVector x = StateVector::Zero();
+  x[kWheelR] = w.x();
+  x[kWheelL] = w.y();
+  x[kSpeed] = 0.5 * p_.r_m * (w.x() + w.y());
+  x[kYawRate] = 0.5 * p_.r_m * (w.x() - w.y()) / p_.R_m;
+  x[kHeading] = meas.rpy_rad.z();
+  x[kTheta] = cfg_.theta_prior;
+  StateVector p0 = StateVector::Zero();
+  p0[kWheelR] = p0[kWheelL] = sq(cfg_.encoder_noise_radps);
+  p0[kSpeed] = sq(cfg_.initial_speed_sigma_mps);
+  p0[kYawRate] = sq(cfg_.initial_speed_sigma_mps / p_.R_m);
+  // bristles: at most the sliding deflection h / (theta sigma0)
+  p0[kBristleR] = p0[kBristleL] = sq(cfg_.tyre.mu_s / (cfg_.theta_prior * cfg_.tyre.sigma0_per_m));
+  p0[kHeading] = sq(cfg_.yaw_noise_rad);
+  p0[kGyroBias] = sq(cfg_.initial_gyro_bias_sigma);
+  p0[kAccelBiasX] = p0[kAccelBiasY] = sq(cfg_.initial_accel_bias_sigma);
+  p0[kDistV] = p0[kDistW] = sq(cfg_.initial_disturbance_sigma);
+  p0[kTheta] = sq(cfg_.theta_prior_sigma);
+  kf_.reset(x, p0.asDiagonal());
+  // loads: the static split at the measured attitude
+  f_.setZero();
+  loads_N_ = loads_from(x, f_, meas.rpy_rad.x(), meas.rpy_rad.y());
+  dynamics(x, Eigen::Vector2d::Zero(), loads_N_, &f_, &A_);
+  initialised_ = true;
+}
+
+Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_torque_Nm,
+                       double dt_s, PlantState* state) noexcept {
+  if (!initialised_ || !(dt_s > 0.0) || !std::isfinite(dt_s)) {
+    initialise(meas);
+    publish(state);
+    return Status::kOk;
+  }
+  const double roll = meas.rpy_rad.x(), pitch = meas.rpy_rad.y();
+
+  // prediction with the loads of the last estimate: one exponential of the augmented Jacobian
+  dynamics(kf_.x(), applied_torque_Nm, loads_N_, &f_, &A_);
+  Augmented aug = Augmented::Zero();
+  aug.topLeftCorner<kN, kN>() = A_ * dt_s;
+  aug.topRightCorner<kN, 1>() = f_ * dt_s;
+  const Augmented E = matrix_exponential<kN + 1>(aug);
+  const StateMatrix Phi = E.topLeftCorner<kN, kN>();
+  StateVector x_pred = kf_.x() + E.topRightCorner<kN, 1>();
+  x_pred[kTheta] = std::clamp(x_pred[kTheta], cfg_.theta_min, cfg_.theta_max);
+  StateMatrix Qc = Qc_;
+  // theta's variance grows back towards its prior, never above it
+  if (kf_.P()(kTheta, kTheta) >= sq(cfg_.theta_prior_sigma)) Qc(kTheta, kTheta) = 0.0;
+  const StateMatrix Qd = 0.5 * dt_s * (Phi * Qc * Phi.transpose() + Qc);
+  kf_.predict(x_pred, Phi, Qd);
+
+  // measurement model at the prediction
+  const StateVector& x = kf_.x();
+  dynamics(x, applied_torque_Nm, loads_N_, &f_, &A_);
+  const double lx = cfg_.imu_position_m.x(), ly = cfg_.imu_position_m.y();
+  const double w = x[kYawRate], v = x[kSpeed];
+  const double cp = std::cos(pitch);
+  Filter::MeasVector y, h;
+  y << meas.wheel_speed_radps.x(), meas.wheel_speed_radps.y(),
+      (meas.gyro_body_radps.y() * std::sin(roll) + meas.gyro_body_radps.z() * std::cos(roll)) / cp,
+      meas.accel_body_mps2.x(), meas.accel_body_mps2.y(), meas.rpy_rad.z();
+  h << x[kWheelR], x[kWheelL], w + x[kGyroBias],
+      f_[kSpeed] - ly * f_[kYawRate] - lx * w * w - p_.g_mps2 * std::sin(pitch) + x[kAccelBiasX],
+      v * w + lx * f_[kYawRate] - ly * w * w + p_.g_mps2 * cp * std::sin(roll) + x[kAccelBiasY],
+      x[kHeading];
+  Filter::MeasJacobian H = Filter::MeasJacobian::Zero();
+  H(0, kWheelR) = 1.0;
+  H(1, kWheelL) = 1.0;
+  H(2, kYawRate) = 1.0;
+  H(2, kGyroBias) = 1.0;
+  H.row(3) = A_.row(kSpeed) - ly * A_.row(kYawRate);
+  H(3, kYawRate) += -2.0 * lx * w;
+  H(3, kAccelBiasX) = 1.0;
+  H.row(4) = lx * A_.row(kYawRate);
+  H(4, kSpeed) += w;
+  H(4, kYawRate) += v - 2.0 * ly * w;
+  H(4, kAccelBiasY) = 1.0;
+  H(5, kHeading) = 1.0;
+  MeasVector nu = y - h;
+  nu[5] = wrap_angle(nu[5]);
+
+  // theta moves only while a tyre is asked for a good part of the friction the road may
+  // have: the available friction h / theta taken at the slippery end of the belief,
+  // theta + 2 sigma, so that a wrong prior cannot keep the gate shut
+  const Eigen::Vector2d vs = model_.slip_speed(x.head<6>());
+  const double theta_high = x[kTheta] + 2.0 * std::sqrt(kf_.P()(kTheta, kTheta));
+  double use = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const double z = x[i == 0 ? kBristleR : kBristleL];
+    use = std::max(use,
+                   cfg_.tyre.sigma0_per_m * std::abs(z) * theta_high / lugre::g(cfg_.tyre, vs[i]));
+  }
+  const bool excited = use > cfg_.theta_gate;
+  StateVector mask = StateVector::Ones();
+  if (!excited) mask[kTheta] = 0.0;
+  const bool ok = kf_.update(nu, H, R_, mask);
+  kf_.x()[kTheta] = std::clamp(kf_.x()[kTheta], cfg_.theta_min, cfg_.theta_max);
+  // breakdown: a failed update, a non-finite or non-positive covariance, or speeds no chair has
+  const bool plausible = kf_.x().head<4>().cwiseAbs().maxCoeff() < kMaxSpeed;
+  if (!ok || !plausible || !kf_.x().allFinite() || !kf_.P().allFinite() ||
+      (kf_.P().diagonal().array() <= 0.0).any()) {
+    initialised_ = false;
+    return Status::kNumericalFailure;
+  }
+  // loads and model rates at the new estimate (the next prediction starts from them)
+  dynamics(kf_.x(), applied_torque_Nm, loads_N_, &f_, &A_);
+  loads_N_ = loads_from(kf_.x(), f_, roll, pitch);
+  est_.friction_use = use;
+  est_.theta_updated = excited;
+  est_.nis = kf_.nis();
+  publish(state);
+  return Status::kOk;
+}
+
+void SlipEkf::publish(PlantState* state) noexcept {
+  const StateVector& x = kf_.x();
+  const StateMatrix& P = kf_.P();
+  SlipEkfEstimate& e = est_;
+  e.v_mps = x[kSpeed];
+  e.w_radps = x[kYawRate];
+  e.heading_rad = x[kHeading];
+  e.wheel_speed_radps = {x[kWheelR], x[kWheelL]};
+  e.bristle_m = {x[kBristleR], x[kBristleL]};
+  e.theta = x[kTheta];
+  e.gyro_bias_radps = x[kGyroBias];
+  e.accel_bias_mps2 = {x[kAccelBiasX], x[kAccelBiasY]};
+  e.disturbance = {x[kDistV], x[kDistW]};
+  e.v_var = P(kSpeed, kSpeed);
+  e.w_var = P(kYawRate, kYawRate);
+  e.bristle_var = {P(kBristleR, kBristleR), P(kBristleL, kBristleL)};
+  e.theta_var = P(kTheta, kTheta);
+  e.gyro_bias_var = P(kGyroBias, kGyroBias);
+  e.accel_bias_var = {P(kAccelBiasX, kAccelBiasX), P(kAccelBiasY, kAccelBiasY)};
+
+  // slip speeds: linear in the state
+  const double side[2] = {1.0, -1.0};
+  for (int i = 0; i < 2; ++i) {
+    StateVector c = StateVector::Zero();
+    c[i == 0 ? kWheelR : kWheelL] = p_.r_m;
+    c[kSpeed] = -1.0;
+    c[kYawRate] = -side[i] * p_.R_m;
+    e.slip_speed_mps[i] = c.dot(x);
+    e.slip_speed_var[i] = c.dot(P * c);
+  }
+
+  // loads at the estimate, their covariance through the specific-force sensitivities
+  e.normal_load_N = loads_N_;
+  Eigen::Matrix<double, 2, kN> G = Eigen::Matrix<double, 2, kN>::Zero();
+  G.row(0) = A_.row(kSpeed);
+  G(0, kYawRate) += -2.0 * geometry_.x_G_m * x[kYawRate];
+  G.row(1) = geometry_.x_G_m * A_.row(kYawRate);
+  G(1, kYawRate) += x[kSpeed];
+  G(1, kSpeed) += x[kYawRate];
+  const Eigen::Matrix<double, 2, kN> L = drive_wheel_load_jacobian(geometry_) * G;
+  e.normal_load_var = (L * P * L.transpose()).diagonal();
+
+  if (!state) return;
+  state->eta = {e.v_mps, e.w_radps};
+  state->wheel_speed_radps = e.wheel_speed_radps;
+  state->bristle_m = e.bristle_m;
+  state->normal_load_N = e.normal_load_N;
+  state->theta = Eigen::Vector2d::Constant(e.theta);
+}
+
+}  // namespace wheeltwin::control
