@@ -1,6 +1,7 @@
 // Times ControlLoop::step for every law in law_names() on a recorded closed-loop input
 // sequence, and prints mean, median, 99th percentile and maximum per step against the 5 us
-// budget. Usage: bench_controllers [steps per law, default 20000].
+// budget; then the same with the slip-model EKF (estimator ekf) against its 20 us budget.
+// Usage: bench_controllers [steps per law, default 20000].
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -17,6 +18,7 @@ namespace wc = wheeltwin::control;
 namespace {
 
 constexpr double kBudget_us = 5.0;
+constexpr double kEkfBudget_us = 20.0;
 
 struct Sample {
   wc::Measurements m;
@@ -57,38 +59,53 @@ int main(int argc, char** argv) {
               "max_us", "budget 5 us (p99)");
   bool all_ok = true;
   std::vector<double> t_us(inputs.size());
+  // one row: the loop configured with source and estimator, timed per step against budget
+  auto time_law = [&](const char* name, wc::StateSource src, wc::EstimatorKind estimator,
+                      double budget_us, const char* label) {
+    wc::LoopConfig cfg;
+    cfg.platform = wc::models::example_platform();
+    cfg.state_source = src;
+    cfg.estimator = estimator;
+    wc::ControlLoop loop;
+    if (loop.configure(cfg, name, wc::GainSet{}) != wc::Status::kOk) return;
+    loop.reset(inputs.front().o.pose_P, inputs.front().m.t_s - 0.005);
+    // time each step; the sink keeps the optimiser from dropping the work
+    volatile double sink = 0.0;
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      const Sample& s = inputs[k];
+      const auto t0 = std::chrono::steady_clock::now();
+      const wc::Command c = loop.step(s.m, &s.o, s.r);
+      const auto t1 = std::chrono::steady_clock::now();
+      sink = sink + c.torque_Nm.x();
+      t_us[k] = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    }
+    double mean = 0.0;
+    for (double t : t_us) mean += t;
+    mean /= static_cast<double>(t_us.size());
+    std::vector<double> sorted = t_us;
+    std::sort(sorted.begin(), sorted.end());
+    const double p50 = sorted[sorted.size() / 2];
+    const double p99 = sorted[sorted.size() * 99 / 100];
+    const bool ok = p99 <= budget_us;
+    all_ok = all_ok && ok;
+    std::printf("%-22s %-9s %9.3f %9.3f %9.3f %9.3f  %s\n", name, label, mean, p50, p99,
+                sorted.back(), ok ? "ok" : "OVER");
+  };
   for (const char* name : wc::law_names()) {
     for (const wc::StateSource src : {wc::StateSource::kEstimated, wc::StateSource::kOracle}) {
+      wc::ControlLoop probe;
       wc::LoopConfig cfg;
       cfg.platform = wc::models::example_platform();
-      cfg.state_source = src;
-      wc::ControlLoop loop;
-      if (loop.configure(cfg, name, wc::GainSet{}) != wc::Status::kOk) continue;
-      if (src == wc::StateSource::kEstimated && loop.law()->needs_friction_state()) continue;
-      loop.reset(inputs.front().o.pose_P, inputs.front().m.t_s - 0.005);
-      // time each step; the sink keeps the optimiser from dropping the work
-      volatile double sink = 0.0;
-      for (std::size_t k = 0; k < inputs.size(); ++k) {
-        const Sample& s = inputs[k];
-        const auto t0 = std::chrono::steady_clock::now();
-        const wc::Command c = loop.step(s.m, &s.o, s.r);
-        const auto t1 = std::chrono::steady_clock::now();
-        sink = sink + c.torque_Nm.x();
-        t_us[k] = std::chrono::duration<double, std::micro>(t1 - t0).count();
-      }
-      double mean = 0.0;
-      for (double t : t_us) mean += t;
-      mean /= static_cast<double>(t_us.size());
-      std::vector<double> sorted = t_us;
-      std::sort(sorted.begin(), sorted.end());
-      const double p50 = sorted[sorted.size() / 2];
-      const double p99 = sorted[sorted.size() * 99 / 100];
-      const bool ok = p99 <= kBudget_us;
-      all_ok = all_ok && ok;
-      std::printf("%-22s %-9s %9.3f %9.3f %9.3f %9.3f  %s\n", name,
-                  src == wc::StateSource::kOracle ? "oracle" : "estimated", mean, p50, p99,
-                  sorted.back(), ok ? "ok" : "OVER");
+      if (probe.configure(cfg, name, wc::GainSet{}) != wc::Status::kOk) continue;
+      if (src == wc::StateSource::kEstimated && probe.law()->needs_friction_state()) continue;
+      time_law(name, src, wc::EstimatorKind::kChain, kBudget_us,
+               src == wc::StateSource::kOracle ? "oracle" : "estimated");
     }
+  }
+  std::printf("\nwith the slip-model EKF (estimator ekf, estimated states), budget %.0f us (p99)\n",
+              kEkfBudget_us);
+  for (const char* name : wc::law_names()) {
+    time_law(name, wc::StateSource::kEstimated, wc::EstimatorKind::kEkf, kEkfBudget_us, "ekf");
   }
   return all_ok ? 0 : 1;
 }

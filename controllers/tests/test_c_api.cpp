@@ -132,3 +132,65 @@ TEST(CApi, CreateRejectsUnknownLawAndBadGain) {
   EXPECT_EQ(status, static_cast<int>(wc::Status::kInvalidParameter));
   EXPECT_STREQ(wt_status_string(static_cast<int>(wc::Status::kStaleInput)), "stale_input");
 }
+
+TEST(CApi, EkfEstimateMatchesTheControlLoopsEstimate) {
+  const wc::PlatformParams p = wc::models::example_platform();
+  wt_config cfg{};
+  cfg.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m,
+                  p.r_m,  p.d_m,    p.g_mps2, p.h_cg_m,   p.wheelbase_m};
+  cfg.rate_hz = 200.0;
+  cfg.torque_limit_Nm = 60.0;
+  cfg.torque_rate_limit_Nmps = 4000.0;
+  cfg.max_input_age_s = 0.05;
+  cfg.law = "backstepping_slip";
+  cfg.estimator = 1;
+  int status = -100;
+  wt_controller* c = wt_controller_create(&cfg, &status);
+  ASSERT_NE(c, nullptr) << status;
+  wc::LoopConfig lc;
+  lc.platform = p;
+  lc.estimator = wc::EstimatorKind::kEkf;
+  wc::ControlLoop loop;
+  ASSERT_EQ(loop.configure(lc, "backstepping_slip", wc::GainSet{}), wc::Status::kOk);
+  const double start[3] = {0.0, 0.0, 0.0};
+  ASSERT_EQ(wt_controller_reset(c, start, 0.0), 0);
+  ASSERT_EQ(loop.reset(Eigen::Vector3d::Zero(), 0.0), wc::Status::kOk);
+  wt_estimate e{};
+  for (int k = 1; k <= 100; ++k) {
+    wt_measurements m{};
+    m.t_s = k * 0.005;
+    m.wheel_speed_radps[0] = 0.02 * k;
+    m.wheel_speed_radps[1] = 0.015 * k;
+    m.accel_body_mps2[0] = 0.3;
+    m.accel_body_mps2[2] = 9.81;
+    m.gyro_body_radps[2] = 0.001 * k;
+    wt_reference r{};
+    r.eta[0] = 0.5;
+    const wt_command cmd = wt_controller_step(c, &m, nullptr, &r);
+    wc::Measurements cm;
+    cm.t_s = m.t_s;
+    cm.wheel_speed_radps = {m.wheel_speed_radps[0], m.wheel_speed_radps[1]};
+    cm.accel_body_mps2 = {0.3, 0.0, 9.81};
+    cm.gyro_body_radps = {0.0, 0.0, m.gyro_body_radps[2]};
+    wc::Reference cr;
+    cr.eta = {0.5, 0.0};
+    const wc::Command ccmd = loop.step(cm, nullptr, cr);
+    ASSERT_EQ(cmd.status, static_cast<int>(ccmd.status));
+    ASSERT_EQ(wt_controller_estimate(c, &e), 0);
+    const wc::SlipEkfEstimate& x = loop.ekf()->estimate();
+    EXPECT_WITHIN(e.v_mps, x.v_mps, absolute(0.0));
+    EXPECT_WITHIN(e.normal_load_N[1], x.normal_load_N.y(), absolute(0.0));
+    EXPECT_WITHIN(e.theta_var, x.theta_var, absolute(0.0));
+    EXPECT_WITHIN(e.bristle_var[0], x.bristle_var.x(), absolute(0.0));
+  }
+  wt_controller_destroy(c);
+  // without the EKF there is no estimate to read
+  cfg.estimator = 0;
+  wt_controller* chain = wt_controller_create(&cfg, &status);
+  ASSERT_NE(chain, nullptr);
+  EXPECT_EQ(wt_controller_estimate(chain, &e), static_cast<int>(wc::Status::kInvalidParameter));
+  wt_controller_destroy(chain);
+  cfg.estimator = 7;
+  EXPECT_EQ(wt_controller_create(&cfg, &status), nullptr);
+  EXPECT_EQ(status, static_cast<int>(wc::Status::kInvalidParameter));
+}
