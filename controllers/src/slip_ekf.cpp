@@ -11,7 +11,9 @@ namespace {
 constexpr int kN = SlipEkf::kN;
 // largest plausible wheel spin rate [rad/s], yaw rate [rad/s] and body speed [m/s]
 constexpr double kMaxSpeed = 1e3;
-using Augmented = Eigen::Matrix<double, kN + 1, kN + 1>;
+// the slip block and its driving columns: 6 states, d_v, d_w, theta, the rate column
+constexpr int kAugmented = 10;
+using Augmented = Eigen::Matrix<double, kAugmented, kAugmented>;
 
 double sq(double x) noexcept {
   return x * x;
@@ -204,12 +206,25 @@ Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_
 
   // prediction with the loads of the last estimate: one exponential of the augmented Jacobian
   dynamics(kf_.x(), applied_torque_Nm, loads_N_, &f_, &A_);
+  // the exponential covers the slip block, the columns it is driven by (disturbances, theta)
+  // and the rate column; the heading integrates the yaw rate by the trapezoid rule; biases,
+  // disturbances and theta stay (their rows of A are zero)
   Augmented aug = Augmented::Zero();
-  aug.topLeftCorner<kN, kN>() = A_ * dt_s;
-  aug.topRightCorner<kN, 1>() = f_ * dt_s;
-  const Augmented E = matrix_exponential<kN + 1>(aug);
-  const StateMatrix Phi = E.topLeftCorner<kN, kN>();
-  StateVector x_pred = kf_.x() + E.topRightCorner<kN, 1>();
+  aug.topLeftCorner<6, 6>() = A_.topLeftCorner<6, 6>() * dt_s;
+  aug.block<6, 1>(0, 6) = A_.block<6, 1>(0, kDistV) * dt_s;
+  aug.block<6, 1>(0, 7) = A_.block<6, 1>(0, kDistW) * dt_s;
+  aug.block<6, 1>(0, 8) = A_.block<6, 1>(0, kTheta) * dt_s;
+  aug.block<6, 1>(0, 9) = f_.head<6>() * dt_s;
+  const Augmented E = matrix_exponential<kAugmented>(aug);
+  StateMatrix Phi = StateMatrix::Identity();
+  Phi.topLeftCorner<6, 6>() = E.topLeftCorner<6, 6>();
+  Phi.block<6, 1>(0, kDistV) = E.block<6, 1>(0, 6);
+  Phi.block<6, 1>(0, kDistW) = E.block<6, 1>(0, 7);
+  Phi.block<6, 1>(0, kTheta) = E.block<6, 1>(0, 8);
+  Phi.row(kHeading) += 0.5 * dt_s * (Phi.row(kYawRate) + StateMatrix::Identity().row(kYawRate));
+  StateVector x_pred = kf_.x();
+  x_pred.head<6>() += E.block<6, 1>(0, 9);
+  x_pred[kHeading] += 0.5 * dt_s * (kf_.x()[kYawRate] + x_pred[kYawRate]);
   x_pred[kTheta] = std::clamp(x_pred[kTheta], cfg_.theta_min, cfg_.theta_max);
   StateMatrix Qc = Qc_;
   // theta's variance grows back towards its prior, never above it

@@ -1,5 +1,6 @@
 #include "run/run_scenario.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -65,14 +66,8 @@ std::unique_ptr<deploy::FaultHook> fault_hook(const scenario::Scenario& s) {
 
 }  // namespace
 
-RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
-                       const control::PlatformParams& nominal) {
-  RunResult out;
-  out.model_path = plant.path.string();
-  out.nominal = nominal;
-  const bool deployed = s.deploy.mode == "sil" || s.deploy.mode == "hil";
-
-  // controller: the chair's ControlLoop configured from the scenario
+control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairModel& plant,
+                                const control::PlatformParams& nominal) {
   control::LoopConfig lc;
   lc.platform = nominal;
   lc.rate_hz = s.controller.rate_hz;
@@ -81,6 +76,29 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   lc.state_source = s.controller.state_source == "oracle" ? control::StateSource::kOracle
                                                           : control::StateSource::kEstimated;
   lc.slip_estimator.assumed_theta = s.controller.assumed_theta;
+  // the EKF: the road's tyre, the assumed theta as its prior, the IMU where the model has it
+  lc.estimator = s.controller.estimator == "ekf" ? control::EstimatorKind::kEkf
+                                                 : control::EstimatorKind::kChain;
+  lc.ekf.tyre = s.road.tyre.lugre.longitudinal;
+  lc.ekf.theta_prior = s.controller.assumed_theta;
+  lc.ekf.theta_min = std::min(lc.ekf.theta_min, lc.ekf.theta_prior);
+  lc.ekf.theta_max = std::max(lc.ekf.theta_max, lc.ekf.theta_prior);
+  const int imu = mj_name2id(plant.model.get(), mjOBJ_SITE, "imu");
+  if (imu >= 0) {
+    lc.ekf.imu_position_m = {plant.model->site_pos[3 * imu], plant.model->site_pos[3 * imu + 1]};
+  }
+  return lc;
+}
+
+RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
+                       const control::PlatformParams& nominal) {
+  RunResult out;
+  out.model_path = plant.path.string();
+  out.nominal = nominal;
+  const bool deployed = s.deploy.mode == "sil" || s.deploy.mode == "hil";
+
+  // controller: the chair's ControlLoop configured from the scenario
+  const control::LoopConfig lc = loop_config(s, plant, nominal);
   control::GainSet gains;
   for (const auto& [name, value] : s.controller.gains) gains.set(name, value);
   control::ControlLoop controller;

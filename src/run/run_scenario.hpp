@@ -12,6 +12,7 @@
 #include "run/recorder.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/chair_model.hpp"
+#include "wheeltwin/control/control_loop.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 
 namespace wheeltwin::run {
@@ -49,6 +50,12 @@ sim::ChairModel load_plant(const scenario::Scenario& s);
 
 /// The reference trajectory the scenario describes.
 std::unique_ptr<control::ReferenceTrajectory> make_reference(const scenario::Scenario& s);
+
+/// The chair's ControlLoop configuration for scenario s: the nominal platform, rates and
+/// limits, the state source and the estimator (the EKF with the road's tyre, the assumed theta
+/// as its prior and the IMU site's position on plant).
+control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairModel& plant,
+                                const control::PlatformParams& nominal);
 
 /// Runs scenario s on plant (loaded with plant_changes(s)); nominal is the controller's
 /// model of the chair (the unmodified model's platform). Never throws for numerical

@@ -30,7 +30,8 @@ struct ControllerSpec {
   double torque_limit_Nm = 60.0;           ///< Per-wheel torque limit [N m].
   double torque_rate_limit_Nmps = 4000.0;  ///< Per-wheel torque slew limit [N m/s].
   std::string state_source = "estimated";  ///< "estimated" (encoders + AHRS) or "oracle".
-  double assumed_theta = 1.0;  ///< Road condition slip laws assume on estimated states [-].
+  double assumed_theta = 1.0;       ///< Road condition slip laws assume on estimated states [-].
+  std::string estimator = "chain";  ///< "chain" (the dissertation's) or "ekf" (slip-model EKF).
 };
 
 /// Differences between the simulated chair and the controller's nominal model.

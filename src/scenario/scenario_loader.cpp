@@ -41,6 +41,7 @@ ControllerSpec read_controller(MapReader& parent) {
       r.number("torque_rate_limit_Nmps", c.torque_rate_limit_Nmps, greater_than(0.0));
   c.state_source = r.string("state_source", c.state_source, {"estimated", "oracle"});
   c.assumed_theta = r.number("assumed_theta", c.assumed_theta, in_range(0.1, 100.0));
+  c.estimator = r.string("estimator", c.estimator, {"chain", "ekf"});
 
   // gains: checked against the law's own table of names and ranges
   YAML::Node g = r.node("gains");

@@ -185,6 +185,20 @@ control::PlatformParams derive_platform(const mjModel* m, const ChairIds& ids) {
   const double I_m = Iwheel[8];
   p.I_w_kgm2 = Iwheel[4] + m->dof_armature[ids.wheel_dof[0]];
   p.I_kgm2 = I_c + 2.0 * I_m + 2.0 * p.m_w_kg * (p.d_m * p.d_m + p.R_m * p.R_m);
+
+  // load transfer: the whole chair's centre-of-mass height above the floor, and the casters'
+  // contacts (below their wheel centres) ahead of P
+  const int root = m->body_rootid[ids.chassis_body];
+  p.h_cg_m = d->subtree_com[3 * root + 2] - floor_z;
+  double caster_ahead = 0.0;
+  int casters = 0;
+  for (const char* name : {"caster_right_wheel", "caster_left_wheel"}) {
+    const int b = mj_name2id(m, mjOBJ_BODY, name);
+    if (b < 0) continue;
+    caster_ahead += ahead(d->xpos + 3 * b);
+    ++casters;
+  }
+  p.wheelbase_m = casters > 0 ? caster_ahead / casters : 0.0;
   mj_deleteData(d);
   return p;
 }

@@ -84,10 +84,21 @@ Eigen::Matrix<double, N, N> matrix_exponential(const Eigen::Matrix<double, N, N>
     scale *= 0.5;
     ++squarings;
   }
-  const Mat As = A * scale;
-  // Horner: I + As (I + As/2 (I + As/3 (...)))
-  Mat E = Mat::Identity();
-  for (int k = 12; k >= 1; --k) E = Mat::Identity() + (As * E) / static_cast<double>(k);
+  // Paterson-Stockmeyer: sum_k X^k / k! = B0 + X^4 (B1 + X^4 (B2 + X^4 / 12!)), with
+  // B_j = sum_{i<4} X^i / (4j + i)!: five products instead of twelve
+  const Mat X1 = A * scale;
+  const Mat X2 = X1 * X1;
+  const Mat X3 = X2 * X1;
+  const Mat X4 = X2 * X2;
+  double c[13];
+  c[0] = 1.0;
+  for (int k = 1; k <= 12; ++k) c[k] = c[k - 1] / static_cast<double>(k);
+  auto block = [&](int j) -> Mat {
+    return c[4 * j] * Mat::Identity() + c[4 * j + 1] * X1 + c[4 * j + 2] * X2 + c[4 * j + 3] * X3;
+  };
+  Mat E = block(2) + c[12] * X4;
+  E = block(1) + X4 * E;
+  E = block(0) + X4 * E;
   for (int i = 0; i < squarings; ++i) E = (E * E).eval();
   return E;
 }

@@ -92,8 +92,10 @@ struct SlipEkfEstimate {
 /// Process: the slip model's ODE with the applied torques and the estimated loads, plus
 /// v' += d_v, w' += d_w, th' = w; biases, disturbances and theta are random walks. It is
 /// discretised over each period by one matrix exponential of the augmented Jacobian
-/// [[A, f], [0, 0]] dt, which gives both the transition Phi = e^(A dt) and the
-/// exponential-Euler state step (exact for a linear model, stable for the stiff tyre).
+/// [[A, f], [0, 0]] dt of the slip block and the columns that drive it (disturbances, theta),
+/// which gives both the transition Phi = e^(A dt) and the exponential-Euler state step (exact
+/// for a linear model, stable for the stiff tyre); the heading integrates w by the trapezoid
+/// rule.
 /// Measurements (6): encoder speeds, gyro yaw rate (w_y sin(roll) + w_z cos(roll)) /
 /// cos(pitch) = w + b_g, accelerometer x and y at the IMU position with gravity from the AHRS
 /// roll and pitch, and the AHRS yaw = th.

@@ -1,0 +1,120 @@
+// The slip-model EKF in the twin, on the twin's sensors: T5.1 (kanayama on oracle states, the
+// EKF alongside) against the ground truth and the contact solve's normal loads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "contact/contact_factory.hpp"
+#include "run/run_scenario.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "sim/sensors.hpp"
+#include "sim/simulation.hpp"
+#include "sim/twin_loop.hpp"
+#include "wheeltwin/testing/tolerance.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace control = wheeltwin::control;
+namespace run = wheeltwin::run;
+namespace scenario = wheeltwin::scenario;
+namespace sim = wheeltwin::sim;
+using wheeltwin::testing::relative;
+
+const fs::path kRoot = WHEELTWIN_SOURCE_DIR;
+
+// estimation errors of the EKF against the truth over a run
+struct Errors {
+  double v_sum2 = 0.0, w_sum2 = 0.0, v_max = 0.0;
+  long n = 0;
+  double load_outer_sum = 0.0, load_inner_sum = 0.0, true_outer_sum = 0.0, true_inner_sum = 0.0;
+  long n_loads = 0;
+};
+
+// the library's ControlLoop on the twin's sensors, recording the EKF's errors after each step
+class EkfProbe final : public sim::TwinDriver {
+ public:
+  EkfProbe(const sim::Simulation& s, control::ControlLoop& loop, double loads_from_s)
+      : sim_(s), loop_(loop), loads_from_s_(loads_from_s) {}
+  void start(const control::Oracle& truth) noexcept override { loop_.reset(truth.pose_P, 0.0); }
+  control::Status control(double t_s, const control::Oracle& truth, const control::Reference& ref,
+                          const char**) noexcept override {
+    const control::Measurements meas = sim::read_measurements(
+        sim_.model(), sim_.data(), sim_.chair().ids, t_s, sim_.start_heading_rad());
+    cmd_ = loop_.step(meas, &truth, ref);
+    const control::SlipEkfEstimate& e = loop_.ekf()->estimate();
+    if (t_s >= 1.0) {
+      const double ev = e.v_mps - truth.eta.x(), ew = e.w_radps - truth.eta.y();
+      err.v_sum2 += ev * ev;
+      err.w_sum2 += ew * ew;
+      err.v_max = std::max(err.v_max, std::abs(ev));
+      ++err.n;
+    }
+    if (t_s >= loads_from_s_) {
+      // the circle turns left: the right wheel is outside
+      err.load_outer_sum += e.normal_load_N.x();
+      err.load_inner_sum += e.normal_load_N.y();
+      err.true_outer_sum += truth.normal_load_N.x();
+      err.true_inner_sum += truth.normal_load_N.y();
+      ++err.n_loads;
+    }
+    return cmd_.status;
+  }
+  Eigen::Vector2d begin_step() noexcept override { return cmd_.torque_Nm; }
+
+  Errors err;
+
+ private:
+  const sim::Simulation& sim_;
+  control::ControlLoop& loop_;
+  double loads_from_s_;
+  control::Command cmd_{};
+};
+
+class NullSink final : public sim::SampleSink {
+ public:
+  void record(const sim::Sample&) noexcept override {}
+};
+
+}  // namespace
+
+TEST(EkfTwin, T51EstimatesBodySpeedYawRateAndLoadsOfTheTwin) {
+  scenario::Scenario s =
+      scenario::load_scenario(kRoot / "scenarios/lugre/T5.1_slip_circle_theta2.yaml");
+  s.controller.estimator = "ekf";
+  const sim::ChairModel nominal = sim::load_chair_model(s.model);
+  const sim::ChairModel plant = run::load_plant(s);
+  ASSERT_GT(nominal.platform.h_cg_m, 0.3);
+  ASSERT_GT(nominal.platform.wheelbase_m, 0.3);
+  control::ControlLoop loop;
+  ASSERT_EQ(loop.configure(run::loop_config(s, plant, nominal.platform), s.controller.type,
+                           control::GainSet{}),
+            control::Status::kOk);
+  ASSERT_NE(loop.ekf(), nullptr);
+  sim::Simulation simulation(plant, wheeltwin::contact::make_contact_model(s.road, plant),
+                             sim::PhysicsSettings{});
+  ASSERT_TRUE(
+      simulation.reset(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad).ok);
+  const auto reference = run::make_reference(s);
+  EkfProbe probe(simulation, loop, 8.0);
+  NullSink sink;
+  const sim::TwinResult r =
+      sim::run_twin(simulation, probe, *reference,
+                    sim::TwinSchedule{s.duration_s, s.controller.rate_hz, 100.0}, sink);
+  ASSERT_FALSE(r.diverged);
+  const Errors& e = probe.err;
+  const double v_rms = std::sqrt(e.v_sum2 / e.n), w_rms = std::sqrt(e.w_sum2 / e.n);
+  const double outer = e.load_outer_sum / e.n_loads, inner = e.load_inner_sum / e.n_loads;
+  const double true_outer = e.true_outer_sum / e.n_loads, true_inner = e.true_inner_sum / e.n_loads;
+  std::printf(
+      "T5.1 EKF: v rms %.4f max %.4f m/s, w rms %.4f rad/s; loads from 8 s: outer %.0f "
+      "(contact %.0f) N, inner %.0f (contact %.0f) N\n",
+      v_rms, e.v_max, w_rms, outer, true_outer, inner, true_inner);
+  EXPECT_LT(v_rms, 0.03);
+  EXPECT_LT(e.v_max, 0.08);
+  EXPECT_LT(w_rms, 0.02);
+  EXPECT_WITHIN(outer, true_outer, relative(0.1));
+  EXPECT_WITHIN(inner, true_inner, relative(0.1));
+}
