@@ -1,5 +1,7 @@
 # The twin's layers, each a folder with its own CMakeLists.txt; data flows
 # scenario -> sim (with contact) -> run -> batch/tune -> render; cli is the thin front end.
+# input (files and strict YAML) is shared by the twin and the chair's runtime
+add_subdirectory(input)
 foreach(layer IN LISTS WHEELTWIN_LAYERS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
