@@ -1,14 +1,20 @@
 #include "scenario/reference_loader.hpp"
 
 #include "scenario/reference_builder.hpp"
+#include "scenario/reference_checks.hpp"
 
 namespace wheeltwin::scenario {
 namespace {
 
+// a path length: positive, at most the longest reference
+NumberRule length_rule() {
+  return in_range(1e-6, kMaxReferenceLength_m);
+}
+
 Pose2 read_pose(MapReader& r) {
   Pose2 p;
-  p.x_m = r.required_number("x_m", any_finite());
-  p.y_m = r.required_number("y_m", any_finite());
+  p.x_m = r.required_number("x_m", magnitude_at_most(kMaxCoordinate_m));
+  p.y_m = r.required_number("y_m", magnitude_at_most(kMaxCoordinate_m));
   p.heading_rad = r.angle("heading", true).value_or(0.0);
   return p;
 }
@@ -50,11 +56,11 @@ std::vector<control::Waypoint> read_waypoints(MapReader& parent, const std::stri
   for (std::size_t i = 0; i < list.size(); ++i) {
     MapReader w(list[i], path + "[" + std::to_string(i) + "]", parent.log());
     control::Waypoint p;
-    p.x_m = w.required_number("x_m", any_finite());
-    p.y_m = w.required_number("y_m", any_finite());
+    p.x_m = w.required_number("x_m", magnitude_at_most(kMaxCoordinate_m));
+    p.y_m = w.required_number("y_m", magnitude_at_most(kMaxCoordinate_m));
     p.heading_rad = w.angle("heading", true).value_or(0.0);
-    p.leg_in_m = w.number("leg_in_m", 0.0, at_least(0.0));
-    p.leg_out_m = w.number("leg_out_m", 0.0, at_least(0.0));
+    p.leg_in_m = w.number("leg_in_m", 0.0, in_range(0.0, kMaxCoordinate_m));
+    p.leg_out_m = w.number("leg_out_m", 0.0, in_range(0.0, kMaxCoordinate_m));
     if (auto k = w.optional_number("curvature_1pm", in_range(-50.0, 50.0))) p.curvature_1pm = k;
     w.done();
     out.push_back(p);
@@ -87,15 +93,15 @@ void read_sequence(MapReader& r, ReferenceSpec& ref) {
     st.line = item.Mark().line + 1;
     MapReader s(item.begin()->second, sp + "." + st.kind, r.log());
     if (st.kind == "straight") {
-      st.distance_m = s.required_number("distance_m", greater_than(0.0));
+      st.distance_m = s.required_number("distance_m", length_rule());
     } else if (st.kind == "turn") {
       st.angle_rad = s.angle("angle", true).value_or(0.0);
     } else if (st.kind == "hold") {
-      st.duration_s = s.required_number("duration_s", greater_than(0.0));
+      st.duration_s = s.required_number("duration_s", in_range(1e-6, 3600.0));
     } else if (st.kind == "constant") {
       st.v_mps = s.number("v_mps", 0.0, in_range(-3.0, 3.0));
       st.w_radps = s.number("w_radps", 0.0, in_range(-6.0, 6.0));
-      st.duration_s = s.required_number("duration_s", greater_than(0.0));
+      st.duration_s = s.required_number("duration_s", in_range(1e-6, 3600.0));
     } else if (st.kind == "path") {
       st.waypoints = read_waypoints(s, "waypoints", 1);
     } else {
@@ -111,13 +117,13 @@ void read_sequence(MapReader& r, ReferenceSpec& ref) {
 }  // namespace
 
 Pose2 read_pose_node(MapReader& parent, const std::string& key) {
-  MapReader r(parent.node(key), parent.child_path(key), parent.log());
+  MapReader r(parent.node(key), parent.child_path(key), parent.log(), parent.self().Mark());
   Pose2 p = read_pose(r);
   r.done();
   return p;
 }
 
-ReferenceSpec read_reference(MapReader& parent, const Pose2& initial) {
+ReferenceSpec read_reference(MapReader& parent, const Pose2& initial, double duration_s) {
   ReferenceSpec ref;
   if (!parent.has("reference")) {
     parent.missing("reference");
@@ -132,25 +138,25 @@ ReferenceSpec read_reference(MapReader& parent, const Pose2& initial) {
     ref.v_mps = r.number("v_mps", 0.0, in_range(-3.0, 3.0));
     ref.w_radps = r.number("w_radps", 0.0, in_range(-6.0, 6.0));
   } else if (ref.type == "circle") {
-    ref.center_x_m = r.number("center_x_m", 0.0, any_finite());
-    ref.center_y_m = r.number("center_y_m", 0.0, any_finite());
-    ref.radius_m = r.required_number("radius_m", greater_than(0.0));
+    ref.center_x_m = r.number("center_x_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
+    ref.center_y_m = r.number("center_y_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
+    ref.radius_m = r.required_number("radius_m", in_range(1e-3, kMaxCoordinate_m));
     ref.v_mps = r.required_number("v_mps", in_range(0.0, 3.0));
     ref.phase_rad = r.angle("phase", false).value_or(0.0);
     ref.ccw = r.boolean("ccw", true);
   } else if (ref.type == "lissajous") {
-    ref.x0_m = r.number("x0_m", 0.0, any_finite());
-    ref.y0_m = r.number("y0_m", 0.0, any_finite());
-    ref.A_m = r.required_number("A_m", any_finite());
-    ref.a_radps = r.required_number("a_radps", any_finite());
-    ref.p_rad = r.number("p_rad", 0.0, any_finite());
-    ref.B_m = r.required_number("B_m", any_finite());
-    ref.b_radps = r.required_number("b_radps", any_finite());
-    ref.q_rad = r.number("q_rad", 0.0, any_finite());
+    ref.x0_m = r.number("x0_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
+    ref.y0_m = r.number("y0_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
+    ref.A_m = r.required_number("A_m", magnitude_at_most(kMaxCoordinate_m));
+    ref.a_radps = r.required_number("a_radps", magnitude_at_most(kMaxReferenceYawRate_radps));
+    ref.p_rad = r.number("p_rad", 0.0, magnitude_at_most(kMaxAngle_rad));
+    ref.B_m = r.required_number("B_m", magnitude_at_most(kMaxCoordinate_m));
+    ref.b_radps = r.required_number("b_radps", magnitude_at_most(kMaxReferenceYawRate_radps));
+    ref.q_rad = r.number("q_rad", 0.0, magnitude_at_most(kMaxAngle_rad));
   } else if (ref.type == "hold") {
     ref.pose = read_pose_node(r, "pose");
   } else if (ref.type == "straight") {
-    ref.distance_m = r.required_number("distance_m", greater_than(0.0));
+    ref.distance_m = r.required_number("distance_m", length_rule());
   } else if (ref.type == "turn") {
     ref.angle_rad = r.angle("angle", true).value_or(0.0);
   } else if (ref.type == "path") {
@@ -167,9 +173,10 @@ ReferenceSpec read_reference(MapReader& parent, const Pose2& initial) {
         const YAML::Node p = pts[i];
         double x = 0, y = 0;
         if (!p.IsSequence() || p.size() != 2 || !YAML::convert<double>::decode(p[0], x) ||
-            !YAML::convert<double>::decode(p[1], y) || !std::isfinite(x) || !std::isfinite(y)) {
+            !YAML::convert<double>::decode(p[1], y) || !(std::abs(x) <= kMaxCoordinate_m) ||
+            !(std::abs(y) <= kMaxCoordinate_m)) {
           r.log().add(p, "reference.control_points[" + std::to_string(i) + "]",
-                      "must be a point [x_m, y_m] of two finite numbers");
+                      "must be a point [x_m, y_m] of two numbers in [-1e5, 1e5]");
           continue;
         }
         ref.control_points.emplace_back(x, y);
@@ -190,9 +197,16 @@ ReferenceSpec read_reference(MapReader& parent, const Pose2& initial) {
   r.done();
 
   // geometry and limits: build the trajectory once, report what its generator rejects
+  if (parent.log().empty() && reference_length_bound_m(ref, initial) > kMaxReferenceLength_m) {
+    parent.log().add_at(node.Mark(), "reference", "",
+                        "spans more than 20000 m (the longest reference a run can follow)");
+  }
   if (parent.log().empty()) {
     const auto built = build_reference(ref, initial);
-    if (!built.ok()) {
+    if (built.ok()) {
+      const std::string bad = reference_value_problem(*built.value(), duration_s);
+      if (!bad.empty()) parent.log().add_at(node.Mark(), "reference", "", bad);
+    } else {
       const control::TrajectoryError& e = built.error();
       std::string where = "reference";
       YAML::Mark mark = node.Mark();

@@ -3,12 +3,12 @@
 #include <sodium.h>
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
+#include "input/input_file.hpp"
 #include "scenario/fault_loader.hpp"
 #include "scenario/reference_loader.hpp"
 #include "scenario/road_loader.hpp"
+#include "scenario/run_bounds.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
@@ -68,10 +68,9 @@ DeploySpec read_deploy(MapReader& parent, const fs::path& base_dir, const Contro
   const std::string config = r.string("config", "");
   if (!config.empty()) {
     d.config = fs::absolute(base_dir / config);
-    if (!fs::is_regular_file(d.config)) {
-      parent.log().add(r.node("config"), "deploy.config",
-                       "file not found (" + d.config.string() + ")");
-    }
+    const std::string bad = input::regular_file_problem(d.config, input::kMaxYamlBytes);
+    if (!bad.empty())
+      parent.log().add(r.node("config"), "deploy.config", bad + " (" + d.config.string() + ")");
   }
   r.done();
   // the chair has no ground truth: a deployed controller runs on its estimates
@@ -94,15 +93,7 @@ fs::path default_model_path() {
 
 Scenario parse_scenario(const std::string& text, const std::string& file_label,
                         const fs::path& base_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    IssueLog log(file_label);
-    log.add_at(e.mark, "<document>", "", "YAML syntax error: " + e.msg);
-    log.throw_if_any();
-  }
-  return parse_scenario_node(root, file_label, base_dir, text);
+  return parse_scenario_node(load_document(text, file_label), file_label, base_dir, text);
 }
 
 Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_label,
@@ -135,8 +126,9 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
   // model: relative to the scenario file, default the bundled chair
   const std::string model = r.string("model", "");
   s.model = model.empty() ? default_model_path() : fs::absolute(base_dir / model);
-  if (!model.empty() && !fs::exists(s.model)) {
-    log.add(root["model"], "model", "file not found (" + s.model.string() + ")");
+  if (const auto bad = input::regular_file_problem(s.model, input::kMaxModelBytes);
+      !model.empty() && !bad.empty()) {
+    log.add(root["model"], "model", bad + " (" + s.model.string() + ")");
   }
 
   {
@@ -151,7 +143,7 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
     r.missing("initial_pose");
     r.node("initial_pose");
   }
-  s.reference = read_reference(r, s.initial_pose);
+  s.reference = read_reference(r, s.initial_pose, s.duration_s);
   s.controller = read_controller(r);
   s.road = read_road(r);
   {
@@ -201,16 +193,14 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
                std::to_string(s.log.rate_hz) + (given ? "" : " (default)"),
                "must not exceed the physics rate 1/physics.timestep_s");
   }
+  if (log.empty()) check_run_bounds(s, root, log);
   log.throw_if_any();
   return s;
 }
 
 Scenario load_scenario(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path.string(), path.parent_path());
+  return parse_scenario(input::read_input_file(path, input::kMaxYamlBytes), path.string(),
+                        path.parent_path());
 }
 
 }  // namespace wheeltwin::scenario

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "input/input_file.hpp"
+#include "input/strict_yaml.hpp"
+
 namespace wheeltwin::scenario {
 namespace {
 
@@ -22,8 +25,9 @@ void IssueLog::add_at(const YAML::Mark& mark, const std::string& key_path, const
                       const std::string& rule) {
   Issue i;
   i.file = file_;
-  i.line = mark.line >= 0 ? mark.line + 1 : 0;
-  i.column = mark.column >= 0 ? mark.column + 1 : 0;
+  // a node of no position (absent, or built rather than parsed): the document's start
+  i.line = mark.line >= 0 ? mark.line + 1 : 1;
+  i.column = mark.column >= 0 ? mark.column + 1 : 1;
   i.key_path = key_path;
   i.value = value;
   i.rule = rule;
@@ -60,8 +64,36 @@ NumberRule any_finite() {
   return [](double) { return std::string(); };
 }
 
-MapReader::MapReader(const YAML::Node& node, std::string path, IssueLog& log)
-    : node_(node), path_(std::move(path)), log_(log) {
+NumberRule magnitude_at_most(double limit) {
+  return [limit](double v) {
+    return std::abs(v) <= limit ? std::string()
+                                : "must be in [-" + fmt(limit) + ", " + fmt(limit) + "]";
+  };
+}
+
+YAML::Node load_document(const std::string& text, const std::string& file_label) {
+  input::StrictDocument d = input::parse_strict(text);
+  if (d.problems.empty()) return d.root;
+  std::vector<Issue> issues;
+  for (const input::YamlProblem& p : d.problems) {
+    issues.push_back({file_label, p.line, p.column, p.key_path, "", p.rule});
+  }
+  throw ValidationError(std::move(issues));
+}
+
+YAML::Node load_document_file(const std::filesystem::path& file) {
+  std::string text;
+  try {
+    text = input::read_input_file(file, input::kMaxYamlBytes);
+  } catch (const input::InputFileError& e) {
+    throw ValidationError({Issue{file.string(), 0, 0, "<file>", "", e.rule()}});
+  }
+  return load_document(text, file.string());
+}
+
+MapReader::MapReader(const YAML::Node& node, std::string path, IssueLog& log,
+                     const YAML::Mark& where_absent)
+    : node_(node), path_(std::move(path)), log_(log), where_absent_(where_absent) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
     log_.add(node_, path_.empty() ? "<document>" : path_, "must be a mapping of keys to values");
     valid_ = false;
@@ -134,6 +166,10 @@ std::string MapReader::string(const std::string& key, const std::string& fallbac
     return fallback;
   }
   const std::string v = n.Scalar();
+  if (const auto bad = input::text_problem(v)) {
+    log_.add_at(n.Mark(), child_path(key), "", "must be printable text: " + *bad);
+    return fallback;
+  }
   if (!allowed.empty()) {
     bool ok = false;
     std::string list;
@@ -200,11 +236,17 @@ std::optional<double> MapReader::angle(const std::string& stem, bool required) {
   const std::string key = stem + (deg ? "_deg" : "_rad");
   const auto v = parse_number(node_[key], key);
   if (!v) return std::nullopt;
-  return deg ? *v * M_PI / 180.0 : *v;
+  const double a = deg ? *v * M_PI / 180.0 : *v;
+  if (std::abs(a) > kMaxAngle_rad) {
+    log_.add(node_[key], child_path(key),
+             deg ? "must be in [-3600, 3600] deg" : "must be in [-62.83, 62.83] rad");
+    return std::nullopt;
+  }
+  return a;
 }
 
 void MapReader::missing(const std::string& key, const std::string& rule) {
-  log_.add_at(node_.IsDefined() ? node_.Mark() : YAML::Mark(), child_path(key), "", rule);
+  log_.add_at(node_.IsDefined() ? node_.Mark() : where_absent_, child_path(key), "", rule);
 }
 
 void MapReader::done() {

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <set>
@@ -45,13 +46,23 @@ NumberRule at_least(double lo);
 NumberRule in_range(double lo, double hi);
 /// Any finite value.
 NumberRule any_finite();
+/// |v| <= limit: a coordinate, an offset, an amplitude.
+NumberRule magnitude_at_most(double limit);
+
+/// Largest coordinate of a scenario (positions, vertices, centres) [m].
+inline constexpr double kMaxCoordinate_m = 1e5;
+/// Largest angle of a scenario: ten turns [rad].
+inline constexpr double kMaxAngle_rad = 20.0 * 3.14159265358979323846;
 
 /// Reads one YAML mapping. Call done() after the last read to report unknown keys.
 class MapReader {
  public:
   /// node must be a mapping (a null node is treated as an empty mapping); otherwise an
   /// issue is recorded and every read returns its default.
-  MapReader(const YAML::Node& node, std::string path, IssueLog& log);
+  /// where_absent locates the missing keys of an absent block (the parent's position); by
+  /// default they are located at the document's start.
+  MapReader(const YAML::Node& node, std::string path, IssueLog& log,
+            const YAML::Mark& where_absent = YAML::Mark());
 
   /// Key path of a child: "path.key".
   std::string child_path(const std::string& key) const;
@@ -86,8 +97,17 @@ class MapReader {
   std::string path_;
   IssueLog& log_;
   std::set<std::string> read_;
+  YAML::Mark where_absent_;
   bool valid_ = true;
 };
+
+/// Parses text as one strict YAML document (input::parse_strict): every problem becomes an
+/// Issue located in file_label; throws ValidationError. A null node for an empty text.
+YAML::Node load_document(const std::string& text, const std::string& file_label);
+
+/// Reads file (a regular file of at most input::kMaxYamlBytes) and parses it as load_document()
+/// does; a file that cannot be read throws ValidationError at line 0.
+YAML::Node load_document_file(const std::filesystem::path& file);
 
 /// Text of a node for messages: its scalar, or "<map>"/"<sequence>".
 std::string node_text(const YAML::Node& node);
