@@ -21,7 +21,7 @@ target_include_directories(wheeltwin_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(wheeltwin_runtime PUBLIC wheeltwin::controllers PkgConfig::SODIUM
-  PRIVATE yaml-cpp)
+  PRIVATE wheeltwin_input yaml-cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(wheeltwin_runtime PUBLIC Threads::Threads)
 target_compile_options(wheeltwin_runtime PRIVATE ${WHEELTWIN_WARNINGS})

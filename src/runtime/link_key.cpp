@@ -11,8 +11,8 @@
 namespace wheeltwin::runtime {
 
 bool load_key_file(const std::string& path, LinkKey* key, std::string* error) {
-  // open without following a final symlink, then check the opened file itself
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  // open without following a final symlink nor waiting on a FIFO, then check the file itself
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     *error = path + ": cannot open key file";
     return false;
@@ -31,19 +31,23 @@ bool load_key_file(const std::string& path, LinkKey* key, std::string* error) {
     return false;
   }
 
-  // 64 hex characters, an optional trailing newline, nothing else
-  std::array<char, 80> text{};
-  const ssize_t n = ::read(fd, text.data(), text.size());
+  // 64 hex characters, at most one trailing newline, nothing else: a longer file is refused
+  // whatever follows the key
+  std::array<char, 2 * kKeyBytes + 2> text{};
+  const ssize_t n = st.st_size <= static_cast<off_t>(2 * kKeyBytes + 1)
+                        ? ::read(fd, text.data(), text.size())
+                        : -1;
   ::close(fd);
   std::size_t len = n > 0 ? static_cast<std::size_t>(n) : 0;
-  while (len > 0 && (text[len - 1] == '\n' || text[len - 1] == '\r')) --len;
+  if (len == 2 * kKeyBytes + 1 && text[len - 1] == '\n') --len;
   std::size_t bin_len = 0;
   ensure_sodium();
   if (len != 2 * kKeyBytes ||
       sodium_hex2bin(key->data(), key->size(), text.data(), len, nullptr, &bin_len, nullptr) != 0 ||
       bin_len != kKeyBytes) {
     sodium_memzero(text.data(), text.size());
-    *error = path + ": key file must hold 64 hexadecimal characters";
+    *error =
+        path + ": key file must hold exactly 64 hexadecimal characters and at most one newline";
     return false;
   }
   sodium_memzero(text.data(), text.size());

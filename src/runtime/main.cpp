@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   LinkKey key{};
   std::string err;
   if (!cfg.key_file.empty() && !load_key_file(cfg.key_file, &key, &err)) {
-    std::fprintf(stderr, "%s\n", err.c_str());
+    std::fprintf(stderr, "%s: link.key_file = %s\n", cfg.key_file_location.c_str(), err.c_str());
     return 1;
   }
   std::unique_ptr<CommandLink> host;

@@ -1,12 +1,15 @@
 #include "wheeltwin/runtime/runtime_config.hpp"
 
+#include <arpa/inet.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <vector>
+
+#include "input/input_file.hpp"
+#include "input/strict_yaml.hpp"
 
 namespace wheeltwin::runtime {
 namespace {
@@ -63,15 +66,41 @@ class Reader {
     const YAML::Node n = parent[key];
     if (!n) return;
     if (!n.IsScalar()) fail(n, join(path, key), "must be a string");
+    if (const auto bad = input::text_problem(n.Scalar())) {
+      fail(n, join(path, key), "must be printable text: " + *bad);
+    }
     *out = n.as<std::string>();
+  }
+
+  // a whole number in [0, hi]: ports, key ids
+  void whole(const YAML::Node& parent, const std::string& path, const char* key, double hi,
+             std::uint16_t* out) const {
+    double v = *out;
+    number(parent, path, key, 0, hi, &v);
+    if (v != std::floor(v)) fail(parent[key], join(path, key), "must be a whole number");
+    *out = static_cast<std::uint16_t>(v);
   }
 
   void port(const YAML::Node& parent, const std::string& path, const char* key,
             std::uint16_t* out) const {
-    double v = *out;
-    number(parent, path, key, 0, 65535, &v);
-    if (v != std::floor(v)) fail(parent[key], join(path, key), "must be an integer");
-    *out = static_cast<std::uint16_t>(v);
+    whole(parent, path, key, 65535, out);
+  }
+
+  // a dotted IPv4 address, as the link binds and sends to
+  void ipv4(const YAML::Node& parent, const std::string& path, const char* key,
+            std::string* out) const {
+    string(parent, path, key, out);
+    in_addr a{};
+    if (parent[key] && inet_pton(AF_INET, out->c_str(), &a) != 1) {
+      fail(parent[key], join(path, key), "must be a dotted IPv4 address, e.g. 127.0.0.1");
+    }
+  }
+
+  // "file:line:column" of a node
+  std::string where(const YAML::Node& node) const {
+    const YAML::Mark m = node.Mark();
+    return name_ + ":" + std::to_string(m.line >= 0 ? m.line + 1 : 0) + ":" +
+           std::to_string(m.column >= 0 ? m.column + 1 : 0);
   }
 
   static std::string join(const std::string& path, const std::string& key) {
@@ -110,29 +139,29 @@ void read_endpoint(const Reader& r, const YAML::Node& node, const std::string& p
                    EndpointConfig* e) {
   if (!node) return;
   r.mapping(node, path, {"bind_host", "bind_port", "peer_host", "peer_port"});
-  r.string(node, path, "bind_host", &e->bind_host);
+  r.ipv4(node, path, "bind_host", &e->bind_host);
   r.port(node, path, "bind_port", &e->bind_port);
-  r.string(node, path, "peer_host", &e->peer_host);
+  r.ipv4(node, path, "peer_host", &e->peer_host);
   r.port(node, path, "peer_port", &e->peer_port);
 }
 
+// one strict document: duplicate keys, a second document, control characters are errors
 YAML::Node parse_yaml(const std::string& text, const std::string& name) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    std::ostringstream s;
-    s << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
-      << ": (document) = ?: " << e.msg;
-    throw ConfigError(s.str());
-  }
+  input::StrictDocument d = input::parse_strict(text);
+  if (d.problems.empty()) return d.root;
+  const input::YamlProblem& p = d.problems.front();
+  std::ostringstream s;
+  s << name << ":" << p.line << ":" << p.column << ": " << p.key_path << " = ?: " << p.rule;
+  throw ConfigError(s.str());
 }
 
+// a regular file of bounded size (a device or FIFO would hang the chair's start)
 std::string read_file(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw ConfigError(path + ":0:0: (file) = " + path + ": cannot be read");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
+  try {
+    return input::read_input_file(path, input::kMaxYamlBytes);
+  } catch (const input::InputFileError& e) {
+    throw ConfigError(path + ":0:0: (file) = " + path + ": " + e.rule());
+  }
 }
 
 // yaml-cpp's own exceptions (bad conversions, odd keys) become positioned ConfigErrors
@@ -275,12 +304,13 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   if (const YAML::Node n = root["link"]) {
     r.mapping(n, "link", {"key_file", "key_id", "max_age_s", "host", "chair"});
     r.string(n, "link", "key_file", &c.key_file);
-    double key_id = c.host_link.session.key_id;
-    r.number(n, "link", "key_id", 0, 65535, &key_id);
+    if (n["key_file"]) c.key_file_location = r.where(n["key_file"]);
+    std::uint16_t key_id = c.host_link.session.key_id;
+    r.whole(n, "link", "key_id", 65535, &key_id);
     double max_age = c.host_link.session.max_age_s;
     r.number(n, "link", "max_age_s", 0.001, 0.1, &max_age);
     for (EndpointConfig* e : {&c.host_link, &c.chair_link}) {
-      e->session.key_id = static_cast<std::uint16_t>(key_id);
+      e->session.key_id = key_id;
       e->session.max_age_s = max_age;
     }
     read_endpoint(r, n["host"], "link.host", &c.host_link);

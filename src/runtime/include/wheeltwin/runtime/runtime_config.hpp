@@ -27,9 +27,10 @@ struct RuntimeConfig {
   SafetyLimits safety{};            ///< safety: section.
   SensorLimits sensors{};           ///< sensors: section (plausibility bounds).
   Backend backend = Backend::kSim;  ///< hardware.backend: sim or link.
-  std::string key_file;         ///< link.key_file (required by the link backend and the host link).
-  EndpointConfig host_link{};   ///< link.host: commands in, telemetry out.
-  EndpointConfig chair_link{};  ///< link.chair: sensors in, actuation out (link backend).
+  std::string key_file;  ///< link.key_file (required by the link backend and the host link).
+  std::string key_file_location;  ///< "file:line:column" of link.key_file, for its errors.
+  EndpointConfig host_link{};     ///< link.host: commands in, telemetry out.
+  EndpointConfig chair_link{};    ///< link.chair: sensors in, actuation out (link backend).
 };
 
 /// One number of a numeric configuration section: its key, its allowed range and where it
