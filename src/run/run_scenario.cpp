@@ -10,6 +10,7 @@
 #ifdef WHEELTWIN_HAVE_FAULTS
 #include "faults/fault_injector.hpp"
 #endif
+#include "run/run_verdict.hpp"
 #include "scenario/reference_builder.hpp"
 #include "sim/simulation.hpp"
 #include "sim/twin_loop.hpp"
@@ -148,6 +149,7 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
       out.recorder.rows(), MetricLimits{.wheel_radius_m = nominal.r_m,
                                         .torque_limit_Nm = s.controller.torque_limit_Nm,
                                         .stop_from_s = scenario::earliest_fault_onset_s(s.faults)});
+  apply_verdict(out, s.controller.rate_hz);
   if (out.status == RunStatus::kOk)
     out.checks = evaluate_expectations(s.expect, out.recorder.rows());
   return out;

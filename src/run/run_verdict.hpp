@@ -1,0 +1,19 @@
+// The last word on a run that finished without a numerical failure: it is `ok` only when its
+// outputs can be trusted. A controller that reported errors in most of its periods never drove
+// the chair, and a non-finite value in the log or the metrics is no measurement; such a run
+// becomes `error` with the cause.
+#pragma once
+
+#include "run/run_scenario.hpp"
+
+namespace wheeltwin::run {
+
+/// Share of control periods with an error above which a run is not ok [-].
+inline constexpr double kMaxControlErrorShare = 0.5;
+
+/// When r is ok but the controller reported errors in more than kMaxControlErrorShare of its
+/// periods (at rate_hz over r.t_end_s), or a logged row or a metric of r is not finite, sets r
+/// to error with the cause. Leaves any other status alone.
+void apply_verdict(RunResult& r, double rate_hz);
+
+}  // namespace wheeltwin::run
