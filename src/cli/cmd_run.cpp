@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/video_options.hpp"
+#include "run/output_lock.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_scenario.hpp"
 #include "scenario/scenario_error.hpp"
@@ -59,6 +60,8 @@ Action add_run(CLI::App& app) {
       s.deploy.mode = o->deploy;
     }
     try {
+      // the folder is claimed before simulating: not writable, or written by another run, fails now
+      const run::OutputLock lock(o->out);
       const run::RunResult r = run::run_scenario(s);
       run::write_run_outputs(o->out, s, r);
       if (!o->quiet) {
