@@ -58,17 +58,28 @@ BatchOutcome run_batch(const RunPlan& plan, const BatchOptions& opt) {
       [&](std::size_t k) {
         const RunSpec& spec = *pending[k];
         const run::RunResult r = models.run(spec.scenario);
+        bool failed = r.status != run::RunStatus::kOk;
         try {
-          run::write_run_outputs(runs_dir / spec.id, spec.scenario, r);
+          try {
+            run::write_run_outputs(runs_dir / spec.id, spec.scenario, r);
+          } catch (const std::exception& e) {
+            // this run's outputs could not be written: the run is an error with that cause,
+            // and the batch goes on unless even that summary cannot be written
+            run::RunResult error;
+            error.status = run::RunStatus::kError;
+            error.cause = std::string("its outputs could not be written: ") + e.what();
+            run::write_run_outputs(runs_dir / spec.id, spec.scenario, error);
+            failed = true;
+          }
         } catch (const std::exception& e) {
-          // an output that cannot be written stops the batch (the disk is the problem)
+          // an output that cannot be written at all stops the batch (the disk is the problem)
           std::lock_guard<std::mutex> lock(error_mutex);
           if (io_error.empty()) io_error = e.what();
           stop = true;
           return;
         }
         ran.fetch_add(1);
-        progress.finished(r.status != run::RunStatus::kOk);
+        progress.finished(failed);
         if (opt.stop && opt.stop->load()) stop = true;
       },
       &stop);

@@ -308,7 +308,9 @@ void write_results(const fs::path& dir, const std::string& stem, const ResultsSe
   if (stem.rfind("results", 0) == 0) points_stem += stem.substr(7);
   run::write_file_atomic(dir / (points_stem + ".csv"), points_csv(aggregate_points(set.rows)));
   run::write_file_atomic(dir / (stem + ".csv"), results_csv(set.rows));
-  run::write_file_atomic(dir / (stem + ".json"), results_json(set).dump(1) + "\n");
+  run::write_file_atomic(
+      dir / (stem + ".json"),
+      results_json(set).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace wheeltwin::batch

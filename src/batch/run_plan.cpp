@@ -11,6 +11,7 @@
 
 #include "batch/key_path.hpp"
 #include "batch/sampler.hpp"
+#include "input/input_file.hpp"
 #include "scenario/number_text.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -267,22 +268,7 @@ Values draw(const MonteCarlo& mc, int k) {
 }
 
 std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-YAML::Node load_yaml(const std::string& text, const std::string& label) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    IssueLog log(label);
-    log.add_at(e.mark, "<document>", "", "YAML syntax error: " + e.msg);
-    log.throw_if_any();
-  }
-  return {};
+  return input::read_input_file(file, input::kMaxYamlBytes);
 }
 
 std::string id_of(const scenario::Scenario& s) {
@@ -317,6 +303,8 @@ std::vector<fs::path> collect_scenario_files(const std::vector<fs::path>& inputs
       files.insert(files.end(), found.begin(), found.end());
     } else if (fs::is_regular_file(in)) {
       files.push_back(in);
+    } else if (fs::exists(in)) {
+      throw input::InputFileError(in, input::regular_file_problem(in, input::kMaxYamlBytes));
     } else {
       throw std::runtime_error(in.string() + ": no such scenario file or folder");
     }
@@ -327,7 +315,7 @@ std::vector<fs::path> collect_scenario_files(const std::vector<fs::path>& inputs
 std::vector<RunSpec> expand_file(const fs::path& file) {
   const std::string label = file.string();
   const std::string text = read_text(file);
-  const YAML::Node root = load_yaml(text, label);
+  const YAML::Node root = scenario::load_document(text, label);
 
   // the families: sweep axes and Monte Carlo distributions
   IssueLog log(label);
@@ -347,6 +335,12 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
     }
   }
   const int n_samples = mc.present ? mc.count : 1;
+  if (static_cast<double>(n_points) * n_samples > static_cast<double>(kMaxRunsPerFile)) {
+    log.add_at(root["monte_carlo"]["count"].Mark(), "monte_carlo.count", std::to_string(n_samples),
+               "sweep points x samples = " + std::to_string(n_points) + " x " +
+                   std::to_string(n_samples) + ": at most 1000000 runs per file");
+    log.throw_if_any();
+  }
 
   // every (point, sample): a fresh parse of the text keeps the original marks
   std::vector<RunSpec> runs;

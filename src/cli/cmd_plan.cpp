@@ -13,6 +13,12 @@
 #include "wheeltwin/render/figures.hpp"
 
 namespace wheeltwin::cli {
+namespace {
+
+// most rows of plan.csv
+constexpr double kMaxPlanRows = 1e6;
+
+}  // namespace
 
 Action add_plan(CLI::App& app) {
   struct Options {
@@ -47,6 +53,13 @@ Action add_plan(CLI::App& app) {
     // planned references end by themselves; endless ones are sampled over the scenario
     const auto& traj = *built.value();
     const double horizon = std::isfinite(traj.duration_s()) ? 0.0 : s.duration_s;
+    // the table's rows are bounded: dt over the planned duration
+    const double span_s = std::isfinite(traj.duration_s()) ? traj.duration_s() : s.duration_s;
+    if (span_s / o->dt_s > kMaxPlanRows) {
+      std::cerr << o->scenario << ": --dt " << o->dt_s << " s gives " << span_s / o->dt_s
+                << " rows over " << span_s << " s: at most " << kMaxPlanRows << " (raise --dt)\n";
+      return kExitInvalidInput;
+    }
     std::vector<control::PlanRow> rows;
     const auto summary = control::summarise_plan(traj, o->dt_s, &rows, horizon);
     if (!summary.ok()) {
@@ -79,7 +92,9 @@ Action add_plan(CLI::App& app) {
                         {"rows", p.row_count}};
     try {
       run::write_file_atomic(dir / "plan.csv", csv);
-      run::write_file_atomic(dir / "plan_summary.json", j.dump(2) + "\n");
+      run::write_file_atomic(
+          dir / "plan_summary.json",
+          j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     } catch (const std::exception& e) {
       std::cerr << e.what() << '\n';
       return kExitInternal;

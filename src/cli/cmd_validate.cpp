@@ -2,6 +2,7 @@
 #include <string>
 #include <vector>
 
+#include "batch/referenced_files.hpp"
 #include "batch/run_plan.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
@@ -20,7 +21,15 @@ Action add_validate(CLI::App& app) {
     for (const std::string& f : *files) {
       try {
         // expanded as the batch expands it: every sweep point and sample is checked
-        const std::size_t runs = batch::make_plan({f}).runs.size();
+        const batch::RunPlan plan = batch::make_plan({f});
+        const std::size_t runs = plan.runs.size();
+        // and the files it references, loaded as a run loads them
+        const std::vector<std::string> errors = batch::referenced_file_errors(plan);
+        if (!errors.empty()) {
+          for (const std::string& e : errors) std::cerr << e << '\n';
+          code = kExitInvalidInput;
+          continue;
+        }
         std::cout << f << ": ok";
         if (runs != 1) std::cout << " (" << runs << " runs)";
         std::cout << '\n';

@@ -5,9 +5,12 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "sim/mujoco_handlers.hpp"
 
 int main(int argc, char** argv) {
   using namespace wheeltwin::cli;
+  // no MuJoCo path may wait on stdin or exit: its errors become exceptions
+  wheeltwin::sim::install_mujoco_handlers();
   CLI::App app{"wheeltwin: digital twin of a power wheelchair (MuJoCo + LuGre tyres)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "wheeltwin 0.1.0");
@@ -31,6 +34,11 @@ int main(int argc, char** argv) {
   for (CLI::App* sub : app.get_subcommands()) {
     try {
       return actions.at(sub->get_name())();
+    } catch (const std::bad_alloc&) {
+      std::cerr << "wheeltwin " << sub->get_name()
+                << ": out of memory (an input asks for more than this machine holds; see "
+                   "docs/robustness.md for the caps)\n";
+      return kExitInternal;
     } catch (const std::exception& e) {
       std::cerr << "wheeltwin " << sub->get_name() << ": " << e.what() << '\n';
       return kExitInternal;

@@ -30,6 +30,12 @@ bool to_render_options(const VideoOptions& o, render::RenderOptions& out, std::s
     error = "--size " + o.size + ": must be WxH with both even and positive (H.264 yuv420p)";
     return false;
   }
+  // the off-screen buffer and each frame scale with the pixels: 8K UHD (7680x4320) is the cap
+  if (out.width > kMaxVideoSide || out.height > kMaxVideoSide ||
+      static_cast<long long>(out.width) * out.height > kMaxVideoPixels) {
+    error = "--size " + o.size + ": at most 8192 pixels a side and 7680x4320 pixels in all";
+    return false;
+  }
   if (!(o.fps > 0.0 && o.fps <= 240.0)) {
     error = "--fps " + std::to_string(o.fps) + ": must be in (0, 240]";
     return false;

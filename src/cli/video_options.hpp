@@ -11,6 +11,10 @@
 
 namespace wheeltwin::cli {
 
+/// Largest frame side [pixels] and frame area (8K UHD, 7680x4320) [pixels].
+inline constexpr int kMaxVideoSide = 8192;
+inline constexpr long long kMaxVideoPixels = 7680LL * 4320LL;
+
 /// The raw option text, parsed by to_render_options() after CLI parsing.
 struct VideoOptions {
   std::string camera = "top";

@@ -5,8 +5,13 @@
 #include <limits>
 #include <sstream>
 
+#include "input/json_text.hpp"
+
 namespace wheeltwin::contact {
 namespace {
+
+using input::json_number;
+using input::json_quoted;
 
 // smoothstep on [0, 1]
 double smoothstep(double t) noexcept {
@@ -123,8 +128,8 @@ std::string rectangle_json(double x_m, double y_m, double heading_rad, double fr
   const double along[4] = {from_m, to_m, to_m, from_m};
   const double across[4] = {-half_width_m, -half_width_m, half_width_m, half_width_m};
   for (int k = 0; k < 4; ++k) {
-    out += (k ? ", [" : "[") + num(x_m + c * along[k] - s * across[k]) + ", " +
-           num(y_m + s * along[k] + c * across[k]) + "]";
+    out += (k ? ", [" : "[") + json_number(x_m + c * along[k] - s * across[k]) + ", " +
+           json_number(y_m + s * along[k] + c * across[k]) + "]";
   }
   return out + "]";
 }
@@ -133,27 +138,32 @@ std::string rectangle_json(double x_m, double y_m, double heading_rad, double fr
 
 std::string road_json(const scenario::RoadSpec& road) {
   std::ostringstream j;
-  j << "{\n  \"contact\": \"" << road.contact << "\",\n  \"tyre\": \"" << road.tyre.name
-    << "\",\n  \"theta\": " << num(road.theta)
-    << ",\n  \"transition_m\": " << num(road.transition_m)
-    << ",\n  \"slope_rad\": " << num(road.slope_rad)
-    << ",\n  \"slope_heading_rad\": " << num(road.slope_heading_rad) << ",\n  \"patches\": [";
+  j << "{\n  \"contact\": " << json_quoted(road.contact)
+    << ",\n  \"tyre\": " << json_quoted(road.tyre.name)
+    << ",\n  \"theta\": " << json_number(road.theta)
+    << ",\n  \"transition_m\": " << json_number(road.transition_m)
+    << ",\n  \"slope_rad\": " << json_number(road.slope_rad)
+    << ",\n  \"slope_heading_rad\": " << json_number(road.slope_heading_rad)
+    << ",\n  \"patches\": [";
   for (std::size_t i = 0; i < road.patches.size(); ++i) {
     const scenario::RoadPatch& p = road.patches[i];
-    j << (i ? "," : "") << "\n    {\"name\": \"" << p.name << "\", \"theta\": " << num(p.theta)
-      << ", \"transition_m\": " << num(p.transition_m) << ", \"vertices_m\": [";
+    j << (i ? "," : "") << "\n    {\"name\": " << json_quoted(p.name)
+      << ", \"theta\": " << json_number(p.theta)
+      << ", \"transition_m\": " << json_number(p.transition_m) << ", \"vertices_m\": [";
     for (std::size_t v = 0; v < p.vertices_m.size(); ++v)
-      j << (v ? ", " : "") << "[" << num(p.vertices_m[v][0]) << ", " << num(p.vertices_m[v][1])
-        << "]";
+      j << (v ? ", " : "") << "[" << json_number(p.vertices_m[v][0]) << ", "
+        << json_number(p.vertices_m[v][1]) << "]";
     j << "]}";
   }
   j << "\n  ],\n  \"ramps\": [";
   for (std::size_t i = 0; i < road.ramps.size(); ++i) {
     const scenario::RampSpec& r = road.ramps[i];
-    j << (i ? "," : "") << "\n    {\"x_m\": " << num(r.x_m) << ", \"y_m\": " << num(r.y_m)
-      << ", \"heading_rad\": " << num(r.heading_rad) << ", \"angle_rad\": " << num(r.angle_rad)
-      << ", \"length_m\": " << num(r.length_m) << ", \"width_m\": " << num(r.width_m)
-      << ", \"top_length_m\": " << num(r.top_length_m) << ", \"footprint_m\": "
+    j << (i ? "," : "") << "\n    {\"x_m\": " << json_number(r.x_m)
+      << ", \"y_m\": " << json_number(r.y_m) << ", \"heading_rad\": " << json_number(r.heading_rad)
+      << ", \"angle_rad\": " << json_number(r.angle_rad)
+      << ", \"length_m\": " << json_number(r.length_m)
+      << ", \"width_m\": " << json_number(r.width_m)
+      << ", \"top_length_m\": " << json_number(r.top_length_m) << ", \"footprint_m\": "
       << rectangle_json(r.x_m, r.y_m, r.heading_rad, 0.0,
                         r.length_m * std::cos(r.angle_rad) + r.top_length_m, 0.5 * r.width_m)
       << "}";
@@ -161,10 +171,12 @@ std::string road_json(const scenario::RoadSpec& road) {
   j << "\n  ],\n  \"obstacles\": [";
   for (std::size_t i = 0; i < road.obstacles.size(); ++i) {
     const scenario::ObstacleSpec& o = road.obstacles[i];
-    j << (i ? "," : "") << "\n    {\"x_m\": " << num(o.x_m) << ", \"y_m\": " << num(o.y_m)
-      << ", \"heading_rad\": " << num(o.heading_rad) << ", \"size_x_m\": " << num(o.size_x_m)
-      << ", \"size_y_m\": " << num(o.size_y_m) << ", \"height_m\": " << num(o.height_m)
-      << ", \"appear_s\": " << num(o.appear_s) << ", \"footprint_m\": "
+    j << (i ? "," : "") << "\n    {\"x_m\": " << json_number(o.x_m)
+      << ", \"y_m\": " << json_number(o.y_m) << ", \"heading_rad\": " << json_number(o.heading_rad)
+      << ", \"size_x_m\": " << json_number(o.size_x_m)
+      << ", \"size_y_m\": " << json_number(o.size_y_m)
+      << ", \"height_m\": " << json_number(o.height_m)
+      << ", \"appear_s\": " << json_number(o.appear_s) << ", \"footprint_m\": "
       << rectangle_json(o.x_m, o.y_m, o.heading_rad, -0.5 * o.size_x_m, 0.5 * o.size_x_m,
                         0.5 * o.size_y_m)
       << "}";

@@ -7,7 +7,7 @@ add_library(wheeltwin_mesh
   vertex_clustering.cpp
   mesh_import.cpp)
 target_include_directories(wheeltwin_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(wheeltwin_mesh PRIVATE assimp::assimp)
+target_link_libraries(wheeltwin_mesh PRIVATE assimp::assimp wheeltwin_input)
 target_compile_options(wheeltwin_mesh PRIVATE ${WHEELTWIN_WARNINGS})
 
 # the generator of the chair's visual meshes, built on this library

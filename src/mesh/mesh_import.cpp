@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "input/input_file.hpp"
 #include "wheeltwin/mesh/mesh_writers.hpp"
 #include "wheeltwin/mesh/vertex_clustering.hpp"
 
@@ -20,8 +21,9 @@ constexpr double kSmoothingAngle_deg = 45.0;
 bool read_mesh(const std::filesystem::path& path, TriangleMesh& out, std::string& error) {
   out = TriangleMesh{};
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    error = path.string() + ": no such file";
+  if (const std::string bad = input::regular_file_problem(path, input::kMaxMeshBytes);
+      !bad.empty()) {
+    error = path.string() + ": " + bad;
     return false;
   }
   if (std::filesystem::file_size(path, ec) == 0) {

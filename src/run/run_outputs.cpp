@@ -197,7 +197,9 @@ void write_run_outputs(const fs::path& dir, const scenario::Scenario& s, const R
   write_file_atomic(dir / "timeseries.csv", timeseries_csv(r.recorder));
   write_file_atomic(dir / "replay.csv", replay_csv(r.recorder));
   write_file_atomic(dir / "road.json", contact::road_json(s.road) + "\n");
-  write_file_atomic(dir / "summary.json", summary_json(s, r).dump(2) + "\n");
+  write_file_atomic(
+      dir / "summary.json",
+      summary_json(s, r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace wheeltwin::run

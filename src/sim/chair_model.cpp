@@ -6,22 +6,15 @@
 #include <atomic>
 #include <cmath>
 #include <fstream>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "input/input_file.hpp"
+#include "sim/mujoco_handlers.hpp"
+
 namespace wheeltwin::sim {
 namespace {
-
-// MuJoCo's default warning handler prints and writes MUJOCO_LOG.TXT; the twin reads the
-// warning counters in mjData instead, so the handler only stays quiet (it holds no state)
-void quiet_warning(const char*) {}
-
-void install_quiet_warnings() {
-  static std::once_flag once;
-  std::call_once(once, [] { mju_user_warning = quiet_warning; });
-}
 
 int need(const mjModel* m, mjtObj type, const char* name, const std::string& file) {
   const int id = mj_name2id(m, type, name);
@@ -197,7 +190,12 @@ void refresh_model_without_sensors(ChairModel& chair) {
 }
 
 ChairModel load_chair_model(const std::filesystem::path& path, const PlantChanges& changes) {
-  install_quiet_warnings();
+  install_mujoco_handlers();
+  // a directory, device or FIFO would hang or fill memory in MuJoCo's parser
+  if (const std::string bad = input::regular_file_problem(path, input::kMaxModelBytes);
+      !bad.empty()) {
+    throw std::runtime_error(path.string() + ": " + bad);
+  }
   char error[1000] = "";
   mjModel* raw = nullptr;
   if (changes.extra_world_xml.empty()) {

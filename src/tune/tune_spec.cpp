@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "input/input_file.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
@@ -30,8 +31,14 @@ std::vector<fs::path> read_paths(MapReader& r, const std::string& key, const fs:
       return;
     }
     const fs::path p = base / v.Scalar();
-    if (!fs::exists(p)) {
-      r.log().add(v, key, "no such file or folder (" + p.string() + ")");
+    std::error_code ec;
+    const std::string bad = fs::is_directory(p, ec)
+                                ? std::string()
+                                : input::regular_file_problem(p, input::kMaxYamlBytes);
+    if (!bad.empty()) {
+      r.log().add(
+          v, key,
+          (bad == "no such file" ? "no such file or folder" : bad) + " (" + p.string() + ")");
       return;
     }
     out.push_back(p);
@@ -53,16 +60,7 @@ const std::vector<std::string>& algorithm_names() {
 
 TuneSpec load_tune_spec(const fs::path& path) {
   const std::string label = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(label);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(label + ": cannot open tuning file");
-  } catch (const YAML::Exception& e) {
-    IssueLog log(label);
-    log.add_at(e.mark, "<document>", "", "YAML syntax error: " + e.msg);
-    log.throw_if_any();
-  }
+  const YAML::Node root = scenario::load_document_file(path);
   IssueLog log(label);
   TuneSpec t;
   t.file = path;
@@ -74,7 +72,7 @@ TuneSpec load_tune_spec(const fs::path& path) {
   const YAML::Node gains = r.node("gains");
   {
     MapReader o(r.node("objective"), "objective", log);
-    const auto w = scenario::at_least(0.0);
+    const auto w = scenario::in_range(0.0, 1e6);
     ObjectiveWeights& ow = t.weights;
     ow.position_rms = o.number("position_rms", ow.position_rms, w);
     ow.heading_rms = o.number("heading_rms", ow.heading_rms, w);
@@ -131,7 +129,7 @@ TuneSpec load_tune_spec(const fs::path& path) {
     const auto& first = t.tuning.runs.front().scenario.controller.gains;
     const auto it = first.find(name);
     const double fallback = it != first.end() ? it->second : spec->default_value;
-    tg.start = g.number("start", fallback, scenario::any_finite());
+    tg.start = g.number("start", fallback, in_spec);
     g.done();
     if (tg.max <= tg.min) {
       log.add(kv.second, where, "needs min < max");

@@ -305,7 +305,8 @@ void write_tune_outputs(const std::filesystem::path& dir, const TuneSpec& spec,
     j["held_out"] = {{"default", score_json(result.default_held_out)},
                      {"tuned", score_json(result.tuned_held_out)}};
   j["target_met"] = improvement >= 0.2 && held_ok;
-  run::write_file_atomic(dir / "report.json", j.dump(2) + "\n");
+  run::write_file_atomic(dir / "report.json",
+                         j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace wheeltwin::tune
