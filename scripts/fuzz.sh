@@ -22,9 +22,12 @@ fi
 mkdir -p "$out"
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=undefined -I"$root/src/runtime/include" -I"$root/src/runtime"
-  -I"$root/controllers/include" -I/usr/include/eigen3)
+  -I"$root/src" -I"$root/controllers/include" -I/usr/include/eigen3
+  -DWHEELTWIN_MODEL_DIR="\"$root/models\"" -DWHEELTWIN_SOURCE_DIR="\"$root\"")
 runtime_src="$root/src/runtime"
 mapfile -t control_src < <(find "$root/controllers/src" -name '*.cpp' | sort)
+mapfile -t input_src < <(find "$root/src/input" -name '*.cpp' | sort)
+mapfile -t scenario_src < <(find "$root/src/scenario" -name '*.cpp' | sort)
 
 # one binary per target, built side by side
 clang++ "${flags[@]}" -o "$out/fuzz_frame" "$root/fuzz/fuzz_frame.cpp" \
@@ -33,12 +36,19 @@ clang++ "${flags[@]}" -o "$out/fuzz_frame" "$root/fuzz/fuzz_frame.cpp" \
 frame_build=$!
 clang++ "${flags[@]}" -o "$out/fuzz_config" "$root/fuzz/fuzz_config.cpp" \
   "$runtime_src/runtime_config.cpp" "$runtime_src/safety_supervisor.cpp" \
-  "$runtime_src/sensor_monitor.cpp" "${control_src[@]}" -lyaml-cpp
+  "$runtime_src/sensor_monitor.cpp" "${control_src[@]}" "${input_src[@]}" -lyaml-cpp &
+config_build=$!
+clang++ "${flags[@]}" -o "$out/fuzz_scenario" "$root/fuzz/fuzz_scenario.cpp" \
+  "${scenario_src[@]}" "${control_src[@]}" "${input_src[@]}" -lyaml-cpp -lsodium
+clang++ "${flags[@]}" -o "$out/fuzz_tuning" "$root/fuzz/fuzz_tuning.cpp" \
+  "$root/src/tune/tune_spec.cpp" "$root/src/batch/run_plan.cpp" "$root/src/batch/key_path.cpp" \
+  "${scenario_src[@]}" "${control_src[@]}" "${input_src[@]}" -lyaml-cpp -lsodium
 wait "$frame_build"
+wait "$config_build"
 
 # bounded runs, each on a scratch copy of its seed corpus
 status=0
-for target in fuzz_frame fuzz_config; do
+for target in fuzz_frame fuzz_config fuzz_scenario fuzz_tuning; do
   corpus="$out/corpus_${target#fuzz_}"
   mkdir -p "$corpus"
   cp -n "$root/fuzz/corpus/${target#fuzz_}/"* "$corpus/" 2>/dev/null || true

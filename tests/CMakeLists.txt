@@ -7,3 +7,8 @@ foreach(area model ${WHEELTWIN_LAYERS})
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# the mutation suite across layers (scenario, batch, tune, runtime): needs them all
+if(TARGET wheeltwin_batch AND TARGET wheeltwin_tune AND TARGET wheeltwin-controller)
+  add_subdirectory(robustness)
+endif()

@@ -32,9 +32,10 @@ if(DEFINED WHEELTWIN_AARCH64_TREE)
     LABELS "aarch64;packaging" TIMEOUT 1200 FIXTURES_REQUIRED aarch64_tree)
 endif()
 
-# the packet parser and the configuration loader under libFuzzer with ASan and UBSan, a
-# bounded run (CTest label fuzz, in the default suite): 0 crashes, hangs or leaks
-add_test(NAME packet_parser_and_config_loader_survive_bounded_fuzzing
+# the packet parser, the configuration loader, the scenario loader and the tuning loader under
+# libFuzzer with ASan and UBSan, a bounded run (CTest label fuzz, in the default suite): 0
+# crashes, hangs or leaks
+add_test(NAME packet_parser_and_loaders_survive_bounded_fuzzing
   COMMAND ${WHEELTWIN_SOURCE_DIR}/scripts/fuzz.sh 20 ${CMAKE_BINARY_DIR}/fuzz)
-set_tests_properties(packet_parser_and_config_loader_survive_bounded_fuzzing PROPERTIES
+set_tests_properties(packet_parser_and_loaders_survive_bounded_fuzzing PROPERTIES
   LABELS fuzz TIMEOUT 900)
