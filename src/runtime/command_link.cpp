@@ -9,7 +9,9 @@ CommandLink::CommandLink(std::unique_ptr<LinkEndpoint> endpoint,
 const MotionCommand* CommandLink::poll(double t_s) noexcept {
   Frame f;
   OpenResult r{};
-  for (int i = 0; i < max_datagrams_ && endpoint_->receive(&f, &r); ++i) {
+  last_poll_datagrams_ = 0;
+  for (; last_poll_datagrams_ < max_datagrams_ && endpoint_->receive(&f, &r);
+       ++last_poll_datagrams_) {
     CommandPayload p;
     if (r == OpenResult::kData && decode_payload(f, &p)) {
       command_.v_mps = p.v_mps;

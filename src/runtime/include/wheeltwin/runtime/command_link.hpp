@@ -21,11 +21,15 @@ class CommandLink {
   void send_telemetry(double t_s, const StepReport& report, const ChairController& c) noexcept;
 
   std::uint64_t commands_accepted() const noexcept { return command_.id; }
+  /// Datagrams the last poll() received: the receive work of one period, at most
+  /// max_datagrams_per_poll whatever arrives.
+  int last_poll_datagrams() const noexcept { return last_poll_datagrams_; }
   const LinkEndpoint& endpoint() const noexcept { return *endpoint_; }
 
  private:
   std::unique_ptr<LinkEndpoint> endpoint_;
   int max_datagrams_;
+  int last_poll_datagrams_ = 0;
   MotionCommand command_{};
 };
 
