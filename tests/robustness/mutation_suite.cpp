@@ -51,8 +51,10 @@ struct Source {
   std::string text;
 };
 
-// the budget of one load and of one run [s]
+// the budget of one load (a base, and a share per run a sweep or Monte Carlo file expands
+// to) and of one run [s]
 constexpr double kLoadBudget_s = 5.0;
+constexpr double kLoadBudgetPerRun_s = 0.02;
 constexpr double kRunBudget_s = 120.0;
 
 const std::set<std::string> kStatuses = {"ok",      "diverged", "tipped",     "error",
@@ -396,7 +398,13 @@ int main(int argc, char** argv) {
     const double load_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     t.slowest_load_s = std::max(t.slowest_load_s, load_s);
-    if (load_s > kLoadBudget_s) violation = "loading took " + std::to_string(load_s) + " s";
+    const double budget_s =
+        kLoadBudget_s + kLoadBudgetPerRun_s * static_cast<double>(plan.runs.size());
+    if (load_s > budget_s) {
+      violation = "loading took " + std::to_string(load_s) + " s (budget " +
+                  std::to_string(budget_s) + " s for " + std::to_string(plan.runs.size()) +
+                  " runs)";
+    }
     (accepted ? t.accepted : t.rejected)++;
 
     if (violation.empty() && to_run && t.runs < max_runs) {
@@ -437,8 +445,9 @@ int main(int argc, char** argv) {
   for (const auto& [k, n] : t.by_kind) std::printf(" %s %ld", k.c_str(), n);
   std::printf("\n  run statuses:");
   for (const auto& [k, n] : t.by_status) std::printf(" %s %ld", k.c_str(), n);
-  std::printf("\n  slowest load %.3f s (budget %.0f s), slowest run %.2f s (budget %.0f s)\n",
-              t.slowest_load_s, kLoadBudget_s, t.slowest_run_s, kRunBudget_s);
+  std::printf("\n  slowest load %.3f s (budget %.0f s + %.2f s per run), slowest run %.2f s "
+              "(budget %.0f s)\n",
+              t.slowest_load_s, kLoadBudget_s, kLoadBudgetPerRun_s, t.slowest_run_s, kRunBudget_s);
   if (t.violations == 0) fs::remove_all(ws);
   return t.violations == 0 ? 0 : 1;
 }
