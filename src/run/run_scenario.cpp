@@ -149,7 +149,8 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
       out.recorder.rows(), MetricLimits{.wheel_radius_m = nominal.r_m,
                                         .torque_limit_Nm = s.controller.torque_limit_Nm,
                                         .stop_from_s = scenario::earliest_fault_onset_s(s.faults)});
-  apply_verdict(out, s.controller.rate_hz);
+  apply_verdict(out, s.controller.rate_hz, tr.first_error_t_s,
+                scenario::earliest_fault_onset_s(s.faults));
   if (out.status == RunStatus::kOk)
     out.checks = evaluate_expectations(s.expect, out.recorder.rows());
   return out;

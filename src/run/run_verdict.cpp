@@ -43,10 +43,12 @@ std::string g(double v) {
 
 }  // namespace
 
-void apply_verdict(RunResult& r, double rate_hz) {
+void apply_verdict(RunResult& r, double rate_hz, double first_error_t_s, double fault_onset_s) {
   if (r.status != RunStatus::kOk) return;
   const double periods = std::floor(r.t_end_s * rate_hz + 1e-9);
-  if (periods > 0 && static_cast<double>(r.control_errors) > kMaxControlErrorShare * periods) {
+  const bool fault_made_them = first_error_t_s >= fault_onset_s - 1e-9;  // false for NaN onset
+  if (periods > 0 && !fault_made_them &&
+      static_cast<double>(r.control_errors) > kMaxControlErrorShare * periods) {
     r.status = RunStatus::kError;
     r.cause = "the controller reported errors in " + std::to_string(r.control_errors) + " of " +
               g(periods) + " control periods: it never drove the chair as asked";

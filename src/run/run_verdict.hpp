@@ -13,7 +13,9 @@ inline constexpr double kMaxControlErrorShare = 0.5;
 
 /// When r is ok but the controller reported errors in more than kMaxControlErrorShare of its
 /// periods (at rate_hz over r.t_end_s), or a logged row or a metric of r is not finite, sets r
-/// to error with the cause. Leaves any other status alone.
-void apply_verdict(RunResult& r, double rate_hz);
+/// to error with the cause. Errors that began at or after fault_onset_s (the earliest injected
+/// fault; NaN without faults) are the safe stop the fault asks for, not a failed run: the share
+/// rule then does not apply. Leaves any other status alone.
+void apply_verdict(RunResult& r, double rate_hz, double first_error_t_s, double fault_onset_s);
 
 }  // namespace wheeltwin::run

@@ -60,7 +60,7 @@ TEST(RoadMap, BadPatchThetaIsReportedWithItsKeyAndRule) {
   } catch (const scenario::ValidationError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("road.patches[0].theta"), std::string::npos) << what;
-    EXPECT_NE(what.find("must be > 0"), std::string::npos) << what;
+    EXPECT_NE(what.find("must be in [0.001, 100]"), std::string::npos) << what;
   }
 }
 
