@@ -397,9 +397,10 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
         // issues at values that did not exist in the file: locate them at the sweep entry
         for (scenario::Issue i : e.issues()) {
           const auto m = marks.find(i.key_path);
-          if (i.line == 0 && m != marks.end()) {
+          if (!i.exact && m != marks.end()) {
             i.line = m->second.line + 1;
             i.column = m->second.column + 1;
+            i.exact = true;
           }
           if (n_points > 1 || mc.present) i.rule += where;
           issues.push_back(std::move(i));

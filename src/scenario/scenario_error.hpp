@@ -16,6 +16,9 @@ struct Issue {
   std::string key_path;  ///< Dotted key path, e.g. "road.patches[1].theta".
   std::string value;     ///< The offending value as written ("" when missing).
   std::string rule;      ///< The rule it violates, e.g. "must be > 0".
+  /// False when the node had no position of its own (absent, or built rather than parsed) and
+  /// the document's start (line 1) stands in for it.
+  bool exact = true;
 
   /// "file:line:column: key.path = value: rule".
   std::string to_string() const;

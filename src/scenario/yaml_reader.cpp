@@ -28,6 +28,7 @@ void IssueLog::add_at(const YAML::Mark& mark, const std::string& key_path, const
   // a node of no position (absent, or built rather than parsed): the document's start
   i.line = mark.line >= 0 ? mark.line + 1 : 1;
   i.column = mark.column >= 0 ? mark.column + 1 : 1;
+  i.exact = mark.line >= 0;
   i.key_path = key_path;
   i.value = value;
   i.rule = rule;
