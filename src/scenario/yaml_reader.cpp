@@ -9,6 +9,9 @@
 namespace wheeltwin::scenario {
 namespace {
 
+// longest string value (names, descriptions, paths): a run family copies it into every run
+constexpr std::size_t kMaxStringBytes = 10000;
+
 std::string fmt(double v) {
   std::ostringstream s;
   s << v;
@@ -169,6 +172,11 @@ std::string MapReader::string(const std::string& key, const std::string& fallbac
   const std::string v = n.Scalar();
   if (const auto bad = input::text_problem(v)) {
     log_.add_at(n.Mark(), child_path(key), "", "must be printable text: " + *bad);
+    return fallback;
+  }
+  if (v.size() > kMaxStringBytes) {
+    log_.add_at(n.Mark(), child_path(key), v.substr(0, 40) + "...",
+                "must be at most " + std::to_string(kMaxStringBytes) + " bytes long");
     return fallback;
   }
   if (!allowed.empty()) {

@@ -445,9 +445,10 @@ int main(int argc, char** argv) {
   for (const auto& [k, n] : t.by_kind) std::printf(" %s %ld", k.c_str(), n);
   std::printf("\n  run statuses:");
   for (const auto& [k, n] : t.by_status) std::printf(" %s %ld", k.c_str(), n);
-  std::printf("\n  slowest load %.3f s (budget %.0f s + %.2f s per run), slowest run %.2f s "
-              "(budget %.0f s)\n",
-              t.slowest_load_s, kLoadBudget_s, kLoadBudgetPerRun_s, t.slowest_run_s, kRunBudget_s);
+  std::printf(
+      "\n  slowest load %.3f s (budget %.0f s + %.2f s per run), slowest run %.2f s "
+      "(budget %.0f s)\n",
+      t.slowest_load_s, kLoadBudget_s, kLoadBudgetPerRun_s, t.slowest_run_s, kRunBudget_s);
   if (t.violations == 0) fs::remove_all(ws);
   return t.violations == 0 ? 0 : 1;
 }

@@ -93,6 +93,15 @@ TEST(StrictYaml, EscapedControlCharacterInANameIsRejectedAtItsKey) {
   EXPECT_NE(i.rule.find("printable text"), std::string::npos) << i.to_string();
 }
 
+TEST(StrictYaml, StringLongerThanTenThousandBytesIsRejectedAtItsKey) {
+  const scenario::Issue i = first_issue("description: " + std::string(10001, 'x') + "\n" + kValid);
+  EXPECT_EQ(i.line, 1);
+  EXPECT_EQ(i.key_path, "description");
+  EXPECT_NE(i.rule.find("at most 10000 bytes"), std::string::npos) << i.to_string();
+  EXPECT_NO_THROW(scenario::parse_scenario(
+      "description: " + std::string(10000, 'x') + "\n" + kValid, "ok.yaml", fs::current_path()));
+}
+
 TEST(StrictYaml, ValidUtf8AndTabsPass) {
   EXPECT_FALSE(input::text_problem("caf\xC3\xA9\t\xE2\x82\xAC\r\n"));
   EXPECT_TRUE(input::text_problem("\xC0\x80"));           // overlong NUL
