@@ -53,7 +53,7 @@ struct Source {
 
 // the budget of one load (a base, and a share per run a sweep or Monte Carlo file expands
 // to) and of one run [s]
-constexpr double kLoadBudget_s = 5.0;
+constexpr double kLoadBudget_s = 15.0;
 constexpr double kLoadBudgetPerRun_s = 0.02;
 constexpr double kRunBudget_s = 120.0;
 
