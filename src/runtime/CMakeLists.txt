@@ -1,6 +1,6 @@
 # The chair's runtime: a static library (loop, hardware abstraction, safety supervisor,
-# link) and the executable wheeltwin-controller. Links the controller library, libsodium
-# and yaml-cpp only: never MuJoCo nor another layer of the twin.
+# link) and the executable wheeltwin-controller. Links the controller library, libsodium,
+# yaml-cpp and the input layer (files, strict YAML) only: never MuJoCo nor a twin layer.
 add_library(wheeltwin_runtime STATIC
   chair_controller.cpp
   command_link.cpp
