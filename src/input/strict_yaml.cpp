@@ -1,7 +1,10 @@
 #include "input/strict_yaml.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <cstdio>
 #include <map>
+#include <sstream>
 
 namespace wheeltwin::input {
 namespace {
@@ -82,6 +85,25 @@ class Walker {
   bool too_large_ = false;
 };
 
+// events of a document dropped, the start of the last one kept: counts documents without
+// building them
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& m) override { start = m; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  YAML::Mark start;
+};
+
 // the 1-based line of the n-th document marker "---" at the start of a line (n from 0)
 int marker_line(std::string_view text, int n) {
   int line = 1;
@@ -144,23 +166,29 @@ StrictDocument parse_strict(const std::string& text) {
     d.problems.push_back({line, column, "<document>", *rule});
     return d;
   }
-  std::vector<YAML::Node> docs;
+  // the first document, then whether a second one follows: at most two parser calls (yaml-cpp's
+  // LoadAll loops for ever on some malformed texts, e.g. " ,xl#")
+  YAML::Node root;
+  bool second = false;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    if (parser.HandleNextDocument(counter)) second = parser.HandleNextDocument(counter);
   } catch (const YAML::Exception& e) {
     d.problems.push_back(
         {line_of(e.mark), column_of(e.mark), "<document>", "YAML syntax error: " + e.msg});
     return d;
   }
-  if (docs.size() > 1) {
+  if (second) {
     const bool starts_with_marker = text.compare(0, 3, "---") == 0;
     d.problems.push_back({marker_line(text, starts_with_marker ? 1 : 0), 1, "<document>",
                           "a second YAML document: a file holds exactly one"});
     return d;
   }
-  if (docs.empty()) return d;
-  Walker(d.problems).walk(docs.front(), "");
-  if (d.problems.empty()) d.root = docs.front();
+  Walker(d.problems).walk(root, "");
+  if (d.problems.empty()) d.root = root;
   return d;
 }
 
