@@ -7,6 +7,7 @@
 #include "cli/video_options.hpp"
 #include "deploy/reference_feasibility.hpp"
 #include "run/metrics.hpp"
+#include "run/output_lock.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_scenario.hpp"
 #include "scenario/scenario_error.hpp"
@@ -72,6 +73,8 @@ Action add_run(CLI::App& app) {
       return kExitInvalidInput;
     }
     try {
+      // the folder is claimed before simulating: not writable, or written by another run, fails now
+      const run::OutputLock lock(o->out);
       const run::RunResult r = run::run_scenario(s, o->log);
       run::write_run_outputs(o->out, s, r);
       if (!o->quiet) {

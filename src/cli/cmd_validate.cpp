@@ -2,9 +2,11 @@
 
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "batch/referenced_files.hpp"
 #include "batch/run_plan.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
@@ -55,6 +57,13 @@ std::string validate_file(const std::string& f) {
   // expanded as the batch expands it: every sweep point and sample is checked, deployed runs
   // also against the runtime configuration's limits
   const batch::RunPlan plan = batch::make_plan({f});
+  // and the files it references, loaded as a run loads them
+  const std::vector<std::string> errors = batch::referenced_file_errors(plan);
+  if (!errors.empty()) {
+    std::string all;
+    for (const std::string& e : errors) all += (all.empty() ? "" : "\n") + e;
+    throw std::runtime_error(all);
+  }
   for (const batch::RunSpec& r : plan.runs) deploy::require_feasible(r.scenario);
   const std::size_t runs = plan.runs.size();
   return runs != 1 ? " (" + std::to_string(runs) + " runs)" : "";

@@ -13,6 +13,7 @@
 #ifdef WHEELTWIN_HAVE_FAULTS
 #include "faults/fault_injector.hpp"
 #endif
+#include "run/run_verdict.hpp"
 #include "scenario/reference_builder.hpp"
 #include "sim/simulation.hpp"
 #include "sim/twin_loop.hpp"
@@ -208,6 +209,9 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
       out.recorder.rows(), MetricLimits{.wheel_radius_m = nominal.r_m,
                                         .torque_limit_Nm = s.controller.torque_limit_Nm,
                                         .stop_from_s = scenario::earliest_fault_onset_s(s.faults)});
+  // a controller that erred in most periods or a non-finite output is never ok
+  apply_verdict(out, s.controller.rate_hz, tr.first_error_t_s,
+                scenario::earliest_fault_onset_s(s.faults));
   // collisions join the supervisor's events; either can make an ok run a failed one
   for (const sim::CollisionEvent& c : collisions.events()) {
     RunEvent e;

@@ -23,8 +23,8 @@ if(WHEELTWIN_GIT_COMMIT)
 endif()
 
 # The chair's runtime: a static library (loop, hardware abstraction, safety supervisor,
-# link) and the executable wheeltwin-controller. Links the controller library, libsodium
-# and yaml-cpp only: never MuJoCo nor another layer of the twin.
+# link) and the executable wheeltwin-controller. Links the controller library, libsodium,
+# yaml-cpp and the input layer (files, strict YAML) only: never MuJoCo nor a twin layer.
 add_library(wheeltwin_runtime STATIC
   chair_controller.cpp
   command_link.cpp
@@ -47,7 +47,7 @@ target_include_directories(wheeltwin_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(wheeltwin_runtime PUBLIC wheeltwin::controllers wheeltwin_flightlog
-  PkgConfig::SODIUM PRIVATE wheeltwin_gains yaml-cpp)
+  PkgConfig::SODIUM PRIVATE wheeltwin_gains wheeltwin_input yaml-cpp)
 set_source_files_properties(flight_recorder.cpp PROPERTIES
   COMPILE_DEFINITIONS "WHEELTWIN_BUILD_ID=\"${WHEELTWIN_BUILD_ID}\"")
 target_link_libraries(wheeltwin_runtime PUBLIC Threads::Threads)

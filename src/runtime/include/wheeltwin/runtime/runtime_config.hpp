@@ -38,14 +38,15 @@ struct RuntimeConfig {
   SensorLimits sensors{};                           ///< sensors: section (plausibility bounds).
   Backend backend = Backend::kSim;                  ///< hardware.backend: sim or link.
   bool backend_explicit = false;                    ///< True when the file names hardware.backend.
-  std::string key_file;         ///< link.key_file (required by the link backend and the host link).
-  EndpointConfig host_link{};   ///< link.host: commands in, telemetry out.
-  EndpointConfig chair_link{};  ///< link.chair: sensors in, actuation out (link backend).
+  std::string key_file;  ///< link.key_file (required by the link backend and the host link).
+  std::string key_file_location;   ///< "file:line:column" of link.key_file, for its errors.
+  EndpointConfig host_link{};      ///< link.host: commands in, telemetry out.
+  EndpointConfig chair_link{};     ///< link.chair: sensors in, actuation out (link backend).
   LocalResetConfig local_reset{};  ///< local_reset: where the local reset comes from.
-  LoggingConfig logging{};      ///< logging: the flight recorder.
-  std::string config_name;      ///< The name the configuration was parsed under (its file).
-  std::string config_text;      ///< The text it was parsed from (for the flight log's header).
-  std::string gains_file_text;  ///< The text of the gains file applied on top, if any.
+  LoggingConfig logging{};         ///< logging: the flight recorder.
+  std::string config_name;         ///< The name the configuration was parsed under (its file).
+  std::string config_text;         ///< The text it was parsed from (for the flight log's header).
+  std::string gains_file_text;     ///< The text of the gains file applied on top, if any.
 };
 
 /// One number of a numeric configuration section: its key, its allowed range and where it
