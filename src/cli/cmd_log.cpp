@@ -175,7 +175,7 @@ Action add_log(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   ex->add_option("--csv", o->csv, "Output folder (created)")->required();
-  ex->add_flag("--figures", o->figures, "Also write DIR/fig_log.png (gnuplot)");
+  ex->add_flag("--figures", o->figures, "Also write DIR/fig_log.png and .pdf (gnuplot)");
   return [o, info] {
     try {
       if (info->parsed()) {

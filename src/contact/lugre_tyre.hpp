@@ -1,4 +1,4 @@
-// The LuGre tyre of the drive wheels (reference section 3): a coupled two-dimensional bristle
+// The LuGre tyre of the drive wheels (the dissertation, ch. 3.3): a coupled two-dimensional bristle
 // patch (control/lugre_patch.hpp) for traction and cornering with one friction budget, and a
 // one-dimensional LuGre bristle for the patch's spin (bore) moment, on the road condition
 // under each wheel. The drive-wheel geoms must have normal-only contact (see

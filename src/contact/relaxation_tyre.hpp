@@ -1,4 +1,5 @@
-// Seed 002's relaxation-length tyre, for comparison with LuGre behind the same hook:
+// The relaxation-length tyre of the over-actuated-vehicle thesis, for comparison with LuGre behind
+// the same hook:
 //   u' + (C_fx |V| / C_fk) u = s,   F = C_fx u,
 // s the patch slip velocity (r_e w - V_x longitudinally), V the wheel-centre ground speed
 // (floored), C_fx the carcass stiffness [N/m], C_fk the slip stiffness [N]; relaxation length

@@ -3,10 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <set>
 #include <sstream>
 
+#include "input/input_file.hpp"
+#include "input/strict_yaml.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
 namespace wheeltwin::gains {
@@ -57,12 +58,15 @@ std::string law_list() {
 GainsDocument parse_unguarded(const std::string& text, const std::string& file) {
   GainsDocument doc;
   doc.file = file;
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw_issues(file, {issue_at(e.mark, "<document>", "", "YAML syntax error: " + e.msg)});
+  // strict YAML: one document, no duplicate keys, no control characters
+  input::StrictDocument strict = input::parse_strict(text);
+  if (!strict.problems.empty()) {
+    std::vector<GainIssue> issues;
+    for (const input::YamlProblem& p : strict.problems)
+      issues.push_back(GainIssue{p.line, p.column, p.key_path, "", p.rule});
+    throw_issues(file, issues);
   }
+  const YAML::Node root = strict.root;
   if (!root.IsMap()) {
     throw_issues(file, {issue_at(root.Mark(), "<document>", text_of(root),
                                  "a gains file is a mapping with law: and gains:")});
@@ -161,23 +165,13 @@ GainsDocument parse_gains_document(const std::string& text, const std::string& f
 }
 
 GainsDocument load_gains_file(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status))
-    throw_issues(file, {GainIssue{0, 0, "(file)", file, "no such file"}});
-  if (!std::filesystem::is_regular_file(status))
-    throw_issues(file, {GainIssue{0, 0, "(file)", file, "not a regular file"}});
-  if (std::filesystem::file_size(path, ec) > kMaxGainsFileBytes || ec) {
-    throw_issues(file, {GainIssue{0, 0, "(file)", file,
-                                  "larger than " + std::to_string(kMaxGainsFileBytes) +
-                                      " bytes: not a gains file"}});
+  std::string text;
+  try {
+    text = input::read_input_file(path, kMaxGainsFileBytes);
+  } catch (const input::InputFileError& e) {
+    throw_issues(path.string(), {GainIssue{1, 1, "(file)", path.string(), e.rule()}});
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_issues(file, {GainIssue{0, 0, "(file)", file, "cannot be read"}});
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_gains_document(s.str(), file);
+  return parse_gains_document(text, path.string());
 }
 
 void require_law(const GainsDocument& doc, const std::string& law, const std::string& context) {

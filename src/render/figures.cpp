@@ -585,28 +585,30 @@ Result render_log_figure(const std::filesystem::path& log_csv, const std::filesy
       "est_v_mps",   "setpoint_v_mps", "cmd_v_mps", "law_torque_r_Nm", "law_torque_l_Nm",
       "torque_r_Nm", "torque_l_Nm",    "step_us",   "wake_late_us"};
   if (!check_columns(log_csv, needed, table, error)) return Result::failure("log figure: " + error);
-  const std::string data = quoted(std::filesystem::absolute(log_csv).string());
-  const auto out = std::filesystem::absolute(out_png);
+  // the script lives beside the figure and names the data relative to it
+  const auto folder = std::filesystem::absolute(out_png).parent_path();
+  const std::string data =
+      quoted(std::filesystem::relative(std::filesystem::absolute(log_csv), folder).string());
+  std::ostringstream body;
+  body << "set multiplot layout 2,2 title 'Flight log'\n"
+       << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+       << "plot " << data << " " << cols("ref_x_m", "ref_y_m") << " w l lw 2 t 'reference', '' "
+       << cols("est_x_m", "est_y_m") << " w l lw 2 t 'estimate'\nset size noratio\n"
+       << "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\n"
+       << "plot " << data << " " << cols("t_s", "cmd_v_mps") << " w l lw 1 t 'host command', '' "
+       << cols("t_s", "setpoint_v_mps") << " w l lw 2 t 'setpoint', '' " << cols("t_s", "est_v_mps")
+       << " w l lw 2 t 'estimate'\n"
+       << "set ylabel 'torque [N m]'\n"
+       << "plot " << data << " " << cols("t_s", "law_torque_r_Nm") << " w l lw 1 t 'law right', '' "
+       << cols("t_s", "law_torque_l_Nm") << " w l lw 1 t 'law left', '' "
+       << cols("t_s", "torque_r_Nm") << " w l lw 2 t 'applied right', '' "
+       << cols("t_s", "torque_l_Nm") << " w l lw 2 t 'applied left'\n"
+       << timing_or_truth_panel(table, data) << "unset multiplot\n";
   std::ostringstream s;
-  s << preamble() << "set output " << quoted(out.string()) << "\n"
-    << "set multiplot layout 2,2 title 'Flight log'\n"
-    << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-    << "plot " << data << " " << cols("ref_x_m", "ref_y_m") << " w l lw 2 t 'reference', '' "
-    << cols("est_x_m", "est_y_m") << " w l lw 2 t 'estimate'\nset size noratio\n"
-    << "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\n"
-    << "plot " << data << " " << cols("t_s", "cmd_v_mps") << " w l lw 1 t 'host command', '' "
-    << cols("t_s", "setpoint_v_mps") << " w l lw 2 t 'setpoint', '' " << cols("t_s", "est_v_mps")
-    << " w l lw 2 t 'estimate'\n"
-    << "set ylabel 'torque [N m]'\n"
-    << "plot " << data << " " << cols("t_s", "law_torque_r_Nm") << " w l lw 1 t 'law right', '' "
-    << cols("t_s", "law_torque_l_Nm") << " w l lw 1 t 'law left', '' " << cols("t_s", "torque_r_Nm")
-    << " w l lw 2 t 'applied right', '' " << cols("t_s", "torque_l_Nm")
-    << " w l lw 2 t 'applied left'\n"
-    << timing_or_truth_panel(table, data);
-  s << "unset multiplot\n";
-  auto script = out;
+  s << preamble() << figure(stem(out_png), body.str());
+  auto script = out_png.filename();
   script.replace_extension(".gp");
-  return run_script(script, s.str(), gnuplot, {out});
+  return run_script(folder, script.string(), s.str(), gnuplot, {stem(out_png)});
 }
 
 }  // namespace wheeltwin::render

@@ -16,7 +16,8 @@ struct TyreSpec {
   std::string source;                                ///< Where the numbers come from.
   control::lugre::PatchParams lugre{};               ///< Coupled LuGre patch parameters.
   double bore_radius_m = 0.02;  ///< Effective radius of the patch spin (bore) moment [m].
-  // relaxation-length tyre (seed 002): u' + C_fx/(C_fk |V|) u = r_e w - V_x, F_x = C_fx u
+  // relaxation-length tyre (the over-actuated-vehicle thesis): u' + C_fx/(C_fk |V|) u = r_e w -
+  // V_x, F_x = C_fx u
   double carcass_stiffness_N_per_m = 2.0e5;  ///< C_fx: carcass stiffness [N/m].
   double slip_stiffness_N = 8.0e3;           ///< C_fk: longitudinal slip stiffness [N].
   double relaxation_min_speed_mps = 0.05;    ///< Floor on |V| in the relaxation rate [m/s].

@@ -9,7 +9,7 @@
 
 namespace wheeltwin::sim {
 
-/// Ultrasound range limits of the chair's sensors [m] (reference section 7: 20-600 cm).
+/// Ultrasound range limits of the chair's sensors [m] (the dissertation, ch. 8: 20-600 cm).
 inline constexpr double kRangeMin_m = 0.2;
 inline constexpr double kRangeMax_m = 6.0;
 

@@ -119,7 +119,7 @@ class SingleWheelRig {
   int spin_dof_ = -1, x_dof_ = -1;
 };
 
-/// The Canudas de Wit and Tsiotras 1999 set of the dissertation (reference section 3).
+/// The Canudas de Wit and Tsiotras 1999 set of the dissertation (ch. 3).
 inline scenario::TyreSpec dissertation_tyre() {
   scenario::TyreSpec t;
   t.name = "canudas_tsiotras_1999";

@@ -1,4 +1,4 @@
-// The dissertation's platform quantities (reference section 1) computed from a compiled
+// The dissertation's platform quantities (the dissertation, ch. 3) computed from a compiled
 // wheelchair model, so that models/README.md can state exactly what the model holds.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The MJCF chair against the dissertation's no-slip model (reference section 2), both driven
+// The MJCF chair against the dissertation's no-slip model (the dissertation, ch. 3.2), both driven
 // by the same torque history: pins the dynamics and the derived parameter table together.
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@ controller:
     servo_ki: 300.0
     feedforward: 1.0
 
-platform:                   # dissertation symbols, reference section 1: the chair of
+platform:                   # the dissertation's symbols (ch. 3): the chair of
   m_kg: 196.6               # models/wheelchair.xml with a 75 kg occupant (models/README.md;
   m_w_kg: 3.0               # tests/deploy checks these against the twin's derive_platform)
   I_kgm2: 9.13

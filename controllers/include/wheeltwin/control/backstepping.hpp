@@ -1,4 +1,4 @@
-// Backstepping through the no-slip dynamics (reference section 4.2, dissertation 4.1):
+// Backstepping through the no-slip dynamics (the dissertation, ch. 4.1, eq. 4.13-4.16):
 // the Kanayama kinematic law gives virtual body speeds alpha, and a computed torque through
 // the no-slip model makes the body speeds follow them. Also the kinematic step every
 // backstepping law of the library shares.

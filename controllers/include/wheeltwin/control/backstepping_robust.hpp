@@ -1,5 +1,5 @@
-// Backstepping with a Lyapunov-redesign robust term (reference section 4.3, dissertation
-// 4.3): the computed torque uses the configured (nominal) platform as the estimates Mhat,
+// Backstepping with a Lyapunov-redesign robust term (the dissertation,
+// ch. 4.3): the computed torque uses the configured (nominal) platform as the estimates Mhat,
 // Vhat, and a robust term dominates the bounded effect of the true platform being different.
 #pragma once
 

@@ -1,5 +1,5 @@
-// Backstepping through the body AND the wheel dynamics with LuGre slip (reference section
-// 4.4, dissertation ch. 5). Also the body step shared with the sliding-mode laws.
+// Backstepping through the body AND the wheel dynamics with LuGre slip (the
+// dissertation, ch. 5). Also the body step shared with the sliding-mode laws.
 #pragma once
 
 #include <array>

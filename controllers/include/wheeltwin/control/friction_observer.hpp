@@ -1,4 +1,4 @@
-// Observer of the LuGre bristle states z_r, z_l of the drive tyres (reference section 3),
+// Observer of the LuGre bristle states z_r, z_l of the drive tyres (the dissertation, ch. 3.3),
 // for the slip laws on the chair, where the bristles cannot be measured.
 #pragma once
 

@@ -1,5 +1,6 @@
 // Kinematic tracking law of Kanayama et al. (1990), dissertation eq. 4.3, feeding one
-// speed PI servo per wheel with anti-windup (the wheel-speed servo of seed 002).
+// speed PI servo per wheel with anti-windup (the wheel-speed servo of the over-actuated-vehicle
+// thesis).
 #pragma once
 
 #include <array>

@@ -1,5 +1,5 @@
 // Dead reckoning of the axle midpoint P from the wheel encoders and the AHRS yaw, as the
-// chair's main controller does it (reference section 7).
+// chair's main controller does it (the dissertation, ch. 8).
 #pragma once
 
 #include "wheeltwin/control/types.hpp"

@@ -1,5 +1,5 @@
-// Backstepping + sliding mode on the wheel subsystem (reference sections 4.5 and 4.6,
-// dissertation ch. 6), with a boundary layer against chattering.
+// Backstepping + sliding mode on the wheel subsystem (the dissertation,
+// ch. 6.1 and 6.3), with a boundary layer against chattering.
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
-// Point stabilisation with a switching end-game (seed 001's large/short-displacement
-// switching, reference section 8, case T5.2): a polar-coordinate pose law brings the chair
-// near the goal pose, and a PID takes over inside an elliptic commutation region.
+// Point stabilisation with a switching end-game (the gyroscopic-platform paper's
+// large/short-displacement switching; the dissertation's case T5.2): a polar-coordinate pose law
+// brings the chair near the goal pose, and a PID takes over inside an elliptic commutation region.
 #pragma once
 
 #include <array>

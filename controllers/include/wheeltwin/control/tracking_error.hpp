@@ -1,4 +1,4 @@
-// Tracking error of the axle midpoint P in the platform frame (reference section 4).
+// Tracking error of the axle midpoint P in the platform frame (the dissertation, ch. 4).
 #pragma once
 
 #include <Eigen/Core>

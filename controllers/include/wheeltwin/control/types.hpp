@@ -36,7 +36,7 @@ inline bool positive_finite(double x) noexcept {
 }
 
 /// Constant parameters of the differential-drive platform, in the dissertation's symbols
-/// (reference section 1). All values must be positive (d may be zero or negative).
+/// (the dissertation, ch. 3). All values must be positive (d may be zero or negative).
 struct PlatformParams {
   double m_kg = 0.0;    ///< Total mass m = m_c + 2 m_w [kg].
   double m_w_kg = 0.0;  ///< Mass of one drive wheel [kg].

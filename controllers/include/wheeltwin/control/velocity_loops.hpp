@@ -1,4 +1,4 @@
-// Master-slave velocity control (seed 001, reference section 8): a fast inner PI loop on
+// Master-slave velocity control (the gyroscopic-platform paper): a fast inner PI loop on
 // each wheel's speed rejects drivetrain friction; a slower gain-scheduled outer PI loop on
 // the tracking error sets the wheel-speed references and rejects disturbances; both loops
 // have anti-windup on actuator saturation.

@@ -1,4 +1,4 @@
-// Reduced dynamics of the platform without wheel slip (reference section 2, dissertation
+// Reduced dynamics of the platform without wheel slip (the dissertation, ch. 3.2,
 // eq. 3.13): Mbar eta' + Vbar(eta) eta = Bbar tau, eta = [v, w], tau = [tau_r, tau_l].
 #pragma once
 

@@ -1,5 +1,5 @@
-// Reduced dynamics of the platform with longitudinal wheel slip (reference section 3,
-// dissertation eq. 3.25-3.26): the body and each drive wheel are separate bodies coupled
+// Reduced dynamics of the platform with longitudinal wheel slip (the dissertation,
+// ch. 3.3, eq. 3.25-3.26): the body and each drive wheel are separate bodies coupled
 // through a LuGre friction force at each contact patch. No lateral slip.
 #pragma once
 
