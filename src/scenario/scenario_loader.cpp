@@ -167,7 +167,7 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
     r.node("initial_pose");
   }
   s.reference = read_reference(r, s.initial_pose, s.duration_s);
-  if (root["reference"].IsDefined()) s.reference.line = root["reference"].Mark().line + 1;
+  if (r.has("reference")) s.reference.line = r.node("reference").Mark().line + 1;
   s.controller = read_controller(r, base_dir);
   s.road = read_road(r);
   s.sensors = read_sensors(r, s.physics.timestep_s);

@@ -149,10 +149,12 @@ YAML
     expect_in t/best_gains.yaml "^law: kanayama$"
     k_y="$(sed -n 's/^  k_y: //p' t/best_gains.yaml)"
     [ -n "$k_y" ] || fail "best_gains.yaml has no k_y"
+    # on the reference from the start: the runtime follows speeds, so an offset start would be
+    # refused as infeasible (docs/deployed-runs.md)
     cat >sil.yaml <<YAML
 name: sil_with_tuned_gains
 duration_s: 1.5
-initial_pose: {x_m: 0.0, y_m: 0.03, heading_deg: 0}
+initial_pose: {x_m: 0.0, y_m: 0.0, heading_deg: 0}
 reference: {type: constant, v_mps: 0.2, w_radps: 0.0, start: {x_m: 0, y_m: 0, heading_deg: 0}}
 controller: {type: kanayama, state_source: estimated, gains: t/best_gains.yaml}
 road: {friction: 0.8}
@@ -180,6 +182,32 @@ YAML
     run "$ctl" --config "$src/config/chair.yaml" --gains t/other.yaml --duration 0.3
     expect_rc 2 "the runtime given gains of another law"
     expect_in err.txt "t/other.yaml:[0-9]*:6: law = backstepping_slip: "
+    ;;
+  interrupted_run_writes_its_outputs_with_status_interrupted)
+    # a 600 s run stopped by SIGINT once it has simulated a while: it ends at once, exit 4,
+    # and keeps everything up to that instant
+    sed -e 's/duration_s: 1.5/duration_s: 600/' -e 's/^expect: .*$//' <<YAML >long.yaml
+$(straight long 1)
+YAML
+    timeout 120 "$wt" run long.yaml --out r -q </dev/null >out.txt 2>err.txt &
+    pid=$!
+    i=0
+    while [ ! -s r/.wheeltwin.lock ] && [ ! -e r/.wheeltwin.lock ] && [ $i -lt 100 ]; do
+      sleep 0.1
+      i=$((i + 1))
+    done
+    sleep 2
+    kill -INT "$pid"
+    wait "$pid"
+    rc=$?
+    expect_rc 4 "a run stopped by SIGINT"
+    expect_in r/summary.json '"status": "interrupted"'
+    expect_in r/summary.json 'interrupted by SIGINT or SIGTERM at t = '
+    rows=$(wc -l <r/timeseries.csv)
+    [ "$rows" -gt 10 ] || fail "timeseries.csv holds $rows lines"
+    last=$(tail -1 r/timeseries.csv | cut -d, -f1)
+    awk -v t="$last" 'BEGIN { exit !(t > 0 && t < 600) }' || fail "last row at t = $last"
+    [ "$(wc -l <r/replay.csv)" -eq "$rows" ] || fail "replay.csv and timeseries.csv differ in rows"
     ;;
   *)
     fail "unknown case"

@@ -47,7 +47,7 @@ TEST(DeploySpec, BadValuesAreLocatedErrors) {
   EXPECT_NE(bad_mode.find("fast"), std::string::npos) << bad_mode;
   const std::string missing = error_of("deploy: {mode: sil, config: nowhere.yaml}\n");
   EXPECT_NE(missing.find("deploy.config"), std::string::npos) << missing;
-  EXPECT_NE(missing.find("file not found"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("no such file"), std::string::npos) << missing;
   const std::string unknown = error_of("deploy: {mode: sil, rate: 3}\n");
   EXPECT_NE(unknown.find("deploy.rate"), std::string::npos) << unknown;
   const std::string oracle =

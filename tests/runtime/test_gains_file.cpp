@@ -6,18 +6,14 @@
 #include <vector>
 
 #include "wheeltwin/gains/gains_file.hpp"
+#include "wheeltwin/testing/error_message.hpp"
 
 namespace wheeltwin::gains {
 namespace {
 
 // the message of the GainsFileError that parsing text throws ("" when none)
 std::string error_of(const std::string& text) {
-  try {
-    parse_gains_document(text, "g.yaml");
-  } catch (const GainsFileError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_message<GainsFileError>([&] { parse_gains_document(text, "g.yaml"); });
 }
 
 TEST(GainsFile, WhatIsWrittenReadsBackBitIdentical) {
@@ -39,7 +35,7 @@ TEST(GainsFile, MalformedFilesAreRefusedAtTheirLine) {
   EXPECT_EQ(error_of("law: kanayama\ngains: {k_x: .nan}\n"),
             "g.yaml:2:14: gains.k_x = .nan: must be a finite number");
   EXPECT_EQ(error_of("law: kanayama\ngains:\n  k_x: 1\n  k_x: 2\n"),
-            "g.yaml:4:3: gains.k_x: repeated key");
+            "g.yaml:4:3: gains.k_x: duplicate key (first given at line 3)");
   EXPECT_EQ(error_of("law: kanayama\ngains: [1, 2]\n"),
             "g.yaml:2:8: gains = <sequence>: must be a mapping of gain name to number");
   EXPECT_EQ(error_of("law: pid\ngains: {}\n").rfind("g.yaml:1:6: law = pid: unknown law (", 0), 0u);

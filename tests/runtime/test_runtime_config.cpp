@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "wheeltwin/runtime/runtime_config.hpp"
+#include "wheeltwin/testing/error_message.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::runtime {
@@ -14,12 +15,7 @@ using wheeltwin::testing::absolute;
 
 // the message of the ConfigError that parsing text throws ("" when none)
 std::string error_of(const std::string& text) {
-  try {
-    parse_config(text, "chair.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_message<ConfigError>([&] { parse_config(text, "chair.yaml"); });
 }
 
 TEST(RuntimeConfig, TheExampleConfigurationLoadsWithItsValues) {

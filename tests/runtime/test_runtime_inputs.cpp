@@ -11,19 +11,16 @@
 
 #include "wheeltwin/runtime/link_key.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
+#include "wheeltwin/testing/error_message.hpp"
 
 namespace wheeltwin::runtime {
 namespace {
 
 namespace fs = std::filesystem;
 
+// the message of the ConfigError that parsing text throws ("" when none)
 std::string error_of(const std::string& text) {
-  try {
-    parse_config(text, "chair.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_message<ConfigError>([&] { parse_config(text, "chair.yaml"); });
 }
 
 std::string load_error(const std::string& path) {
