@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -14,6 +13,7 @@
 #include "batch/shard.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/stop_signal.hpp"
 #include "cli/video_options.hpp"
 #include "scenario/scenario_error.hpp"
 #include "wheeltwin/render/figures.hpp"
@@ -37,16 +37,6 @@ std::optional<MetricFigure> parse_metric_figure(const std::string& spec) {
   }
   if (m.param.empty()) return std::nullopt;
   return m;
-}
-
-std::atomic<bool> g_stop{false};
-
-// first SIGINT/SIGTERM: finish the runs in flight, write the results, exit; second: die
-extern "C" void on_stop_signal(int sig) {
-  if (g_stop.exchange(true)) {
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
-  }
 }
 
 }  // namespace
@@ -139,14 +129,13 @@ Action add_batch(CLI::App& app) {
       std::cerr << "batch: --out DIR is required (unless --dry-run)\n";
       return kExitInvalidInput;
     }
-    std::signal(SIGINT, on_stop_signal);
-    std::signal(SIGTERM, on_stop_signal);
+    const std::atomic<bool>& stop = catch_stop_signals();
     batch::BatchOptions opt;
     opt.out_dir = o->out;
     opt.jobs = o->jobs;
     opt.shard = shard;
     opt.quiet = o->quiet;
-    opt.stop = &g_stop;
+    opt.stop = &stop;
     const batch::BatchOutcome r = batch::run_batch(plan, opt);
     if (!o->quiet) {
       std::printf(

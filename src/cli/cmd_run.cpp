@@ -4,6 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/stop_signal.hpp"
 #include "cli/video_options.hpp"
 #include "deploy/reference_feasibility.hpp"
 #include "run/metrics.hpp"
@@ -75,7 +76,8 @@ Action add_run(CLI::App& app) {
     try {
       // the folder is claimed before simulating: not writable, or written by another run, fails now
       const run::OutputLock lock(o->out);
-      const run::RunResult r = run::run_scenario(s, o->log);
+      // SIGINT/SIGTERM end the run at its next logged instant; its outputs are written
+      const run::RunResult r = run::run_scenario(s, run::RunOptions{o->log, &catch_stop_signals()});
       run::write_run_outputs(o->out, s, r);
       if (!o->quiet) {
         const run::Metrics& m = r.metrics;
@@ -112,6 +114,7 @@ Action add_run(CLI::App& app) {
                      missed.c_str(), kExitRunFailed);
       }
       int code = r.status == run::RunStatus::kOk && missed.empty() ? kExitOk : kExitRunFailed;
+      if (r.status == run::RunStatus::kInterrupted) code = kExitIncomplete;
       if (!render_run_extras(o->out, o->figures, o->video, ro, "run")) code = kExitInternal;
       return code;
     } catch (const std::exception& e) {

@@ -7,6 +7,6 @@ inline constexpr int kExitOk = 0;            ///< Everything ran and every run i
 inline constexpr int kExitRunFailed = 1;     ///< A run diverged or failed; outputs still written.
 inline constexpr int kExitInvalidInput = 2;  ///< Bad command line or invalid input file.
 inline constexpr int kExitInternal = 3;      ///< I/O or internal error.
-inline constexpr int kExitIncomplete = 4;    ///< batch interrupted, or merge found gaps/duplicates.
+inline constexpr int kExitIncomplete = 4;    ///< run or batch interrupted, or merge found gaps.
 
 }  // namespace wheeltwin::cli

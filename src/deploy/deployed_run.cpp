@@ -113,7 +113,7 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   if (!driver.prepare(&out.error)) return out;
   InterventionLog log(config.safety);
   driver.record_interventions(&log);
-  const sim::TwinSchedule schedule{s.duration_s, s.controller.rate_hz, s.log.rate_hz};
+  const sim::TwinSchedule schedule{s.duration_s, s.controller.rate_hz, s.log.rate_hz, options.stop};
   std::optional<DeployedLogHook> log_hook;
   if (options.recorder != nullptr)
     log_hook.emplace(driver, hil ? nullptr : &sil, *options.recorder);

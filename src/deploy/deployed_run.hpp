@@ -22,6 +22,7 @@ struct DeployOptions {
   HilOptions hil{};
   runtime::FlightRecorder* recorder = nullptr;  ///< Open: every period is logged into it.
   sim::CollisionMonitor* collisions = nullptr;  ///< Observes every physics step (may be null).
+  const std::atomic<bool>* stop = nullptr;      ///< Set: end the run at the next log instant.
 };
 
 /// How a deployed run went.

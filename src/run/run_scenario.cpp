@@ -37,6 +37,8 @@ const char* to_string(RunStatus s) noexcept {
       return "limited";
     case RunStatus::kCollided:
       return "collided";
+    case RunStatus::kInterrupted:
+      return "interrupted";
   }
   return "error";
 }
@@ -99,7 +101,8 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairMod
 }
 
 RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
-                       const control::PlatformParams& nominal, const std::string& flight_log) {
+                       const control::PlatformParams& nominal, const RunOptions& options) {
+  const std::string& flight_log = options.flight_log;
   RunResult out;
   out.model_path = plant.path.string();
   out.nominal = nominal;
@@ -123,7 +126,7 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   sim::Simulation sim(plant, std::move(contact), sim::PhysicsSettings{});
   sim.configure_sensors(s.sensors, s.seed);
   const auto reference = make_reference(s);
-  const sim::TwinSchedule schedule{s.duration_s, s.controller.rate_hz, s.log.rate_hz};
+  const sim::TwinSchedule schedule{s.duration_s, s.controller.rate_hz, s.log.rate_hz, options.stop};
   const double log_dt = std::max(
       plant.model->opt.timestep,
       std::round(1.0 / (s.log.rate_hz * plant.model->opt.timestep)) * plant.model->opt.timestep);
@@ -156,11 +159,12 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   if (settled.ok && deployed) {
     // through the chair runtime: in process (SIL) or a controller process over the link (HIL)
     const auto hook = fault_hook(s);
-    deploy::DeployOptions options;
-    options.recorder = recorder.is_open() ? &recorder : nullptr;
-    options.collisions = &collisions;
+    deploy::DeployOptions deploy_options;
+    deploy_options.recorder = recorder.is_open() ? &recorder : nullptr;
+    deploy_options.stop = options.stop;
+    deploy_options.collisions = &collisions;
     const deploy::DeployedRun d =
-        deploy::run_deployed(s, sim, *reference, out.recorder, hook.get(), options);
+        deploy::run_deployed(s, sim, *reference, out.recorder, hook.get(), deploy_options);
     out.feasibility = d.feasibility;
     if (!d.error.empty()) {
       out.status = RunStatus::kError;
@@ -191,6 +195,10 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
 
   out.t_end_s = tr.t_end_s;
   out.control_errors = tr.control_errors;
+  if (tr.interrupted) {
+    out.status = RunStatus::kInterrupted;
+    out.cause = std::string(tr.cause) + " at t = " + std::to_string(tr.t_end_s) + " s";
+  }
   if (tr.aborted) {
     out.status = RunStatus::kError;
     out.cause = std::string(tr.cause) + " at t = " + std::to_string(tr.t_end_s) + " s";
@@ -252,9 +260,9 @@ sim::ChairModel load_plant(const scenario::Scenario& s) {
   return contact::prepare_chair(sim::load_chair_model(s.model, plant_changes(s)), s.road);
 }
 
-RunResult run_scenario(const scenario::Scenario& s, const std::string& flight_log) {
+RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options) {
   const sim::ChairModel nominal = sim::load_chair_model(s.model);
-  return run_scenario(s, load_plant(s), nominal.platform, flight_log);
+  return run_scenario(s, load_plant(s), nominal.platform, options);
 }
 
 }  // namespace wheeltwin::run

@@ -2,6 +2,7 @@
 // twin loop, then metrics and the files of the run directory.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -25,12 +26,12 @@ namespace wheeltwin::run {
 /// runtime's safety supervisor intervened where no scripted fault explains it, so the run
 /// is not the one asked for); collided (the chair hit an obstacle or a ramp's side, and the
 /// scenario does not expect it).
-enum class RunStatus { kOk, kDiverged, kTipped, kError, kLimited, kCollided };
+enum class RunStatus { kOk, kDiverged, kTipped, kError, kLimited, kCollided, kInterrupted };
 const char* to_string(RunStatus s) noexcept;
 /// Every status, in the order of the enum.
-inline constexpr RunStatus kAllRunStatuses[] = {RunStatus::kOk,      RunStatus::kDiverged,
-                                                RunStatus::kTipped,  RunStatus::kError,
-                                                RunStatus::kLimited, RunStatus::kCollided};
+inline constexpr RunStatus kAllRunStatuses[] = {
+    RunStatus::kOk,      RunStatus::kDiverged, RunStatus::kTipped,     RunStatus::kError,
+    RunStatus::kLimited, RunStatus::kCollided, RunStatus::kInterrupted};
 
 /// Everything a run produced, in memory.
 struct RunResult {
@@ -74,10 +75,16 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairMod
 /// problems: those end the run with status diverged. A non-empty flight_log (file or
 /// directory) records every control period in the runtime's flight-log format
 /// (docs/log-format.md).
+/// How one run is run, besides its scenario.
+struct RunOptions {
+  std::string flight_log;                   ///< A flight-log file or folder (empty: none).
+  const std::atomic<bool>* stop = nullptr;  ///< Set: end the run now, keeping its outputs.
+};
+
 RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
-                       const control::PlatformParams& nominal, const std::string& flight_log = {});
+                       const control::PlatformParams& nominal, const RunOptions& options = {});
 
 /// Loads the models and runs s (convenience for one run).
-RunResult run_scenario(const scenario::Scenario& s, const std::string& flight_log = {});
+RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options = {});
 
 }  // namespace wheeltwin::run

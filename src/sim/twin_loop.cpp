@@ -138,6 +138,13 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
       result.t_end_s = t;
       return result;
     }
+    // interrupted: what was computed up to this logged instant is kept
+    if (log_now && schedule.stop != nullptr && schedule.stop->load(std::memory_order_relaxed)) {
+      result.interrupted = true;
+      result.cause = "interrupted by SIGINT or SIGTERM";
+      result.t_end_s = t;
+      return result;
+    }
     if (k == n_steps) break;
 
     // sensors only on the steps whose readings the next control or log instant uses

@@ -3,6 +3,8 @@
 // ControlLoop the chair runs, and sees only measurements (plus the oracle if configured).
 #pragma once
 
+#include <atomic>
+
 #include "sim/collision_monitor.hpp"
 #include "sim/sample.hpp"
 #include "sim/simulation.hpp"
@@ -16,14 +18,17 @@ struct TwinSchedule {
   double duration_s = 10.0;        ///< Simulated time after settling [s].
   double control_rate_hz = 200.0;  ///< Must divide the physics rate.
   double log_rate_hz = 100.0;      ///< Rounded to a whole number of physics steps.
+  /// When set (SIGINT, SIGTERM), the run ends at the next log instant, after logging it.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// How a run ended.
 struct TwinResult {
   bool diverged = false;
-  bool tipped = false;   ///< The chair rolled or pitched past kTipAngle_rad.
-  bool aborted = false;  ///< The driver ended the run (e.g. the HIL link was lost).
-  double t_end_s = 0.0;  ///< Last simulated time reached [s].
+  bool tipped = false;       ///< The chair rolled or pitched past kTipAngle_rad.
+  bool aborted = false;      ///< The driver ended the run (e.g. the HIL link was lost).
+  bool interrupted = false;  ///< The schedule's stop flag ended the run.
+  double t_end_s = 0.0;      ///< Last simulated time reached [s].
   const char* cause =
       nullptr;  ///< Divergence, tip-over or abort cause (static text), else nullptr.
   long control_steps = 0;

@@ -30,7 +30,8 @@ if(TARGET wheeltwin-controller)
       unknown_command_is_named every_help_goes_to_stdout_and_exits_0
       metric_figure_names_are_checked_before_the_batch_runs render_label_count_must_match_the_runs
       plan_works_on_a_sweeps_base_scenario validate_knows_tuning_and_gains_files
-      gains_round_trip_tune_scenario_sil_runtime)
+      gains_round_trip_tune_scenario_sil_runtime
+      interrupted_run_writes_its_outputs_with_status_interrupted)
     add_test(NAME cli_${case}
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_cases.sh ${case} $<TARGET_FILE:wheeltwin>
               $<TARGET_FILE:wheeltwin-controller> ${WHEELTWIN_SOURCE_DIR}
