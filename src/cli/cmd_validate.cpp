@@ -84,7 +84,9 @@ Action add_validate(CLI::App& app) {
     int code = kExitOk;
     for (const std::string& f : *files) {
       try {
-        std::cout << f << ": ok" << validate_file(f) << '\n';
+        // checked before anything is printed: an invalid file never reads "ok"
+        const std::string what = validate_file(f);
+        std::cout << f << ": ok" << what << '\n';
       } catch (const std::exception& e) {
         std::cerr << e.what() << '\n';
         code = kExitInvalidInput;

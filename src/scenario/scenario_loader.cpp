@@ -131,6 +131,11 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
                "duration_s, initial_pose and reference");
     log.throw_if_any();
   }
+  // a document that is no mapping has no keys to read: say so and stop
+  if (!root.IsMap()) {
+    log.add(root, "<document>", "must be a mapping of keys to values");
+    log.throw_if_any();
+  }
   MapReader r(root, "", log);
   // run families: expanded by the batch layer before a single scenario is validated
   for (const char* family : {"sweep", "monte_carlo"}) {

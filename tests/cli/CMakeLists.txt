@@ -4,6 +4,11 @@ add_test(NAME cli_validate_broken_file_exits_2_with_file_and_line
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_validate_broken_file_exits_2_with_file_and_line PROPERTIES
   LABELS cli PASS_REGULAR_EXPRESSION "broken_cli_case.yaml:2:13: duration_s = -2: must be in")
+# an invalid file never reads "ok" on stdout (the verdict is printed after the checks)
+add_test(NAME cli_validate_says_ok_only_of_valid_files
+  COMMAND sh -c "printf 'Bl# ,x\\n' > scalar_cli_case.yaml; $<TARGET_FILE:wheeltwin> validate scalar_cli_case.yaml > validate_out.txt 2>validate_err.txt; test $? -eq 2 && ! grep -q ok validate_out.txt && grep -q 'scalar_cli_case.yaml:1:1: <document> = .*: must be a mapping of keys to values' validate_err.txt"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_validate_says_ok_only_of_valid_files PROPERTIES LABELS cli)
 add_test(NAME cli_validate_bundled_scenarios_exits_0
   COMMAND sh -c "find ${WHEELTWIN_SOURCE_DIR}/scenarios -name '*.yaml' | xargs $<TARGET_FILE:wheeltwin> validate")
 set_tests_properties(cli_validate_bundled_scenarios_exits_0 PROPERTIES LABELS cli)
