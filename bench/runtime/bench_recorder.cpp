@@ -1,10 +1,10 @@
 // The flight recorder's cost to the chair's 200 Hz loop: the runtime's own period (the
 // simulated chair, ChairController, the fixed-rate loop of wheeltwin-controller with
 // SCHED_FIFO and mlockall where permitted) run for the same time without and with the
-// flight recorder, alternating in rounds so that both see the same machine load, printing deadline misses, wake-up jitter and the period's work time
-// for each, then the log read back (records written, lost, CRC errors). Also times
-// FlightRecorder::record alone. Usage: bench_recorder [seconds per phase, default 60]
-// [log directory, default the system's temporary directory].
+// flight recorder, alternating in rounds so that both see the same machine load, printing deadline
+// misses, wake-up jitter and the period's work time for each, then the log read back (records
+// written, lost, CRC errors). Also times FlightRecorder::record alone. Usage: bench_recorder
+// [seconds per phase, default 60] [log directory, default the system's temporary directory].
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -150,8 +150,8 @@ int main(int argc, char** argv) {
     run_phase(cfg, seconds / rounds, &rec, &on);
   }
   rec.close();
-  std::printf("\n%.0f s per phase at %.0f Hz, alternating in %d rounds in one process\n",
-              seconds, cfg.loop.rate_hz, rounds);
+  std::printf("\n%.0f s per phase at %.0f Hz, alternating in %d rounds in one process\n", seconds,
+              cfg.loop.rate_hz, rounds);
   std::printf("%-14s %9s %8s %10s %10s %10s %10s %10s %10s\n", "phase", "periods", "misses",
               "wake p99", "wake p99.9", "wake max", "work p50", "work p99.9", "work max");
   std::printf("%-14s %9s %8s %10s %10s %10s %10s %10s %10s\n", "", "", "", "[us]", "[us]", "[us]",
