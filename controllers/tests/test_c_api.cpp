@@ -13,6 +13,24 @@
 namespace wc = wheeltwin::control;
 using wheeltwin::testing::absolute;
 
+namespace {
+
+// a C ABI configuration of the example platform at 200 Hz and 60 N m for law
+wt_config example_config(const char* law) {
+  const wc::PlatformParams p = wc::models::example_platform();
+  wt_config cfg{};
+  cfg.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m,
+                  p.r_m,  p.d_m,    p.g_mps2, p.h_cg_m,   p.wheelbase_m};
+  cfg.rate_hz = 200.0;
+  cfg.torque_limit_Nm = 60.0;
+  cfg.torque_rate_limit_Nmps = 4000.0;
+  cfg.max_input_age_s = 0.05;
+  cfg.law = law;
+  return cfg;
+}
+
+}  // namespace
+
 TEST(CApi, RoundTripMatchesControlLoopForEveryLaw) {
   const wc::PlatformParams p = wc::models::example_platform();
   for (const char* name : wc::law_names()) {
@@ -29,15 +47,8 @@ TEST(CApi, RoundTripMatchesControlLoopForEveryLaw) {
       const char* names[] = {g0.name};
       const double values[] = {g0_value};
 
-      wt_config cfg{};
-      cfg.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m,
-                      p.r_m,  p.d_m,    p.g_mps2, p.h_cg_m,   p.wheelbase_m};
-      cfg.rate_hz = 200.0;
-      cfg.torque_limit_Nm = 60.0;
-      cfg.torque_rate_limit_Nmps = 4000.0;
-      cfg.max_input_age_s = 0.05;
+      wt_config cfg = example_config(name);
       cfg.use_oracle = use_oracle;
-      cfg.law = name;
       cfg.n_gains = 1;
       cfg.gain_names = names;
       cfg.gain_values = values;
@@ -110,15 +121,7 @@ TEST(CApi, RoundTripMatchesControlLoopForEveryLaw) {
 }
 
 TEST(CApi, CreateRejectsUnknownLawAndBadGain) {
-  const wc::PlatformParams p = wc::models::example_platform();
-  wt_config cfg{};
-  cfg.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m,
-                  p.r_m,  p.d_m,    p.g_mps2, p.h_cg_m,   p.wheelbase_m};
-  cfg.rate_hz = 200.0;
-  cfg.torque_limit_Nm = 60.0;
-  cfg.torque_rate_limit_Nmps = 4000.0;
-  cfg.max_input_age_s = 0.05;
-  cfg.law = "no_such_law";
+  wt_config cfg = example_config("no_such_law");
   int status = 0;
   EXPECT_EQ(wt_controller_create(&cfg, &status), nullptr);
   EXPECT_EQ(status, static_cast<int>(wc::Status::kUnknownLaw));
@@ -135,14 +138,7 @@ TEST(CApi, CreateRejectsUnknownLawAndBadGain) {
 
 TEST(CApi, EkfEstimateMatchesTheControlLoopsEstimate) {
   const wc::PlatformParams p = wc::models::example_platform();
-  wt_config cfg{};
-  cfg.platform = {p.m_kg, p.m_w_kg, p.I_kgm2, p.I_w_kgm2, p.R_m,
-                  p.r_m,  p.d_m,    p.g_mps2, p.h_cg_m,   p.wheelbase_m};
-  cfg.rate_hz = 200.0;
-  cfg.torque_limit_Nm = 60.0;
-  cfg.torque_rate_limit_Nmps = 4000.0;
-  cfg.max_input_age_s = 0.05;
-  cfg.law = "backstepping_slip";
+  wt_config cfg = example_config("backstepping_slip");
   cfg.estimator = 1;
   int status = -100;
   wt_controller* c = wt_controller_create(&cfg, &status);
