@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "malformed_case.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -35,22 +36,12 @@ scenario::Issue first_issue(const std::string& text) {
   return {};
 }
 
-struct Case {
-  const char* what;
-  std::string text;
-  int line;
-  const char* key_path;
-  const char* rule_part;
-};
+using Case = wheeltwin::testing::MalformedCase;
 
 class OutOfRangeNumber : public ::testing::TestWithParam<Case> {};
 
 TEST_P(OutOfRangeNumber, IsRejectedAtItsKeyWithTheRule) {
-  const Case& c = GetParam();
-  const scenario::Issue i = first_issue(c.text);
-  EXPECT_EQ(i.line, c.line) << i.to_string();
-  EXPECT_EQ(i.key_path, c.key_path) << i.to_string();
-  EXPECT_NE(i.rule.find(c.rule_part), std::string::npos) << i.to_string();
+  wheeltwin::testing::expect_rejected(GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "malformed_case.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -47,31 +48,12 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-struct Case {
-  const char* what;
-  std::string text;
-  int line;
-  const char* key_path;
-  const char* rule_part;
-};
+using Case = wheeltwin::testing::MalformedCase;
 
 class MalformedScenario : public ::testing::TestWithParam<Case> {};
 
 TEST_P(MalformedScenario, IsRejectedWithLineKeyAndRule) {
-  const Case& c = GetParam();
-  try {
-    scenario::parse_scenario(c.text, "case.yaml", fs::current_path());
-    FAIL() << c.what << ": accepted";
-  } catch (const scenario::ValidationError& e) {
-    ASSERT_FALSE(e.issues().empty());
-    const scenario::Issue& i = e.issues().front();
-    EXPECT_EQ(i.file, "case.yaml");
-    EXPECT_EQ(i.line, c.line) << e.what();
-    EXPECT_EQ(i.key_path, c.key_path) << e.what();
-    EXPECT_NE(i.rule.find(c.rule_part), std::string::npos) << e.what();
-    EXPECT_EQ(std::string(e.what()).rfind("case.yaml:" + std::to_string(c.line) + ":", 0), 0u)
-        << e.what();
-  }
+  wheeltwin::testing::expect_rejected(GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(
