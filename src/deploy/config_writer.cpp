@@ -1,6 +1,6 @@
 #include "deploy/config_writer.hpp"
 
-#include "scenario/number_text.hpp"
+#include "wheeltwin/common/lossless_number.hpp"
 
 namespace wheeltwin::deploy {
 namespace {
@@ -32,7 +32,7 @@ std::string config_yaml(const runtime::RuntimeConfig& c) {
     out += "  gains:\n";
     for (std::size_t i = 0; i < c.gains.size(); ++i) {
       out += "    " + std::string(c.gains.name(i)) + ": " +
-             scenario::lossless_text(c.gains.value(i)) + "\n";
+             common::lossless_text(c.gains.value(i)) + "\n";
     }
   }
   // the numeric sections from the loader's own table
@@ -40,7 +40,7 @@ std::string config_yaml(const runtime::RuntimeConfig& c) {
   for (const runtime::ConfigSection& section : runtime::numeric_sections()) {
     out += std::string(section.name) + ":\n";
     for (const runtime::ConfigNumber& f : section.numbers) {
-      out += std::string("  ") + f.key + ": " + scenario::lossless_text(f.at(values)) + "\n";
+      out += std::string("  ") + f.key + ": " + common::lossless_text(f.at(values)) + "\n";
     }
   }
   out += std::string("hardware:\n  backend: ") +
@@ -53,7 +53,7 @@ std::string config_yaml(const runtime::RuntimeConfig& c) {
   out += "link:\n";
   if (!c.key_file.empty()) out += "  key_file: " + quoted(c.key_file) + "\n";
   out += "  key_id: " + std::to_string(c.host_link.session.key_id) + "\n";
-  out += "  max_age_s: " + scenario::lossless_text(c.host_link.session.max_age_s) + "\n";
+  out += "  max_age_s: " + common::lossless_text(c.host_link.session.max_age_s) + "\n";
   endpoint(out, "host", c.host_link);
   endpoint(out, "chair", c.chair_link);
   return out;

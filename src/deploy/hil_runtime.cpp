@@ -18,6 +18,7 @@
 
 #include "deploy/config_writer.hpp"
 #include "deploy/sil_runtime.hpp"
+#include "wheeltwin/common/temp_file.hpp"
 #include "wheeltwin/runtime/link_hardware.hpp"
 #include "wheeltwin/runtime/link_key.hpp"
 #include "wheeltwin/runtime/payloads.hpp"
@@ -145,9 +146,9 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
   char duration[32];
   std::snprintf(duration, sizeof duration, "%.3f",
                 run_duration_s + options.connect_timeout_s + 30.0);
-  h->child_ =
-      ChildProcess::spawn(binary, {"--config", config_file.string(), "--duration", duration},
-                          h->dir_ / "controller.log", error);
+  h->child_ = common::ChildProcess::spawn(
+      binary, {"--config", config_file.string(), "--duration", duration},
+      {h->dir_ / "controller.log", false, true, {}}, *error);
   if (!h->child_) {
     *error = "HIL: cannot start wheeltwin-controller: " + *error;
     return nullptr;
@@ -265,12 +266,12 @@ std::string HilRuntime::stop_controller() {
   if (!child_) return "not started";
   child_->stop(options_.stop_grace_s);
   return "wheeltwin-controller " + child_->exit_description() +
-         "; its output: " + tail_lines(dir_ / "controller.log", 6);
+         "; its output: " + common::tail_lines(dir_ / "controller.log", 6);
 }
 
 std::string HilRuntime::failure(const std::string& what) const {
   return "HIL: " + what +
-         "; wheeltwin-controller output: " + tail_lines(dir_ / "controller.log", 6);
+         "; wheeltwin-controller output: " + common::tail_lines(dir_ / "controller.log", 6);
 }
 
 void HilRuntime::drain() noexcept {

@@ -20,8 +20,8 @@
 #include <memory>
 #include <string>
 
-#include "deploy/controller_process.hpp"
 #include "deploy/runtime_port.hpp"
+#include "wheeltwin/common/child_process.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
@@ -107,7 +107,7 @@ class HilRuntime final : public RuntimePort {
   std::filesystem::path dir_;
   std::unique_ptr<runtime::LinkEndpoint> chair_;  // twin as sub-controller
   std::unique_ptr<runtime::LinkEndpoint> host_;   // twin as host
-  std::unique_ptr<ChildProcess> child_;
+  std::unique_ptr<common::ChildProcess> child_;
   runtime::TelemetryPayload telemetry_{};
   bool have_telemetry_ = false;
   std::uint64_t telemetry_seen_ = 0;

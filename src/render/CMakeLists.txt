@@ -17,12 +17,11 @@ add_library(wheeltwin_render
   render_options.cpp
   synthetic_run.cpp
   render_runs.cpp
-  process.cpp
   figures.cpp
   framing.cpp
   nice_axis.cpp)
 target_include_directories(wheeltwin_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wheeltwin_render PUBLIC mujoco::mujoco
-  PRIVATE PkgConfig::OSMESA PNG::PNG nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::OSMESA PNG::PNG nlohmann_json::nlohmann_json wheeltwin_common)
 target_compile_options(wheeltwin_render PRIVATE ${WHEELTWIN_WARNINGS})

@@ -10,9 +10,8 @@
 #include <sstream>
 #include <vector>
 
-#include "process.hpp"
 #include "scene_decor.hpp"
-#include "video_encoder.hpp"
+#include "wheeltwin/common/child_process.hpp"
 #include "wheeltwin/render/csv_table.hpp"
 #include "wheeltwin/render/run_record.hpp"
 
@@ -187,14 +186,14 @@ Result run_script(const std::filesystem::path& folder, const std::string& script
     out << text;
     if (!out) return Result::failure(script.string() + ": cannot be written");
   }
-  const auto exe = find_executable(gnuplot);
+  const auto exe = common::find_executable(gnuplot);
   if (exe.empty()) {
     return Result::failure("figures: '" + gnuplot +
                            "' not found on PATH: install Debian's gnuplot-nox (scripts/setup.sh)");
   }
   std::string error;
-  if (!run_program({std::filesystem::absolute(exe).string(), script_name}, error,
-                   std::filesystem::absolute(folder).string()))
+  if (!common::run_program({std::filesystem::absolute(exe).string(), script_name}, error,
+                           std::filesystem::absolute(folder)))
     return Result::failure("figures: " + error + " (script " + script.string() + ")");
   Result r;
   for (const auto& name : figures) {

@@ -9,12 +9,14 @@
 // The cost is a process spawn per video and a pipe copy per frame, small next to rendering.
 #pragma once
 
-#include <sys/types.h>
-
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
+
+#include "wheeltwin/common/child_process.hpp"
+#include "wheeltwin/common/temp_file.hpp"
 
 namespace wheeltwin::render {
 
@@ -27,10 +29,6 @@ struct EncoderSettings {
   int crf = 23;                     ///< x264 constant rate factor (lower is better).
   std::string ffmpeg = "ffmpeg";    ///< Executable, looked up on PATH when it has no slash.
 };
-
-/// Finds an executable: `name` itself when it contains a slash, else the first match on PATH.
-/// Returns an empty path when there is none.
-std::filesystem::path find_executable(const std::string& name);
 
 /// An ffmpeg process fed raw RGBA frames (rows bottom first) on its standard input, writing
 /// an H.264 yuv420p MP4. Its stderr goes to a temporary file that is quoted on failure.
@@ -52,10 +50,9 @@ class FfmpegPipe {
   bool close(std::string& error);
 
  private:
-  std::string failure(const std::string& what);
-  pid_t pid_ = -1;
-  int fd_ = -1;
-  std::filesystem::path log_;
+  std::string ended(const std::string& text);
+  std::unique_ptr<common::ChildProcess> child_;
+  common::TempFile log_;
   std::size_t frame_bytes_ = 0;
 };
 

@@ -13,8 +13,9 @@
 #include <fstream>
 #include <thread>
 
-#include "deploy/controller_process.hpp"
 #include "deploy/hil_runtime.hpp"
+#include "wheeltwin/common/child_process.hpp"
+#include "wheeltwin/common/temp_file.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"
 #include "wheeltwin/runtime/payloads.hpp"
 #include "wheeltwin/runtime/safety_supervisor.hpp"
@@ -80,9 +81,9 @@ struct ControllerOnTheLink {
       *error = "wheeltwin-controller not found: " + searched;
       return false;
     }
-    child =
-        ChildProcess::spawn(binary, {"--config", (dir / "chair.yaml").string(), "--duration", "20"},
-                            dir / "controller.log", error);
+    child = common::ChildProcess::spawn(
+        binary, {"--config", (dir / "chair.yaml").string(), "--duration", "20"},
+        {dir / "controller.log", false, true, {}}, *error);
     return child != nullptr;
   }
 
@@ -115,12 +116,12 @@ struct ControllerOnTheLink {
   }
 
   fs::path fifo() const { return dir / "reset"; }
-  std::string log() const { return tail_lines(dir / "controller.log", 8); }
+  std::string log() const { return common::tail_lines(dir / "controller.log", 8); }
 
   fs::path dir;
   runtime::LinkKey key{};
   std::unique_ptr<runtime::LinkEndpoint> sub, host;
-  std::unique_ptr<ChildProcess> child;
+  std::unique_ptr<common::ChildProcess> child;
   std::uint32_t faults = 0;
   unsigned long telemetry = 0;
 };
