@@ -12,3 +12,6 @@ endforeach()
 if(TARGET wheeltwin_batch AND TARGET wheeltwin_tune AND TARGET wheeltwin-controller)
   add_subdirectory(robustness)
 endif()
+
+# the architecture check (include graph against link graph): needs the layers' targets only
+add_subdirectory(architecture)

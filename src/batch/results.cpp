@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "run/run_outputs.hpp"
-#include "scenario/number_text.hpp"
+#include "wheeltwin/common/lossless_number.hpp"
 
 namespace wheeltwin::batch {
 namespace {
@@ -25,7 +25,7 @@ bool deterministic_metric(const std::string& name) {
 
 // a csv cell: the lossless text, empty for NaN and infinities
 std::string number_text(double v) {
-  return std::isfinite(v) ? scenario::lossless_text(v) : std::string();
+  return std::isfinite(v) ? common::lossless_text(v) : std::string();
 }
 
 std::string csv_field(const std::string& s) {

@@ -10,12 +10,12 @@
 #include <stdexcept>
 
 #include "batch/key_path.hpp"
-#include "batch/sampler.hpp"
 #include "input/input_file.hpp"
-#include "scenario/number_text.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/yaml_reader.hpp"
+#include "wheeltwin/common/lossless_number.hpp"
+#include "wheeltwin/common/sampler.hpp"
 
 namespace wheeltwin::batch {
 namespace {
@@ -109,7 +109,7 @@ bool read_values(const YAML::Node& n, const std::string& path, IssueLog& log,
       }
       const auto k_max = static_cast<long>(std::floor(span + 1e-9));
       for (long k = 0; k <= k_max; ++k)
-        out.push_back(scenario::lossless_text(from + static_cast<double>(k) * step));
+        out.push_back(common::lossless_text(from + static_cast<double>(k) * step));
       return true;
     }
     if (!read_number(n["count"], count) || count < 1 || count != std::floor(count) ||
@@ -120,7 +120,7 @@ bool read_values(const YAML::Node& n, const std::string& path, IssueLog& log,
     const auto c = static_cast<long>(count);
     for (long k = 0; k < c; ++k) {
       const double f = c == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(c - 1);
-      out.push_back(scenario::lossless_text(k + 1 == c ? to : from + f * (to - from)));
+      out.push_back(common::lossless_text(k + 1 == c ? to : from + f * (to - from)));
     }
     return true;
   }
@@ -250,18 +250,18 @@ MonteCarlo read_monte_carlo(const YAML::Node& mc_node, IssueLog& log) {
 // the values of sample k: one draw per key in file order
 Values draw(const MonteCarlo& mc, int k) {
   Values out;
-  Sampler rng(mc.seed, static_cast<std::uint64_t>(k));
+  common::Sampler rng(mc.seed, static_cast<std::uint64_t>(k));
   for (const Distribution& d : mc.vary) {
     if (d.kind == "choice") {
       const auto i =
           static_cast<std::size_t>(rng.uniform01() * static_cast<double>(d.choices.size()));
       out.emplace_back(d.path, d.choices[std::min(i, d.choices.size() - 1)]);
     } else if (d.kind == "uniform") {
-      out.emplace_back(d.path, scenario::lossless_text(d.a + (d.b - d.a) * rng.uniform01()));
+      out.emplace_back(d.path, common::lossless_text(d.a + (d.b - d.a) * rng.uniform01()));
     } else {
       double v = d.a + d.b * rng.normal();
       if (d.clamp) v = std::clamp(v, d.lo, d.hi);
-      out.emplace_back(d.path, scenario::lossless_text(v));
+      out.emplace_back(d.path, common::lossless_text(v));
     }
   }
   return out;

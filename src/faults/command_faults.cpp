@@ -4,8 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "batch/sampler.hpp"
 #include "faults/sensor_faults.hpp"
+#include "wheeltwin/common/sampler.hpp"
 
 namespace wheeltwin::faults {
 namespace {
@@ -74,7 +74,7 @@ void CommandFault::apply(deploy::PeriodIo& io) noexcept {
       break;
     case Kind::kGarbage:
       if (*io.command_sent) {
-        batch::Sampler rng(seed_, period);
+        common::Sampler rng(seed_, period);
         io.command->v_mps = p1_ * (2.0 * rng.uniform01() - 1.0);
         io.command->w_radps = p2_ * (2.0 * rng.uniform01() - 1.0);
       }

@@ -4,8 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "batch/sampler.hpp"
 #include "scenario/fault_loader.hpp"
+#include "wheeltwin/common/sampler.hpp"
 
 namespace wheeltwin::faults {
 namespace {
@@ -150,7 +150,7 @@ void SensorFault::apply(deploy::PeriodIo& io) noexcept {
   if (onset && !had_last) held_ = last_;
   if (!on) return;
 
-  batch::Sampler rng(seed_, period);
+  common::Sampler rng(seed_, period);
   switch (kind_) {
     case Kind::kOff:
       for (int i = 0; i < n; ++i) *slots[i].value = kNaN;

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "contact/road_map.hpp"
-#include "scenario/number_text.hpp"
+#include "wheeltwin/common/lossless_number.hpp"
 
 namespace wheeltwin::run {
 
@@ -85,7 +85,7 @@ std::string timeseries_csv(const Recorder& rec) {
                            r.pose_P.x(),
                            r.pose_P.y()};
     for (double c : cols) {
-      scenario::append_lossless(out, c);
+      common::append_lossless(out, c);
       out += ',';
     }
     out += std::to_string(r.ctrl_status);
@@ -100,11 +100,11 @@ std::string replay_csv(const Recorder& rec) {
   for (int i = 0; i < rec.nq(); ++i) out += ",qpos_" + std::to_string(i);
   out += '\n';
   for (std::size_t k = 0; k < rec.rows().size(); ++k) {
-    scenario::append_lossless(out, rec.rows()[k].t_s);
+    common::append_lossless(out, rec.rows()[k].t_s);
     const double* q = rec.qpos(k);
     for (int i = 0; i < rec.nq(); ++i) {
       out += ',';
-      scenario::append_lossless(out, q[i]);
+      common::append_lossless(out, q[i]);
     }
     out += '\n';
   }

@@ -4,9 +4,9 @@
 // implementation-defined; these transforms are our own).
 #pragma once
 
-#include <cmath>
 #include <cstdint>
-#include <numbers>
+
+#include "wheeltwin/common/random_bits.hpp"
 
 namespace wheeltwin::sim {
 
@@ -17,25 +17,22 @@ class CounterRng {
 
   /// 64 random bits of (stream, counter): two rounds of the SplitMix64 finaliser.
   std::uint64_t bits(std::uint64_t stream, std::uint64_t counter) const noexcept {
-    return mix(mix(key_ ^ (0x9E3779B97F4A7C15ull * (stream + 1))) + counter);
+    return mix(mix(key_ ^ (common::kSplitMix64Increment * (stream + 1))) + counter);
   }
   /// Uniform in [0, 1) with 53 random bits.
   double uniform01(std::uint64_t stream, std::uint64_t counter) const noexcept {
-    return static_cast<double>(bits(stream, counter) >> 11) * 0x1.0p-53;
+    return common::uniform01_from_bits(bits(stream, counter));
   }
   /// Standard normal (Box-Muller on the counter's two halves 2c and 2c + 1).
   double normal(std::uint64_t stream, std::uint64_t counter) const noexcept {
     const double u1 = 1.0 - uniform01(stream, 2 * counter);  // (0, 1]
     const double u2 = uniform01(stream, 2 * counter + 1);
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    return common::box_muller(u1, u2);
   }
 
  private:
   static std::uint64_t mix(std::uint64_t z) noexcept {
-    z += 0x9E3779B97F4A7C15ull;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
+    return common::splitmix64_finalise(z + common::kSplitMix64Increment);
   }
   std::uint64_t key_;
 };

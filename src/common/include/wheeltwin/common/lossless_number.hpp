@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-namespace wheeltwin::scenario {
+namespace wheeltwin::common {
 
 /// Appends the lossless text of v to out.
 inline void append_lossless(std::string& out, double v) {
@@ -22,4 +22,4 @@ inline std::string lossless_text(double v) {
   return s;
 }
 
-}  // namespace wheeltwin::scenario
+}  // namespace wheeltwin::common
