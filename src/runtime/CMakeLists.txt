@@ -28,6 +28,8 @@ endif()
 add_library(wheeltwin_runtime STATIC
   chair_controller.cpp
   command_link.cpp
+  host_inputs.cpp
+  reference_buffer.cpp
   flight_recorder.cpp
   frame.cpp
   link_endpoint.cpp

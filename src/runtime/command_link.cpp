@@ -12,15 +12,16 @@ const MotionCommand* CommandLink::poll(double t_s) noexcept {
   last_poll_datagrams_ = 0;
   for (; last_poll_datagrams_ < max_datagrams_ && endpoint_->receive(&f, &r);
        ++last_poll_datagrams_) {
-    CommandPayload p;
-    if (r == OpenResult::kData && decode_payload(f, &p)) {
-      command_.v_mps = p.v_mps;
-      command_.w_radps = p.w_radps;
-      command_.received_t_s = t_s;
-      ++command_.id;
+    if (r != OpenResult::kData) continue;
+    CommandPayload c;
+    ReferencePayload ref;
+    if (decode_payload(f, &c)) {
+      inputs_.on_command(c.v_mps, c.w_radps, t_s);
+    } else if (decode_payload(f, &ref)) {
+      inputs_.on_reference(ref, t_s);
     }
   }
-  return command_.id > 0 ? &command_ : nullptr;
+  return inputs_.command();
 }
 
 void CommandLink::send_telemetry(double t_s, const StepReport& report,

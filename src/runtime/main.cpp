@@ -301,7 +301,7 @@ int main(int argc, char** argv) {
         }
         const bool ok = hw->read(t, &sample);
         const MotionCommand* cmd = host ? host->poll(t) : nullptr;
-        last = controller.step(sample, ok, cmd, t);
+        last = controller.step(sample, ok, cmd, t, host ? host->reference() : nullptr);
         hw->write(last.actuation);
         if (host && ++k % 10 == 0) host->send_telemetry(t, last, controller);
         if (recorder.is_open()) {

@@ -119,6 +119,23 @@ std::size_t encode_payload(const ActuationPayload& p, std::span<std::uint8_t> ou
   return ActuationPayload::kBytes;
 }
 
+std::size_t encode_payload(const ReferencePayload& p, std::span<std::uint8_t> out) noexcept {
+  if (!fits<ReferencePayload>(out)) return 0;
+  Writer w{out.data()};
+  w.u8(p.version);
+  w.u8(p.count);
+  w.u8(p.flags);
+  w.u8(0);
+  w.u32(p.trajectory_id);
+  w.f64(p.host_t_s);
+  w.f64s(p.anchor);
+  for (const ReferenceSample& s : p.samples) {
+    for (double v : {s.t_s, s.x_m, s.y_m, s.th_rad, s.v_mps, s.w_radps, s.a_mps2, s.w_dot_radps2})
+      w.f64(v);
+  }
+  return ReferencePayload::kBytes;
+}
+
 bool decode_payload(const Frame& f, HelloPayload* p) noexcept {
   if (!matches<HelloPayload>(f) &&
       !(f.header.type == FrameType::kHelloAck && f.header.payload_bytes == HelloPayload::kBytes)) {
@@ -174,6 +191,28 @@ bool decode_payload(const Frame& f, ActuationPayload* p) noexcept {
   Reader r{f.payload.data()};
   r.f64s(&p->pwm);
   p->drive_enable = r.u8() != 0;
+  return true;
+}
+
+bool decode_payload(const Frame& f, ReferencePayload* p) noexcept {
+  if (!matches<ReferencePayload>(f)) return false;
+  Reader r{f.payload.data()};
+  const std::uint8_t version = r.u8(), count = r.u8(), flags = r.u8(), reserved = r.u8();
+  if (version != ReferencePayload::kVersion || count < 1 || count > ReferencePayload::kMaxSamples ||
+      reserved != 0) {
+    return false;
+  }
+  p->version = version;
+  p->count = count;
+  p->flags = flags;
+  p->trajectory_id = r.u32();
+  p->host_t_s = r.f64();
+  r.f64s(&p->anchor);
+  for (ReferenceSample& s : p->samples) {
+    for (double* v :
+         {&s.t_s, &s.x_m, &s.y_m, &s.th_rad, &s.v_mps, &s.w_radps, &s.a_mps2, &s.w_dot_radps2})
+      *v = r.f64();
+  }
   return true;
 }
 

@@ -364,6 +364,10 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   if (const YAML::Node n = root["link"]) {
     r.mapping(n, "link", {"key_file", "key_id", "max_age_s", "host", "chair"});
     r.string(n, "link", "key_file", &c.key_file);
+    // a relative key file lies next to the configuration, wherever the runtime starts
+    if (!c.key_file.empty() && std::filesystem::path(c.key_file).is_relative()) {
+      c.key_file = (std::filesystem::path(r.name()).parent_path() / c.key_file).string();
+    }
     if (n["key_file"]) c.key_file_location = r.where(n["key_file"]);
     std::uint16_t key_id = c.host_link.session.key_id;
     r.whole(n, "link", "key_id", 65535, &key_id);

@@ -42,6 +42,8 @@ const char* fault_name(std::uint32_t bit) noexcept {
       return "yaw_accel_clipped";
     case kFaultCommandRange:
       return "command_out_of_range";
+    case kFaultReferenceDry:
+      return "reference_dry";
     default:
       return "unknown";
   }

@@ -122,6 +122,18 @@ TelemetryPayload page_telemetry() {
   return t;
 }
 
+ReferencePayload page_reference() {
+  ReferencePayload r;
+  r.count = 2;
+  r.flags = 0;
+  r.trajectory_id = 3;
+  r.host_t_s = 1.0;
+  r.anchor = {0.0, 0.0, 0.0};
+  r.samples[0] = {1.25, 0.5, 0.0, 0.0, 0.5, 0.25, 0.0, 0.5};
+  r.samples[1] = {1.255, 0.5025, 0.0, 0.00125, 0.5, 0.2525, 0.0, 0.5};
+  return r;
+}
+
 struct Example {
   Bytes bytes;  // what the encoder writes for the page's values
   FrameType type;
@@ -144,6 +156,7 @@ std::map<std::string, Example> encoder_frames() {
       ActuationPayload{{47.5, 47.5}, true});
   add("command", FrameType::kCommand, kHostSession, 7, 2000000000, CommandPayload{0.25, 0.1});
   add("telemetry", FrameType::kTelemetry, kMainHostSession, 9, 5010000000, page_telemetry());
+  add("reference", FrameType::kReference, kHostSession, 8, 2005000000, page_reference());
   return e;
 }
 
@@ -192,6 +205,16 @@ TEST(LinkProtocolPage, ExampleFramesVerifyAndDecodeToThePagesValues) {
       ASSERT_TRUE(decode_payload(f, &c));
       EXPECT_EQ(c.v_mps, 0.25);
       EXPECT_EQ(c.w_radps, 0.1);
+    } else if (e.type == FrameType::kReference) {
+      ReferencePayload r;
+      ASSERT_TRUE(decode_payload(f, &r));
+      EXPECT_EQ(r.version, 1);
+      EXPECT_EQ(r.count, 2);
+      EXPECT_EQ(r.trajectory_id, 3u);
+      EXPECT_EQ(r.host_t_s, 1.0);
+      EXPECT_EQ(r.samples[1].t_s, 1.255);
+      EXPECT_EQ(r.samples[1].w_radps, 0.2525);
+      EXPECT_EQ(r.samples[1].w_dot_radps2, 0.5);
     } else if (e.type == FrameType::kTelemetry) {
       TelemetryPayload t;
       ASSERT_TRUE(decode_payload(f, &t));

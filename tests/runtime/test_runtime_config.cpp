@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 
@@ -151,6 +152,23 @@ TEST(RuntimeConfig, ControllerGainsMayNameAGainsFileBesideTheConfiguration) {
         << what;
     EXPECT_NE(what.find("wheeltwin_tuned.yaml:1:6: law = sliding_mode"), std::string::npos) << what;
   }
+}
+
+TEST(RuntimeConfig, ARelativeKeyFileIsTakenFromTheConfigurationsFolderNotTheCurrentOne) {
+  // the noticed bug: link.key_file was opened relative to wherever the runtime started
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "wheeltwin_key_file_folder";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path config = dir / "chair.yaml";
+  std::ofstream(config) << "link:\n  key_file: keys/link.key\n";
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  std::filesystem::current_path(std::filesystem::temp_directory_path());
+  const RuntimeConfig c = load_config(config.string());
+  std::filesystem::current_path(cwd);
+  EXPECT_EQ(std::filesystem::path(c.key_file), dir / "keys/link.key");
+  // an absolute path stays as it is
+  std::ofstream(config) << "link:\n  key_file: /etc/wheeltwin/link.key\n";
+  EXPECT_EQ(load_config(config.string()).key_file, "/etc/wheeltwin/link.key");
 }
 
 TEST(RuntimeConfig, TheConfigurationRecordsWhetherItChoseTheBackend) {

@@ -35,12 +35,13 @@ enum class FrameType : std::uint8_t {
   kTelemetry = 4,  ///< Chair -> host state, payload TelemetryPayload.
   kSensors = 5,    ///< Sub-controller -> main controller sensor sample, payload SensorPayload.
   kActuation = 6,  ///< Main controller -> sub-controller PWM and power, payload ActuationPayload.
+  kReference = 7,  ///< Host -> chair reference-trajectory samples, payload ReferencePayload.
 };
 
 /// True for the types above.
 constexpr bool is_known_type(std::uint8_t t) noexcept {
   return t >= static_cast<std::uint8_t>(FrameType::kHello) &&
-         t <= static_cast<std::uint8_t>(FrameType::kActuation);
+         t <= static_cast<std::uint8_t>(FrameType::kReference);
 }
 
 /// The authenticated header of a frame.

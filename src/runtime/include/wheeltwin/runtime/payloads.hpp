@@ -68,18 +68,55 @@ struct ActuationPayload {
   bool drive_enable = false;              ///< Motor driver power.
 };
 
+/// One sample of a reference trajectory as the host sends it: the pose of P_r and the body
+/// speeds and accelerations the library's laws take (control::Reference; its eta_ddot is not
+/// sent: no law of the library uses it, the runtime sets it to zero).
+struct ReferenceSample {
+  double t_s = 0.0;           ///< Trajectory time of the sample [s].
+  double x_m = 0.0;           ///< x_r of P_r in the reference frame [m].
+  double y_m = 0.0;           ///< y_r [m].
+  double th_rad = 0.0;        ///< th_r [rad].
+  double v_mps = 0.0;         ///< v_r [m/s].
+  double w_radps = 0.0;       ///< w_r [rad/s], positive to the left.
+  double a_mps2 = 0.0;        ///< dv_r/dt [m/s^2].
+  double w_dot_radps2 = 0.0;  ///< dw_r/dt [rad/s^2].
+};
+
+/// Host -> chair: up to two samples of a reference trajectory the runtime's law follows
+/// (trajectory mode, docs/link-protocol.md section 4). Every frame names its trajectory and
+/// carries the trajectory's anchor, so any frame can start it.
+struct ReferencePayload {
+  static constexpr FrameType kType = FrameType::kReference;
+  static constexpr std::size_t kBytes = 40 + 2 * 64;
+  static constexpr std::uint8_t kVersion = 1;    ///< The layout this code writes and reads.
+  static constexpr std::uint8_t kFlagFinal = 1;  ///< The frame's last sample ends the trajectory.
+  static constexpr std::size_t kMaxSamples = 2;
+  std::uint8_t version = kVersion;  ///< Payload layout version (a decoder refuses others).
+  std::uint8_t count = 0;           ///< Samples used, 1 or 2.
+  std::uint8_t flags = 0;           ///< kFlagFinal or 0.
+  std::uint32_t trajectory_id = 0;  ///< Non-zero; a new id starts a new trajectory.
+  double host_t_s = 0.0;            ///< Trajectory time at which the host sent the frame [s].
+  std::array<double, 3> anchor{};   ///< Pose of P (x [m], y [m], th [rad]) in the reference
+                                    ///< frame where the chair stands when the trajectory starts.
+  std::array<ReferenceSample, kMaxSamples> samples{};  ///< In increasing time; count used.
+};
+
 /// Encodes p into out (at least P::kBytes); returns the number of bytes written.
 std::size_t encode_payload(const HelloPayload& p, std::span<std::uint8_t> out) noexcept;
 std::size_t encode_payload(const CommandPayload& p, std::span<std::uint8_t> out) noexcept;
 std::size_t encode_payload(const TelemetryPayload& p, std::span<std::uint8_t> out) noexcept;
 std::size_t encode_payload(const SensorPayload& p, std::span<std::uint8_t> out) noexcept;
 std::size_t encode_payload(const ActuationPayload& p, std::span<std::uint8_t> out) noexcept;
+std::size_t encode_payload(const ReferencePayload& p, std::span<std::uint8_t> out) noexcept;
 
-/// Decodes the payload of a verified frame. False when the type or the length is wrong.
+/// Decodes the payload of a verified frame. False when the type or the length is wrong (a
+/// ReferencePayload also when its version is not kVersion, its count not 1 or 2, or its
+/// reserved byte not 0).
 bool decode_payload(const Frame& f, HelloPayload* p) noexcept;
 bool decode_payload(const Frame& f, CommandPayload* p) noexcept;
 bool decode_payload(const Frame& f, TelemetryPayload* p) noexcept;
 bool decode_payload(const Frame& f, SensorPayload* p) noexcept;
 bool decode_payload(const Frame& f, ActuationPayload* p) noexcept;
+bool decode_payload(const Frame& f, ReferencePayload* p) noexcept;
 
 }  // namespace wheeltwin::runtime

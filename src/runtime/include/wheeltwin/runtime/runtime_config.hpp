@@ -38,7 +38,8 @@ struct RuntimeConfig {
   SensorLimits sensors{};                           ///< sensors: section (plausibility bounds).
   Backend backend = Backend::kSim;                  ///< hardware.backend: sim or link.
   bool backend_explicit = false;                    ///< True when the file names hardware.backend.
-  std::string key_file;  ///< link.key_file (required by the link backend and the host link).
+  std::string key_file;  ///< link.key_file (required by the link backend and the host link); a
+                         ///< relative path is taken from the configuration file's folder.
   std::string key_file_location;   ///< "file:line:column" of link.key_file, for its errors.
   EndpointConfig host_link{};      ///< link.host: commands in, telemetry out.
   EndpointConfig chair_link{};     ///< link.chair: sensors in, actuation out (link backend).

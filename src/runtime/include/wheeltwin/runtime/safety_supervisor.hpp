@@ -52,6 +52,9 @@ enum SafetyFault : std::uint32_t {
                                        ///< changes at yaw_accel_limit_radps2.
   kFaultCommandRange = 1u << 10,       ///< The automatic command is beyond speed_limit_mps or
                                        ///< yaw_rate_limit_radps: rejected (the watchdog stops).
+  kFaultReferenceDry = 1u << 11,       ///< Trajectory mode: the host's reference samples ran
+                                       ///< out; stopping as for the watchdog (set by the
+                                       ///< ChairController).
 };
 
 /// The name of one SafetyFault bit ("estop", "watchdog", ...), "unknown" for any other value.
