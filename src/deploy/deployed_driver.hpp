@@ -1,9 +1,11 @@
 // The twin's deployed loop: each control period the twin reads the chair's sensors, builds
-// the host's motion command from the scenario reference (its v_r, w_r at that time, what a
-// host sends the chair), lets the fault hook alter either, hands them to the chair runtime
-// and holds the runtime's actuation on the plant through the DC motor model.
+// the host's message from the scenario reference (trajectory mode: reference frames that
+// keep the runtime's horizon buffer kLead_s ahead; velocity mode: its v_r, w_r at that time),
+// lets the fault hook alter either, hands them to the chair runtime and holds the runtime's
+// actuation on the plant through the DC motor model.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "deploy/chair_io.hpp"
@@ -20,6 +22,18 @@ class DeployedDriver final : public sim::TwinDriver {
   /// hook may be null (no faults). sim, port and hook must outlive the driver.
   DeployedDriver(const sim::Simulation& sim, const ChairIoParams& io, RuntimePort& port,
                  FaultHook* hook) noexcept;
+
+  /// How far ahead of its time the host streams reference samples [s] (trajectory mode):
+  /// frames lost for up to this long cost nothing.
+  static constexpr double kLead_s = 0.25;
+  /// Frames of the first period's burst at most (two samples each).
+  static constexpr std::size_t kMaxFrames = 64;
+
+  /// Trajectory mode from the next start() on: the host streams trajectory (not null; it
+  /// must outlive the runs) sampled every period_s [s], anchored at the chair's initial pose
+  /// of P anchor_P (the reference frame is the scenario's world). Set-up only.
+  void stream_reference(const control::ReferenceTrajectory* trajectory,
+                        const Eigen::Vector3d& anchor_P, double period_s) noexcept;
 
   /// Starts the runtime with the chair at rest at t = 0 (call after Simulation::reset).
   /// Set-up only; false and *error when the runtime does not come up.
@@ -57,6 +71,16 @@ class DeployedDriver final : public sim::TwinDriver {
   std::uint64_t command_id_ = 0;
   std::uint64_t samples_withheld_ = 0;
   std::uint64_t commands_withheld_ = 0;
+  // trajectory mode: what to stream, and the frames of this period
+  const control::ReferenceTrajectory* trajectory_ = nullptr;
+  Eigen::Vector3d anchor_P_ = Eigen::Vector3d::Zero();
+  double period_s_ = 0.005;
+  bool burst_ = true;  // the next period sends the whole horizon
+  std::uint32_t trajectory_id_ = 0;
+  std::array<runtime::ReferencePayload, kMaxFrames> frames_{};
+  std::size_t frame_count_ = 0;
+  // fills frames_ for the period at t_s: the horizon on the first, then the newest samples
+  void build_frames(double t_s) noexcept;
 };
 
 }  // namespace wheeltwin::deploy

@@ -57,6 +57,14 @@ runtime::RuntimeConfig deployed_config(const scenario::Scenario& s) {
   return c;
 }
 
+std::string command_mode(const scenario::Scenario& s) {
+  if (!s.deploy.command.empty()) return s.deploy.command;
+  for (const scenario::FaultSpec& f : s.faults) {
+    if (f.target == "command" && f.kind != "off") return "velocity";
+  }
+  return "trajectory";
+}
+
 scenario::ReferenceSpec deployed_reference(const scenario::Scenario& s) {
   scenario::ReferenceSpec r = s.reference;
   if (s.deploy.mode != "sil" && s.deploy.mode != "hil") return r;
@@ -81,9 +89,10 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   }
   out.platform = config.loop.platform;
   out.safety = config.safety;
+  const Eigen::Vector3d start_P{s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad};
+  const bool trajectory = command_mode(s) == "trajectory";
   out.feasibility =
-      check_feasibility(reference, s.duration_s, s.controller.rate_hz, config,
-                        {s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad});
+      check_feasibility(reference, s.duration_s, s.controller.rate_hz, config, start_P, trajectory);
   if (!out.feasibility.ok && !s.deploy.allow_limited) {
     out.error = feasibility_issue(s, out.feasibility).to_string();
     return out;
@@ -110,6 +119,7 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   // the twin as the chair's I/O, the runtime up at rest, then the loop
   const ChairIoParams io{config.motor, runtime::MotorThermalParams{}};
   DeployedDriver driver(sim, io, *port, hook);
+  if (trajectory) driver.stream_reference(&reference, start_P, 1.0 / s.controller.rate_hz);
   if (!driver.prepare(&out.error)) return out;
   InterventionLog log(config.safety);
   driver.record_interventions(&log);
@@ -122,11 +132,12 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   out.interventions = log.intervals();
   out.interventions_dropped = log.dropped();
   char line[384];
-  std::snprintf(line, sizeof line,
-                "%s: %ld control periods, %llu samples and %llu commands withheld by faults",
-                port->name(), out.twin.control_steps,
-                static_cast<unsigned long long>(driver.samples_withheld()),
-                static_cast<unsigned long long>(driver.commands_withheld()));
+  std::snprintf(
+      line, sizeof line,
+      "%s (%s mode): %ld control periods, %llu samples and %llu host messages withheld by faults",
+      port->name(), trajectory ? "trajectory" : "velocity", out.twin.control_steps,
+      static_cast<unsigned long long>(driver.samples_withheld()),
+      static_cast<unsigned long long>(driver.commands_withheld()));
   out.report = line;
   if (hil) {
     out.hil = hil->stats();

@@ -51,6 +51,10 @@ std::filesystem::path default_config_path();
 /// oracle).
 runtime::RuntimeConfig deployed_config(const scenario::Scenario& s);
 
+/// What the host sends the runtime in s's deployed run: s.deploy.command when given, else
+/// "trajectory", or "velocity" when a command fault other than `off` is scripted.
+std::string command_mode(const scenario::Scenario& s);
+
 /// The reference of a deployed scenario: s.reference with the planner's yaw caps
 /// (limits.w_max_radps, limits.w_dot_max_radps2) the scenario leaves open set to the runtime
 /// configuration's safety.yaw_rate_limit_radps and safety.yaw_accel_limit_radps2, so plans

@@ -366,8 +366,10 @@ bool HilRuntime::start(const runtime::SensorSample& at_rest, std::string* error)
 }
 
 control::Status HilRuntime::exchange(double, const runtime::SensorSample& sample, bool sample_ok,
-                                     const runtime::MotionCommand& command, bool command_sent,
-                                     runtime::Actuation* out, const char** abort_cause) noexcept {
+                                     const runtime::MotionCommand& command,
+                                     std::span<const runtime::ReferencePayload> reference,
+                                     bool command_sent, runtime::Actuation* out,
+                                     const char** abort_cause) noexcept {
   // this period's frames, then the controller's next tick answers
   if (sample_ok) {
     chair_->send(runtime::to_payload(sample));
@@ -377,7 +379,11 @@ control::Status HilRuntime::exchange(double, const runtime::SensorSample& sample
     if (now - last_sample_ns_ > 2 * period_ns_) stats_.realtime = false;
     last_sample_ns_ = now;
   }
-  if (command_sent) host_->send(runtime::CommandPayload{command.v_mps, command.w_radps});
+  if (command_sent && reference.empty()) {
+    host_->send(runtime::CommandPayload{command.v_mps, command.w_radps});
+  } else if (command_sent) {
+    for (const runtime::ReferencePayload& p : reference) host_->send(p);
+  }
   ++stats_.periods;
 
   // a frame already waiting was computed before this sample arrived: use it, and catch up

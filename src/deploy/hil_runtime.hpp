@@ -80,7 +80,8 @@ class HilRuntime final : public RuntimePort {
 
   bool start(const runtime::SensorSample& at_rest, std::string* error) override;
   control::Status exchange(double t_s, const runtime::SensorSample& sample, bool sample_ok,
-                           const runtime::MotionCommand& command, bool command_sent,
+                           const runtime::MotionCommand& command,
+                           std::span<const runtime::ReferencePayload> reference, bool command_sent,
                            runtime::Actuation* out, const char** abort_cause) noexcept override;
   std::uint32_t faults() const noexcept override {
     return have_telemetry_ ? telemetry_.faults : 0u;

@@ -26,7 +26,8 @@ struct Intervention {
 inline constexpr std::uint32_t kInterventionBits =
     runtime::kFaultEstop | runtime::kFaultOverTemperature | runtime::kFaultObstacle |
     runtime::kFaultWatchdog | runtime::kFaultOverrun | runtime::kFaultSensor |
-    runtime::kFaultAccelClipped | runtime::kFaultYawAccelClipped | runtime::kFaultCommandRange;
+    runtime::kFaultAccelClipped | runtime::kFaultYawAccelClipped | runtime::kFaultCommandRange |
+    runtime::kFaultReferenceDry;
 
 /// Intervals of supervisor interventions, in the order they began. observe() never
 /// allocates: intervals beyond the capacity are counted, not kept.

@@ -32,7 +32,7 @@ Feasibility infeasible(double t_s, const char* limit, double value, double bound
 
 Feasibility check_feasibility(const control::ReferenceTrajectory& reference, double duration_s,
                               double rate_hz, const runtime::RuntimeConfig& config,
-                              const Eigen::Vector3d& start_pose_P) {
+                              const Eigen::Vector3d& start_pose_P, bool trajectory_mode) {
   const runtime::SafetyLimits& l = config.safety;
   const double dt = 1.0 / rate_hz;
   // what the watchdog and the overrun stop imply for the host's command period
@@ -65,7 +65,7 @@ Feasibility check_feasibility(const control::ReferenceTrajectory& reference, dou
       pose.z() += dt * prev_w;
     }
     const double off_m = (r.pose.head<2>() - pose.head<2>()).norm();
-    if (off_m > kPoseReachTolerance_m) {
+    if (!trajectory_mode && off_m > kPoseReachTolerance_m) {
       Feasibility f = infeasible(t, "velocity-command mode", off_m, kPoseReachTolerance_m,
                                  "the reference pose's distance from where its speeds lead", "m");
       f.what +=
@@ -106,7 +106,8 @@ Feasibility check_feasibility(const control::ReferenceTrajectory& reference, dou
 Feasibility check_feasibility(const scenario::Scenario& s,
                               const control::ReferenceTrajectory& reference) {
   return check_feasibility(reference, s.duration_s, s.controller.rate_hz, deployed_config(s),
-                           {s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad});
+                           {s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad},
+                           command_mode(s) == "trajectory");
 }
 
 scenario::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility& f) {
@@ -118,8 +119,8 @@ scenario::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility
   i.line = s.reference.line;
   i.key_path = "reference";
   i.value = s.reference.type;
-  i.rule = "the chair runtime cannot follow it (deploy.mode " + s.deploy.mode + "): at t = " + at +
-           " s " + f.what + " (" + config.string() +
+  i.rule = "the chair runtime cannot follow it (deploy.mode " + s.deploy.mode + ", " +
+           command_mode(s) + " mode): at t = " + at + " s " + f.what + " (" + config.string() +
            "); set deploy.allow_limited: true to run it anyway (its status will be limited)";
   return i;
 }

@@ -2,7 +2,9 @@
 // speeds at every control instant checked against the runtime configuration's limits, the
 // way the safety supervisor applies them (commands beyond the speed or yaw-rate limit are
 // rejected and the watchdog stops the chair; the setpoint moves at most at the acceleration
-// limits; commands must come more often than the command timeout and the loop overrun).
+// limits; commands must come more often than the command timeout and the loop overrun). In
+// velocity-command mode the runtime also has to reach the reference's poses from its speeds
+// alone; in trajectory mode it receives the poses.
 #pragma once
 
 #include <string>
@@ -25,9 +27,9 @@ struct Feasibility {
   /// The runtime starts at rest: a reference that starts moving is reached after a ramp at
   /// the acceleration limits, ending here [s] (0: no ramp). Not an infeasibility.
   double start_ramp_end_s = 0.0;
-  /// How far the runtime's setpoint falls behind the reference over that ramp [m]: the
-  /// runtime integrates its own reference from the setpoint, so this lag stays (velocity-
-  /// command mode).
+  /// How far the runtime's setpoint falls behind the reference over that ramp [m]: in
+  /// velocity-command mode the runtime integrates its own reference from the setpoint, so
+  /// this lag stays; in trajectory mode the law catches up with the received pose.
   double start_ramp_lag_m = 0.0;
 };
 
@@ -37,13 +39,14 @@ struct Feasibility {
 inline constexpr double kPoseReachTolerance_m = 0.02;
 
 /// Checks reference over [0, duration_s] at rate_hz against config's loop and safety limits,
-/// and that its speeds lead from start_pose_P (the chair's initial pose of P) along its
-/// poses within kPoseReachTolerance_m. Set-up only.
+/// and, unless trajectory_mode, that its speeds lead from start_pose_P (the chair's initial
+/// pose of P) along its poses within kPoseReachTolerance_m. Set-up only.
 Feasibility check_feasibility(const control::ReferenceTrajectory& reference, double duration_s,
                               double rate_hz, const runtime::RuntimeConfig& config,
-                              const Eigen::Vector3d& start_pose_P);
+                              const Eigen::Vector3d& start_pose_P, bool trajectory_mode);
 
-/// The scenario's reference against the configuration it deploys with (deployed_config).
+/// The scenario's reference against the configuration it deploys with (deployed_config), in
+/// its command mode (command_mode).
 Feasibility check_feasibility(const scenario::Scenario& s,
                               const control::ReferenceTrajectory& reference);
 

@@ -5,10 +5,12 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "wheeltwin/control/types.hpp"
 #include "wheeltwin/runtime/hardware.hpp"
+#include "wheeltwin/runtime/payloads.hpp"
 
 namespace wheeltwin::deploy {
 
@@ -22,13 +24,16 @@ class RuntimePort {
   /// Returns false and sets *error when it cannot. Set-up only: may allocate and block.
   virtual bool start(const runtime::SensorSample& at_rest, std::string* error) = 0;
 
-  /// One control period at twin time t_s [s]: sample reaches the runtime when sample_ok,
-  /// command when command_sent. Writes the actuation to hold over the period into *out and
-  /// returns the runtime's control status. Setting *abort_cause (static text) ends the run.
-  /// Never allocates, never throws.
+  /// One control period at twin time t_s [s]: sample reaches the runtime when sample_ok;
+  /// when command_sent, the host's message: the reference frames when reference is not
+  /// empty (trajectory mode), else command (velocity mode). Writes the actuation to hold
+  /// over the period into *out and returns the runtime's control status. Setting
+  /// *abort_cause (static text) ends the run. Never allocates, never throws.
   virtual control::Status exchange(double t_s, const runtime::SensorSample& sample, bool sample_ok,
-                                   const runtime::MotionCommand& command, bool command_sent,
-                                   runtime::Actuation* out, const char** abort_cause) noexcept = 0;
+                                   const runtime::MotionCommand& command,
+                                   std::span<const runtime::ReferencePayload> reference,
+                                   bool command_sent, runtime::Actuation* out,
+                                   const char** abort_cause) noexcept = 0;
 
   /// The safety supervisor's SafetyFault bits after the last exchange (HIL: of the newest
   /// telemetry frame; 0 before any).

@@ -22,7 +22,7 @@ bool SilRuntime::configure(const runtime::RuntimeConfig& config, std::string* er
 
 bool SilRuntime::start(const runtime::SensorSample& at_rest, std::string* error) {
   // the start-up sequence at rest, just before t = 0, the host commanding rest
-  latest_ = runtime::MotionCommand{};
+  host_ = runtime::HostInputs{};
   const double period_s = controller_.period_s();
   for (int k = kPrerollPeriods; k >= 1; --k) {
     const double t = -k * period_s;
@@ -32,7 +32,7 @@ bool SilRuntime::start(const runtime::SensorSample& at_rest, std::string* error)
     const runtime::MotionCommand rest{t, 0.0, 0.0, 0};
     runtime::Actuation a;
     const char* abort = nullptr;
-    exchange(t, s, true, rest, true, &a, &abort);
+    exchange(t, s, true, rest, {}, true, &a, &abort);
   }
   if (!running_automatic(last_.safety)) {
     char buf[160];
@@ -48,16 +48,17 @@ bool SilRuntime::start(const runtime::SensorSample& at_rest, std::string* error)
 
 control::Status SilRuntime::exchange(double t_s, const runtime::SensorSample& sample,
                                      bool sample_ok, const runtime::MotionCommand& command,
+                                     std::span<const runtime::ReferencePayload> reference,
                                      bool command_sent, runtime::Actuation* out,
                                      const char**) noexcept {
-  // the newest command that arrived stays the runtime's command until another arrives; its
-  // id counts the arrivals, as the runtime's command link numbers them
-  if (command_sent) {
-    const std::uint64_t id = latest_.id + 1;
-    latest_ = command;
-    latest_.id = id;
+  // what arrived, as the runtime's command link takes it: the newest command stays the
+  // runtime's command until another arrives; reference frames fill the horizon buffer
+  if (command_sent && reference.empty()) {
+    host_.on_command(command.v_mps, command.w_radps, command.received_t_s);
+  } else if (command_sent) {
+    for (const runtime::ReferencePayload& p : reference) host_.on_reference(p, t_s);
   }
-  last_ = controller_.step(sample, sample_ok, latest_.id > 0 ? &latest_ : nullptr, t_s);
+  last_ = controller_.step(sample, sample_ok, host_.command(), t_s, host_.reference());
   *out = last_.actuation;
   return last_.command.status;
 }

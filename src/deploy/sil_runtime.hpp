@@ -1,10 +1,12 @@
-// SIL: the chair runtime's own per-period code (runtime::ChairController: safety supervisor,
-// setpoint to reference, the library's ControlLoop, torque to PWM) in the twin's process,
+// SIL: the chair runtime's own per-period code (runtime::HostInputs: the host's command or
+// reference frames as the command link takes them; runtime::ChairController: safety
+// supervisor, reference, the library's ControlLoop, torque to PWM) in the twin's process,
 // stepped in twin time.
 #pragma once
 
 #include "deploy/runtime_port.hpp"
 #include "wheeltwin/runtime/chair_controller.hpp"
+#include "wheeltwin/runtime/host_inputs.hpp"
 
 namespace wheeltwin::deploy {
 
@@ -20,7 +22,8 @@ class SilRuntime final : public RuntimePort {
 
   bool start(const runtime::SensorSample& at_rest, std::string* error) override;
   control::Status exchange(double t_s, const runtime::SensorSample& sample, bool sample_ok,
-                           const runtime::MotionCommand& command, bool command_sent,
+                           const runtime::MotionCommand& command,
+                           std::span<const runtime::ReferencePayload> reference, bool command_sent,
                            runtime::Actuation* out, const char** abort_cause) noexcept override;
   std::uint32_t faults() const noexcept override { return last_.safety.faults; }
   const char* name() const noexcept override { return "sil"; }
@@ -31,7 +34,7 @@ class SilRuntime final : public RuntimePort {
  private:
   runtime::RuntimeConfig config_{};
   runtime::ChairController controller_;
-  runtime::MotionCommand latest_{};  // the newest command that arrived (id 0: none yet)
+  runtime::HostInputs host_;  // what arrived from the host: the newest command, the reference
   runtime::StepReport last_{};
 };
 

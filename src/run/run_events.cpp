@@ -60,6 +60,10 @@ std::string cause_of(const deploy::Intervention& iv, const runtime::SafetyLimits
                           "command v = %.6g m/s beyond safety.speed_limit_mps = %.4g: "
                           "rejected (the watchdog stops the chair)",
                           iv.value, iv.limit);
+    case runtime::kFaultReferenceDry:
+      return "the host's reference samples ran out (trajectory mode): braking to rest as for "
+             "the watchdog; the trajectory resumes, re-anchored where the chair stands, when "
+             "its samples cover the time again";
     default:
       return "unknown intervention";
   }
@@ -70,7 +74,7 @@ bool target_explains(const std::string& target, std::uint32_t bit) {
   using namespace runtime;
   if (target == "command")
     return (bit & (kFaultWatchdog | kFaultCommandRange | kFaultAccelClipped |
-                   kFaultYawAccelClipped)) != 0;
+                   kFaultYawAccelClipped | kFaultReferenceDry)) != 0;
   if (target == "estop") return bit == kFaultEstop;
   if (target == "motor") return bit == kFaultOverTemperature;
   if (target == "temperature") return bit == kFaultOverTemperature || bit == kFaultSensor;

@@ -19,7 +19,13 @@ struct DeploySpec {
   /// Run a reference the runtime's limits cannot follow (its status will say `limited`)
   /// instead of refusing it before the run.
   bool allow_limited = false;
-  int line = 0;  ///< Line of the `deploy` key in the file (0: not given), for errors.
+  /// What the host sends the runtime: "trajectory" (reference frames; the runtime's law
+  /// follows the path), "velocity" (v, w commands, as a joystick or teleoperation host), or
+  /// empty: trajectory, unless a command fault other than `off` is scripted (those act on
+  /// velocity commands).
+  std::string command;
+  int command_line = 0;  ///< Line of deploy.command (0: not given).
+  int line = 0;          ///< Line of the `deploy` key in the file (0: not given), for errors.
 };
 
 }  // namespace wheeltwin::scenario

@@ -82,6 +82,10 @@ DeploySpec read_deploy(MapReader& parent, const fs::path& base_dir, const Contro
   MapReader r(parent.node("deploy"), "deploy", parent.log());
   d.mode = r.string("mode", d.mode, {"none", "sil", "hil"});
   d.allow_limited = r.boolean("allow_limited", false);
+  if (r.node("command").IsDefined()) {
+    d.command = r.string("command", "", {"trajectory", "velocity"});
+    d.command_line = r.node("command").Mark().line + 1;
+  }
   if (const YAML::Node n = parent.self()["deploy"]; n.IsDefined()) d.line = n.Mark().line + 1;
   const std::string config = r.string("config", "");
   if (!config.empty()) {
@@ -199,6 +203,19 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
   }
   s.deploy = read_deploy(r, base_dir, s.controller);
   s.faults = read_faults(r, s.deploy, s.duration_s);
+  // trajectory mode streams reference frames: only dropping them is a command fault of it
+  if (s.deploy.command == "trajectory") {
+    for (const FaultSpec& f : s.faults) {
+      if (f.target == "command" && f.kind != "off") {
+        const YAML::Node d = root["deploy"];
+        log.add_at(d["command"].Mark(), "deploy.command", "trajectory",
+                   "command fault kind '" + f.kind +
+                       "' acts on velocity commands; use deploy.command: velocity (only the "
+                       "command fault 'off' applies to reference frames)");
+        break;
+      }
+    }
+  }
   r.done();
 
   // rules across keys: rates must fit the physics step; located at whichever key was given

@@ -84,25 +84,29 @@ TEST(DeployedFeasibility, AYawAccelerationStepAfterTheStartIsInfeasible) {
     }
   } step;
   const runtime::RuntimeConfig config = runtime::load_config(default_config_path().string());
-  const Feasibility f = check_feasibility(step, 2.0, 200.0, config, Eigen::Vector3d::Zero());
+  const Feasibility f = check_feasibility(step, 2.0, 200.0, config, Eigen::Vector3d::Zero(), true);
   ASSERT_FALSE(f.ok);
   EXPECT_EQ(f.limit, "safety.yaw_accel_limit_radps2");
   EXPECT_WITHIN(f.t_s, 1.0, absolute(1e-9));
   EXPECT_WITHIN(f.value, 100.0, absolute(1e-6));  // 0.5 rad/s in 5 ms
 }
 
-TEST(DeployedFeasibility, AHoldAtAnotherPoseCannotBeReachedByVelocityCommands) {
-  // the showcase ramp climb holds a pose 4.2 m away: its speeds are zero, so the runtime,
-  // which receives only speeds, would stand still (it did, and the run ended ok)
+scenario::Scenario far_hold(const std::string& command) {
   const std::string text =
       "name: far-hold\nduration_s: 2\n"
       "initial_pose: {x_m: 0.0, y_m: 0.0, heading_deg: 0}\n"
       "reference: {type: hold, pose: {x_m: 4.2, y_m: 0.0, heading_deg: 0}}\n"
       "controller: {type: kanayama, state_source: estimated}\n"
       "road: {contact: lugre, theta: 1.0}\n"
-      "deploy: {mode: sil}\n";
-  const scenario::Scenario s =
-      scenario::parse_scenario(text, "far.yaml", fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios");
+      "deploy: {mode: sil" +
+      command + "}\n";
+  return scenario::parse_scenario(text, "far.yaml", fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios");
+}
+
+TEST(DeployedFeasibility, AHoldAtAnotherPoseCannotBeReachedByVelocityCommands) {
+  // the showcase ramp climb holds a pose 4.2 m away: its speeds are zero, so the runtime,
+  // which receives only speeds, would stand still (it did, and the run ended ok)
+  const scenario::Scenario s = far_hold(", command: velocity");
   auto built = scenario::build_reference(deployed_reference(s), s.initial_pose);
   ASSERT_TRUE(built.ok());
   const Feasibility f = check_feasibility(s, *built.value());
@@ -110,6 +114,16 @@ TEST(DeployedFeasibility, AHoldAtAnotherPoseCannotBeReachedByVelocityCommands) {
   EXPECT_EQ(f.limit, "velocity-command mode");
   EXPECT_WITHIN(f.value, 4.2, absolute(1e-9));
   EXPECT_THROW(require_feasible(s), scenario::ValidationError);
+}
+
+TEST(DeployedFeasibility, AHoldAtAnotherPoseIsFollowedInTrajectoryMode) {
+  // the runtime receives the pose itself: the same hold passes (trajectory is the default)
+  const scenario::Scenario s = far_hold("");
+  auto built = scenario::build_reference(deployed_reference(s), s.initial_pose);
+  ASSERT_TRUE(built.ok());
+  const Feasibility f = check_feasibility(s, *built.value());
+  EXPECT_TRUE(f.ok) << f.what;
+  EXPECT_NO_THROW(require_feasible(s));
 }
 
 TEST(DeployedEvents, ASpeedBeyondTheLimitRunAnywayIsLimitedWithTheRejectionAsEvent) {

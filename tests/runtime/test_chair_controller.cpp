@@ -8,6 +8,7 @@
 
 #include "runtime_rig.hpp"
 #include "wheeltwin/runtime/chair_controller.hpp"
+#include "wheeltwin/runtime/host_inputs.hpp"
 #include "wheeltwin/runtime/realtime_loop.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
@@ -74,6 +75,74 @@ TEST(ChairController, RestartAfterMissingSamplesKeepsTheHeadingOfTheAhrs) {
   std::printf("heading after the restart: true %.4f rad, estimate %.4f rad\n", truth, estimate);
   EXPECT_GT(truth, 1.5);
   EXPECT_WITHIN(estimate, truth, absolute(0.02));
+}
+
+// trajectory mode: a straight reference along +y of a frame in which the chair stands at
+// (2, 1) facing +y; from rest at 0.5 m/s^2 to 0.3 m/s
+ReferenceSample straight_sample(double t) {
+  const double t1 = 0.6;  // end of the ramp [s]
+  const double s = t < t1 ? 0.25 * t * t : 0.09 + 0.3 * (t - t1);
+  const double v = t < t1 ? 0.5 * t : 0.3;
+  return {t, 2.0, 1.0 + s, 1.5707963267948966, v, 0.0, t < t1 ? 0.5 : 0.0, 0.0};
+}
+
+ReferencePayload straight_frame(double t0, double host_t) {
+  ReferencePayload p;
+  p.trajectory_id = 1;
+  p.host_t_s = host_t;
+  p.count = 2;
+  p.anchor = {2.0, 1.0, 1.5707963267948966};
+  p.samples = {straight_sample(t0), straight_sample(t0 + 0.005)};
+  return p;
+}
+
+TEST(ChairController, TrajectoryModeTracksTheReceivedPathMappedByItsAnchor) {
+  Rig rig;
+  rig.sim.inputs().automatic = true;
+  rig.run(0.05);  // start-up at rest (no command yet)
+  HostInputs host;
+  const double t0 = rig.t_s;
+  for (double k = 0; k <= 50; k += 2) host.on_reference(straight_frame(k * 0.005, 0.0), t0);
+  for (int i = 1; i <= 800; ++i) {  // 4 s: the reference reaches s = 1.11 m
+    rig.t_s += rig.controller.period_s();
+    host.on_reference(straight_frame((i + 50) * 0.005, i * 0.005), rig.t_s);
+    const bool ok = rig.sim.read(rig.t_s, &rig.sample);
+    rig.last = rig.controller.step(rig.sample, ok, host.command(), rig.t_s, host.reference());
+    rig.sim.write(rig.last.actuation);
+    ASSERT_EQ(rig.last.safety.faults & (kFaultWatchdog | kFaultReferenceDry), 0u) << i;
+  }
+  EXPECT_TRUE(rig.controller.following());
+  // the simulated chair starts at the origin facing +x: the path is along its x
+  const double s_ref = straight_sample(4.0).y_m - 1.0;
+  std::printf("trajectory mode: chair at x %.4f m, y %.4f m; reference s %.4f m\n",
+              rig.sim.pose_P().x(), rig.sim.pose_P().y(), s_ref);
+  EXPECT_WITHIN(rig.sim.pose_P().x(), s_ref, absolute(0.02));
+  EXPECT_WITHIN(rig.sim.pose_P().y(), 0.0, absolute(0.01));
+}
+
+TEST(ChairController, SamplesRunningDryStopTheChairWithReferenceDry) {
+  // the host keeps sending (the link is alive) but no new samples: past the newest one the
+  // chair brakes to rest and says why
+  Rig rig;
+  rig.sim.inputs().automatic = true;
+  rig.run(0.05);
+  HostInputs host;
+  const double t0 = rig.t_s;
+  for (double k = 0; k <= 200; k += 2) host.on_reference(straight_frame(k * 0.005, 0.0), t0);
+  const ReferencePayload last = straight_frame(200 * 0.005, 0.0);
+  double dry_at = -1.0;
+  for (int i = 1; i <= 600; ++i) {
+    rig.t_s += rig.controller.period_s();
+    host.on_reference(last, rig.t_s);
+    const bool ok = rig.sim.read(rig.t_s, &rig.sample);
+    rig.last = rig.controller.step(rig.sample, ok, host.command(), rig.t_s, host.reference());
+    rig.sim.write(rig.last.actuation);
+    if (dry_at < 0.0 && (rig.last.safety.faults & kFaultReferenceDry) != 0) dry_at = i * 0.005;
+  }
+  // the newest sample is at 1.005 s: the first period past it is the dry one
+  EXPECT_WITHIN(dry_at, 1.01, absolute(0.0026));
+  EXPECT_FALSE(rig.controller.following());
+  EXPECT_WITHIN(rig.sim.body_speed_mps(), 0.0, absolute(0.01));
 }
 
 // 1e6 periods back to back (simulated time, in a SCHED_FIFO thread where permitted):
