@@ -27,8 +27,9 @@ double allowed(double undeployed_m) {
 }
 
 TEST(SilTrajectory, AShowcasePathDeployedTracksWithinTenPercentOrOneCentimetreOfTheUndeployedRun) {
+  // go, stop, turn on the spot, go: every part of it within the runtime's limits
   scenario::Scenario s = scenario::load_scenario(fs::path(WHEELTWIN_SOURCE_DIR) /
-                                                 "scenarios/showcase/split_mu_straight.yaml");
+                                                 "scenarios/showcase/go_stop_turn_go.yaml");
   const run::RunResult plain = run::run_scenario(s);
   ASSERT_EQ(plain.status, run::RunStatus::kOk) << plain.cause;
   s.deploy.mode = "sil";
@@ -38,7 +39,7 @@ TEST(SilTrajectory, AShowcasePathDeployedTracksWithinTenPercentOrOneCentimetreOf
   ASSERT_EQ(sil.status, run::RunStatus::kOk) << sil.cause;
   const run::Metrics& a = plain.metrics;
   const run::Metrics& b = sil.metrics;
-  std::printf("split_mu_straight: final %.4f m undeployed, %.4f m SIL; RMS %.4f m, %.4f m\n",
+  std::printf("go_stop_turn_go: final %.4f m undeployed, %.4f m SIL; RMS %.4f m, %.4f m\n",
               a.final_position_error_m, b.final_position_error_m, a.rms_position_error_m,
               b.rms_position_error_m);
   EXPECT_WITHIN(b.final_position_error_m, a.final_position_error_m,
