@@ -56,7 +56,7 @@ TEST(SilTrajectory, TheSameShowcasePathInVelocityModeEndsFarOff) {
   s.deploy.mode = "sil";
   s.deploy.command = "velocity";
   const run::RunResult sil = run::run_scenario(s);
-  ASSERT_NE(sil.status, run::RunStatus::kFailed) << sil.cause;
+  ASSERT_EQ(sil.status, run::RunStatus::kOk) << sil.cause;
   EXPECT_GT(sil.metrics.final_position_error_m, 0.1);
 }
 
