@@ -126,6 +126,36 @@ TEST(DeployedFeasibility, AHoldAtAnotherPoseIsFollowedInTrajectoryMode) {
   EXPECT_NO_THROW(require_feasible(s));
 }
 
+scenario::Scenario garbage_commands(const std::string& command) {
+  const std::string text =
+      "name: garbage\nduration_s: 2\n"
+      "initial_pose: {x_m: 0.0, y_m: 0.0, heading_deg: 0}\n"
+      "reference: {type: constant, v_mps: 0.3}\n"
+      "controller: {type: kanayama, state_source: estimated}\n"
+      "road: {contact: lugre, theta: 1.0}\n"
+      "deploy: {mode: sil" +
+      command +
+      "}\n"
+      "faults:\n  - {target: command, kind: garbage, start_s: 1.0}\n";
+  return scenario::parse_scenario(text, "garbage.yaml",
+                                  fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios");
+}
+
+TEST(DeployedCommandMode, ScenariosStreamTheTrajectoryUnlessACommandFaultAltersVelocityCommands) {
+  EXPECT_EQ(command_mode(far_hold("")), "trajectory");
+  EXPECT_EQ(command_mode(far_hold(", command: velocity")), "velocity");
+  EXPECT_EQ(command_mode(garbage_commands("")), "velocity");
+  try {
+    garbage_commands(", command: trajectory");
+    ADD_FAILURE() << "a garbage command fault accepted in trajectory mode";
+  } catch (const scenario::ValidationError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("garbage.yaml:7"), std::string::npos) << m;
+    EXPECT_NE(m.find("deploy.command"), std::string::npos) << m;
+    EXPECT_NE(m.find("garbage"), std::string::npos) << m;
+  }
+}
+
 TEST(DeployedEvents, ASpeedBeyondTheLimitRunAnywayIsLimitedWithTheRejectionAsEvent) {
   // the case: 1.2 m/s against speed_limit_mps 1.0 used to end ok and exit 0
   const scenario::Scenario s = constant_sil(1.2, ", allow_limited: true");
