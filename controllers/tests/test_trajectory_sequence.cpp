@@ -119,3 +119,69 @@ TEST(PlanSummary, RowsAndPeaksAgreeWithThePlannedLimits) {
   EXPECT_WITHIN(horizon.value().length_m, 2.0, wt::absolute(1e-12));
   EXPECT_WITHIN(horizon.value().peak_a_lat_mps2, 0.05, wt::absolute(1e-12));
 }
+
+TEST(SequenceTrajectory, SpeedStepsRampAtTheLimitsAndTheirPoseFollowsTheSpeeds) {
+  wc::SequenceTrajectory seq(Eigen::Vector3d(0.5, -1.0, 0.2));
+  wc::SpeedLimits lim;
+  lim.a_long_max_mps2 = 0.5;
+  const wc::MotionLimits turn{0.9, 1.0, 3.0};
+  ASSERT_FALSE(seq.speed_step(0.4, 0.0, 2.0, lim, turn).has_value());
+  ASSERT_FALSE(seq.speed_step(0.4, 0.3, 1.0, lim, turn).has_value());
+  ASSERT_FALSE(seq.speed_step(0.0, 0.0, 1.0, lim, turn).has_value());
+  // 0.8 s ramp + 2 s, 0.3 s ramp + 1 s, 0.8 s ramp + 1 s
+  EXPECT_WITHIN(seq.duration_s(), 0.8 + 2.0 + 0.3 + 1.0 + 0.8 + 1.0, wt::absolute(1e-12));
+  EXPECT_WITHIN(seq.at(0.4).eta.x(), 0.2, wt::absolute(1e-12));
+  EXPECT_WITHIN(seq.at(0.4).eta_dot.x(), 0.5, wt::absolute(1e-12));
+  EXPECT_WITHIN(seq.at(2.0).eta.x(), 0.4, wt::absolute(1e-12));
+  EXPECT_WITHIN(seq.at(seq.piece_start_s(1) + 0.15).eta.y(), 0.15, wt::absolute(1e-12));
+  // the first piece is a straight line: 0.16 m of ramp, then 0.8 m at 0.4 m/s
+  const Eigen::Vector3d p1 = seq.at(seq.piece_start_s(1)).pose;
+  EXPECT_WITHIN(p1.x(), 0.5 + 0.96 * std::cos(0.2), wt::absolute(1e-9));
+  EXPECT_WITHIN(p1.y(), -1.0 + 0.96 * std::sin(0.2), wt::absolute(1e-9));
+  // the pose integrates the speeds (independent Euler sum at 0.1 ms)
+  Eigen::Vector3d q(0.5, -1.0, 0.2);
+  const double h = 1e-4;
+  for (double t = 0.0; t < seq.duration_s() - h / 2; t += h) {
+    const wc::Reference r = seq.at(t + h / 2);
+    q += h * Eigen::Vector3d(r.eta.x() * std::cos(q.z()), r.eta.x() * std::sin(q.z()), r.eta.y());
+  }
+  const Eigen::Vector3d end = seq.at(seq.duration_s()).pose;
+  EXPECT_WITHIN((end - q).norm(), 0.0, wt::absolute(1e-5));
+  EXPECT_WITHIN(seq.end_speeds().norm(), 0.0, wt::absolute(1e-12));
+  EXPECT_TRUE(seq.speed_step(0.0, 0.0, 0.0, lim, turn).has_value());
+  // evaluation allocates nothing
+  wt::AllocationCounter count;
+  double sink = 0.0;
+  for (double t = 0.0; t < seq.duration_s(); t += 0.01) sink += seq.at(t).pose.x();
+  EXPECT_EQ(count.count(), 0u);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+TEST(SequenceTrajectory, ChirpStartsAndEndsAtTheMeanSpeedAndSweepsItsBand) {
+  wc::SequenceTrajectory seq(Eigen::Vector3d::Zero());
+  wc::SpeedLimits lim;
+  ASSERT_FALSE(seq.speed_step(0.4, 0.0, 1.0, lim, wc::default_turn_limits()).has_value());
+  const double t0 = seq.duration_s();
+  ASSERT_FALSE(seq.chirp(0.1, 0.0, 0.2, 1.0, 20.0).has_value());
+  EXPECT_WITHIN(seq.at(t0 + 1e-9).eta.x(), 0.4, wt::absolute(1e-9));
+  EXPECT_WITHIN(seq.end_speeds().x(), 0.4, wt::absolute(1e-12));
+  // peak speed deviation and acceleration, sampled at 1 ms
+  double dv = 0.0, a = 0.0;
+  for (double t = t0; t < t0 + 20.0; t += 1e-3) {
+    const wc::Reference r = seq.at(t);
+    dv = std::max(dv, std::abs(r.eta.x() - 0.4));
+    a = std::max(a, std::abs(r.eta_dot.x()));
+    // the derivative agrees with a central difference of the speed (away from the ends and
+    // the fade's corners at 1 s and 19 s)
+    const double fd = (seq.at(t + 1e-6).eta.x() - seq.at(t - 1e-6).eta.x()) / 2e-6;
+    const double u = t - t0;
+    if (u > 1e-3 && std::abs(u - 1.0) > 1e-5 && std::abs(u - 19.0) > 1e-5) {
+      ASSERT_WITHIN(r.eta_dot.x(), fd, wt::absolute(1e-4)) << t;
+    }
+  }
+  EXPECT_WITHIN(dv, 0.1, wt::absolute(1e-3));
+  // at most amplitude * (2 pi f1 + 1 / fade) with a 1 s fade
+  EXPECT_LE(a, 0.1 * (2.0 * wt::kPi * 1.0 + 1.0));
+  EXPECT_GE(a, 0.1 * 2.0 * wt::kPi * 0.9);
+  EXPECT_TRUE(seq.chirp(0.1, 0.0, 0.0, 1.0, 20.0).has_value());
+}

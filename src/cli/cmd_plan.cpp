@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "deploy/deployed_run.hpp"
+#include "deploy/reference_feasibility.hpp"
 #include "run/run_outputs.hpp"
 #include "scenario/reference_builder.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -23,7 +24,7 @@ constexpr double kMaxPlanRows = 1e6;
 
 Action add_plan(CLI::App& app) {
   struct Options {
-    std::string scenario, out;
+    std::string scenario, out, runtime_config;
     double dt_s = 0.01;
     bool no_figure = false;
   };
@@ -40,6 +41,11 @@ Action add_plan(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-figure", o->no_figure, "Skip plan.png");
+  cmd->add_option("--runtime-config", o->runtime_config,
+                  "Runtime configuration whose limits the reference must keep (exit 1 when "
+                  "beyond them; without it the scenario's deploy.config, else "
+                  "config/chair.yaml, is checked and only a deployed scenario must keep them)")
+      ->check(CLI::ExistingFile);
   return [o] {
     scenario::Scenario s;
     bool family = false;
@@ -90,6 +96,19 @@ Action add_plan(CLI::App& app) {
       csv += line;
     }
     const control::PlanSummary& p = summary.value();
+    // the runtime's limits, as the safety supervisor applies them to the host's commands
+    std::filesystem::path config_file = o->runtime_config;
+    if (config_file.empty())
+      config_file = s.deploy.config.empty() ? deploy::default_config_path() : s.deploy.config;
+    deploy::Feasibility feasible;
+    try {
+      feasible = deploy::check_feasibility(
+          traj, s.duration_s, s.controller.rate_hz, runtime::load_config(config_file.string()),
+          {s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad});
+    } catch (const std::exception& e) {
+      std::cerr << config_file.string() << ": " << e.what() << '\n';
+      return kExitInvalidInput;
+    }
     nlohmann::json j = {{"scenario", s.name},
                         {"reference_type", s.reference.type},
                         {"length_m", p.length_m},
@@ -99,7 +118,14 @@ Action add_plan(CLI::App& app) {
                         {"peak_a_long_mps2", p.peak_a_long_mps2},
                         {"peak_a_lat_mps2", p.peak_a_lat_mps2},
                         {"peak_jerk_mps3", p.peak_jerk_mps3},
-                        {"rows", p.row_count}};
+                        {"rows", p.row_count},
+                        {"runtime_config", config_file.string()},
+                        {"runtime_feasible", feasible.ok}};
+    if (!feasible.ok) {
+      j["runtime_limit"] = feasible.limit;
+      j["runtime_limit_t_s"] = feasible.t_s;
+      j["runtime_limit_what"] = feasible.what;
+    }
     try {
       run::write_file_atomic(dir / "plan.csv", csv);
       run::write_file_atomic(
@@ -114,6 +140,26 @@ Action add_plan(CLI::App& app) {
         "jerk %.2f m/s^3\n",
         s.name.c_str(), s.reference.type.c_str(), p.length_m, p.duration_s, p.peak_speed_mps,
         p.peak_yaw_rate_radps, p.peak_a_long_mps2, p.peak_a_lat_mps2, p.peak_jerk_mps3);
+    // the limits bind a scenario that deploys, or when asked for
+    const bool binding =
+        !o->runtime_config.empty() || s.deploy.mode == "sil" || s.deploy.mode == "hil";
+    if (feasible.ok) {
+      std::printf("runtime limits (%s): within them\n", config_file.string().c_str());
+    } else {
+      scenario::Issue i;
+      i.file = s.file.string();
+      i.line = s.reference.line;
+      i.key_path = "reference";
+      i.value = s.reference.type;
+      char at[64];
+      std::snprintf(at, sizeof at, "%.3f", feasible.t_s);
+      i.rule =
+          std::string("beyond the runtime's limits (") + config_file.string() + "): at t = " + at +
+          " s " + feasible.what +
+          (binding ? ""
+                   : " (a note: the scenario does not deploy; --runtime-config makes it binding)");
+      std::cerr << i.to_string() << '\n';
+    }
     if (!o->no_figure) {
       const render::Result r = render::render_plan_figure(dir / "plan.csv", dir / "plan.png");
       if (!r) {
@@ -121,7 +167,7 @@ Action add_plan(CLI::App& app) {
         return kExitInternal;
       }
     }
-    return kExitOk;
+    return feasible.ok || !binding ? kExitOk : kExitRunFailed;
   };
 }
 

@@ -74,6 +74,10 @@ Built build_reference(const ReferenceSpec& r, const Pose2& initial) {
       if (st.kind == "turn") e = seq->turn(st.angle_rad, r.turn_limits);
       if (st.kind == "hold") e = seq->hold(st.duration_s);
       if (st.kind == "constant") e = seq->constant_speed(st.v_mps, st.w_radps, st.duration_s);
+      if (st.kind == "speed")
+        e = seq->speed_step(st.v_mps, st.w_radps, st.duration_s, r.limits, r.turn_limits);
+      if (st.kind == "chirp")
+        e = seq->chirp(st.amplitude_mps, st.amplitude_radps, st.f0_hz, st.f1_hz, st.duration_s);
       if (st.kind == "path") e = seq->follow(st.waypoints, r.limits);
       if (e) return *e;
     }

@@ -80,15 +80,17 @@ void read_sequence(MapReader& r, ReferenceSpec& ref) {
   if (!list.IsDefined() || !list.IsSequence() || list.size() == 0) {
     r.log().add_at(list.IsDefined() ? list.Mark() : r.self().Mark(), path, "",
                    "must be a non-empty list of steps, each one of straight, turn, hold, "
-                   "constant, path");
+                   "constant, speed, chirp, path");
     return;
   }
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string sp = path + "[" + std::to_string(i) + "]";
     const YAML::Node item = list[i];
     if (!item.IsMap() || item.size() != 1) {
-      r.log().add(item, sp,
-                  "must be a mapping with exactly one of: straight, turn, hold, constant, path");
+      r.log().add(
+          item, sp,
+          "must be a mapping with exactly one of: straight, turn, hold, constant, speed, chirp, "
+          "path");
       continue;
     }
     SequenceStep st;
@@ -105,11 +107,21 @@ void read_sequence(MapReader& r, ReferenceSpec& ref) {
       st.v_mps = s.number("v_mps", 0.0, in_range(-3.0, 3.0));
       st.w_radps = s.number("w_radps", 0.0, in_range(-6.0, 6.0));
       st.duration_s = s.required_number("duration_s", in_range(1e-6, 3600.0));
+    } else if (st.kind == "speed") {
+      st.v_mps = s.number("v_mps", 0.0, in_range(-3.0, 3.0));
+      st.w_radps = s.number("w_radps", 0.0, in_range(-6.0, 6.0));
+      st.duration_s = s.number("duration_s", 0.0, in_range(0.0, 3600.0));
+    } else if (st.kind == "chirp") {
+      st.amplitude_mps = s.number("amplitude_mps", 0.0, in_range(-3.0, 3.0));
+      st.amplitude_radps = s.number("amplitude_radps", 0.0, in_range(-6.0, 6.0));
+      st.f0_hz = s.required_number("f0_hz", in_range(1e-3, 50.0));
+      st.f1_hz = s.required_number("f1_hz", in_range(1e-3, 50.0));
+      st.duration_s = s.required_number("duration_s", in_range(1e-3, 3600.0));
     } else if (st.kind == "path") {
       st.waypoints = read_waypoints(s, "waypoints", 1);
     } else {
       r.log().add_at(item.begin()->first.Mark(), sp, st.kind,
-                     "must be one of: straight, turn, hold, constant, path");
+                     "must be one of: straight, turn, hold, constant, speed, chirp, path");
       continue;
     }
     s.done();

@@ -22,12 +22,15 @@ struct Pose2 {
 
 /// One piece of a `sequence` reference.
 struct SequenceStep {
-  std::string kind;                          ///< straight | turn | hold | constant | path
-  double distance_m = 0.0;                   ///< straight
-  double angle_rad = 0.0;                    ///< turn (positive: counter-clockwise)
-  double duration_s = 0.0;                   ///< hold, constant
-  double v_mps = 0.0;                        ///< constant
-  double w_radps = 0.0;                      ///< constant
+  std::string kind;                 ///< straight | turn | hold | constant | speed | chirp | path
+  double distance_m = 0.0;          ///< straight
+  double angle_rad = 0.0;           ///< turn (positive: counter-clockwise)
+  double duration_s = 0.0;          ///< hold, constant, speed (hold after the ramp), chirp
+  double v_mps = 0.0;               ///< constant, speed
+  double w_radps = 0.0;             ///< constant, speed
+  double amplitude_mps = 0.0;       ///< chirp
+  double amplitude_radps = 0.0;     ///< chirp
+  double f0_hz = 0.0, f1_hz = 0.0;  ///< chirp: start and end frequency
   std::vector<control::Waypoint> waypoints;  ///< path: waypoints after the current pose
   int line = 0;                              ///< Line of the step in the file (for errors).
 };

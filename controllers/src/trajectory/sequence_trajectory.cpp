@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "wheeltwin/control/trajectory/integrated_speed_trajectory.hpp"
 #include "wheeltwin/control/trajectory/turn_on_spot_trajectory.hpp"
 
 namespace wheeltwin::control {
@@ -24,6 +25,7 @@ std::optional<TrajectoryError> SequenceTrajectory::append(std::unique_ptr<Refere
   pieces_.push_back(Piece{std::move(traj), t_end_, duration_s});
   t_end_ += duration_s;
   end_pose_ = end.pose;
+  end_eta_ = end.eta;
   return std::nullopt;
 }
 
@@ -75,6 +77,28 @@ std::optional<TrajectoryError> SequenceTrajectory::constant_speed(double v_mps, 
     return TrajectoryError{static_cast<int>(pieces_.size()),
                            "constant_speed: speeds must be finite and the duration > 0"};
   return append(std::make_unique<ConstantSpeedTrajectory>(end_pose_, v_mps, w_radps), duration_s);
+}
+
+std::optional<TrajectoryError> SequenceTrajectory::speed_step(double v_mps, double w_radps,
+                                                              double hold_s,
+                                                              const SpeedLimits& limits,
+                                                              const MotionLimits& turn_limits) {
+  auto p =
+      IntegratedSpeedTrajectory::speed_step(end_pose_, end_eta_.x(), end_eta_.y(), v_mps, w_radps,
+                                            hold_s, limits.a_long_max_mps2, turn_limits.a_max);
+  if (!p.ok()) return piece_error(pieces_.size(), "speed", p.error());
+  const double T = p.value().duration_s();
+  return append(std::make_unique<IntegratedSpeedTrajectory>(std::move(p).value()), T);
+}
+
+std::optional<TrajectoryError> SequenceTrajectory::chirp(double amplitude_mps,
+                                                         double amplitude_radps, double f0_hz,
+                                                         double f1_hz, double duration_s) {
+  auto p = IntegratedSpeedTrajectory::chirp(end_pose_, end_eta_.x(), end_eta_.y(), amplitude_mps,
+                                            amplitude_radps, f0_hz, f1_hz, duration_s);
+  if (!p.ok()) return piece_error(pieces_.size(), "chirp", p.error());
+  const double T = p.value().duration_s();
+  return append(std::make_unique<IntegratedSpeedTrajectory>(std::move(p).value()), T);
 }
 
 Reference SequenceTrajectory::at(double t_s) const noexcept {

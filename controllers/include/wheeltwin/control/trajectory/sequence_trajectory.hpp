@@ -37,6 +37,17 @@ class SequenceTrajectory final : public ReferenceTrajectory {
   /// Constant v_mps [m/s] and w_radps [rad/s] for duration_s (> 0) [s] (speeds jump at the
   /// boundaries).
   std::optional<TrajectoryError> constant_speed(double v_mps, double w_radps, double duration_s);
+  /// Ramp from the previous piece's end speeds to v_mps and w_radps at limits.a_long_max_mps2
+  /// and turn_limits.a_max, then hold them for hold_s (>= 0) [s] (a speed step, a brake to
+  /// rest, a constant-speed run).
+  std::optional<TrajectoryError> speed_step(double v_mps, double w_radps, double hold_s,
+                                            const SpeedLimits& limits,
+                                            const MotionLimits& turn_limits);
+  /// A linear chirp from f0_hz to f1_hz over duration_s about the previous piece's end
+  /// speeds, amplitude_mps on v and amplitude_radps on w, faded in and out
+  /// (IntegratedSpeedTrajectory::chirp).
+  std::optional<TrajectoryError> chirp(double amplitude_mps, double amplitude_radps, double f0_hz,
+                                       double f1_hz, double duration_s);
 
   /// Reference at t_s [s]. Never allocates.
   Reference at(double t_s) const noexcept override;
@@ -44,6 +55,8 @@ class SequenceTrajectory final : public ReferenceTrajectory {
   double duration_s() const noexcept override { return t_end_; }
   /// Pose at the end of the last piece.
   const Eigen::Vector3d& end_pose() const noexcept { return end_pose_; }
+  /// Speeds at the end of the last piece (v [m/s], w [rad/s]); zero for an empty sequence.
+  const Eigen::Vector2d& end_speeds() const noexcept { return end_eta_; }
   /// Number of pieces and the start time of piece i [s].
   std::size_t piece_count() const noexcept { return pieces_.size(); }
   double piece_start_s(std::size_t i) const noexcept { return pieces_[i].t0_s; }
@@ -59,6 +72,7 @@ class SequenceTrajectory final : public ReferenceTrajectory {
 
   std::vector<Piece> pieces_;
   Eigen::Vector3d end_pose_;
+  Eigen::Vector2d end_eta_ = Eigen::Vector2d::Zero();
   double t_end_ = 0.0;
 };
 
