@@ -20,5 +20,6 @@ Action add_render(CLI::App& app);
 Action add_mesh(CLI::App& app);
 Action add_plan(CLI::App& app);
 Action add_log(CLI::App& app);
+Action add_replay(CLI::App& app);
 
 }  // namespace wheeltwin::cli

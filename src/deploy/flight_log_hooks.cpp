@@ -20,6 +20,14 @@ void twin_side(double t_s, std::uint64_t cycle, const control::Oracle& truth,
   r->plant_torque_Nm = torque_Nm;
 }
 
+// the twin's own sensors at t_s, as a plain run's controller reads them
+void twin_sensors(const sim::Simulation& sim, double t_s, runtime::PeriodRecord* r) noexcept {
+  r->sample_ok = true;
+  r->sample.meas = sim::read_measurements(sim.model(), sim.data(), sim.chair().ids, t_s,
+                                          sim.start_heading_rad());
+  r->sample.safety.range_m = r->sample.meas.range_m;
+}
+
 // a state nobody in this run estimated
 control::PlantState unknown_state() noexcept {
   control::PlantState s;
@@ -44,10 +52,7 @@ void PlainLogHook::on_period(double t_s, const control::Oracle& truth,
                              const Eigen::Vector2d& torque_Nm) noexcept {
   runtime::PeriodRecord r;
   twin_side(t_s, cycle_++, truth, torque_Nm, &r);
-  r.sample_ok = true;
-  r.sample.meas = sim::read_measurements(sim_.model(), sim_.data(), sim_.chair().ids, t_s,
-                                         sim_.start_heading_rad());
-  r.sample.safety.range_m = r.sample.meas.range_m;
+  twin_sensors(sim_, t_s, &r);
   // no host: the command columns carry the reference speeds a host would send
   r.command = runtime::MotionCommand{t_s, ref.eta.x(), ref.eta.y(), cycle_};
   r.ref = ref;
@@ -82,6 +87,25 @@ void DeployedLogHook::on_period(double t_s, const control::Oracle& truth,
   }
   twin_side(t_s, cycle_++, truth, torque_Nm, &r);
   r.motor_current_A = driver_.io().current_A();
+  recorder_.record(r);
+}
+
+void OpenLoopLogHook::on_period(double t_s, const control::Oracle& truth,
+                                const control::Reference& ref, control::Status status,
+                                const Eigen::Vector2d& torque_Nm) noexcept {
+  runtime::PeriodRecord r;
+  twin_side(t_s, cycle_++, truth, torque_Nm, &r);
+  twin_sensors(sim_, t_s, &r);
+  r.ref = ref;
+  r.state = unknown_state();
+  r.status = static_cast<int>(status);
+  if (pwm_) {
+    r.have_actuation = true;
+    r.actuation = driver_.io().applied();
+    r.motor_current_A = driver_.io().current_A();
+  } else {
+    r.torque_Nm = driver_.held_torque_Nm();
+  }
   recorder_.record(r);
 }
 

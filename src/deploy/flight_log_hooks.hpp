@@ -3,11 +3,12 @@
 // period, with the twin's ground truth appended, so that real and simulated runs are read by
 // the same tools. Plain runs: the library's ControlLoop on the twin's sensors (no supervisor,
 // no PWM). SIL: the in-process runtime's own step report. HIL: what crossed the link (the
-// sample sent, the command, the actuation received); the runtime's internals are in the
-// controller's own log.
+// sample sent, the command, the actuation received); the runtime's internals come from the
+// controller's own log, merged in after the run (runtime_log_merge.hpp).
 #pragma once
 
 #include "deploy/deployed_driver.hpp"
+#include "deploy/logged_actuation_driver.hpp"
 #include "deploy/sil_runtime.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/simulation.hpp"
@@ -44,6 +45,24 @@ class DeployedLogHook final : public sim::PeriodHook {
  private:
   const DeployedDriver& driver_;
   const SilRuntime* sil_;
+  runtime::FlightRecorder& recorder_;
+  std::uint64_t cycle_ = 0;
+};
+
+/// Open-loop replays: the twin's sensors, the logged actuation as it was applied (PWM and
+/// drive power with the motor currents, or the held torque), no estimate and no law.
+class OpenLoopLogHook final : public sim::PeriodHook {
+ public:
+  OpenLoopLogHook(const sim::Simulation& sim, const LoggedActuationDriver& driver, bool pwm,
+                  runtime::FlightRecorder& recorder) noexcept
+      : sim_(sim), driver_(driver), pwm_(pwm), recorder_(recorder) {}
+  void on_period(double t_s, const control::Oracle& truth, const control::Reference& ref,
+                 control::Status status, const Eigen::Vector2d& torque_Nm) noexcept override;
+
+ private:
+  const sim::Simulation& sim_;
+  const LoggedActuationDriver& driver_;
+  bool pwm_;
   runtime::FlightRecorder& recorder_;
   std::uint64_t cycle_ = 0;
 };

@@ -145,9 +145,12 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
   char duration[32];
   std::snprintf(duration, sizeof duration, "%.3f",
                 run_duration_s + options.connect_timeout_s + 30.0);
-  h->child_ =
-      ChildProcess::spawn(binary, {"--config", config_file.string(), "--duration", duration},
-                          h->dir_ / "controller.log", error);
+  std::vector<std::string> args = {"--config", config_file.string(), "--duration", duration};
+  if (!options.runtime_log.empty()) {
+    args.push_back("--log");
+    args.push_back(options.runtime_log.string());
+  }
+  h->child_ = ChildProcess::spawn(binary, args, h->dir_ / "controller.log", error);
   if (!h->child_) {
     *error = "HIL: cannot start wheeltwin-controller: " + *error;
     return nullptr;

@@ -39,6 +39,9 @@ struct HilOptions {
   /// link, its link.key_file, its addresses), and the twin binds the file's link.chair and
   /// link.host peer addresses. Empty: a generated key and loopback configuration.
   std::filesystem::path controller_config;
+  /// Non-empty: the controller records its own flight log here (`--log`), merged into the
+  /// twin's log after the run (runtime_log_merge.hpp).
+  std::filesystem::path runtime_log;
 };
 
 /// What the link did during a HIL run.

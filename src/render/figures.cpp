@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -576,39 +577,81 @@ std::string timing_or_truth_panel(const CsvTable& table, const std::string& data
   return s.str();
 }
 
-Result render_log_figure(const std::filesystem::path& log_csv, const std::filesystem::path& out_png,
-                         const std::string& gnuplot) {
+namespace {
+
+// a figure of one CSV table's columns: the columns checked, the script beside out_png naming
+// the data relative to itself, gnuplot run on body(table, data)
+Result plot_csv(const std::filesystem::path& csv, const std::filesystem::path& out_png,
+                const std::vector<std::string>& needed, const char* what,
+                const std::function<std::string(const CsvTable&, const std::string&)>& body,
+                const std::string& gnuplot) {
   CsvTable table;
   std::string error;
+  if (!check_columns(csv, needed, table, error))
+    return Result::failure(std::string(what) + ": " + error);
+  const auto folder = std::filesystem::absolute(out_png).parent_path();
+  const std::string data =
+      quoted(std::filesystem::relative(std::filesystem::absolute(csv), folder).string());
+  std::ostringstream s;
+  s << preamble() << figure(stem(out_png), body(table, data));
+  auto script = out_png.filename();
+  script.replace_extension(".gp");
+  return run_script(folder, script.string(), s.str(), gnuplot, {stem(out_png)});
+}
+
+}  // namespace
+
+Result render_log_figure(const std::filesystem::path& log_csv, const std::filesystem::path& out_png,
+                         const std::string& gnuplot) {
   const std::vector<std::string> needed = {
       "t_s",         "est_x_m",        "est_y_m",   "ref_x_m",         "ref_y_m",
       "est_v_mps",   "setpoint_v_mps", "cmd_v_mps", "law_torque_r_Nm", "law_torque_l_Nm",
       "torque_r_Nm", "torque_l_Nm",    "step_us",   "wake_late_us"};
-  if (!check_columns(log_csv, needed, table, error)) return Result::failure("log figure: " + error);
-  // the script lives beside the figure and names the data relative to it
-  const auto folder = std::filesystem::absolute(out_png).parent_path();
-  const std::string data =
-      quoted(std::filesystem::relative(std::filesystem::absolute(log_csv), folder).string());
-  std::ostringstream body;
-  body << "set multiplot layout 2,2 title 'Flight log'\n"
-       << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-       << "plot " << data << " " << cols("ref_x_m", "ref_y_m") << " w l lw 2 t 'reference', '' "
-       << cols("est_x_m", "est_y_m") << " w l lw 2 t 'estimate'\nset size noratio\n"
-       << "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\n"
-       << "plot " << data << " " << cols("t_s", "cmd_v_mps") << " w l lw 1 t 'host command', '' "
-       << cols("t_s", "setpoint_v_mps") << " w l lw 2 t 'setpoint', '' " << cols("t_s", "est_v_mps")
-       << " w l lw 2 t 'estimate'\n"
-       << "set ylabel 'torque [N m]'\n"
-       << "plot " << data << " " << cols("t_s", "law_torque_r_Nm") << " w l lw 1 t 'law right', '' "
-       << cols("t_s", "law_torque_l_Nm") << " w l lw 1 t 'law left', '' "
-       << cols("t_s", "torque_r_Nm") << " w l lw 2 t 'applied right', '' "
-       << cols("t_s", "torque_l_Nm") << " w l lw 2 t 'applied left'\n"
-       << timing_or_truth_panel(table, data) << "unset multiplot\n";
-  std::ostringstream s;
-  s << preamble() << figure(stem(out_png), body.str());
-  auto script = out_png.filename();
-  script.replace_extension(".gp");
-  return run_script(folder, script.string(), s.str(), gnuplot, {stem(out_png)});
+  auto body = [](const CsvTable& table, const std::string& data) {
+    std::ostringstream b;
+    b << "set multiplot layout 2,2 title 'Flight log'\n"
+      << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+      << "plot " << data << " " << cols("ref_x_m", "ref_y_m") << " w l lw 2 t 'reference', '' "
+      << cols("est_x_m", "est_y_m") << " w l lw 2 t 'estimate'\nset size noratio\n"
+      << "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\n"
+      << "plot " << data << " " << cols("t_s", "cmd_v_mps") << " w l lw 1 t 'host command', '' "
+      << cols("t_s", "setpoint_v_mps") << " w l lw 2 t 'setpoint', '' " << cols("t_s", "est_v_mps")
+      << " w l lw 2 t 'estimate'\n"
+      << "set ylabel 'torque [N m]'\n"
+      << "plot " << data << " " << cols("t_s", "law_torque_r_Nm") << " w l lw 1 t 'law right', '' "
+      << cols("t_s", "law_torque_l_Nm") << " w l lw 1 t 'law left', '' "
+      << cols("t_s", "torque_r_Nm") << " w l lw 2 t 'applied right', '' "
+      << cols("t_s", "torque_l_Nm") << " w l lw 2 t 'applied left'\n"
+      << timing_or_truth_panel(table, data) << "unset multiplot\n";
+    return b.str();
+  };
+  return plot_csv(log_csv, out_png, needed, "log figure", body, gnuplot);
+}
+
+Result render_replay_figure(const std::filesystem::path& compare_csv,
+                            const std::filesystem::path& out_png, const std::string& gnuplot) {
+  const std::vector<std::string> needed = {"t_s",         "log_x_m",  "log_y_m", "log_v_mps",
+                                           "log_w_radps", "sim_x_m",  "sim_y_m", "sim_v_mps",
+                                           "sim_w_radps", "pos_err_m"};
+  auto body = [](const CsvTable&, const std::string& data) {
+    std::ostringstream b;
+    b << "set multiplot layout 2,2 title 'Replay: twin vs log'\n"
+      << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+      << "plot " << data << " " << cols("log_x_m", "log_y_m") << " w l lw 3 t 'log', '' "
+      << cols("sim_x_m", "sim_y_m") << " w l lw 1 t 'replay'\nset size noratio\n"
+      << "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\n"
+      << "plot " << data << " " << cols("t_s", "log_v_mps") << " w l lw 3 t 'log', '' "
+      << cols("t_s", "sim_v_mps") << " w l lw 1 t 'replay'\n"
+      << "set ylabel 'yaw rate [rad/s]'\n"
+      << "plot " << data << " " << cols("t_s", "log_w_radps") << " w l lw 3 t 'log', '' "
+      << cols("t_s", "sim_w_radps") << " w l lw 1 t 'replay'\n"
+      << "set ylabel 'position error [m]'\n"
+      << "plot " << data << " " << cols("t_s", "pos_err_m")
+      << " w l lw 2 t '|p_{replay} - p_{log}|'\n"
+      << "unset multiplot\n";
+    return b.str();
+  };
+  return plot_csv(compare_csv, out_png, needed, "replay figure", body, gnuplot);
 }
 
 }  // namespace wheeltwin::render

@@ -10,6 +10,7 @@
 #include "contact/road_map.hpp"
 #include "deploy/deployed_run.hpp"
 #include "deploy/flight_log_hooks.hpp"
+#include "deploy/runtime_log_merge.hpp"
 #ifdef WHEELTWIN_HAVE_FAULTS
 #include "faults/fault_injector.hpp"
 #endif
@@ -74,6 +75,21 @@ std::unique_ptr<deploy::FaultHook> fault_hook(const scenario::Scenario& s) {
 #endif
 }
 
+// the runtime's log of a HIL run merged into the twin's: one line on what happened
+std::string merge_hil_log(const runtime::flightlog::LogWriter& w,
+                          const std::filesystem::path& runtime_log) {
+  if (w.files().size() != 1) return "the twin's log rotated: the runtime's log is not merged";
+  if (!std::filesystem::exists(runtime_log))
+    return "the controller wrote no log " + runtime_log.string() + ": its estimate is missing";
+  try {
+    const deploy::MergeReport m = deploy::merge_runtime_log(w.files().front(), runtime_log);
+    return "the runtime's estimate merged from " + runtime_log.string() + " (" +
+           std::to_string(m.matched) + " of " + std::to_string(m.twin_periods) + " periods)";
+  } catch (const std::exception& e) {
+    return std::string("the runtime's log is not merged: ") + e.what();
+  }
+}
+
 }  // namespace
 
 control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairModel& plant,
@@ -106,7 +122,8 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   RunResult out;
   out.model_path = plant.path.string();
   out.nominal = nominal;
-  const bool deployed = s.deploy.mode == "sil" || s.deploy.mode == "hil";
+  const bool deployed =
+      (s.deploy.mode == "sil" || s.deploy.mode == "hil") && options.open_loop == nullptr;
 
   // controller: the chair's ControlLoop configured from the scenario
   const control::LoopConfig lc = loop_config(s, plant, nominal);
@@ -125,7 +142,9 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   out.contact_model = contact->name();
   sim::Simulation sim(plant, std::move(contact), sim::PhysicsSettings{});
   sim.configure_sensors(s.sensors, s.seed);
-  const auto reference = make_reference(s);
+  const auto own_reference = options.reference ? nullptr : make_reference(s);
+  const control::ReferenceTrajectory* reference =
+      options.reference ? options.reference : own_reference.get();
   const sim::TwinSchedule schedule{s.duration_s, s.controller.rate_hz, s.log.rate_hz, options.stop};
   const double log_dt = std::max(
       plant.model->opt.timestep,
@@ -150,11 +169,20 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
     }
   }
   deploy::PlainLogHook log_hook(sim, controller, recorder);
+  std::unique_ptr<deploy::LoggedActuationDriver> open_loop;
+  std::unique_ptr<deploy::OpenLoopLogHook> open_loop_hook;
+  if (options.open_loop) {
+    open_loop = std::make_unique<deploy::LoggedActuationDriver>(
+        sim, deploy::ChairIoParams{options.open_loop_motor, {}, {}}, *options.open_loop);
+    open_loop_hook = std::make_unique<deploy::OpenLoopLogHook>(sim, *open_loop,
+                                                               options.open_loop->pwm, recorder);
+  }
 
   const auto wall0 = std::chrono::steady_clock::now();
   const sim::StepCheck settled =
       sim.reset(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad);
   sim::TwinResult tr;
+  std::filesystem::path runtime_log;
   sim::CollisionMonitor collisions(plant.model.get(), plant.ids);
   if (settled.ok && deployed) {
     // through the chair runtime: in process (SIL) or a controller process over the link (HIL)
@@ -163,6 +191,12 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
     deploy_options.recorder = recorder.is_open() ? &recorder : nullptr;
     deploy_options.stop = options.stop;
     deploy_options.collisions = &collisions;
+    // HIL: the controller logs its internals beside the twin's log, merged in after the run
+    if (recorder.is_open() && s.deploy.mode == "hil") {
+      const std::filesystem::path twin_file = recorder.writer().files().front();
+      runtime_log = twin_file.parent_path() / (twin_file.stem().string() + "-runtime.wtlog");
+      deploy_options.hil.runtime_log = runtime_log;
+    }
     const deploy::DeployedRun d =
         deploy::run_deployed(s, sim, *reference, out.recorder, hook.get(), deploy_options);
     out.feasibility = d.feasibility;
@@ -176,6 +210,9 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
     out.deploy_report = d.report;
     out.hil = d.hil;
     out.events = supervisor_events(d.interventions, s, d.safety, d.feasibility.start_ramp_end_s);
+  } else if (settled.ok && open_loop) {
+    tr = sim::run_twin(sim, *open_loop, *reference, schedule, out.recorder,
+                       {recorder.is_open() ? open_loop_hook.get() : nullptr, &collisions});
   } else if (settled.ok) {
     tr = sim::run_twin(sim, controller, *reference, schedule, out.recorder,
                        {recorder.is_open() ? &log_hook : nullptr, &collisions});
@@ -191,6 +228,7 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
                             std::to_string(w.records_written()) + " records, " +
                             std::to_string(w.records_lost()) + " lost" +
                             (w.write_error().empty() ? "" : "; " + w.write_error());
+    if (!runtime_log.empty()) out.flight_log_report += "; " + merge_hil_log(w, runtime_log);
   }
 
   out.t_end_s = tr.t_end_s;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "deploy/hil_runtime.hpp"
+#include "deploy/logged_actuation_driver.hpp"
 #include "deploy/reference_feasibility.hpp"
 #include "run/metrics.hpp"
 #include "run/recorder.hpp"
@@ -79,6 +80,12 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairMod
 struct RunOptions {
   std::string flight_log;                   ///< A flight-log file or folder (empty: none).
   const std::atomic<bool>* stop = nullptr;  ///< Set: end the run now, keeping its outputs.
+  /// Replaces the scenario's reference (a replay's logged reference); not owned.
+  const control::ReferenceTrajectory* reference = nullptr;
+  /// Open-loop replay: this logged actuation drives the plant instead of the controller
+  /// (deploy.mode is not used); motor is the runtime's DC motor model it goes through.
+  const deploy::LoggedActuation* open_loop = nullptr;
+  runtime::MotorParams open_loop_motor{};
 };
 
 RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,

@@ -52,3 +52,21 @@ add_test(NAME cli_flight_logs_of_runtime_and_twin_read_back_with_log_info_and_ex
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_flight_logs_of_runtime_and_twin_read_back_with_log_info_and_export
   PROPERTIES LABELS "cli;runtime" PASS_REGULAR_EXPRESSION "log round trip: ok" TIMEOUT 300)
+
+# replay of flight logs and the identification manoeuvres (docs/log-format.md, docs/identification.md)
+if(TARGET wheeltwin-controller)
+  foreach(case plain_e91_log_replays_open_and_closed_loop_within_1cm
+      sil_e91_log_replays_open_and_closed_loop_within_1cm
+      replay_refuses_bad_logs_with_a_clear_error identification_manoeuvres_pass_validate_and_plan
+      hil_e91_log_holds_the_runtime_estimate_and_replays_within_1cm)
+    add_test(NAME cli_replay_${case}
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/replay_cases.sh ${case} $<TARGET_FILE:wheeltwin>
+              $<TARGET_FILE:wheeltwin-controller> ${WHEELTWIN_SOURCE_DIR}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(cli_replay_${case} PROPERTIES LABELS cli TIMEOUT 300
+      PASS_REGULAR_EXPRESSION "case ${case}: ok")
+  endforeach()
+  # HIL runs in real time against a controller process: a quiet machine
+  set_tests_properties(cli_replay_hil_e91_log_holds_the_runtime_estimate_and_replays_within_1cm
+    PROPERTIES LABELS "cli;realtime")
+endif()

@@ -66,4 +66,11 @@ Result render_plan_figure(const std::filesystem::path& plan_csv,
 Result render_log_figure(const std::filesystem::path& log_csv, const std::filesystem::path& out_png,
                          const std::string& gnuplot = "gnuplot");
 
+/// Plots a replay's comparison `replay_compare.csv` (`wheeltwin replay`, docs/log-format.md)
+/// into `out_png`: the logged and replayed XY paths, speeds, yaw rates and the position error
+/// vs time. The script is written beside it (.gp).
+Result render_replay_figure(const std::filesystem::path& compare_csv,
+                            const std::filesystem::path& out_png,
+                            const std::string& gnuplot = "gnuplot");
+
 }  // namespace wheeltwin::render

@@ -1,0 +1,126 @@
+#include "deploy/runtime_log_merge.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include "wheeltwin/runtime/log_format.hpp"
+#include "wheeltwin/runtime/log_reader.hpp"
+
+namespace wheeltwin::deploy {
+
+namespace fs = std::filesystem;
+namespace fl = runtime::flightlog;
+
+namespace {
+
+// how far ahead of the last match a runtime record is looked for [records]
+constexpr std::size_t kMatchWindow = 50;
+
+const char* const kMerged[] = {"est_x_m",
+                               "est_y_m",
+                               "est_th_rad",
+                               "est_v_mps",
+                               "est_w_radps",
+                               "est_wheel_speed_r_radps",
+                               "est_wheel_speed_l_radps",
+                               "est_slip",
+                               "est_bristle_r_m",
+                               "est_bristle_l_m",
+                               "est_normal_load_r_N",
+                               "est_normal_load_l_N",
+                               "est_theta_r",
+                               "est_theta_l",
+                               "law_torque_r_Nm",
+                               "law_torque_l_Nm",
+                               "torque_r_Nm",
+                               "torque_l_Nm",
+                               "ctrl_status",
+                               "safety_present",
+                               "mode_automatic",
+                               "force_stop",
+                               "faults",
+                               "setpoint_v_mps",
+                               "setpoint_w_radps",
+                               "sensor_checks",
+                               "sensor_latched",
+                               "over_temperature_latched",
+                               nullptr};
+
+void put_u64(std::uint8_t* p, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+
+}  // namespace
+
+const char* const* merged_channels() noexcept {
+  return kMerged;
+}
+
+MergeReport merge_runtime_log(const fs::path& twin_log, const fs::path& runtime_log) {
+  fl::LogData twin = fl::read_log(twin_log.string());
+  const fl::LogData rt = fl::read_log(runtime_log.string());
+  MergeReport rep;
+  rep.twin_periods = twin.records();
+  rep.runtime_records = rt.records();
+
+  // the channel pairs (twin column, runtime column) merged, and the matching keys
+  std::vector<std::pair<int, int>> cols;
+  for (const char* const* n = kMerged; *n != nullptr; ++n) {
+    const int a = twin.channel(*n), b = rt.channel(*n);
+    if (a >= 0 && b >= 0) cols.emplace_back(a, b);
+  }
+  const int ta = twin.channel("enc_angle_r_rad"), tb = twin.channel("enc_angle_l_rad");
+  const int ra = rt.channel("enc_angle_r_rad"), rb = rt.channel("enc_angle_l_rad");
+  const int rok = rt.channel("sample_ok");
+  if (ta < 0 || tb < 0 || ra < 0 || rb < 0 || rok < 0)
+    throw std::runtime_error(twin_log.string() +
+                             ": no encoder angles to match the runtime's log by");
+
+  // in order: the runtime record that read the twin's sample of this period
+  const std::size_t nc = twin.channels.size();
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < twin.records(); ++k) {
+    const double a = twin.at(k, ta), b = twin.at(k, tb);
+    for (std::size_t i = j; i < std::min(rt.records(), j + kMatchWindow); ++i) {
+      if (rt.at(i, rok) != 0.0 && rt.at(i, ra) == a && rt.at(i, rb) == b) {
+        for (const auto& [tc, rc] : cols) twin.values[k * nc + tc] = rt.at(i, rc);
+        ++rep.matched;
+        j = i + 1;
+        break;
+      }
+    }
+  }
+
+  // the same header, the merged records, an end record
+  std::vector<std::uint8_t> bytes = fl::encode_header(twin.meta, twin.channels);
+  const std::size_t pb = fl::payload_bytes(twin.channels);
+  std::vector<std::uint8_t> payload(pb), frame(fl::kRecordOverhead + std::max<std::size_t>(pb, 16));
+  for (std::size_t k = 0; k < twin.records(); ++k) {
+    std::size_t off = 0;
+    for (std::size_t c = 0; c < nc; ++c) {
+      fl::put_value(twin.channels[c].type, twin.at(k, c), payload.data() + off);
+      off += fl::type_size(twin.channels[c].type);
+    }
+    fl::frame_record(fl::RecordKind::kData, twin.seq[k], payload.data(), pb, frame.data());
+    bytes.insert(bytes.end(), frame.begin(), frame.begin() + fl::kRecordOverhead + pb);
+  }
+  std::uint8_t end[16];
+  put_u64(end, twin.records());
+  put_u64(end + 8, twin.lost_reported);
+  fl::frame_record(fl::RecordKind::kEnd, twin.seq.empty() ? 0 : twin.seq.back(), end, 16,
+                   frame.data());
+  bytes.insert(bytes.end(), frame.begin(), frame.begin() + fl::kRecordOverhead + 16);
+  const fs::path tmp = twin_log.string() + ".merge";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+    if (!f) throw std::runtime_error(tmp.string() + ": cannot write the merged log");
+  }
+  fs::rename(tmp, twin_log);
+  return rep;
+}
+
+}  // namespace wheeltwin::deploy
