@@ -97,7 +97,11 @@ LoggedRun logged_run(const flightlog::LogData& log, const std::string& log_name,
                              "' carries no scenario: give --scenario FILE (the road, the "
                              "model and the chair's start pose to replay it on)");
   }
-  if (text.empty()) throw std::runtime_error(log_name + ": the header holds no scenario text");
+  if (text.empty()) {
+    throw std::runtime_error(options.scenario.empty()
+                                 ? log_name + ": the header holds no scenario text"
+                                 : options.scenario + ": empty (no scenario to replay on)");
+  }
   const fs::path base = fs::path(file).parent_path();
   out.scenario = scenario::parse_scenario(text, file + " (from " + log_name + ")", base);
   scenario::Scenario& s = out.scenario;
