@@ -15,6 +15,20 @@
 namespace wc = wheeltwin::control;
 namespace wt = wheeltwin::testing;
 
+namespace {
+
+// evaluating seq over its duration allocates nothing
+void expect_evaluation_allocates_nothing(const wc::SequenceTrajectory& seq) {
+  wt::AllocationCounter count;
+  double sink = 0.0;
+  for (double t = 0.0; t < seq.duration_s(); t += 0.01)
+    sink += seq.at(t).pose.x() + seq.at(t).pose.z();
+  EXPECT_EQ(count.count(), 0u);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+
 TEST(TurnOnSpot, TurnsByTheAngleWithinTheRateLimitsWithoutMoving) {
   const Eigen::Vector3d start(1.0, 2.0, 0.3);
   const wc::MotionLimits lim{0.8, 1.0, 3.0};
@@ -66,11 +80,7 @@ TEST(SequenceTrajectory, GoStopTurnGoIsContinuousInPoseAndEndsWhereThePiecesAdd)
   const wc::Reference end = seq.at(seq.duration_s() + 5.0);
   EXPECT_EQ(end.pose, seq.end_pose());
   EXPECT_EQ(end.eta, Eigen::Vector2d::Zero());
-  wt::AllocationCounter count;
-  double sink = 0.0;
-  for (double t = 0.0; t < seq.duration_s(); t += 0.01) sink += seq.at(t).pose.z();
-  EXPECT_EQ(count.count(), 0u);
-  EXPECT_TRUE(std::isfinite(sink));
+  expect_evaluation_allocates_nothing(seq);
 }
 
 TEST(SequenceTrajectory, FailedAppendNamesThePieceAndLeavesTheSequenceUnchanged) {
@@ -149,12 +159,7 @@ TEST(SequenceTrajectory, SpeedStepsRampAtTheLimitsAndTheirPoseFollowsTheSpeeds) 
   EXPECT_WITHIN((end - q).norm(), 0.0, wt::absolute(1e-5));
   EXPECT_WITHIN(seq.end_speeds().norm(), 0.0, wt::absolute(1e-12));
   EXPECT_TRUE(seq.speed_step(0.0, 0.0, 0.0, lim, turn).has_value());
-  // evaluation allocates nothing
-  wt::AllocationCounter count;
-  double sink = 0.0;
-  for (double t = 0.0; t < seq.duration_s(); t += 0.01) sink += seq.at(t).pose.x();
-  EXPECT_EQ(count.count(), 0u);
-  EXPECT_TRUE(std::isfinite(sink));
+  expect_evaluation_allocates_nothing(seq);
 }
 
 TEST(SequenceTrajectory, ChirpStartsAndEndsAtTheMeanSpeedAndSweepsItsBand) {

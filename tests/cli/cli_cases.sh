@@ -72,7 +72,7 @@ case "$case_name" in
     expect_in err.txt "wheeltwin: unknown command 'frobnicate'"
     ;;
   every_help_goes_to_stdout_and_exits_0)
-    for sub in "" run validate batch merge compare tune controllers render mesh plan; do
+    for sub in "" run validate batch merge compare tune controllers render mesh plan log replay; do
       # shellcheck disable=SC2086
       run "$wt" $sub --help
       expect_rc 0 "wheeltwin $sub --help"
