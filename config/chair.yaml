@@ -19,12 +19,28 @@ platform:                   # the dissertation's symbols (ch. 3): the chair of
   R_m: 0.27
   r_m: 0.1697               # loaded rolling radius (0.17 m tyre less the static deflection)
   d_m: 0.1661
+  h_cg_m: 0.440             # whole chair's centre of mass above the floor (models/README.md)
+  wheelbase_m: 0.47         # drive axle to caster contacts (models/README.md)
 
 loop:
   rate_hz: 200.0
   torque_limit_Nm: 60.0
   torque_rate_limit_Nmps: 4000.0
   max_input_age_s: 0.05
+
+traction:                   # traction and stability stage (docs/traction.md)
+  enabled: true
+  governor: true            # time-scale a reference the road or the load margins cannot carry
+  friction_use: 0.9         # share of the tyre's peak friction mu_s / theta a wheel may use
+  mu_peak: 0.0              # peak friction on theta = 1; 0: the tyre model's mu_s
+  slip_onset_mps: 0.1       # TCS / ABS: slip in the torque's direction where the cap starts falling
+  slip_band_mps: 0.15       # ... and over which it falls to zero
+  load_margin: 0.3          # share of each static wheel / caster load the guard keeps
+  guard_time_s: 0.15
+  load_filter_hz: 5.0       # low-pass of the measured specific force for the load transfer
+  max_delay_s: 10.0
+  catch_up: 0.2             # behind the clock the reference may run up to 1.2x
+  rate_change_per_s: 1.0
 
 motor:                      # DC motor and driver, referred to the wheel
   supply_V: 24.0

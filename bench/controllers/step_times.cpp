@@ -1,6 +1,8 @@
 // Times ControlLoop::step for every law in law_names() on a recorded closed-loop input
 // sequence, and prints mean, median, 99th percentile and maximum per step against the 5 us
-// budget; then the same with the slip-model EKF (estimator ekf) against its 20 us budget.
+// budget; then the same with the slip-model EKF (estimator ekf) against its 20 us budget. The
+// traction stage (docs/traction.md) is on, as by default; a last block times the EKF rows
+// with it off for comparison.
 // Usage: bench_controllers [steps per law, default 20000].
 #include <algorithm>
 #include <chrono>
@@ -61,11 +63,12 @@ int main(int argc, char** argv) {
   std::vector<double> t_us(inputs.size());
   // one row: the loop configured with source and estimator, timed per step against budget
   auto time_law = [&](const char* name, wc::StateSource src, wc::EstimatorKind estimator,
-                      double budget_us, const char* label) {
+                      double budget_us, const char* label, bool traction = true) {
     wc::LoopConfig cfg;
     cfg.platform = wc::models::example_platform();
     cfg.state_source = src;
     cfg.estimator = estimator;
+    cfg.traction.enabled = traction;
     wc::ControlLoop loop;
     if (loop.configure(cfg, name, wc::GainSet{}) != wc::Status::kOk) return;
     loop.reset(inputs.front().o.pose_P, inputs.front().m.t_s - 0.005);
@@ -106,6 +109,11 @@ int main(int argc, char** argv) {
               kEkfBudget_us);
   for (const char* name : wc::law_names()) {
     time_law(name, wc::StateSource::kEstimated, wc::EstimatorKind::kEkf, kEkfBudget_us, "ekf");
+  }
+  std::printf("\nthe same with the traction stage off, budget %.0f us (p99)\n", kEkfBudget_us);
+  for (const char* name : wc::law_names()) {
+    time_law(name, wc::StateSource::kEstimated, wc::EstimatorKind::kEkf, kEkfBudget_us, "ekf-off",
+             false);
   }
   return all_ok ? 0 : 1;
 }

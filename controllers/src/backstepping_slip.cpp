@@ -35,6 +35,14 @@ void SlipBodyStep::reset() noexcept {
   z2_.setZero();
   coupling_.setZero();
   have_prev_ = false;
+  xi1_.setZero();
+  xi2_.setZero();
+}
+
+void SlipBodyStep::on_applied(const Eigen::Vector2d& shortfall_radps2,
+                              const Eigen::Vector2d& k_wheel) noexcept {
+  if (!compensate_) return;
+  xi2_ += dt_s_ * (shortfall_radps2 - k_wheel.cwiseProduct(xi2_));
 }
 
 Status SlipBodyStep::update(const PlantState& state, const Reference& ref, double dt_s,
@@ -67,6 +75,7 @@ Status SlipBodyStep::update(const PlantState& state, const Reference& ref, doubl
   // step 2: desired wheel speeds through the friction coupling M3
   const Eigen::Matrix2d& M3 = model_.M3();
   w_d_ = M3.inverse() * (a_d - model_.body_rest(x_, theta_));
+  const Eigen::Vector2d w_d_unclamped = w_d_;
 
   // traction limit: desired slip within +- slip_limit of the rim's body speed
   const PlatformParams& p = model_.platform();
@@ -80,6 +89,12 @@ Status SlipBodyStep::update(const PlantState& state, const Reference& ref, doubl
   }
   z2_ = x_.head<2>() - w_d_;
   coupling_ = M3.transpose() * kin_step_.z;
+  dt_s_ = dt_s;
+  // saturation compensation: the error the clamp and the limits cause leaves the cross term
+  if (compensate_) {
+    xi1_ += dt_s * (M3 * (w_d_ - w_d_unclamped + xi2_) - k_body_.cwiseProduct(xi1_));
+    coupling_ = M3.transpose() * (kin_step_.z - xi1_);
+  }
 
   // command filter for w_d'
   if (have_prev_ && dt_s > 0.0) {
@@ -114,7 +129,12 @@ Status BacksteppingSlipLaw::compute(const PlantState& state, const Reference& re
   const Eigen::Vector2d wheel_acc =
       -m.wheel_rest(body_.x(), body_.theta()) + body_.w_d_dot() + gamma;
   *torque_Nm = m.platform().I_w_kgm2 * wheel_acc;
+  torque_Nm_ = *torque_Nm;
   return Status::kOk;
+}
+
+void BacksteppingSlipLaw::on_applied(const Eigen::Vector2d& applied_Nm) noexcept {
+  body_.on_applied((applied_Nm - torque_Nm_) / body_.model().platform().I_w_kgm2, k_wheel_);
 }
 
 }  // namespace wheeltwin::control

@@ -55,6 +55,11 @@ wt_controller* wt_controller_create(const wt_config* config, int* status) {
       return fail(Status::kInvalidParameter);
     }
     lc.estimator = config->estimator == 1 ? EstimatorKind::kEkf : EstimatorKind::kChain;
+    if (config->traction_off != 0 && config->traction_off != 1) {
+      delete c;
+      return fail(Status::kInvalidParameter);
+    }
+    lc.traction.enabled = config->traction_off == 0;
     lc.rate_hz = config->rate_hz;
     lc.torque_limit_Nm = config->torque_limit_Nm;
     lc.torque_rate_limit_Nmps = config->torque_rate_limit_Nmps;

@@ -42,19 +42,27 @@ Status ControlLoop::configure(const LoopConfig& config, std::string_view law_nam
 
   // the EKF, with the slip law's tyre when it has one
   use_ekf_ = config.estimator == EstimatorKind::kEkf;
-  estimate_slip_ = false;
-  if (use_ekf_) {
-    const lugre::Params& tyre = law_->tyre_model() ? *law_->tyre_model() : config.ekf.tyre;
-    return ekf_.configure(p, tyre, config.ekf);
-  }
-
+  const lugre::Params& tyre = law_->tyre_model() ? *law_->tyre_model() : config.ekf.tyre;
   // slip laws on the chair's own sensors need the friction state estimated
-  estimate_slip_ = config.state_source == StateSource::kEstimated && law_->needs_friction_state();
-  if (estimate_slip_) {
-    if (!law_->tyre_model()) return Status::kInvalidParameter;
-    return slip_estimator_.configure(p, *law_->tyre_model(), config.slip_estimator, config.rate_hz);
-  }
-  return Status::kOk;
+  estimate_slip_ =
+      !use_ekf_ && config.state_source == StateSource::kEstimated && law_->needs_friction_state();
+  if (estimate_slip_ && !law_->tyre_model()) return Status::kInvalidParameter;
+  const Status e = use_ekf_ ? ekf_.configure(p, tyre, config.ekf)
+                   : estimate_slip_
+                       ? slip_estimator_.configure(p, tyre, config.slip_estimator, config.rate_hz)
+                       : Status::kOk;
+  if (e != Status::kOk) return e;
+
+  // the traction stage: loads from the EKF, else from the measured specific force
+  const bool oracle = config.state_source == StateSource::kOracle;
+  TractionSources sources;
+  sources.loads_from_state = use_ekf_;
+  sources.theta_from_state = use_ekf_ || oracle || law_->needs_friction_state();
+  sources.assumed_theta = use_ekf_ ? config.ekf.theta_prior : config.slip_estimator.assumed_theta;
+  sources.eta_sees_slip = use_ekf_ || oracle || estimate_slip_;
+  const Status t = traction_.configure(p, tyre, config.traction, sources, config.rate_hz);
+  law_->set_saturation_compensation(traction_.enabled());
+  return t;
 }
 
 Status ControlLoop::reset(const Eigen::Vector3d& start_pose_P, double t_s) noexcept {
@@ -77,6 +85,7 @@ void ControlLoop::clear(double t_s) noexcept {
   law_->reset();
   if (estimate_slip_) slip_estimator_.reset(Eigen::Vector2d::Zero());
   if (use_ekf_) ekf_.reset();
+  traction_.reset();
   last_torque_Nm_.setZero();
   last_t_s_ = t_s;
   have_last_ = false;
@@ -136,13 +145,14 @@ Command ControlLoop::step(const Measurements& meas, const Oracle* oracle,
     state_.theta = oracle->theta;
   }
 
-  // law
+  // law on the governed reference, then the traction stage
   const double dt = 1.0 / config_.rate_hz;
   Eigen::Vector2d tau = Eigen::Vector2d::Zero();
-  const Status law_status = law_->compute(state_, ref, dt, &tau);
+  const Status law_status = law_->compute(state_, traction_.govern(ref, state_, meas), dt, &tau);
   law_torque_Nm_ = tau;
   if (!is_usable(law_status)) return stop(law_status);
   if (!tau.allFinite()) return stop(Status::kNumericalFailure);
+  tau = traction_.limit(tau, state_, meas);
 
   // limits: slew rate, then magnitude
   const double max_step = config_.torque_rate_limit_Nmps * dt;
@@ -155,7 +165,7 @@ Command ControlLoop::step(const Measurements& meas, const Oracle* oracle,
   }
   law_->on_applied(applied);
   last_torque_Nm_ = applied;
-  const bool clipped = (applied - tau).cwiseAbs().maxCoeff() > 1e-12;
+  const bool clipped = (applied - law_torque_Nm_).cwiseAbs().maxCoeff() > 1e-12;
   return Command{applied, clipped ? Status::kSaturated : law_status};
 }
 

@@ -142,3 +142,33 @@ TEST(EveryLaw, NonFiniteOrStaleInputStopsWithinOnePeriodAndRecovers) {
     EXPECT_TRUE(wc::is_usable(good_steps(1).status)) << name << " recovers after reset";
   }
 }
+
+TEST(EveryLaw, StepWithTheTractionStageCuttingAndGoverningAllocatesNothing) {
+  // theta = 100 under the oracle: caps of a fraction of a N m and a reference too fast for the
+  // road, so the stage limits every law and the governor slows the reference
+  const Drive drive;
+  for (const char* name : wc::law_names()) {
+    for (const wc::EstimatorKind estimator : {wc::EstimatorKind::kChain, wc::EstimatorKind::kEkf}) {
+      wc::LoopConfig c = loop_config(wc::StateSource::kOracle);
+      c.estimator = estimator;
+      wc::ControlLoop loop;
+      ASSERT_EQ(loop.configure(c, name, wc::GainSet{}), wc::Status::kOk) << name;
+      ASSERT_TRUE(loop.traction().enabled()) << name;
+      ASSERT_EQ(loop.reset(drive.start, 0.0), wc::Status::kOk);
+      auto step = [&](int k) {
+        wc::Oracle o = drive.oracle(k);
+        o.theta = {100.0, 100.0};
+        wc::Measurements m = drive.measurements(k);
+        m.accel_body_mps2 = {0.0, 0.1, 9.81};
+        return loop.step(m, &o, drive.reference(k));
+      };
+      for (int k = 1; k <= 5; ++k) step(k);
+      wheeltwin::testing::AllocationCounter counter;
+      for (int k = 6; k <= 400; ++k) {
+        EXPECT_TRUE(wc::is_usable(step(k).status)) << name << " step " << k;
+      }
+      EXPECT_EQ(counter.count(), 0u) << name;
+      EXPECT_TRUE(loop.traction().report().governing) << name;
+    }
+  }
+}

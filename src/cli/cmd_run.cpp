@@ -25,6 +25,7 @@ Action add_run(CLI::App& app) {
     bool figures = false;
     std::string deploy;
     std::string log;
+    std::string traction;
     VideoOptions video_options;
   };
   auto o = std::make_shared<Options>();
@@ -43,6 +44,10 @@ Action add_run(CLI::App& app) {
   cmd->add_option("--log", o->log,
                   "Flight log of every control period (a file, or a new file in a directory), "
                   "in the runtime's format: wheeltwin log info|export reads it");
+  cmd->add_option("--traction", o->traction,
+                  "Traction and stability stage on or off; overrides the scenario's "
+                  "controller.traction.enabled (docs/traction.md)")
+      ->check(CLI::IsMember({"on", "off"}));
   add_video_options(cmd, o->video_options);
   return [o] {
     render::RenderOptions ro;
@@ -58,6 +63,7 @@ Action add_run(CLI::App& app) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;
     }
+    if (!o->traction.empty()) s.controller.traction.enabled = o->traction == "on";
     if (!o->deploy.empty()) {
       if (s.controller.state_source == "oracle") {
         std::cerr << o->scenario << ": --deploy " << o->deploy

@@ -54,6 +54,7 @@ runtime::RuntimeConfig deployed_config(const scenario::Scenario& s) {
   c.loop.torque_limit_Nm = s.controller.torque_limit_Nm;
   c.loop.torque_rate_limit_Nmps = s.controller.torque_rate_limit_Nmps;
   c.loop.state_source = control::StateSource::kEstimated;
+  c.loop.traction = s.controller.traction;
   return c;
 }
 

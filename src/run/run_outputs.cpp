@@ -53,6 +53,9 @@ std::string timeseries_csv(const Recorder& rec) {
     if (i) out += ',';
     out += kTimeseriesColumns[i];
   }
+  // the traction stage's columns, when it ran
+  const bool traction = !rec.rows().empty() && rec.rows().front().traction;
+  if (traction) out += ",reference_delay_s,governor_active";
   out += '\n';
   for (const Row& r : rec.rows()) {
     const double cols[] = {r.t_s,
@@ -89,6 +92,11 @@ std::string timeseries_csv(const Recorder& rec) {
       out += ',';
     }
     out += std::to_string(r.ctrl_status);
+    if (traction) {
+      out += ',';
+      scenario::append_lossless(out, r.reference_delay_s);
+      out += r.path_rate < 1.0 ? ",1" : ",0";
+    }
     out += '\n';
   }
   return out;
@@ -184,6 +192,16 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
     all = all && c.pass;
   }
   j["expectations"] = checks;
+  if (r.traction.present) {
+    const TractionMetrics& t = r.traction;
+    j["traction"] = {{"reference_delay_s", num(t.max_reference_delay_s)},
+                     {"final_reference_delay_s", num(t.final_reference_delay_s)},
+                     {"governor_active_s", num(t.governor_active_s)},
+                     {"max_path_error_m", num(t.max_path_error_m)},
+                     {"path_error_from_s", s.expect.from_s},
+                     {"longest_slip_above_0p3mps_s", num(t.longest_slip_above_s)},
+                     {"slip_above_0p3mps_total_s", num(t.slip_above_total_s)}};
+  }
   nlohmann::json events = nlohmann::json::array();
   for (const RunEvent& e : r.events) {
     nlohmann::json x = {{"t_s", e.t_s},

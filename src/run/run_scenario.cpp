@@ -86,6 +86,7 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairMod
   lc.state_source = s.controller.state_source == "oracle" ? control::StateSource::kOracle
                                                           : control::StateSource::kEstimated;
   lc.slip_estimator.assumed_theta = s.controller.assumed_theta;
+  lc.traction = s.controller.traction;
   // the EKF: the road's tyre, the assumed theta as its prior, the IMU where the model has it
   lc.estimator = s.controller.estimator == "ekf" ? control::EstimatorKind::kEkf
                                                  : control::EstimatorKind::kChain;
@@ -217,6 +218,7 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
       out.recorder.rows(), MetricLimits{.wheel_radius_m = nominal.r_m,
                                         .torque_limit_Nm = s.controller.torque_limit_Nm,
                                         .stop_from_s = scenario::earliest_fault_onset_s(s.faults)});
+  out.traction = compute_traction_metrics(out.recorder.rows(), s.expect.from_s);
   // a controller that erred in most periods or a non-finite output is never ok
   apply_verdict(out, s.controller.rate_hz, tr.first_error_t_s,
                 scenario::earliest_fault_onset_s(s.faults));

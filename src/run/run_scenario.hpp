@@ -11,6 +11,7 @@
 #include "deploy/hil_runtime.hpp"
 #include "deploy/reference_feasibility.hpp"
 #include "run/metrics.hpp"
+#include "run/traction_metrics.hpp"
 #include "run/recorder.hpp"
 #include "run/run_events.hpp"
 #include "scenario/scenario.hpp"
@@ -40,6 +41,7 @@ struct RunResult {
   double t_end_s = 0.0;      ///< Simulated time reached [s].
   double wall_time_s = 0.0;  ///< Wall-clock time of the loop [s].
   Metrics metrics;
+  TractionMetrics traction;  ///< The traction stage's metrics (present when it ran).
   std::vector<Check> checks;
   long control_errors = 0;
   Recorder recorder;

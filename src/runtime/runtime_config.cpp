@@ -243,6 +243,8 @@ constexpr ConfigNumber kPlatform[] = {
     {"R_m", 1e-3, 5.0, at<&R::loop, &L::platform, &P::R_m>},
     {"r_m", 1e-3, 2.0, at<&R::loop, &L::platform, &P::r_m>},
     {"d_m", -2.0, 2.0, at<&R::loop, &L::platform, &P::d_m>},
+    {"h_cg_m", 0.0, 5.0, at<&R::loop, &L::platform, &P::h_cg_m>},
+    {"wheelbase_m", 0.0, 5.0, at<&R::loop, &L::platform, &P::wheelbase_m>},
 };
 constexpr ConfigNumber kLoop[] = {
     {"rate_hz", 10.0, 2000.0, at<&R::loop, &L::rate_hz>},
@@ -301,11 +303,11 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   c.chair_link.peer_port = 47813;
   // the chair of models/wheelchair.xml with its 75 kg occupant (models/README.md, derived table;
   // r is the loaded rolling radius the twin derives, which odometry needs)
-  c.loop.platform = {196.6, 3.0, 9.13, 0.1609, 0.27, 0.1697, 0.1661, 9.81};
+  c.loop.platform = {196.6, 3.0, 9.13, 0.1609, 0.27, 0.1697, 0.1661, 9.81, 0.440, 0.47};
   if (!root || root.IsNull()) return c;
   r.mapping(root, "",
             {"controller", "gains", "platform", "loop", "motor", "safety", "sensors", "hardware",
-             "local_reset", "link", "logging"});
+             "local_reset", "link", "logging", "traction"});
 
   // controller: type first, gains checked against that law
   if (const YAML::Node ctl = root["controller"]) {
@@ -334,6 +336,23 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   }
   if (const YAML::Node n = root["sensors"]) {
     if (const char* rule = validate(c.sensors)) r.fail(n, "sensors", rule);
+  }
+
+  // traction: the stage's switches and numbers, in the library's ranges
+  if (const YAML::Node n = root["traction"]) {
+    std::vector<const char*> keys{"enabled", "governor"};
+    for (const control::TractionParameter& p : control::traction_parameters())
+      keys.push_back(p.key);
+    r.mapping(n, "traction", keys);
+    control::TractionConfig& t = c.loop.traction;
+    r.boolean(n, "traction", "enabled", &t.enabled);
+    r.boolean(n, "traction", "governor", &t.governor);
+    for (const control::TractionParameter& p : control::traction_parameters()) {
+      r.number(n, "traction", p.key, p.min, p.max, &(t.*p.field));
+      if (p.min_open && n[p.key] && !(t.*p.field > p.min)) {
+        r.fail(n[p.key], std::string("traction.") + p.key, "must be > " + std::to_string(p.min));
+      }
+    }
   }
 
   // hardware backend

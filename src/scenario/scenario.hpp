@@ -14,6 +14,7 @@
 #include "scenario/reference_spec.hpp"
 #include "scenario/road_spec.hpp"
 #include "scenario/sensor_spec.hpp"
+#include "wheeltwin/control/traction_stage.hpp"
 
 namespace wheeltwin::scenario {
 
@@ -32,8 +33,9 @@ struct ControllerSpec {
   double torque_limit_Nm = 60.0;        ///< Per-wheel torque limit [N m].
   double torque_rate_limit_Nmps = 4000.0;  ///< Per-wheel torque slew limit [N m/s].
   std::string state_source = "estimated";  ///< "estimated" (encoders + AHRS) or "oracle".
-  double assumed_theta = 1.0;       ///< Road condition slip laws assume on estimated states [-].
-  std::string estimator = "chain";  ///< "chain" (the dissertation's) or "ekf" (slip-model EKF).
+  double assumed_theta = 1.0;        ///< Road condition slip laws assume on estimated states [-].
+  std::string estimator = "chain";   ///< "chain" (the dissertation's) or "ekf" (slip-model EKF).
+  control::TractionConfig traction;  ///< controller.traction: the traction and stability stage.
 };
 
 /// Differences between the simulated chair and the controller's nominal model.

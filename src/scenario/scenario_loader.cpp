@@ -32,6 +32,27 @@ std::string sha256_hex(const std::string& bytes) {
   return s;
 }
 
+// controller.traction: the stage's switches and numbers, each in the range the stage checks
+control::TractionConfig read_traction(MapReader& ctl, double rate_hz) {
+  control::TractionConfig t;
+  const YAML::Node n = ctl.node("traction");
+  if (!n.IsDefined() || n.IsNull()) return t;
+  MapReader r(n, "controller.traction", ctl.log());
+  t.enabled = r.boolean("enabled", t.enabled);
+  t.governor = r.boolean("governor", t.governor);
+  for (const control::TractionParameter& p : control::traction_parameters()) {
+    const NumberRule rule = p.min_open ? above_up_to(p.min, p.max) : in_range(p.min, p.max);
+    t.*p.field = r.number(p.key, t.*p.field, rule);
+  }
+  if (t.load_filter_hz >= 0.5 * rate_hz) {
+    const YAML::Node at = n["load_filter_hz"] ? n["load_filter_hz"] : n;
+    ctl.log().add(at, "controller.traction.load_filter_hz",
+                  "must be below half the control rate (" + std::to_string(0.5 * rate_hz) + " Hz)");
+  }
+  r.done();
+  return t;
+}
+
 ControllerSpec read_controller(MapReader& parent, const fs::path& base_dir) {
   ControllerSpec c;
   MapReader r(parent.node("controller"), "controller", parent.log());
@@ -44,6 +65,7 @@ ControllerSpec read_controller(MapReader& parent, const fs::path& base_dir) {
   c.state_source = r.string("state_source", c.state_source, {"estimated", "oracle"});
   c.assumed_theta = r.number("assumed_theta", c.assumed_theta, in_range(0.1, 100.0));
   c.estimator = r.string("estimator", c.estimator, {"chain", "ekf"});
+  c.traction = read_traction(r, c.rate_hz);
 
   // gains: a mapping, or a gains file (relative to the scenario) of the same law, both read
   // by the one reader of the gains format

@@ -64,6 +64,12 @@ NumberRule in_range(double lo, double hi) {
   };
 }
 
+NumberRule above_up_to(double lo, double hi) {
+  return [lo, hi](double v) {
+    return (v > lo && v <= hi) ? std::string() : "must be in (" + fmt(lo) + ", " + fmt(hi) + "]";
+  };
+}
+
 NumberRule any_finite() {
   return [](double) { return std::string(); };
 }

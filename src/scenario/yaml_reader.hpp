@@ -44,6 +44,8 @@ NumberRule greater_than(double lo);
 NumberRule at_least(double lo);
 /// lo <= v <= hi.
 NumberRule in_range(double lo, double hi);
+/// lo < v <= hi.
+NumberRule above_up_to(double lo, double hi);
 /// Any finite value.
 NumberRule any_finite();
 /// |v| <= limit: a coordinate, an offset, an amplitude.

@@ -27,7 +27,10 @@ struct Sample {
   Eigen::Vector2d bristle_m = Eigen::Vector2d::Zero();
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();  ///< IMU specific force.
   int ctrl_status = 0;                                        ///< Last control::Status as int.
-  const mjtNum* qpos = nullptr;  ///< Full state for replay (nq values).
+  bool traction = false;           ///< The controller's traction stage ran (the fields below).
+  double reference_delay_s = 0.0;  ///< Governor: reference delay behind the clock [s].
+  double path_rate = 1.0;          ///< Governor: path rate ds/dt of the reference [-].
+  const mjtNum* qpos = nullptr;    ///< Full state for replay (nq values).
   int nq = 0;
 };
 

@@ -28,6 +28,9 @@ class LibraryDriver final : public TwinDriver {
     return cmd_.status;
   }
   Eigen::Vector2d begin_step() noexcept override { return cmd_.torque_Nm; }
+  const control::TractionStage* traction() const noexcept override {
+    return controller_.traction().enabled() ? &controller_.traction() : nullptr;
+  }
 
  private:
   const Simulation& sim_;
@@ -128,6 +131,11 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
       s.torque_Nm = tau;
       for (int j = 0; j < 3; ++j) s.accel_body_mps2[j] = sim.data()->sensordata[ids.imu_accel + j];
       s.ctrl_status = static_cast<int>(status);
+      if (const control::TractionStage* ts = driver.traction()) {
+        s.traction = true;
+        s.reference_delay_s = ts->report().reference_delay_s;
+        s.path_rate = ts->report().path_rate;
+      }
       s.qpos = sim.data()->qpos;
       s.nq = m->nq;
       sink.record(s);

@@ -61,6 +61,8 @@ class TwinDriver {
   virtual Eigen::Vector2d begin_step() noexcept = 0;
   /// After each physics step of dt_s [s].
   virtual void end_step(double dt_s) noexcept { (void)dt_s; }
+  /// The controller's traction stage when this driver can see it and it is on, else nullptr.
+  virtual const control::TractionStage* traction() const noexcept { return nullptr; }
 };
 
 /// Called once per control period, after the driver decided (the flight recorder's hook).

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "platform_from_model.hpp"
 #include "wheelchair_model.hpp"
+#include "wheeltwin/control/models/slip_model.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::model_test {
@@ -93,6 +95,29 @@ TEST_F(WheelchairStanding, AllFourWheelsCarryTheWeightByTheLeverRule) {
   // a rear-drive chair carries 60-75 % on its drive wheels
   EXPECT_GT(rear_N / weight_N, 0.60);
   EXPECT_LT(rear_N / weight_N, 0.75);
+}
+
+TEST_F(WheelchairStanding, ControllersStaticLoadSplitMatchesTheContactSolve) {
+  settle();
+  const int floor = id_of(m, mjOBJ_GEOM, "floor");
+  const int drive_r = id_of(m, mjOBJ_GEOM, "wheel_right_collision");
+  double right_N = 0.0;
+  for (int c = 0; c < d->ncon; ++c) {
+    mjtNum f[6];
+    mj_contactForce(m, d, c, f);
+    const mjContact& con = d->contact[c];
+    if ((con.geom1 == floor ? con.geom2 : con.geom1) == drive_r) right_N = f[0];
+  }
+  // the model's sourced values: m, m_w, d from the compiled model, the 0.47 m wheelbase of
+  // models/README.md; the lever rule with the whole chair's centre of mass x_G, not d
+  const PlatformFromModel pm = platform_from_model(m);
+  wheeltwin::control::PlatformParams p;
+  p.m_kg = pm.m_kg;
+  p.m_w_kg = pm.m_w_kg;
+  p.d_m = pm.d_m;
+  p.g_mps2 = kGravity_mps2;
+  const double split_N = wheeltwin::control::models::static_normal_loads(p, 0.47).x();
+  EXPECT_WITHIN(split_N, right_N, relative(0.01));
 }
 
 TEST_F(WheelchairStanding, StandsLevelWithAPlausibleCentreOfMassHeight) {

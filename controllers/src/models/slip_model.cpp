@@ -3,8 +3,10 @@
 namespace wheeltwin::control::models {
 
 Eigen::Vector2d static_normal_loads(const PlatformParams& platform, double caster_wheelbase_m) {
+  // lever rule about the drive axle with the whole chair's centre of mass x_G, not the body's d
   const double L = caster_wheelbase_m;
-  const double axle_N = platform.m_kg * platform.g_mps2 * (L - platform.d_m) / L;
+  const double x_G = (platform.m_kg - 2.0 * platform.m_w_kg) * platform.d_m / platform.m_kg;
+  const double axle_N = platform.m_kg * platform.g_mps2 * (L - x_G) / L;
   return Eigen::Vector2d::Constant(0.5 * axle_N);
 }
 

@@ -32,8 +32,23 @@ class SlipBodyStep {
   void configure(const PlatformParams& platform, const lugre::Params& tyre,
                  const KinematicGains& kin, const Eigen::Vector2d& k_body, double wd_filter_s,
                  double slip_limit_mps) noexcept;
-  /// Forgets the command filter.
+  /// Forgets the command filter and the saturation compensation.
   void reset() noexcept;
+  /// Saturation compensation of command-filtered backstepping (Farrell, Polycarpou, Sharma
+  /// and Dong 2009, "Command filtered backstepping", IEEE TAC 54(6)): with it on, the filter
+  ///   xi1' = -K1 xi1 + M3 (w_d - w_d,unclamped) + M3 xi2,  xi2' = -K2 xi2 + (tau_applied -
+  ///   tau)/I_w
+  /// carries the part of z1 and z2 that the traction clamp on w_d and the torque limits cause,
+  /// and the cross term becomes M3' (z1 - xi1): the wheel step no longer chases the error a
+  /// limit made. Off (the default) the law is the dissertation's.
+  void set_compensation(bool on) noexcept { compensate_ = on; }
+  bool compensating() const noexcept { return compensate_; }
+  /// After the loop's limits: the wheel-acceleration shortfall (tau_applied - tau)/I_w
+  /// [rad/s^2] of the last torque, with K2 [1/s] of the wheel step.
+  void on_applied(const Eigen::Vector2d& shortfall_radps2, const Eigen::Vector2d& k_wheel) noexcept;
+  /// The compensation states xi1 [m/s, rad/s] and xi2 [rad/s].
+  const Eigen::Vector2d& xi1() const noexcept { return xi1_; }
+  const Eigen::Vector2d& xi2() const noexcept { return xi2_; }
   /// Runs steps 1 and 2 for state (wheel speeds, eta, bristles, loads, theta all used) and ref.
   /// robust: nullptr for the nominal design, else the bound of backstepping_robust.hpp on
   /// the body mass and inertia. Returns kNumericalFailure when a normal load or theta is not
@@ -72,6 +87,9 @@ class SlipBodyStep {
   Eigen::Vector2d w_d_dot_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d z2_ = Eigen::Vector2d::Zero(), coupling_ = Eigen::Vector2d::Zero();
   bool have_prev_ = false;
+  bool compensate_ = false;
+  double dt_s_ = 0.0;
+  Eigen::Vector2d xi1_ = Eigen::Vector2d::Zero(), xi2_ = Eigen::Vector2d::Zero();
 };
 
 /// Reads the tyre gains sigma0, sigma1, sigma2, mu_c, mu_s, v_s from values[first..first+5].
@@ -82,7 +100,8 @@ lugre::Params tyre_from_gains(std::span<const double> values, std::size_t first)
 /// V' = -k_x e_x^2 - v_r k_th sin^2(e_th)/k_y - z1'K1 z1 - z2'K2 z2 up to the command-filter
 /// error in w_d'. Reads the bristle states, normal loads and theta (needs_friction_state()).
 /// The tyre parameters are gains (defaults: lugre::Params). No integrator: a clipped torque
-/// winds nothing up; the command filter keeps following w_d.
+/// winds nothing up; the command filter keeps following w_d. Under the ControlLoop's traction
+/// stage the saturation compensation of SlipBodyStep is on.
 class BacksteppingSlipLaw final : public TrackingLaw {
  public:
   static constexpr const char* kName = "backstepping_slip";
@@ -111,13 +130,16 @@ class BacksteppingSlipLaw final : public TrackingLaw {
   void reset() noexcept override { body_.reset(); }
   Status compute(const PlantState& state, const Reference& ref, double dt_s,
                  Eigen::Vector2d* torque_Nm) noexcept override;
+  void on_applied(const Eigen::Vector2d& applied_Nm) noexcept override;
+  void set_saturation_compensation(bool on) noexcept override { body_.set_compensation(on); }
   double lyapunov() const noexcept override { return body_.lyapunov(); }
 
   const SlipBodyStep& body() const noexcept { return body_; }
 
  private:
   SlipBodyStep body_;
-  Eigen::Vector2d k_wheel_ = Eigen::Vector2d::Zero();  // K2 [1/s]
+  Eigen::Vector2d k_wheel_ = Eigen::Vector2d::Zero();    // K2 [1/s]
+  Eigen::Vector2d torque_Nm_ = Eigen::Vector2d::Zero();  // the last unlimited torque
 };
 
 }  // namespace wheeltwin::control

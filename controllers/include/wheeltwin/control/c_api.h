@@ -31,7 +31,8 @@ typedef struct wt_config {
   int n_gains;
   const char* const* gain_names;
   const double* gain_values;
-  int estimator; /* 0: the dissertation's chain, 1: the slip-model EKF (default settings) */
+  int estimator;    /* 0: the dissertation's chain, 1: the slip-model EKF (default settings) */
+  int traction_off; /* 0: the traction stage with its defaults (docs/traction.md), 1: no stage */
 } wt_config;
 
 typedef struct wt_measurements {

@@ -10,6 +10,7 @@
 #include "wheeltwin/control/slip_ekf.hpp"
 #include "wheeltwin/control/slip_state_estimator.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
+#include "wheeltwin/control/traction_stage.hpp"
 #include "wheeltwin/control/types.hpp"
 
 namespace wheeltwin::control {
@@ -44,6 +45,10 @@ struct LoopConfig {
   /// The EKF's noise and road-condition settings (estimator kEkf). Its tyre is the slip law's
   /// when the law has one; platform.h_cg_m and platform.wheelbase_m must be set.
   SlipEkfConfig ekf{};
+  /// The traction and stability stage between the law and the limits (traction_stage.hpp);
+  /// its tyre is the slip law's when the law has one, else ekf.tyre; it needs platform.h_cg_m
+  /// and platform.wheelbase_m.
+  TractionConfig traction{};
 };
 
 /// One controller instance. configure() allocates; reset() and step() do not, and never throw.
@@ -71,6 +76,8 @@ class ControlLoop {
   /// True when the slip-state estimator feeds the law (estimated states, slip law).
   bool estimates_slip() const noexcept { return estimate_slip_; }
   const SlipStateEstimator& slip_estimator() const noexcept { return slip_estimator_; }
+  /// The traction stage (its report() holds the loads, caps and the governor's delay).
+  const TractionStage& traction() const noexcept { return traction_; }
   /// The EKF when the configuration selects it (EstimatorKind::kEkf), else nullptr.
   const SlipEkf* ekf() const noexcept { return use_ekf_ ? &ekf_ : nullptr; }
 
@@ -84,6 +91,7 @@ class ControlLoop {
   Odometry odometry_;
   SlipStateEstimator slip_estimator_;
   SlipEkf ekf_;
+  TractionStage traction_;
   bool estimate_slip_ = false;
   bool use_ekf_ = false;
   PlantState state_{};

@@ -43,6 +43,8 @@ class SlidingModeLaw : public TrackingLaw {
   void reset() noexcept override { body_.reset(); }
   Status compute(const PlantState& state, const Reference& ref, double dt_s,
                  Eigen::Vector2d* torque_Nm) noexcept override;
+  void on_applied(const Eigen::Vector2d& applied_Nm) noexcept override;
+  void set_saturation_compensation(bool on) noexcept override { body_.set_compensation(on); }
   double lyapunov() const noexcept override { return body_.lyapunov(); }
 
   const SlipBodyStep& body() const noexcept { return body_; }
@@ -62,6 +64,7 @@ class SlidingModeLaw : public TrackingLaw {
   double rho_margin_ = 0.0;                            // [rad/s^2]
   double phi_ = 0.0;                                   // boundary layer on s [rad/s]
   Eigen::Vector2d rho_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d torque_Nm_ = Eigen::Vector2d::Zero();  // the last unlimited torque
 };
 
 /// Law 4.6: 4.5 with bounded unknown terms in both subsystems. The body step adds the robust

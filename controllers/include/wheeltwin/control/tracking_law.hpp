@@ -42,6 +42,10 @@ class TrackingLaw {
   /// Called after compute() with the torque actually applied after limits, so that
   /// integrators can stop winding up. Default: nothing.
   virtual void on_applied(const Eigen::Vector2d& applied_Nm) noexcept { (void)applied_Nm; }
+  /// Switches the law's saturation compensation (the slip laws' command-filtered
+  /// backstepping compensation, docs/traction.md) on or off; the ControlLoop turns it on with
+  /// its traction stage. Default: nothing (the law has none).
+  virtual void set_saturation_compensation(bool on) noexcept { (void)on; }
   /// The law's Lyapunov function at the last compute(), or NaN if it has none.
   virtual double lyapunov() const noexcept { return std::numeric_limits<double>::quiet_NaN(); }
 };

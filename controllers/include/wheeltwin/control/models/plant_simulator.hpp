@@ -28,7 +28,8 @@ struct PlantOptions {
   double inertia_scale = 1.0;  ///< Plant yaw inertia I = nominal x this [-] (mismatch).
   Eigen::Vector2d theta = Eigen::Vector2d::Ones();  ///< Road condition [right, left] [-].
   lugre::Params tyre{};                             ///< Tyre of the slip plant.
-  double caster_wheelbase_m = 0.45;  ///< Caster-to-drive-axle distance for static loads [m].
+  double caster_wheelbase_m = 0.47;  ///< Caster-to-drive-axle distance for static loads [m]
+                                     ///< (models/README.md: 0.47 m).
   Eigen::Vector2d normal_load_N =
       Eigen::Vector2d::Zero();  ///< Drive-wheel loads [N]; zero means the static split.
 };

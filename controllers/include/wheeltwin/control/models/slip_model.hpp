@@ -11,8 +11,9 @@
 namespace wheeltwin::control::models {
 
 /// Static drive-wheel normal loads [right, left] [N]: the weight m g shared between the drive
-/// axle and casters a distance caster_wheelbase_m [m] ahead of it, with the centre of mass
-/// d ahead of the axle; m g (L - d) / (2 L) on each drive wheel.
+/// axle and casters a distance caster_wheelbase_m [m] ahead of it, with the whole chair's
+/// centre of mass x_G = (m - 2 m_w) d / m ahead of the axle (the drive wheels' own mass sits
+/// on it); m g (L - x_G) / (2 L) on each drive wheel.
 Eigen::Vector2d static_normal_loads(const PlatformParams& platform, double caster_wheelbase_m);
 
 /// The six-state slip model. State x = [w_r, w_l, w, v, z_r, z_l]: wheel spin rates [rad/s],
