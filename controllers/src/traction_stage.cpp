@@ -26,6 +26,11 @@ bool in_range(const TractionParameter& p, double v) noexcept {
   return std::isfinite(v) && v <= p.max && (p.min_open ? v > p.min : v >= p.min);
 }
 
+// share of a wheel's friction cap the governor leaves the reference (the rest is the law's)
+constexpr double kReferenceShare = 0.8;
+// deceleration the guard asks for while it holds the yaw rate back [m/s^2]
+constexpr double kTurnBrake_mps2 = 1.0;
+
 double sign(double x) noexcept {
   return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
 }
@@ -169,12 +174,20 @@ const Reference& TractionStage::govern(const Reference& clock_ref, const PlantSt
   const double side = sign(lateral_mps2);
   const double lat_allow =
       std::max(0.05, std::min(lateral_force_bound(), mu * f_z) - side * gravity_mps2_.y());
-  const double lon_allow =
-      std::max(0.05, mu * report_.normal_load_N.sum() / p_.m_kg - std::abs(gravity_mps2_.x()));
   double target = 1.0;
   if (std::abs(lateral_mps2) > lat_allow) target = std::sqrt(lat_allow / std::abs(lateral_mps2));
-  if (std::abs(at.eta_dot.x()) > lon_allow) {
-    target = std::min(target, std::sqrt(lon_allow / std::abs(at.eta_dot.x())));
+  // the wheel torques the reference needs at path rate s', s'^2 A + G (no-slip inverse dynamics
+  // and the slope's pull), within kReferenceShare of each wheel's friction cap
+  const double md = (p_.m_kg - 2.0 * p_.m_w_kg) * p_.d_m;
+  const double f_v = mbar_v_kg_ * at.eta_dot.x() - md * at.eta.y() * at.eta.y();
+  const double f_w = mbar_w_kgm2_ * at.eta_dot.y() + md * at.eta.y() * at.eta.x();
+  const Eigen::Vector2d A(0.5 * p_.r_m * (f_v + f_w / p_.R_m), 0.5 * p_.r_m * (f_v - f_w / p_.R_m));
+  const double G = 0.5 * p_.r_m * p_.m_kg * gravity_mps2_.x();
+  for (int i = 0; i < 2; ++i) {
+    const double cap = kReferenceShare * friction_torque_Nm(report_.normal_load_N[i], theta_[i]);
+    if (std::abs(A[i]) * target * target + std::abs(G) <= cap) continue;
+    const double allow = (cap - sign(A[i]) * G) / std::abs(A[i]);
+    target = std::min(target, std::sqrt(std::max(allow, 0.0)));
   }
   // behind the clock and feasible: catch up, arriving on time with the rate back at 1
   if (target >= 1.0 && delay_s_ > 0.0) {
@@ -251,17 +264,10 @@ Eigen::Vector2d TractionStage::limit(const Eigen::Vector2d& law_Nm, const PlantS
   }
   report_.wheel_cap_Nm = cap;
 
-  // within the caps: as wanted; else allocated within them, the yaw moment first, then the sum
-  if (std::abs(wanted.x()) <= cap.x() && std::abs(wanted.y()) <= cap.y()) {
-    report_.limited = guarded;
-    return wanted;
-  }
-  const double d = std::clamp(diff, -(cap.x() + cap.y()), cap.x() + cap.y());
-  const double s_lo = std::max(-2.0 * cap.x() - d, -2.0 * cap.y() + d);
-  const double s_hi = std::min(2.0 * cap.x() - d, 2.0 * cap.y() + d);
-  const double s = std::clamp(sum, s_lo, std::max(s_lo, s_hi));
-  const Eigen::Vector2d out(0.5 * (s + d), 0.5 * (s - d));
-  report_.limited = (out - law_Nm).cwiseAbs().maxCoeff() > 1e-12;
+  // each wheel within its cap
+  const Eigen::Vector2d out(std::clamp(wanted.x(), -cap.x(), cap.x()),
+                            std::clamp(wanted.y(), -cap.y(), cap.y()));
+  report_.limited = guarded || out != wanted;
   return out;
 }
 

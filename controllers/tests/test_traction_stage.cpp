@@ -101,7 +101,7 @@ TEST(TractionStage, TorqueExactlyAtTheFrictionLimitPassesAndAboveItIsCut) {
   wc::PlantState st;
   st.normal_load_N = {500.0, 500.0};
   st.theta = {2.0, 2.0};
-  const double limit = 0.17 * 0.9 / 2.0 * 500.0;
+  const double limit = s.friction_torque_Nm(500.0, 2.0);
   const wc::Measurements m = level_at_rest();
   s.govern(wc::Reference{}, st, m);
   // a turn on the spot: no speed, so neither the lateral guard nor the sum acts

@@ -17,6 +17,6 @@ reported: "issue 16: inner wheel slip -1.3 m/s, 2.8 m behind and 2.2 m off the p
 duration_s: 25
 initial_pose: {x_m: 0.0, y_m: 0.0, heading_deg: 0}
 reference: {type: constant, v_mps: 1.2, w_radps: 0.6}
-controller: {type: kanayama, state_source: estimated}
+controller: {type: kanayama, state_source: estimated, assumed_theta: 2.0}
 road: {contact: lugre, theta: 2.0, slope: {angle_deg: 6, uphill_heading_deg: 90}}
 plant: {occupant_kg: 136}
