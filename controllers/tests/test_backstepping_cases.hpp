@@ -27,6 +27,9 @@ struct CaseSetup {
   double torque_limit_Nm = 200.0;  // generous: the dissertation's cases are unsaturated
   ctl::StateSource source = ctl::StateSource::kOracle;
   ctl::SlipEstimatorConfig slip_estimator{};  // estimated states of slip laws
+  // the laws as the dissertation designed them: the traction stage (its caps and tip guard
+  // act on these reduced-plant cases' large torques) has its own tests, test_traction_stage
+  bool traction = false;
 };
 
 // torque increments below this are numerical noise, not chattering [N m]
@@ -52,6 +55,7 @@ inline CaseResult run_case(const CaseSetup& c, const ctl::ReferenceTrajectory& r
   cfg.torque_rate_limit_Nmps = 1e6;
   cfg.state_source = c.source;
   cfg.slip_estimator = c.slip_estimator;
+  cfg.traction.enabled = c.traction;
   ctl::ControlLoop loop;
   if (loop.configure(cfg, c.law, c.gains) != ctl::Status::kOk) {
     r.error_steps = -1;

@@ -126,7 +126,7 @@ TEST(BacksteppingSlip, EstimatedStatesComeFromTheSlipEstimator) {
   m.accel_body_mps2 = {0.0, 0.0, 9.81};
   const ctl::Command cmd = loop.step(m, nullptr, t51_reference().at(0.0));
   EXPECT_TRUE(ctl::is_usable(cmd.status));
-  const Eigen::Vector2d Fn = ctl::models::static_normal_loads(cfg.platform, 0.45);
+  const Eigen::Vector2d Fn = ctl::models::static_normal_loads(cfg.platform, 0.47);
   EXPECT_WITHIN(loop.state().normal_load_N.x(), Fn.x(), absolute(1e-9));
   EXPECT_WITHIN(loop.state().theta.y(), 1.5, absolute(0.0));
   EXPECT_TRUE(cmd.torque_Nm.allFinite());

@@ -70,7 +70,9 @@ TEST(SlipModel, M3IsTheWheelSpeedJacobianOfTheBodyAcceleration) {
 TEST(SlipModel, StaticLoadsCarryTheAxleShareOfTheWeight) {
   const PlatformParams p = example_platform();
   const Eigen::Vector2d Fn = static_normal_loads(p, 0.45);
-  EXPECT_WITHIN(Fn.sum(), p.m_kg * p.g_mps2 * (0.45 - p.d_m) / 0.45, relative(1e-14));
+  // lever rule with the whole chair's centre of mass: the drive wheels' mass sits on the axle
+  const double x_G = (p.m_kg - 2.0 * p.m_w_kg) * p.d_m / p.m_kg;
+  EXPECT_WITHIN(Fn.sum(), p.m_kg * p.g_mps2 * (0.45 - x_G) / 0.45, relative(1e-14));
   EXPECT_EQ(Fn.x(), Fn.y());
 }
 
