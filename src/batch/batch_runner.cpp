@@ -57,7 +57,10 @@ BatchOutcome run_batch(const RunPlan& plan, const BatchOptions& opt) {
       pending.size(), opt.jobs,
       [&](std::size_t k) {
         const RunSpec& spec = *pending[k];
-        const run::RunResult r = models.run(spec.scenario);
+        // the log streams into the run's folder: a worker's memory does not grow with the run
+        run::RunOptions streamed;
+        streamed.stream_dir = runs_dir / spec.id;
+        const run::RunResult r = models.run(spec.scenario, streamed);
         bool failed = r.status != run::RunStatus::kOk;
         try {
           try {

@@ -42,7 +42,8 @@ void ModelCache::prepare(const std::vector<const scenario::Scenario*>& scenarios
   }
 }
 
-run::RunResult ModelCache::run(const scenario::Scenario& s) const noexcept {
+run::RunResult ModelCache::run(const scenario::Scenario& s,
+                               const run::RunOptions& options) const noexcept {
   run::RunResult r;
   try {
     const auto plant = plants_.find(plant_key(s));
@@ -55,7 +56,7 @@ run::RunResult ModelCache::run(const scenario::Scenario& s) const noexcept {
       r.cause =
           "model: " + (plant->second.error.empty() ? nominal->second.error : plant->second.error);
     } else {
-      r = run::run_scenario(s, plant->second.model, nominal->second.model.platform);
+      r = run::run_scenario(s, plant->second.model, nominal->second.model.platform, options);
     }
   } catch (const std::exception& e) {
     r = run::RunResult{};

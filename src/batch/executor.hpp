@@ -24,7 +24,8 @@ class ModelCache {
   void prepare(const std::vector<const scenario::Scenario*>& scenarios);
   /// Runs s on its models; never throws: a load failure or an exception of the run gives
   /// a result with status error and the cause. s must have been prepared.
-  run::RunResult run(const scenario::Scenario& s) const noexcept;
+  run::RunResult run(const scenario::Scenario& s,
+                     const run::RunOptions& options = {}) const noexcept;
   /// Number of distinct plant models held.
   std::size_t plants() const noexcept { return plants_.size(); }
 

@@ -76,8 +76,10 @@ Action add_run(CLI::App& app) {
     try {
       // the folder is claimed before simulating: not writable, or written by another run, fails now
       const run::OutputLock lock(o->out);
-      // SIGINT/SIGTERM end the run at its next logged instant; its outputs are written
-      const run::RunResult r = run::run_scenario(s, run::RunOptions{o->log, &catch_stop_signals()});
+      // SIGINT/SIGTERM end the run at its next logged instant; its outputs are written (the
+      // log streams into the folder as the run goes)
+      const run::RunResult r =
+          run::run_scenario(s, run::RunOptions{o->log, &catch_stop_signals(), o->out});
       run::write_run_outputs(o->out, s, r);
       if (!o->quiet) {
         const run::Metrics& m = r.metrics;

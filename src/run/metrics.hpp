@@ -1,4 +1,5 @@
-// Summary metrics of one run, computed from its recorded rows.
+// Summary metrics and expectation checks of one run, accumulated row by row in bounded
+// memory (the run streams its log to disk), or computed from rows kept in memory.
 #pragma once
 
 #include <limits>
@@ -6,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "run/recorder.hpp"
+#include "run/timeseries_columns.hpp"
 #include "scenario/scenario.hpp"
 
 namespace wheeltwin::run {
@@ -59,6 +60,53 @@ struct Check {
   double bound = 0;     ///< The scenario's bound.
   double measured = 0;  ///< Worst value from from_s on.
   bool pass = false;
+};
+
+/// The metrics of a run fed one row at a time, in constant memory: after the same rows,
+/// metrics() equals compute_metrics() of them bit for bit (the same sums in the same order).
+class MetricsAccumulator {
+ public:
+  /// Without limits: the slip ratio, saturation and stopping metrics stay NaN.
+  MetricsAccumulator() = default;
+  explicit MetricsAccumulator(const MetricLimits& limits) : limits_(limits), has_limits_(true) {}
+  /// Adds the next row (rows in time order). Allocates nothing.
+  void add(const Row& row) noexcept;
+  /// The metrics of the rows added so far.
+  Metrics metrics() const noexcept;
+
+ private:
+  void add_interval(const Row& r, const Row& n) noexcept;
+  void add_limit_row(const Row& row) noexcept;
+
+  MetricLimits limits_;
+  bool has_limits_ = false;
+  Metrics m_;  // maxima, sums and peaks so far
+  std::size_t rows_ = 0;
+  Row first_, prev_;
+  double sum_pos2_ = 0, sum_th2_ = 0;
+  bool outside_ = false, ever_outside_ = false;  // settling: the last row at >= 0.1 m
+  double settle_s_ = 0;
+  int last_sign_[2] = {0, 0};
+  long sign_changes_ = 0;
+  double a_prev_[2] = {0.0, 0.0};
+  bool prev_moving_ = false;
+  bool stopping_ = false;  // the stopping distance counts from a row already added
+};
+
+/// The expectation checks of a run fed one row at a time: the worst value of each bounded
+/// quantity from expect.from_s on.
+class ExpectationAccumulator {
+ public:
+  ExpectationAccumulator() = default;
+  explicit ExpectationAccumulator(const scenario::ExpectSpec& expect) : expect_(expect) {}
+  /// Adds the next row. Allocates nothing.
+  void add(const Row& row) noexcept;
+  /// One check per bound the expect block sets, in the order of the keys.
+  std::vector<Check> checks() const;
+
+ private:
+  scenario::ExpectSpec expect_;
+  double worst_[3] = {0.0, 0.0, 0.0};  // position [m], heading [rad], speed [m/s]
 };
 
 /// Computes the metrics of rows (at least one row); the slip ratio and saturation metrics

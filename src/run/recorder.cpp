@@ -1,24 +1,89 @@
 #include "run/recorder.hpp"
 
+#include <cmath>
+#include <optional>
+
+#include "run/csv_stream.hpp"
+
 namespace wheeltwin::run {
+
+// the two files of a streamed run
+struct Recorder::Streams {
+  std::optional<CsvStream> timeseries, replay;
+};
+
+const char* non_finite_field(const Row& row) noexcept {
+  if (!row.ref.pose.allFinite()) return "reference pose";
+  if (!row.ref.eta.allFinite()) return "reference speed";
+  if (!row.ref_C.allFinite()) return "reference centre of mass";
+  if (!row.pose_C.allFinite() || !row.pose_P.allFinite()) return "chair pose";
+  if (!std::isfinite(row.pos_err_m) || !row.error.allFinite()) return "tracking error";
+  if (!row.eta.allFinite() || !row.wheel_speed_radps.allFinite()) return "chair speed";
+  if (!row.torque_Nm.allFinite()) return "torque";
+  return nullptr;
+}
 
 void Recorder::reserve(std::size_t rows, int nq) {
   nq_ = nq;
+  capacity_ = rows;
   rows_.clear();
   rows_.reserve(rows);
   qpos_.clear();
   qpos_.reserve(rows * static_cast<std::size_t>(nq));
-  dropped_ = 0;
+  recorded_ = dropped_ = 0;
+  stream_.reset();
+}
+
+void Recorder::stream_to(const std::filesystem::path& dir, std::size_t rows, int nq) {
+  reserve(0, nq);
+  capacity_ = rows;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir.string() + ": cannot create directory: " + ec.message());
+  auto s = std::make_shared<Streams>();
+  s->timeseries.emplace(dir / "timeseries.csv");
+  s->replay.emplace(dir / "replay.csv");
+  append_timeseries_header(s->timeseries->line_buffer());
+  s->timeseries->commit_line();
+  append_replay_header(s->replay->line_buffer(), nq);
+  s->replay->commit_line();
+  stream_ = std::move(s);
+}
+
+void Recorder::measure(const MetricLimits& limits, const scenario::ExpectSpec& expect) {
+  metrics_ = MetricsAccumulator(limits);
+  checks_ = ExpectationAccumulator(expect);
 }
 
 void Recorder::record(const sim::Sample& sample) noexcept {
-  if (rows_.size() == rows_.capacity()) {
+  if (recorded_ == capacity_) {
     ++dropped_;
+    return;
+  }
+  ++recorded_;
+  metrics_.add(sample);
+  checks_.add(sample);
+  if (non_finite_field_ == nullptr) {
+    non_finite_field_ = run::non_finite_field(sample);
+    non_finite_t_s_ = sample.t_s;
+  }
+  if (stream_) {
+    append_timeseries_row(stream_->timeseries->line_buffer(), sample);
+    stream_->timeseries->commit_line();
+    append_replay_row(stream_->replay->line_buffer(), sample.t_s, sample.qpos,
+                      std::min(nq_, sample.nq));
+    stream_->replay->commit_line();
     return;
   }
   rows_.push_back(sample);
   rows_.back().qpos = nullptr;
   for (int i = 0; i < nq_ && i < sample.nq; ++i) qpos_.push_back(sample.qpos[i]);
+}
+
+void Recorder::finish_stream(const std::filesystem::path& dir) const {
+  if (!stream_) return;
+  stream_->timeseries->finish(dir);
+  stream_->replay->finish(dir);
 }
 
 }  // namespace wheeltwin::run

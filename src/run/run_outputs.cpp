@@ -7,106 +7,27 @@
 #include <stdexcept>
 
 #include "contact/road_map.hpp"
-#include "scenario/number_text.hpp"
+#include "run/timeseries_columns.hpp"
 
 namespace wheeltwin::run {
 
 namespace fs = std::filesystem;
-
-const char* const kTimeseriesColumns[] = {"t_s",
-                                          "ref_x_m",
-                                          "ref_y_m",
-                                          "ref_th_rad",
-                                          "ref_v_mps",
-                                          "ref_w_radps",
-                                          "x_m",
-                                          "y_m",
-                                          "th_rad",
-                                          "v_mps",
-                                          "w_radps",
-                                          "e_x_m",
-                                          "e_y_m",
-                                          "e_th_rad",
-                                          "pos_err_m",
-                                          "wheel_speed_r_radps",
-                                          "wheel_speed_l_radps",
-                                          "tau_r_Nm",
-                                          "tau_l_Nm",
-                                          "fn_r_N",
-                                          "fn_l_N",
-                                          "slip_r_mps",
-                                          "slip_l_mps",
-                                          "theta_r",
-                                          "theta_l",
-                                          "z_r_m",
-                                          "z_l_m",
-                                          "px_m",
-                                          "py_m",
-                                          "ctrl_status"};
 
 namespace {
 
 std::string timeseries_csv(const Recorder& rec) {
   std::string out;
   out.reserve(rec.rows().size() * 400 + 512);
-  for (std::size_t i = 0; i < std::size(kTimeseriesColumns); ++i) {
-    if (i) out += ',';
-    out += kTimeseriesColumns[i];
-  }
-  out += '\n';
-  for (const Row& r : rec.rows()) {
-    const double cols[] = {r.t_s,
-                           r.ref_C.x(),
-                           r.ref_C.y(),
-                           r.ref.pose.z(),
-                           r.ref.eta.x(),
-                           r.ref.eta.y(),
-                           r.pose_C.x(),
-                           r.pose_C.y(),
-                           r.pose_C.z(),
-                           r.eta.x(),
-                           r.eta.y(),
-                           r.error.x(),
-                           r.error.y(),
-                           r.error.z(),
-                           r.pos_err_m,
-                           r.wheel_speed_radps.x(),
-                           r.wheel_speed_radps.y(),
-                           r.torque_Nm.x(),
-                           r.torque_Nm.y(),
-                           r.normal_load_N.x(),
-                           r.normal_load_N.y(),
-                           r.slip_mps.x(),
-                           r.slip_mps.y(),
-                           r.theta.x(),
-                           r.theta.y(),
-                           r.bristle_m.x(),
-                           r.bristle_m.y(),
-                           r.pose_P.x(),
-                           r.pose_P.y()};
-    for (double c : cols) {
-      scenario::append_lossless(out, c);
-      out += ',';
-    }
-    out += std::to_string(r.ctrl_status);
-    out += '\n';
-  }
+  append_timeseries_header(out);
+  for (const Row& r : rec.rows()) append_timeseries_row(out, r);
   return out;
 }
 
 std::string replay_csv(const Recorder& rec) {
   std::string out;
-  out += "t_s";
-  for (int i = 0; i < rec.nq(); ++i) out += ",qpos_" + std::to_string(i);
-  out += '\n';
+  append_replay_header(out, rec.nq());
   for (std::size_t k = 0; k < rec.rows().size(); ++k) {
-    scenario::append_lossless(out, rec.rows()[k].t_s);
-    const double* q = rec.qpos(k);
-    for (int i = 0; i < rec.nq(); ++i) {
-      out += ',';
-      scenario::append_lossless(out, q[i]);
-    }
-    out += '\n';
+    append_replay_row(out, rec.rows()[k].t_s, rec.qpos(k), rec.nq());
   }
   return out;
 }
@@ -223,8 +144,12 @@ void write_run_outputs(const fs::path& dir, const scenario::Scenario& s, const R
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir.string() + ": cannot create directory: " + ec.message());
-  write_file_atomic(dir / "timeseries.csv", timeseries_csv(r.recorder));
-  write_file_atomic(dir / "replay.csv", replay_csv(r.recorder));
+  if (r.recorder.streaming()) {
+    r.recorder.finish_stream(dir);
+  } else {
+    write_file_atomic(dir / "timeseries.csv", timeseries_csv(r.recorder));
+    write_file_atomic(dir / "replay.csv", replay_csv(r.recorder));
+  }
   write_file_atomic(dir / "road.json", contact::road_json(s.road) + "\n");
   write_file_atomic(
       dir / "summary.json",

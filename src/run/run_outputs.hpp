@@ -10,15 +10,12 @@
 
 namespace wheeltwin::run {
 
-/// Column names of timeseries.csv, in order.
-extern const char* const kTimeseriesColumns[];
-
 /// The summary.json document of a run.
 nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r);
 
-/// Writes timeseries.csv, replay.csv and summary.json (last, so its presence marks a
-/// complete run) into dir, creating it. Throws std::runtime_error naming the file on I/O
-/// failure.
+/// Writes timeseries.csv, replay.csv, road.json and summary.json (last, so its presence
+/// marks a complete run) into dir, creating it. A run that streamed its log has its two CSV
+/// files renamed into place instead. Throws std::runtime_error naming the file on I/O failure.
 void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenario& s,
                        const RunResult& r);
 

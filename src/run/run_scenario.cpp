@@ -130,7 +130,16 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   const double log_dt = std::max(
       plant.model->opt.timestep,
       std::round(1.0 / (s.log.rate_hz * plant.model->opt.timestep)) * plant.model->opt.timestep);
-  out.recorder.reserve(static_cast<std::size_t>(s.duration_s / log_dt) + 2, plant.model->nq);
+  const std::size_t log_rows = static_cast<std::size_t>(s.duration_s / log_dt) + 2;
+  if (options.stream_dir.empty()) {
+    out.recorder.reserve(log_rows, plant.model->nq);
+  } else {
+    out.recorder.stream_to(options.stream_dir, log_rows, plant.model->nq);
+  }
+  out.recorder.measure(MetricLimits{.wheel_radius_m = nominal.r_m,
+                                    .torque_limit_Nm = s.controller.torque_limit_Nm,
+                                    .stop_from_s = scenario::earliest_fault_onset_s(s.faults)},
+                       s.expect);
 
   // the flight recorder, when asked for: the runtime's log format, the twin's truth added
   runtime::FlightRecorder recorder;
@@ -213,10 +222,7 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
                 " at t = " + std::to_string(tr.t_end_s) + " s" +
                 (settled.ok ? "" : " (while settling)");
   }
-  out.metrics = compute_metrics(
-      out.recorder.rows(), MetricLimits{.wheel_radius_m = nominal.r_m,
-                                        .torque_limit_Nm = s.controller.torque_limit_Nm,
-                                        .stop_from_s = scenario::earliest_fault_onset_s(s.faults)});
+  out.metrics = out.recorder.metrics();
   // a controller that erred in most periods or a non-finite output is never ok
   apply_verdict(out, s.controller.rate_hz, tr.first_error_t_s,
                 scenario::earliest_fault_onset_s(s.faults));
@@ -247,7 +253,7 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
     }
   }
   if (out.status == RunStatus::kOk) {
-    out.checks = evaluate_expectations(s.expect, out.recorder.rows());
+    out.checks = out.recorder.checks();
     if (s.expect.collision) {
       const bool hit = !collisions.events().empty();
       out.checks.push_back(Check{"collision", 1.0, hit ? 1.0 : 0.0, hit});

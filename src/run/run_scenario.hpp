@@ -42,7 +42,7 @@ struct RunResult {
   Metrics metrics;
   std::vector<Check> checks;
   long control_errors = 0;
-  Recorder recorder;
+  Recorder recorder;  ///< The log: its rows in memory, or the files it streams.
   std::string model_path;
   std::string contact_model;
   control::PlatformParams nominal;  ///< Parameters the controller was configured with.
@@ -79,6 +79,10 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairMod
 struct RunOptions {
   std::string flight_log;                   ///< A flight-log file or folder (empty: none).
   const std::atomic<bool>* stop = nullptr;  ///< Set: end the run now, keeping its outputs.
+  /// Non-empty: timeseries.csv and replay.csv are streamed into this folder as the run goes
+  /// (write_run_outputs() then puts them in place) and no row is kept in memory; empty: the
+  /// rows are kept in RunResult::recorder.
+  std::filesystem::path stream_dir;
 };
 
 RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,

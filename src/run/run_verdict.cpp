@@ -7,18 +7,6 @@
 namespace wheeltwin::run {
 namespace {
 
-// the first logged quantity of a row that is not finite; nullptr when all are
-const char* non_finite_field(const Row& row) {
-  if (!row.ref.pose.allFinite()) return "reference pose";
-  if (!row.ref.eta.allFinite()) return "reference speed";
-  if (!row.ref_C.allFinite()) return "reference centre of mass";
-  if (!row.pose_C.allFinite() || !row.pose_P.allFinite()) return "chair pose";
-  if (!std::isfinite(row.pos_err_m) || !row.error.allFinite()) return "tracking error";
-  if (!row.eta.allFinite() || !row.wheel_speed_radps.allFinite()) return "chair speed";
-  if (!row.torque_Nm.allFinite()) return "torque";
-  return nullptr;
-}
-
 // the first metric every ok run defines that is not finite; nullptr when all are
 const char* non_finite_metric(const Metrics& m) {
   const std::pair<const char*, double> all[] = {
@@ -54,12 +42,11 @@ void apply_verdict(RunResult& r, double rate_hz, double first_error_t_s, double 
               g(periods) + " control periods: it never drove the chair as asked";
     return;
   }
-  for (const Row& row : r.recorder.rows()) {
-    if (const char* field = non_finite_field(row)) {
-      r.status = RunStatus::kError;
-      r.cause = std::string("non-finite ") + field + " logged at t = " + g(row.t_s) + " s";
-      return;
-    }
+  if (const char* field = r.recorder.non_finite_field()) {
+    r.status = RunStatus::kError;
+    r.cause = std::string("non-finite ") + field +
+              " logged at t = " + g(r.recorder.non_finite_t_s()) + " s";
+    return;
   }
   if (const char* metric = non_finite_metric(r.metrics)) {
     r.status = RunStatus::kError;

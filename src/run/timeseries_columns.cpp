@@ -1,0 +1,88 @@
+#include "run/timeseries_columns.hpp"
+
+#include <cstdio>
+
+#include "scenario/number_text.hpp"
+
+namespace wheeltwin::run {
+
+namespace {
+
+constexpr TimeseriesColumn kColumns[] = {
+    {"t_s", [](const Row& r) { return r.t_s; }},
+    {"ref_x_m", [](const Row& r) { return r.ref_C.x(); }},
+    {"ref_y_m", [](const Row& r) { return r.ref_C.y(); }},
+    {"ref_th_rad", [](const Row& r) { return r.ref.pose.z(); }},
+    {"ref_v_mps", [](const Row& r) { return r.ref.eta.x(); }},
+    {"ref_w_radps", [](const Row& r) { return r.ref.eta.y(); }},
+    {"x_m", [](const Row& r) { return r.pose_C.x(); }},
+    {"y_m", [](const Row& r) { return r.pose_C.y(); }},
+    {"th_rad", [](const Row& r) { return r.pose_C.z(); }},
+    {"v_mps", [](const Row& r) { return r.eta.x(); }},
+    {"w_radps", [](const Row& r) { return r.eta.y(); }},
+    {"e_x_m", [](const Row& r) { return r.error.x(); }},
+    {"e_y_m", [](const Row& r) { return r.error.y(); }},
+    {"e_th_rad", [](const Row& r) { return r.error.z(); }},
+    {"pos_err_m", [](const Row& r) { return r.pos_err_m; }},
+    {"wheel_speed_r_radps", [](const Row& r) { return r.wheel_speed_radps.x(); }},
+    {"wheel_speed_l_radps", [](const Row& r) { return r.wheel_speed_radps.y(); }},
+    {"tau_r_Nm", [](const Row& r) { return r.torque_Nm.x(); }},
+    {"tau_l_Nm", [](const Row& r) { return r.torque_Nm.y(); }},
+    {"fn_r_N", [](const Row& r) { return r.normal_load_N.x(); }},
+    {"fn_l_N", [](const Row& r) { return r.normal_load_N.y(); }},
+    {"slip_r_mps", [](const Row& r) { return r.slip_mps.x(); }},
+    {"slip_l_mps", [](const Row& r) { return r.slip_mps.y(); }},
+    {"theta_r", [](const Row& r) { return r.theta.x(); }},
+    {"theta_l", [](const Row& r) { return r.theta.y(); }},
+    {"z_r_m", [](const Row& r) { return r.bristle_m.x(); }},
+    {"z_l_m", [](const Row& r) { return r.bristle_m.y(); }},
+    {"px_m", [](const Row& r) { return r.pose_P.x(); }},
+    {"py_m", [](const Row& r) { return r.pose_P.y(); }},
+    {"ctrl_status", [](const Row& r) { return static_cast<double>(r.ctrl_status); }, true},
+};
+
+}  // namespace
+
+std::span<const TimeseriesColumn> timeseries_columns() noexcept {
+  return kColumns;
+}
+
+void append_timeseries_header(std::string& out) {
+  for (std::size_t i = 0; i < std::size(kColumns); ++i) {
+    if (i) out += ',';
+    out += kColumns[i].name;
+  }
+  out += '\n';
+}
+
+void append_timeseries_row(std::string& out, const Row& row) {
+  for (std::size_t i = 0; i < std::size(kColumns); ++i) {
+    if (i) out += ',';
+    const double v = kColumns[i].value(row);
+    if (kColumns[i].integer) {
+      char buf[24];
+      std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(v));
+      out += buf;
+    } else {
+      scenario::append_lossless(out, v);
+    }
+  }
+  out += '\n';
+}
+
+void append_replay_header(std::string& out, int nq) {
+  out += "t_s";
+  for (int i = 0; i < nq; ++i) out += ",qpos_" + std::to_string(i);
+  out += '\n';
+}
+
+void append_replay_row(std::string& out, double t_s, const double* q, int nq) {
+  scenario::append_lossless(out, t_s);
+  for (int i = 0; i < nq; ++i) {
+    out += ',';
+    scenario::append_lossless(out, q[i]);
+  }
+  out += '\n';
+}
+
+}  // namespace wheeltwin::run
