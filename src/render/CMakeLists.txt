@@ -20,7 +20,9 @@ add_library(wheeltwin_render
   process.cpp
   figures.cpp
   framing.cpp
-  nice_axis.cpp)
+  nice_axis.cpp
+  render_profile.cpp
+  encoder_thread.cpp)
 target_include_directories(wheeltwin_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wheeltwin_render PUBLIC mujoco::mujoco

@@ -26,6 +26,7 @@ constexpr double kSameGhost_m = 0.01;
 constexpr float kOverlayAlpha = 0.75f;  // overlay: opacity of the further runs' chairs     //
                                         // overlay: ghosts closer than this are drawn once
 constexpr int kFrameMargin_px = 8;      // free pixels around the fitted region
+constexpr double kFloorGrid = 8.0;      // fast: quads per side of a floor plane
 // reference: white ghost and path; runs: the Okabe-Ito colour-blind-safe palette (orange,
 // sky blue, bluish green, reddish purple), none of them the chair's own colours
 constexpr Rgba kReference = {0.97f, 0.97f, 0.97f, 1.0f};
@@ -64,6 +65,31 @@ struct RunView {
   double ghost_x = 0, ghost_y = 0, ghost_th = 0;  // the reference pose now
 };
 
+// fast: a screen area whose pixels never change, kept from the first frame and put into every
+// later one (cheaper than drawing its text again)
+struct StaticPatch {
+  PixelRect rect;
+  std::vector<std::uint8_t> pixels;
+
+  // keeps the area of frame (rgba, frame_width wide) the first time, restores it afterwards
+  void copy(int frame_width, std::uint8_t* frame) {
+    if (rect.width <= 0 || rect.height <= 0) return;
+    const std::size_t row_bytes = static_cast<std::size_t>(rect.width) * 4;
+    const bool keep = pixels.empty();
+    if (keep) pixels.resize(row_bytes * rect.height);
+    for (int y = 0; y < rect.height; ++y) {
+      std::uint8_t* line =
+          frame + (static_cast<std::size_t>(y + rect.bottom) * frame_width + rect.left) * 4;
+      std::uint8_t* kept = pixels.data() + y * row_bytes;
+      if (keep) {
+        std::copy_n(line, row_bytes, kept);
+      } else {
+        std::copy_n(kept, row_bytes, line);
+      }
+    }
+  }
+};
+
 // a viewport with its own model, scene, context and camera
 struct Tile {
   mjModel* m = nullptr;
@@ -82,6 +108,9 @@ struct Tile {
   LegendSpec legend;
   std::string title;
   int occupant_body = -1;  // left out of the reference ghost (-1: the model has none)
+  // fast: the title band and the legend, drawn once and copied into later frames (they never
+  // change)
+  StaticPatch title_patch, legend_patch;
   ErrorPlot pos_plot, heading_plot;
 
   ~Tile() {
@@ -121,6 +150,15 @@ void pose_ghost(const mjModel* m, RunView& r, double ref_x, double ref_y, double
   mju_axisAngle2Quat(turn, z_axis, ref_th - th);
   mju_mulQuat(pos + 3, turn, r.d->qpos + r.root_adr + 3);
   mj_kinematics(m, r.ghost);
+}
+
+// plane geoms drawn as at most kFloorGrid x kFloorGrid quads
+void coarsen_floor_grid(mjModel* m) {
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] != mjGEOM_PLANE) continue;
+    mjtNum* size = m->geom_size + 3 * g;
+    size[2] = std::max(size[2], 2.0 * std::max(size[0], size[1]) / kFloorGrid);
+  }
 }
 
 // the free joint named root, else the first free joint; -1 when none
@@ -271,6 +309,7 @@ struct FrameRenderer::Impl {
   bool overlay = false;
   std::vector<std::uint8_t> composite;  // pretty: tiles read back and assembled, rgba
   std::vector<std::uint8_t> tile_rgb;   // pretty: one tile read back, rgb
+  RenderProfile* profile = nullptr;
 };
 
 namespace {
@@ -360,10 +399,13 @@ bool FrameRenderer::init(std::span<const RunRecord> runs, const RenderOptions& o
     t.m->vis.quality.offsamples = s.pretty ? 4 : 0;
     t.m->vis.quality.shadowsize = s.pretty ? 2048 : 256;
     t.occupant_body = mj_name2id(t.m, mjOBJ_BODY, "occupant");
-    // fast: coarser spheres, capsules and cylinders (MuJoCo's defaults are 28 x 16)
+    // fast: coarser spheres, capsules and cylinders (MuJoCo's defaults are 28 x 16), and
+    // floor planes as a few large quads (MuJoCo grids them at their size[2] spacing, up to
+    // 200 x 200 quads, for lighting only: the floor is drawn unlit and unshadowed here)
     if (!s.pretty) {
       t.m->vis.quality.numslices = 14;
       t.m->vis.quality.numstacks = 8;
+      coarsen_floor_grid(t.m);
     }
 
     // the runs of this tile
@@ -518,11 +560,20 @@ HudSample FrameRenderer::hud_sample(int tile, double t_s) const {
   return sample_hud(impl_->tiles.at(tile)->runs.front(), t_s);
 }
 
+void FrameRenderer::set_profile(RenderProfile* profile) noexcept {
+  impl_->profile = profile;
+}
+
 std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
   Impl& s = *impl_;
+  // profiling: the GL pipeline finished at the end of each stage
+  const auto finish = [&s] {
+    if (s.profile != nullptr) glFinish();
+  };
   for (auto& tile : s.tiles) {
     Tile& t = *tile;
     const mjModel* m = t.m;
+    StageTimer scene_timer(s.profile, RenderStage::scene);
 
     // poses of every run and of its reference ghost
     for (auto& r : t.runs) {
@@ -595,6 +646,8 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
       add_trace(r, r.c_x, r.c_y, t_s, z + 3 * kTraceLayer_m, r.colour, kTraceWidth_px, t.scn);
     }
 
+    scene_timer.stop();
+
     // render the scene into its area of the window buffer (fast) or of the multisampled
     // off-screen buffer (pretty, tile-local coordinates)
     const int dx = s.pretty ? -t.rect.left : 0;
@@ -604,9 +657,15 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
     };
     mjr_setBuffer(s.pretty ? mjFB_OFFSCREEN : mjFB_WINDOW, &t.con);
     const PixelRect a = local(t.layout.scene);
+    StageTimer draw_timer(s.profile, RenderStage::draw);
     mjr_render(mjrRect{a.left, a.bottom, a.width, a.height}, &t.scn, &t.con);
+    finish();
+    draw_timer.stop();
+    StageTimer hud_timer(s.profile, RenderStage::hud);
     if (s.options.hud) {
-      // the strips: title and hud above, legend and the two error plots below
+      // the strips: title and hud above, legend and the two error plots below (fast: the
+      // title and the legend as kept from the first frame)
+      const bool keep_title = !s.pretty && !t.title_patch.pixels.empty();
       std::vector<HudSample> samples;
       for (const auto& r : t.runs) samples.push_back(sample_hud(r, t_s));
       if (s.overlay) {
@@ -616,15 +675,21 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
           labels.push_back(r.label);
           colours.push_back(r.colour);
         }
-        draw_overlay_hud(local(t.layout.hud), t.title, labels, colours, samples, t.con);
+        draw_overlay_hud(local(t.layout.hud), t.title, labels, colours, samples, t.con, keep_title);
       } else {
-        draw_hud(local(t.layout.hud), t.title, samples.front(), t.con);
+        draw_hud(local(t.layout.hud), t.title, samples.front(), t.con, keep_title);
       }
+      const PixelRect hud = t.layout.hud;
+      const int band = title_band_height(t.title, t.con);
+      t.title_patch.rect = PixelRect{hud.left, hud.bottom + hud.height - band, hud.width, band};
       const PixelRect in = local(t.layout.insets);
       if (in.height > 0) {
         const int legend_w = std::min(in.width * 38 / 100, 26 * t.con.charHeight);
         const int plot_w = (in.width - legend_w) / 2;
-        draw_legend(PixelRect{in.left, in.bottom, legend_w, in.height}, t.legend, t.con);
+        t.legend_patch.rect = PixelRect{in.left, in.bottom, legend_w, in.height};
+        if (s.pretty || t.legend_patch.pixels.empty()) {
+          draw_legend(t.legend_patch.rect, t.legend, t.con);
+        }
         int line = 0;
         for (const auto& r : t.runs) {
           t.pos_plot.set_line(line, r.t_s, r.pos_err_m, t_s);
@@ -636,10 +701,20 @@ std::span<const std::uint8_t> FrameRenderer::render(double t_s) {
                             t.con);
       }
     }
+    finish();
+    hud_timer.stop();
+    StageTimer readback_timer(s.profile, RenderStage::readback);
     if (s.pretty) copy_tile(t, s.options.width, s.tile_rgb, s.composite);
   }
+  StageTimer readback_timer(s.profile, RenderStage::readback);
+  if (s.profile != nullptr) ++s.profile->frames;
   if (s.pretty) return {s.composite.data(), s.composite.size()};
   const auto& buffer = s.gl.finish();
+  for (auto& tile : s.tiles) {
+    for (StaticPatch* p : {&tile->title_patch, &tile->legend_patch}) {
+      p->copy(s.options.width, s.gl.pixels());
+    }
+  }
   return {buffer.data(), buffer.size()};
 }
 

@@ -43,12 +43,26 @@ void text_at(const mjrRect& r, const std::string& text, const mjrContext& con, b
   mjr_overlay(big ? mjFONT_BIG : mjFONT_NORMAL, mjGRID_TOPLEFT, r, text.c_str(), nullptr, &con);
 }
 
-// the title in large type at the top left of the strip; returns its height [px]
-int draw_title(const PixelRect& r, const std::string& title, const mjrContext& con) {
+}  // namespace
+
+int title_band_height(const std::string& title, const mjrContext& con) {
+  return title.empty() ? 0 : con.charHeightBig + con.charHeight / 2;
+}
+
+namespace {
+
+// the strip's background and the title in large type at its top left (kept: the background
+// below the title band only); returns the band's height [px]
+int draw_title(const PixelRect& r, const std::string& title, const mjrContext& con, bool kept) {
+  const int band = title_band_height(title, con);
+  if (kept) {
+    mjr_rectangle(mjrRect{r.left, r.bottom, r.width, r.height - band}, kStripGrey, kStripGrey,
+                  kStripGrey, 1.0f);
+    return band;
+  }
   mjr_rectangle(to_mjr(r), kStripGrey, kStripGrey, kStripGrey, 1.0f);
-  if (title.empty()) return 0;
-  text_at(to_mjr(r), title, con, true);
-  return con.charHeightBig + con.charHeight / 2;
+  if (!title.empty()) text_at(to_mjr(r), title, con, true);
+  return band;
 }
 
 }  // namespace
@@ -84,8 +98,8 @@ int hud_strip_height(const mjrContext& con, int rows) {
 }
 
 void draw_hud(const PixelRect& r, const std::string& title, const HudSample& s,
-              const mjrContext& con) {
-  const int top = draw_title(r, title, con);
+              const mjrContext& con, bool title_kept) {
+  const int top = draw_title(r, title, con, title_kept);
   // two blocks side by side under the title
   int left = r.left;
   for (const HudText& block : hud_blocks(s)) {
@@ -98,8 +112,8 @@ void draw_hud(const PixelRect& r, const std::string& title, const HudSample& s,
 
 void draw_overlay_hud(const PixelRect& r, const std::string& title,
                       const std::vector<std::string>& labels, const std::vector<Rgba>& colours,
-                      const std::vector<HudSample>& runs, const mjrContext& con) {
-  const int top = draw_title(r, title, con);
+                      const std::vector<HudSample>& runs, const mjrContext& con, bool title_kept) {
+  const int top = draw_title(r, title, con, title_kept);
   const int swatch = con.charHeight * 2 / 3;
   int left = r.left + swatch + con.charHeight / 2;
   const auto cols = overlay_hud_columns(labels, runs);

@@ -32,13 +32,19 @@ std::vector<std::string> overlay_hud_columns(const std::vector<std::string>& lab
 /// Height of the strip above the scene [px] for `rows` rows of HUD text under the title.
 int hud_strip_height(const mjrContext& con, int rows);
 
-/// Draws the title (large type) and the HUD blocks into the strip `r`.
+/// Height of the band at the top of a HUD strip that holds `title` [px] (0 when empty).
+int title_band_height(const std::string& title, const mjrContext& con);
+
+/// Draws the title (large type) and the HUD blocks into the strip `r`. With title_kept, the
+/// title band is left as it is (the caller puts back the pixels it kept of it).
 void draw_hud(const PixelRect& r, const std::string& title, const HudSample& s,
-              const mjrContext& con);
-/// Draws the title and the overlay HUD table, each run's row with a swatch of its colour.
+              const mjrContext& con, bool title_kept = false);
+/// Draws the title and the overlay HUD table, each run's row with a swatch of its colour
+/// (title_kept as for draw_hud).
 void draw_overlay_hud(const PixelRect& r, const std::string& title,
                       const std::vector<std::string>& labels, const std::vector<Rgba>& colours,
-                      const std::vector<HudSample>& runs, const mjrContext& con);
+                      const std::vector<HudSample>& runs, const mjrContext& con,
+                      bool title_kept = false);
 
 /// What the legend shows: the ghost and reference colours, each run's trace colour and
 /// label, the theta values present on the road.

@@ -21,6 +21,8 @@ class OsmesaContext {
   bool create(int width, int height, std::string& error);
   /// Waits for OpenGL to finish and returns the window buffer.
   const std::vector<std::uint8_t>& finish();
+  /// The window buffer, to patch after finish() (rows bottom first, rgba).
+  std::uint8_t* pixels() noexcept { return buffer_.data(); }
 
  private:
   void* context_ = nullptr;

@@ -1,8 +1,10 @@
 #include "wheeltwin/render/render_runs.hpp"
 
 #include <cstdio>
+#include <optional>
 #include <vector>
 
+#include "encoder_thread.hpp"
 #include "png_writer.hpp"
 #include "video_encoder.hpp"
 #include "wheeltwin/render/frame_renderer.hpp"
@@ -21,7 +23,8 @@ std::filesystem::path png_folder(const std::filesystem::path& out_mp4) {
 }  // namespace
 
 Result render_runs(std::span<const std::filesystem::path> run_dirs,
-                   const std::filesystem::path& out_mp4, const RenderOptions& options) {
+                   const std::filesystem::path& out_mp4, const RenderOptions& options,
+                   RenderProfile* profile) {
   if (run_dirs.empty()) return Result::failure("render: no run directories given");
 
   // runs and renderer
@@ -32,6 +35,7 @@ Result render_runs(std::span<const std::filesystem::path> run_dirs,
   }
   FrameRenderer renderer;
   if (!renderer.init(runs, options, error)) return Result::failure(error);
+  renderer.set_profile(profile);
 
   // output: ffmpeg, or png frames when asked or when the encoder cannot start
   if (!out_mp4.parent_path().empty()) std::filesystem::create_directories(out_mp4.parent_path());
@@ -53,16 +57,19 @@ Result render_runs(std::span<const std::filesystem::path> run_dirs,
   const auto folder = png_folder(out_mp4);
   if (use_png) std::filesystem::create_directories(folder);
 
-  // frames streamed one at a time
+  // frames streamed one at a time, the encoder fed by a thread of its own
   const int n = renderer.frame_count();
+  std::optional<EncoderThread> encoder;
+  if (!use_png) encoder.emplace(pipe);
   for (int k = 0; k < n; ++k) {
     const auto frame = renderer.render(renderer.frame_time_s(k));
+    const StageTimer encode_timer(profile, RenderStage::encode);
     if (use_png) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", k);
       if (!write_png(folder / name, frame, options.width, options.height, error))
         return Result::failure("render: " + error);
-    } else if (!pipe.write(frame, error)) {
+    } else if (!encoder->submit(frame, error)) {
       return Result::failure("render: frame " + std::to_string(k) + ": " + error);
     }
   }
@@ -70,6 +77,7 @@ Result render_runs(std::span<const std::filesystem::path> run_dirs,
     result.files.push_back(folder);
     return result;
   }
+  if (!encoder->drain(error)) return Result::failure("render: " + error);
   if (!pipe.close(error)) return Result::failure("render: " + error);
   result.files.push_back(out_mp4);
   return result;

@@ -153,6 +153,8 @@ bool FfmpegPipe::open(const std::filesystem::path& out_mp4, const EncoderSetting
   }
   fd_ = fds[1];
   ::fcntl(fd_, F_SETFD, FD_CLOEXEC);
+  // a larger pipe (up to the system's limit, 1 MiB by default) takes a frame in fewer writes
+  ::fcntl(fd_, F_SETPIPE_SZ, 1 << 20);
   return true;
 }
 

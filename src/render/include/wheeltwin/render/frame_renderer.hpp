@@ -10,6 +10,7 @@
 
 #include "wheeltwin/render/framing.hpp"
 #include "wheeltwin/render/render_options.hpp"
+#include "wheeltwin/render/render_profile.hpp"
 #include "wheeltwin/render/run_record.hpp"
 
 namespace wheeltwin::render {
@@ -62,6 +63,9 @@ class FrameRenderer {
 
   int width() const;
   int height() const;
+
+  /// Adds the time of each later render() to `profile` per stage (null: no profiling).
+  void set_profile(RenderProfile* profile) noexcept;
 
  private:
   struct Impl;

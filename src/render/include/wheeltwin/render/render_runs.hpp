@@ -5,6 +5,7 @@
 #include <span>
 
 #include "wheeltwin/render/render_options.hpp"
+#include "wheeltwin/render/render_profile.hpp"
 #include "wheeltwin/render/result.hpp"
 
 namespace wheeltwin::render {
@@ -15,8 +16,9 @@ namespace wheeltwin::render {
 /// options.png_only, or with options.png_fallback when ffmpeg is missing or fails to start,
 /// frames go to `<out_mp4 without extension>_frames/frame_00000.png ...` instead.
 /// Fails with a clear error for a bad run directory, bad options, a missing or failing encoder
-/// (its exit status and last stderr lines).
+/// (its exit status and last stderr lines). A non-null profile gets the time of each stage.
 Result render_runs(std::span<const std::filesystem::path> run_dirs,
-                   const std::filesystem::path& out_mp4, const RenderOptions& options);
+                   const std::filesystem::path& out_mp4, const RenderOptions& options,
+                   RenderProfile* profile = nullptr);
 
 }  // namespace wheeltwin::render
