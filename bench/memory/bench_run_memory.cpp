@@ -4,9 +4,9 @@
 //   bench_run_memory [--bin WHEELTWIN] [--scenario YAML] [--durations 60,600,3600]
 //                    [--render-seconds 2] [--out DIR]
 //
-// Each duration runs the scenario (default: the dissertation's circle T4.1, logged at its
-// 100 Hz default) with duration_s replaced, in a child process whose peak RSS the kernel
-// reports (wait4). Prints one line per duration: simulated s, rows, wall s, peak RSS MB, and
+// Each duration runs the scenario (default: bench/memory/long_circle.yaml, T4.1's circle at a
+// 5 ms step, logged at 100 Hz) with duration_s replaced, in a child process whose peak RSS the
+// kernel reports (wait4). Prints one line per duration: simulated s, rows, wall s, peak RSS MB, and
 // the bytes per logged row above the shortest run; then the render line.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -68,8 +68,7 @@ std::size_t count_lines(const fs::path& p) {
 
 int main(int argc, char** argv) {
   std::string bin = WHEELTWIN_BIN;
-  fs::path scenario =
-      fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios/dissertation/T4.1_circle_no_slip.yaml";
+  fs::path scenario = fs::path(WHEELTWIN_SOURCE_DIR) / "bench/memory/long_circle.yaml";
   std::vector<double> durations = {60, 600, 3600};
   double render_seconds = 2.0;
   fs::path out = fs::temp_directory_path() / "wheeltwin_bench_memory";
