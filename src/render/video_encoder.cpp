@@ -1,5 +1,6 @@
 #include "video_encoder.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -83,6 +84,8 @@ bool FfmpegPipe::open(const std::filesystem::path& out_mp4, const EncoderSetting
     error = "cannot start the encoder: " + spawn_error;
     return false;
   }
+  // a larger pipe (up to the system's limit, 1 MiB by default) takes a frame in fewer writes
+  ::fcntl(child_->stdin_fd(), F_SETPIPE_SZ, 1 << 20);
   return true;
 }
 

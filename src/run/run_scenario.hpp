@@ -45,7 +45,7 @@ struct RunResult {
   TractionMetrics traction;  ///< The traction stage's metrics (present when it ran).
   std::vector<Check> checks;
   long control_errors = 0;
-  Recorder recorder;
+  Recorder recorder;  ///< The log: its rows in memory, or the files it streams.
   std::string model_path;
   std::string contact_model;
   control::PlatformParams nominal;  ///< Parameters the controller was configured with.
@@ -88,6 +88,10 @@ struct RunOptions {
   /// (deploy.mode is not used); motor is the runtime's DC motor model it goes through.
   const deploy::LoggedActuation* open_loop = nullptr;
   runtime::MotorParams open_loop_motor{};
+  /// Non-empty: timeseries.csv and replay.csv are streamed into this folder as the run goes
+  /// (write_run_outputs() then puts them in place) and no row is kept in memory; empty: the
+  /// rows are kept in RunResult::recorder.
+  std::filesystem::path stream_dir;
 };
 
 RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,

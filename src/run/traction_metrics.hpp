@@ -3,9 +3,11 @@
 // slip beyond a bound. Written to summary.json's "traction" block.
 #pragma once
 
+#include <Eigen/Core>
+#include <cstddef>
 #include <vector>
 
-#include "run/recorder.hpp"
+#include "run/timeseries_columns.hpp"
 
 namespace wheeltwin::run {
 
@@ -15,8 +17,9 @@ struct TractionMetrics {
   double max_reference_delay_s = 0.0;    ///< Largest delay of the governed reference [s].
   double final_reference_delay_s = 0.0;  ///< Delay at the end of the run [s].
   double governor_active_s = 0.0;        ///< Time with the path rate below 1 [s].
-  /// Largest distance of C from the reference's path (the polyline through every logged C_r),
-  /// from from_s on [m]: the tracking error that the governor's delay does not count.
+  /// Largest distance of C from the reference's path (the polyline through the logged C_r
+  /// within kPathWindowRows rows either side of the row), from from_s on [m]: the tracking
+  /// error that the governor's delay does not count.
   double max_path_error_m = 0.0;
   /// Longest stretch of time one wheel's |slip speed| stays above the slip bound [s].
   double longest_slip_above_s = 0.0;
@@ -24,12 +27,42 @@ struct TractionMetrics {
   double slip_above_total_s = 0.0;
 };
 
-/// Computes the metrics of rows; present is false (and the rest zero) when the rows carry no
-/// traction-stage fields. from_s [s] starts the path error; slip_bound_mps [m/s] is the slip bound.
+/// How many logged rows either side of a row its path error searches (20 s at the default
+/// 100 Hz log): the error stays local to the stretch of path the chair is on, and a long run
+/// costs O(rows), not O(rows^2).
+inline constexpr std::size_t kPathWindowRows = 2000;
+
+/// The traction metrics of a run fed one row at a time. reserve() at set-up; add() allocates
+/// nothing after it.
+class TractionAccumulator {
+ public:
+  /// from_s [s] starts the path error; slip_bound_mps [m/s] is the slip bound.
+  explicit TractionAccumulator(double from_s = 0.0, double slip_bound_mps = 0.3)
+      : from_s_(from_s), slip_bound_mps_(slip_bound_mps) {}
+  /// Room for rows rows of path points (set-up).
+  void reserve(std::size_t rows);
+  /// Adds the next row (rows in time order). Allocates nothing within the reservation.
+  void add(const Row& row) noexcept;
+  /// The metrics of the rows added so far; present is false when they carry no traction
+  /// fields.
+  TractionMetrics metrics() const;
+
+ private:
+  double from_s_, slip_bound_mps_;
+  TractionMetrics m_;
+  bool any_ = false;
+  Row prev_{};
+  Eigen::Vector2d stretch_ = Eigen::Vector2d::Zero();  // current time above the bound per wheel
+  std::vector<Eigen::Vector2d> path_, pose_;           // C_r and C of every row
+  std::vector<bool> counted_;                          // the row is from from_s on
+};
+
+/// Computes the metrics of rows kept in memory (the same sums as the accumulator).
 TractionMetrics compute_traction_metrics(const std::vector<Row>& rows, double from_s,
                                          double slip_bound_mps = 0.3);
 
-/// Distance [m] of point p from the polyline through path (at least one point).
-double distance_to_path(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& path);
+/// Distance [m] of point p from the polyline through path[first, last] (at least one point).
+double distance_to_path(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& path,
+                        std::size_t first, std::size_t last);
 
 }  // namespace wheeltwin::run
