@@ -312,7 +312,7 @@ std::vector<fs::path> collect_scenario_files(const std::vector<fs::path>& inputs
   return files;
 }
 
-std::vector<RunSpec> expand_file(const fs::path& file) {
+std::vector<RunSpec> expand_file(const fs::path& file, const Values& overrides) {
   const std::string label = file.string();
   const std::string text = read_text(file);
   const YAML::Node root = scenario::load_document(text, label);
@@ -369,6 +369,7 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
       spec.point = static_cast<int>(p);
       spec.sample = mc.present ? k : -1;
       spec.sweep_values = point;
+      spec.sweep_values.insert(spec.sweep_values.end(), overrides.begin(), overrides.end());
       if (mc.present) spec.sample_values = draw(mc, k);
       YAML::Node doc = YAML::Load(text);
       if (doc.IsMap()) {
@@ -386,7 +387,10 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
       for (const Values* vals : {&spec.sweep_values, &spec.sample_values}) {
         for (const auto& [key, value] : *vals) {
           const std::string why = set_scalar(doc, key, value);
-          if (!why.empty()) set_log.add_at(marks[key], key, value, why + where);
+          if (!why.empty()) {
+            const bool set = !marks.count(key);
+            set_log.add_at(marks[key], key, value, why + (set ? " (--set)" : where));
+          }
         }
       }
       try {
@@ -416,14 +420,25 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
   return runs;
 }
 
-RunPlan make_plan(const std::vector<fs::path>& inputs) {
+std::string parse_override(const std::string& text, Values& overrides) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    return "--set " + text + ": expected KEY=VALUE, e.g. controller.traction.enabled=false";
+  const std::string key = text.substr(0, eq);
+  if (!valid_key_path(key))
+    return "--set " + text + ": '" + key + "' is no key path (segments of [A-Za-z0-9_], [index])";
+  overrides.emplace_back(key, text.substr(eq + 1));
+  return "";
+}
+
+RunPlan make_plan(const std::vector<fs::path>& inputs, const Values& overrides) {
   RunPlan plan;
   std::set<std::string> seen;
   std::vector<scenario::Issue> issues;
   for (const fs::path& f : collect_scenario_files(inputs)) {
     std::vector<RunSpec> runs;
     try {
-      runs = expand_file(f);
+      runs = expand_file(f, overrides);
     } catch (const scenario::ValidationError& e) {
       issues.insert(issues.end(), e.issues().begin(), e.issues().end());
       continue;

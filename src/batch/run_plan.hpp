@@ -51,10 +51,16 @@ std::vector<std::filesystem::path> collect_scenario_files(
 
 /// Expands one scenario file. Throws scenario::ValidationError listing every issue (with
 /// file, line and the sweep point that caused it) or std::runtime_error for unreadable files.
-std::vector<RunSpec> expand_file(const std::filesystem::path& file);
+/// overrides (`--set KEY=VALUE`) are set in every run after its sweep and sample values and
+/// join its sweep_values (so results show them as columns and they change the run's id).
+std::vector<RunSpec> expand_file(const std::filesystem::path& file, const Values& overrides = {});
 
 /// Expands every file of inputs into one plan. Throws like expand_file.
-RunPlan make_plan(const std::vector<std::filesystem::path>& inputs);
+RunPlan make_plan(const std::vector<std::filesystem::path>& inputs, const Values& overrides = {});
+
+/// Parses `KEY=VALUE` (a valid key path, a non-empty value) into overrides; returns why not
+/// (empty on success).
+std::string parse_override(const std::string& text, Values& overrides);
 
 /// "k=v, k=v" of values (for listings).
 std::string describe(const Values& values);

@@ -52,6 +52,7 @@ Action add_batch(CLI::App& app) {
     bool video = false;
     bool figures = false;
     std::vector<std::string> metric_figures;  // METRIC:PARAMETER
+    std::vector<std::string> sets;            // KEY=VALUE overrides
     VideoOptions video_options;
   };
   auto o = std::make_shared<Options>();
@@ -65,6 +66,9 @@ Action add_batch(CLI::App& app) {
                   "Run only share K/N (K 0-based); default from SLURM_ARRAY_TASK_ID/COUNT");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress output");
   cmd->add_flag("--dry-run", o->dry_run, "List the runs the inputs expand to and exit");
+  cmd->add_option("--set", o->sets,
+                  "KEY=VALUE set in every run after its sweep and sample values (repeatable), "
+                  "e.g. --set controller.traction.enabled=false");
   cmd->add_flag("--video", o->video,
                 "Render runs/<id>/video.mp4 for each run (video options below)");
   cmd->add_flag("--figures", o->figures, "Write each run's PNG figures into runs/<id>/");
@@ -84,7 +88,15 @@ Action add_batch(CLI::App& app) {
         shard = *env;
       }
       std::vector<std::filesystem::path> inputs(o->inputs.begin(), o->inputs.end());
-      plan = batch::make_plan(inputs);
+      batch::Values overrides;
+      for (const std::string& set : o->sets) {
+        const std::string why = batch::parse_override(set, overrides);
+        if (!why.empty()) {
+          std::cerr << "batch: " << why << '\n';
+          return kExitInvalidInput;
+        }
+      }
+      plan = batch::make_plan(inputs, overrides);
     } catch (const std::exception& e) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;

@@ -20,5 +20,7 @@ Action add_render(CLI::App& app);
 Action add_mesh(CLI::App& app);
 Action add_plan(CLI::App& app);
 Action add_log(CLI::App& app);
+Action add_stability(CLI::App& app);
+Action add_envelope(CLI::App& app);
 
 }  // namespace wheeltwin::cli

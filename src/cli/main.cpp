@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   actions["mesh"] = add_mesh(app);
   actions["plan"] = add_plan(app);
   actions["log"] = add_log(app);
+  actions["stability"] = add_stability(app);
+  actions["envelope"] = add_envelope(app);
   // every --help ends with the exit codes
   const std::string codes =
       "Exit codes: 0 ok (every run ok, every expectation met); 1 a run failed or missed an "

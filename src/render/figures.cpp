@@ -611,4 +611,76 @@ Result render_log_figure(const std::filesystem::path& log_csv, const std::filesy
   return run_script(folder, script.string(), s.str(), gnuplot, {stem(out_png)});
 }
 
+// the gnuplot expression of the smallest of several named columns
+std::string min_of_columns(const std::vector<std::string>& columns) {
+  std::string e = "column(\"" + columns.front() + "\")";
+  for (std::size_t i = 1; i < columns.size(); ++i) {
+    const std::string c = "column(\"" + columns[i] + "\")";
+    e = "((" + e + ") < (" + c + ") ? (" + e + ") : (" + c + "))";
+  }
+  return e;
+}
+
+Result render_min_series_figure(std::span<const FigureSeries> series,
+                                const std::vector<std::string>& columns, const std::string& title,
+                                const std::string& y_label, const std::filesystem::path& out_png,
+                                const std::string& gnuplot) {
+  if (series.empty() || columns.empty())
+    return Result::failure("figure " + out_png.string() + ": no series or no columns");
+  const std::filesystem::path folder = out_png.parent_path().empty() ? "." : out_png.parent_path();
+  for (const FigureSeries& f : series) {
+    CsvTable table;
+    std::string error;
+    if (!check_columns(f.csv, columns, table, error)) return Result::failure("figure: " + error);
+  }
+  std::ostringstream body;
+  body << "  set title " << quoted(title) << " noenhanced\n  set xlabel 't [s]'\n  set ylabel "
+       << quoted(y_label) << "\n  plot ";
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const std::string rel = std::filesystem::relative(std::filesystem::absolute(series[i].csv),
+                                                      std::filesystem::absolute(folder))
+                                .string();
+    body << (i ? ", \\\n    " : "") << quoted(rel) << " using (column(\"t_s\")):("
+         << min_of_columns(columns) << ") w l lw 2 lc rgb '" << kPalette[i % kPalette.size()]
+         << "' t " << quoted(series[i].label) << " noenhanced";
+  }
+  body << "\n";
+  std::filesystem::path script = out_png.filename();
+  script.replace_extension(".gp");
+  return run_script(folder, script.string(), preamble() + figure(stem(out_png), body.str()),
+                    gnuplot, {stem(out_png)});
+}
+
+Result render_bars_figure(const std::filesystem::path& table_csv, const std::string& label_column,
+                          const std::vector<std::string>& value_columns, const std::string& title,
+                          const std::string& y_label, const std::filesystem::path& out_png,
+                          const std::string& gnuplot) {
+  CsvTable table;
+  std::string error;
+  std::vector<std::string> needed = value_columns;
+  if (!check_columns(table_csv, needed, table, error)) return Result::failure("figure: " + error);
+  std::vector<std::string> labels;
+  if (!read_csv_text_column(table_csv, label_column, labels, error))
+    return Result::failure("figure: " + error);
+  const std::filesystem::path folder = out_png.parent_path().empty() ? "." : out_png.parent_path();
+  const std::string rel = std::filesystem::relative(std::filesystem::absolute(table_csv),
+                                                    std::filesystem::absolute(folder))
+                              .string();
+  std::ostringstream body;
+  body << "  set title " << quoted(title) << " noenhanced\n  set ylabel " << quoted(y_label)
+       << "\n  set style data histograms\n  set style histogram clustered gap 1\n"
+       << "  set style fill solid 0.8 border -1\n  set xtics rotate by -35 noenhanced\n"
+       << "  set yrange [0:*]\n  set key outside right top\n  plot ";
+  for (std::size_t i = 0; i < value_columns.size(); ++i) {
+    body << (i ? ", \\\n    " : "") << quoted(rel) << " using (column(\"" << value_columns[i]
+         << "\")):xtic(stringcolumn(\"" << label_column << "\")) lc rgb '"
+         << kPalette[i % kPalette.size()] << "' t " << quoted(value_columns[i]) << " noenhanced";
+  }
+  body << "\n";
+  std::filesystem::path script = out_png.filename();
+  script.replace_extension(".gp");
+  return run_script(folder, script.string(), preamble() + figure(stem(out_png), body.str()),
+                    gnuplot, {stem(out_png)});
+}
+
 }  // namespace wheeltwin::render

@@ -93,11 +93,65 @@ void add_limit_metrics(const std::vector<Row>& rows, const MetricLimits& lim, Me
   }
 }
 
+// distance of (x, y) from the segment a-b
+double segment_distance(double ax, double ay, double bx, double by, double x, double y) {
+  const double dx = bx - ax, dy = by - ay;
+  const double len2 = dx * dx + dy * dy;
+  const double u = len2 > 0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(ax + u * dx - x, ay + u * dy - y);
+}
+
+// slip above the threshold, wheel loads, late position error and cross-track error
+void add_traction_metrics(const std::vector<Row>& rows, const MetricLimits& lim, Metrics& m) {
+  double slip_s[2] = {0.0, 0.0};
+  m.min_wheel_load_N = std::numeric_limits<double>::infinity();
+  m.peak_anti_tip_load_N = m.cross_track_max_m = 0.0;
+  m.max_position_error_from_3s_m = rows.back().t_s + 1e-12 >= lim.error_from_s ? 0.0 : kNaN;
+  double sum_ct2 = 0.0;
+  std::size_t first = 0, last = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    m.min_wheel_load_N = std::min(m.min_wheel_load_N, r.loads.wheel_N.minCoeff());
+    m.peak_anti_tip_load_N = std::max(m.peak_anti_tip_load_N, r.loads.anti_tip_N.maxCoeff());
+    if (r.t_s + 1e-12 >= lim.error_from_s)
+      m.max_position_error_from_3s_m = std::max(m.max_position_error_from_3s_m, r.pos_err_m);
+    if (i + 1 < rows.size()) {
+      const double dt = rows[i + 1].t_s - r.t_s;
+      for (int w = 0; w < 2; ++w) {
+        if (std::abs(r.slip_mps[w]) > lim.slip_speed_threshold_mps) slip_s[w] += dt;
+      }
+    }
+    // the window of the reference path around this instant
+    while (rows[first].t_s < r.t_s - kCrossTrackWindow_s) ++first;
+    while (last + 1 < rows.size() && rows[last + 1].t_s <= r.t_s + kCrossTrackAhead_s) ++last;
+    const double ct = distance_to_reference_path(rows, first, last, r.pose_P.x(), r.pose_P.y());
+    m.cross_track_max_m = std::max(m.cross_track_max_m, ct);
+    sum_ct2 += ct * ct;
+  }
+  m.slip_over_0p3_s = std::max(slip_s[0], slip_s[1]);
+  m.cross_track_rms_m = std::sqrt(sum_ct2 / static_cast<double>(rows.size()));
+}
+
 }  // namespace
+
+double distance_to_reference_path(const std::vector<Row>& rows, std::size_t first, std::size_t last,
+                                  double x_m, double y_m) {
+  const auto& p0 = rows[first].ref.pose;
+  double best = std::hypot(p0.x() - x_m, p0.y() - y_m);
+  for (std::size_t k = first; k < last; ++k) {
+    const auto& a = rows[k].ref.pose;
+    const auto& b = rows[k + 1].ref.pose;
+    best = std::min(best, segment_distance(a.x(), a.y(), b.x(), b.y(), x_m, y_m));
+  }
+  return best;
+}
 
 Metrics compute_metrics(const std::vector<Row>& rows, const MetricLimits& limits) {
   Metrics m = compute_metrics(rows);
-  if (!rows.empty()) add_limit_metrics(rows, limits, m);
+  if (!rows.empty()) {
+    add_limit_metrics(rows, limits, m);
+    add_traction_metrics(rows, limits, m);
+  }
   return m;
 }
 
@@ -107,6 +161,8 @@ Metrics compute_metrics(const std::vector<Row>& rows) {
   m.slip_time_above_r_s = m.slip_time_above_l_s = kNaN;
   m.torque_saturation_time_s = kNaN;
   m.stopping_distance_m = kNaN;
+  m.slip_over_0p3_s = m.min_wheel_load_N = m.peak_anti_tip_load_N = kNaN;
+  m.max_position_error_from_3s_m = m.cross_track_max_m = m.cross_track_rms_m = kNaN;
   if (rows.empty()) return m;
   double sum_pos2 = 0, sum_th2 = 0;
   long last_outside = -1;  // last row with |C - C_r| >= 0.1 m

@@ -40,7 +40,26 @@ struct Metrics {
   double stopping_distance_m = 0;
   /// Time any wheel torque sits at the torque limit (within 0.1 %) [s].
   double torque_saturation_time_s = 0;
+  // traction and stability (the envelope Monte Carlo's classification)
+  /// Total time a drive wheel's |slip speed| exceeds MetricLimits::slip_speed_threshold_mps,
+  /// the larger of the two wheels [s].
+  double slip_over_0p3_s = 0;
+  /// Lowest normal load of the drive wheels and casters from the contact solve [N].
+  double min_wheel_load_N = 0;
+  /// Largest normal load on an anti-tip roller [N].
+  double peak_anti_tip_load_N = 0;
+  /// Largest |C - C_r| from MetricLimits::error_from_s on [m].
+  double max_position_error_from_3s_m = 0;
+  /// Largest and RMS distance of P from the reference's path of P_r (the nearest point of
+  /// the path the reference traced within kCrossTrackWindow_s of the instant) [m].
+  double cross_track_max_m = 0, cross_track_rms_m = 0;
 };
+
+/// The reference path searched for the cross-track error: this far back in time from each
+/// instant (a chair that falls behind its clock by up to this is still measured against
+/// the path, not the clock) and kCrossTrackAhead_s ahead [s].
+inline constexpr double kCrossTrackWindow_s = 30.0;
+inline constexpr double kCrossTrackAhead_s = 2.0;
 
 /// What the slip, chattering and constraint metrics need beyond the rows.
 struct MetricLimits {
@@ -51,7 +70,16 @@ struct MetricLimits {
   /// Time the stopping distance counts from (the earliest fault's onset, see
   /// scenario::earliest_fault_onset_s); NaN: from the reference's stop [s].
   double stop_from_s = std::numeric_limits<double>::quiet_NaN();
+  /// |slip speed| above this counts for slip_over_0p3_s [m/s].
+  double slip_speed_threshold_mps = 0.3;
+  /// max_position_error_from_3s_m counts from here [s].
+  double error_from_s = 3.0;
 };
+
+/// Distance of point (x, y) from the reference path of P_r traced by rows[first..last]
+/// (a polyline; a single point when the reference stands still) [m].
+double distance_to_reference_path(const std::vector<Row>& rows, std::size_t first, std::size_t last,
+                                  double x_m, double y_m);
 
 /// Result of one expectation of the scenario, measured from expect.from_s on.
 struct Check {

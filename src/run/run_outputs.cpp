@@ -42,6 +42,12 @@ const char* const kTimeseriesColumns[] = {"t_s",
                                           "z_l_m",
                                           "px_m",
                                           "py_m",
+                                          "fn_solve_r_N",
+                                          "fn_solve_l_N",
+                                          "fn_caster_r_N",
+                                          "fn_caster_l_N",
+                                          "fn_antitip_r_N",
+                                          "fn_antitip_l_N",
                                           "ctrl_status"};
 
 namespace {
@@ -83,7 +89,13 @@ std::string timeseries_csv(const Recorder& rec) {
                            r.bristle_m.x(),
                            r.bristle_m.y(),
                            r.pose_P.x(),
-                           r.pose_P.y()};
+                           r.pose_P.y(),
+                           r.loads.wheel_N[0],
+                           r.loads.wheel_N[1],
+                           r.loads.wheel_N[2],
+                           r.loads.wheel_N[3],
+                           r.loads.anti_tip_N[0],
+                           r.loads.anti_tip_N[1]};
     for (double c : cols) {
       scenario::append_lossless(out, c);
       out += ',';
@@ -172,7 +184,18 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
                   {"peak_lateral_accel_mps2", num(m.peak_lateral_accel_mps2)},
                   {"peak_jerk_mps3", num(m.peak_jerk_mps3)},
                   {"stopping_distance_m", num(m.stopping_distance_m)},
-                  {"torque_saturation_time_s", num(m.torque_saturation_time_s)}};
+                  {"torque_saturation_time_s", num(m.torque_saturation_time_s)},
+                  {"slip_over_0p3_s", num(m.slip_over_0p3_s)},
+                  {"min_wheel_load_N", num(m.min_wheel_load_N)},
+                  {"peak_anti_tip_load_N", num(m.peak_anti_tip_load_N)},
+                  {"max_position_error_from_3s_m", num(m.max_position_error_from_3s_m)},
+                  {"cross_track_max_m", num(m.cross_track_max_m)},
+                  {"cross_track_rms_m", num(m.cross_track_rms_m)},
+                  {"reference_friction_use_max", num(r.reference_limits.friction_use_max)},
+                  {"reference_load_fraction_min", num(r.reference_limits.load_fraction_min)},
+                  {"reference_feasible", r.reference_limits_known
+                                             ? nlohmann::json(r.reference_limits.feasible ? 1 : 0)
+                                             : nlohmann::json()}};
   nlohmann::json checks = nlohmann::json::array();
   bool all = true;
   for (const Check& c : r.checks) {

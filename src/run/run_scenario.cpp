@@ -217,6 +217,12 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
       out.recorder.rows(), MetricLimits{.wheel_radius_m = nominal.r_m,
                                         .torque_limit_Nm = s.controller.torque_limit_Nm,
                                         .stop_from_s = scenario::earliest_fault_onset_s(s.faults)});
+  // the reference against friction and load margins (models without casters: unknown)
+  if (!out.recorder.rows().empty() && plant.ids.caster_geom[0] >= 0 &&
+      plant.ids.caster_geom[1] >= 0) {
+    out.reference_limits = classify_reference(out.recorder.rows(), measure_statics(plant), s.road);
+    out.reference_limits_known = true;
+  }
   // a controller that erred in most periods or a non-finite output is never ok
   apply_verdict(out, s.controller.rate_hz, tr.first_error_t_s,
                 scenario::earliest_fault_onset_s(s.faults));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -12,6 +13,7 @@
 #include "deploy/reference_feasibility.hpp"
 #include "run/metrics.hpp"
 #include "run/recorder.hpp"
+#include "run/reference_limits.hpp"
 #include "run/run_events.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/chair_model.hpp"
@@ -51,6 +53,10 @@ struct RunResult {
   std::string flight_log_report;    ///< With a flight log: its files, records and losses.
   std::vector<RunEvent> events;     ///< Supervisor interventions and collisions, by time.
   deploy::Feasibility feasibility;  ///< Deployed: the reference against the runtime's limits.
+  /// The reference against the road's friction and the chair's load margins (NaN values
+  /// when the model lacks the casters the load-transfer model needs).
+  ReferenceLimits reference_limits{NAN, NAN, true, -1.0};
+  bool reference_limits_known = false;
 };
 
 /// Plant changes the scenario asks for (the key of a distinct shared model).

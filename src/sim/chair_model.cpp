@@ -100,6 +100,8 @@ ChairIds resolve_ids(const mjModel* m, const std::string& file) {
     ids.motor[i] = need(m, mjOBJ_ACTUATOR, ("motor_" + s).c_str(), file);
     ids.enc_pos[i] = sensor_adr(m, ("enc_" + s + "_pos").c_str(), file);
     ids.enc_vel[i] = sensor_adr(m, ("enc_" + s + "_vel").c_str(), file);
+    ids.caster_geom[i] = mj_name2id(m, mjOBJ_GEOM, ("caster_" + s + "_collision").c_str());
+    ids.anti_tip_geom[i] = mj_name2id(m, mjOBJ_GEOM, ("anti_tip_" + s + "_collision").c_str());
   }
   ids.floor_geom = need(m, mjOBJ_GEOM, "floor", file);
   ids.occupant_body = need(m, mjOBJ_BODY, "occupant", file);

@@ -24,7 +24,11 @@ struct ChairIds {
                        -1};  ///< Collision spheres "wheel_right_collision", "wheel_left_collision".
   int motor[2] = {-1, -1};   ///< Actuators "motor_right", "motor_left".
   int floor_geom = -1;       ///< Plane geom "floor".
-  int occupant_body = -1;    ///< Body "occupant" (plant mismatch).
+  /// Optional collision spheres "caster_right_collision", "caster_left_collision" (-1: none).
+  int caster_geom[2] = {-1, -1};
+  /// Optional anti-tip roller spheres "anti_tip_right_collision", "anti_tip_left_collision".
+  int anti_tip_geom[2] = {-1, -1};
+  int occupant_body = -1;  ///< Body "occupant" (plant mismatch).
   // sensor addresses into sensordata
   int enc_pos[2] = {-1, -1};
   int enc_vel[2] = {-1, -1};

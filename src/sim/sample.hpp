@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "sim/wheel_loads.hpp"
 #include "wheeltwin/control/types.hpp"
 
 namespace wheeltwin::sim {
@@ -26,7 +27,9 @@ struct Sample {
   Eigen::Vector2d theta = Eigen::Vector2d::Ones();
   Eigen::Vector2d bristle_m = Eigen::Vector2d::Zero();
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();  ///< IMU specific force.
-  int ctrl_status = 0;                                        ///< Last control::Status as int.
+  /// Contact-solve normal loads and wheel positions (sim/wheel_loads.hpp).
+  WheelLoads loads;
+  int ctrl_status = 0;           ///< Last control::Status as int.
   const mjtNum* qpos = nullptr;  ///< Full state for replay (nq values).
   int nq = 0;
 };

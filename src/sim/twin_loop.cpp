@@ -126,6 +126,7 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
         s.bristle_m[i] = wc.bristle_m[i];
       }
       s.torque_Nm = tau;
+      s.loads = wheel_loads(m, sim.data(), ids);
       for (int j = 0; j < 3; ++j) s.accel_body_mps2[j] = sim.data()->sensordata[ids.imu_accel + j];
       s.ctrl_status = static_cast<int>(status);
       s.qpos = sim.data()->qpos;

@@ -66,4 +66,25 @@ Result render_plan_figure(const std::filesystem::path& plan_csv,
 Result render_log_figure(const std::filesystem::path& log_csv, const std::filesystem::path& out_png,
                          const std::string& gnuplot = "gnuplot");
 
+/// One curve of a figure over time: a CSV with a t_s column, and its legend label.
+struct FigureSeries {
+  std::filesystem::path csv;
+  std::string label;
+};
+
+/// Plots, for each series, the smallest of `columns` at each row against t_s into `out_png`
+/// (and the .pdf beside it; script: out_png's stem + .gp, paths relative to its folder), e.g.
+/// the lowest wheel load of several runs. Fails naming a missing file or column.
+Result render_min_series_figure(std::span<const FigureSeries> series,
+                                const std::vector<std::string>& columns, const std::string& title,
+                                const std::string& y_label, const std::filesystem::path& out_png,
+                                const std::string& gnuplot = "gnuplot");
+
+/// A clustered bar chart of `value_columns` of `table_csv`, one cluster per row labelled by its
+/// text column `label_column`, into `out_png` (.pdf and .gp beside it).
+Result render_bars_figure(const std::filesystem::path& table_csv, const std::string& label_column,
+                          const std::vector<std::string>& value_columns, const std::string& title,
+                          const std::string& y_label, const std::filesystem::path& out_png,
+                          const std::string& gnuplot = "gnuplot");
+
 }  // namespace wheeltwin::render
