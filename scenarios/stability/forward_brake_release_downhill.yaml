@@ -20,3 +20,4 @@ road:
   slope: {angle_deg: 0, uphill_heading_deg: 180}
 sweep:
   road.slope.angle_deg: [0, 3, 6, 10]
+expect: {from_s: 2.0}   # scored from 0.5 s before the stop (the start from rest does not count)

@@ -18,3 +18,4 @@ faults:
   - {target: estop, kind: pressed, start_s: 2.5}
 sweep:
   road.slope.angle_deg: [0, 3, 6, 10]
+expect: {from_s: 2.0}   # scored from 0.5 s before the stop (the start from rest does not count)

@@ -20,3 +20,4 @@ road:
   slope: {angle_deg: 0, uphill_heading_deg: 90}
 sweep:
   road.slope.angle_deg: [0, 3, 6, 10]
+expect: {from_s: 1.5}   # scored from 0.5 s before the turn (the start from rest does not count)

@@ -119,7 +119,11 @@ std::vector<std::array<bool, 4>> step_transitions(const scenario::RoadSpec& road
 run::LoadTrace load_trace(const run::RunResult& r, const scenario::Scenario& s,
                           const sim::ChairModel& plant) {
   run::LoadTrace tr;
-  const auto& rows = r.recorder.rows();
+  // the test's phase: from expect.from_s on (the rows before, e.g. a start, do not count)
+  const auto& all = r.recorder.rows();
+  std::size_t first = 0;
+  while (first < all.size() && all[first].t_s + 1e-9 < s.expect.from_s) ++first;
+  const std::vector<run::Row> rows(all.begin() + static_cast<std::ptrdiff_t>(first), all.end());
   tr.t_s.reserve(rows.size());
   for (const run::Row& row : rows) {
     tr.t_s.push_back(row.t_s);

@@ -29,7 +29,8 @@ std::vector<std::array<bool, 4>> step_transitions(const scenario::RoadSpec& road
                                                   const std::vector<run::Row>& rows,
                                                   const double wheel_radius_m[4]);
 
-/// The load trace of a finished run.
+/// The load trace of a finished run from the scenario's expect.from_s on (the phase the test
+/// scores: a stop test from just before the stop, not its start from rest).
 run::LoadTrace load_trace(const run::RunResult& r, const scenario::Scenario& s,
                           const sim::ChairModel& plant);
 

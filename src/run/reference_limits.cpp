@@ -109,8 +109,14 @@ ReferenceLimits classify_reference(const std::vector<Row>& rows, const ChairStat
     const Row& n = rows[i + 1];
     const double dt = n.t_s - r.t_s;
     if (dt <= 0) continue;
-    const double a = (n.ref.eta.x() - r.ref.eta.x()) / dt;
-    const double w_dot = (n.ref.eta.y() - r.ref.eta.y()) / dt;
+    double a = (n.ref.eta.x() - r.ref.eta.x()) / dt;
+    double w_dot = (n.ref.eta.y() - r.ref.eta.y()) / dt;
+    // the first interval: the reference's step from the chair's initial speeds (a reference
+    // that starts moving while the chair stands asks for that step within one log interval)
+    if (i == 0) {
+      a += (r.ref.eta.x() - r.eta.x()) / dt;
+      w_dot += (r.ref.eta.y() - r.eta.y()) / dt;
+    }
     const double th = r.ref.pose.z();
     const WheelDemand wd = wheel_demand(c, road, r.ref.eta.x(), r.ref.eta.y(), a, w_dot, th);
     bool inside = true;

@@ -56,9 +56,11 @@ struct WheelDemand {
 WheelDemand wheel_demand(const ChairStatics& c, const scenario::RoadSpec& road, double v_mps,
                          double w_radps, double a_mps2, double w_dot_radps2, double heading_rad);
 
-/// Classifies the reference logged in rows (its pose, speeds and their finite differences) on
-/// road: the peak friction at each reference wheel position is the tyre's mu_s / theta there
-/// (LuGre and relaxation tyres) or road.friction (MuJoCo contact).
+/// Classifies the reference logged in rows (its pose, speeds and their finite differences,
+/// the first one taken from the chair's initial speeds, so a reference that starts at speed
+/// while the chair stands asks for that step) on road: the peak friction at each reference wheel
+/// position is the tyre's mu_s / theta there (LuGre and relaxation tyres) or road.friction (MuJoCo
+/// contact).
 ReferenceLimits classify_reference(const std::vector<Row>& rows, const ChairStatics& c,
                                    const scenario::RoadSpec& road);
 

@@ -75,6 +75,7 @@ std::vector<Row> constant_reference(double v, double w) {
     r.ref.pose = w != 0 ? Eigen::Vector3d(v / w * std::sin(th), v / w * (1 - std::cos(th)), th)
                         : Eigen::Vector3d(v * r.t_s, 0, 0);
     r.ref.eta = Eigen::Vector2d(v, w);
+    r.eta = r.ref.eta;  // the chair already moving with it
     rows.push_back(r);
   }
   return rows;
@@ -99,6 +100,16 @@ TEST(ReferenceLimits, FrictionUseIsTheWorstDriveWheelsDemandOverMuOverTheta) {
   EXPECT_FALSE(slippery.feasible);
   EXPECT_WITHIN(slippery.first_infeasible_t_s, 0.0, absolute(1e-12));
   EXPECT_TRUE(classify_reference(rows, c, lugre_road(0.99 * theta_limit)).feasible);
+}
+
+TEST(ReferenceLimits, AReferenceStartingAtSpeedWhileTheChairStandsIsInfeasible) {
+  // 0.5 m/s from rest within one 10 ms interval: 50 m/s^2, beyond any tyre
+  auto rows = constant_reference(0.5, 0.0);
+  EXPECT_TRUE(classify_reference(rows, round_chair(), lugre_road(1.0)).feasible);
+  rows.front().eta = Eigen::Vector2d::Zero();
+  const ReferenceLimits r = classify_reference(rows, round_chair(), lugre_road(1.0));
+  EXPECT_FALSE(r.feasible);
+  EXPECT_WITHIN(r.first_infeasible_t_s, 0.0, absolute(1e-12));
 }
 
 TEST(ReferenceLimits, ATurnThatUnloadsTheInnerWheelBeyondTheMarginIsInfeasible) {

@@ -52,3 +52,8 @@ add_test(NAME cli_flight_logs_of_runtime_and_twin_read_back_with_log_info_and_ex
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_flight_logs_of_runtime_and_twin_read_back_with_log_info_and_export
   PROPERTIES LABELS "cli;runtime" PASS_REGULAR_EXPRESSION "log round trip: ok" TIMEOUT 300)
+# wheeltwin envelope: a batch with a --set override classified per stratum (docs/batch-and-tuning.md)
+add_test(NAME cli_envelope_classifies_a_batch_per_stratum
+  COMMAND sh -c "rm -rf env_batch env_report && $<TARGET_FILE:wheeltwin> batch ${WHEELTWIN_SOURCE_DIR}/scenarios/sweeps/straight_speed_gain.yaml --set plant.occupant_kg=100 --out env_batch -q -j 2 && head -1 env_batch/results.csv | grep -q plant.occupant_kg && $<TARGET_FILE:wheeltwin> envelope env_batch --label off --by controller.gains.k_x --out env_report && grep -q '^off,straight_sweep controller.gains.k_x=1,2,' env_report/envelope.csv && grep -q '^off,all,6,6,0,0,0,0,' env_report/envelope.csv && test -s env_report/envelope.png && grep -q '| off | all | 6 |' env_report/envelope.md"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_envelope_classifies_a_batch_per_stratum PROPERTIES LABELS cli TIMEOUT 300)

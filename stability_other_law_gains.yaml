@@ -1,0 +1,2 @@
+law: backstepping_slip
+gains: {k_x: 2}
