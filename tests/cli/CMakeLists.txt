@@ -57,3 +57,9 @@ add_test(NAME cli_envelope_classifies_a_batch_per_stratum
   COMMAND sh -c "rm -rf env_batch env_report && $<TARGET_FILE:wheeltwin> batch ${WHEELTWIN_SOURCE_DIR}/scenarios/sweeps/straight_speed_gain.yaml --set plant.occupant_kg=100 --out env_batch -q -j 2 && head -1 env_batch/results.csv | grep -q plant.occupant_kg && $<TARGET_FILE:wheeltwin> envelope env_batch --label off --by controller.gains.k_x --out env_report && grep -q '^off,straight_sweep controller.gains.k_x=1,2,' env_report/envelope.csv && grep -q '^off,all,6,6,0,0,0,0,' env_report/envelope.csv && test -s env_report/envelope.png && grep -q '| off | all | 6 |' env_report/envelope.md"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_envelope_classifies_a_batch_per_stratum PROPERTIES LABELS cli TIMEOUT 300)
+# wheeltwin stability (docs/stability.md): one short test end to end, bad input located
+add_test(NAME cli_stability_scores_a_short_test_and_locates_bad_input
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/stability_cli.sh $<TARGET_FILE:wheeltwin> ${WHEELTWIN_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_stability_scores_a_short_test_and_locates_bad_input PROPERTIES LABELS cli
+  TIMEOUT 300 PASS_REGULAR_EXPRESSION "stability cli ok")

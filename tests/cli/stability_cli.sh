@@ -20,7 +20,8 @@ test -s stab_cli/fig_min_load_lateral-circle-flat.png || fail "no lowest-load fi
 test -s stab_cli/runs/lateral-circle-flat_0deg/video.mp4 ||
   test -d stab_cli/runs/lateral-circle-flat_0deg/video_frames || fail "no video of the worst test"
 grep -q 'fn_caster_r_N' stab_cli/runs/lateral-circle-flat_0deg/timeseries.csv || fail "caster loads"
-grep -q '"reference_feasible": 1' stab_cli/runs/lateral-circle-flat_0deg/summary.json ||
+# the circle asks for 1 m/s at once while the chair stands: outside the limits
+grep -q '"reference_feasible": 0' stab_cli/runs/lateral-circle-flat_0deg/summary.json ||
   fail "reference_feasible"
 
 # bad input: a --set without =, a key that is no key path, an invalid value at its line, a
