@@ -9,7 +9,7 @@ initial_pose: {x_m: 0.0, y_m: 0.0, heading_deg: 0}
 reference: {type: circle, center_x_m: 0.0, center_y_m: 1.0, radius_m: 1.0, v_mps: 1.0, phase_deg: -90, ccw: true}
 controller:
   type: kanayama
-  gains: gains/kanayama.yaml
+  gains: ../tuning/gains/kanayama.yaml
   state_source: estimated
   estimator: ekf
   rate_hz: 200
@@ -21,7 +21,7 @@ road:
 log: {rate_hz: 100}
 sweep:
   zip:
-    - {controller.type: [kanayama, backstepping_slip, sliding_mode, sliding_mode_robust], controller.gains: [gains/kanayama.yaml, gains/backstepping_slip.yaml, gains/sliding_mode.yaml, gains/sliding_mode_robust.yaml]}
+    - {controller.type: [kanayama, backstepping_slip, sliding_mode, sliding_mode_robust], controller.gains: [../tuning/gains/kanayama.yaml, ../tuning/gains/backstepping_slip.yaml, ../tuning/gains/sliding_mode.yaml, ../tuning/gains/sliding_mode_robust.yaml]}
     - {reference.radius_m: [1.0, 2.5], reference.center_y_m: [1.0, 2.5]}
 monte_carlo:
   seed: 16

@@ -16,7 +16,7 @@ reference:
   limits: {v_max_mps: 1.0, a_long_max_mps2: 1.0, jerk_max_mps3: 4.0}
 controller:
   type: kanayama
-  gains: gains/kanayama.yaml
+  gains: ../tuning/gains/kanayama.yaml
   state_source: estimated
   estimator: ekf
   rate_hz: 200
@@ -28,7 +28,7 @@ road:
 log: {rate_hz: 100}
 sweep:
   zip:
-    - {controller.type: [kanayama, backstepping_slip, sliding_mode, sliding_mode_robust], controller.gains: [gains/kanayama.yaml, gains/backstepping_slip.yaml, gains/sliding_mode.yaml, gains/sliding_mode_robust.yaml]}
+    - {controller.type: [kanayama, backstepping_slip, sliding_mode, sliding_mode_robust], controller.gains: [../tuning/gains/kanayama.yaml, ../tuning/gains/backstepping_slip.yaml, ../tuning/gains/sliding_mode.yaml, ../tuning/gains/sliding_mode_robust.yaml]}
 monte_carlo:
   seed: 16
   count: 26
