@@ -36,6 +36,14 @@ void MetricsAccumulator::add(const Row& n) noexcept {
   ever_outside_ = ever_outside_ || outside_;
   if (rows_ > 0) add_interval(prev_, n);
   if (has_limits_) add_limit_row(n);
+  // stability: loads of the contact solve, the late position error, the cross-track error
+  if (has_limits_) {
+    min_wheel_load_N_ = std::min(min_wheel_load_N_, n.loads.wheel_N.minCoeff());
+    peak_anti_tip_load_N_ = std::max(peak_anti_tip_load_N_, n.loads.anti_tip_N.maxCoeff());
+    if (n.t_s + 1e-12 >= limits_.error_from_s)
+      max_error_from_m_ = std::max(max_error_from_m_, n.pos_err_m);
+    cross_track_.add(n.t_s, n.ref.pose.head<2>(), n.pose_P.head<2>());
+  }
   prev_ = n;
   ++rows_;
 }
@@ -52,6 +60,9 @@ void MetricsAccumulator::add_interval(const Row& r, const Row& n) noexcept {
   }
   if (!has_limits_ || dt <= 0) return;
   const MetricLimits& lim = limits_;
+  for (int w = 0; w < 2; ++w) {
+    if (std::abs(r.slip_mps[w]) > lim.slip_speed_threshold_mps) slip_over_s_[w] += dt;
+  }
   if (lim.wheel_radius_m > 0) {
     const double k_r =
         std::abs(slip_ratio(r.slip_mps.x(), r.wheel_speed_radps.x(), lim.wheel_radius_m));
@@ -111,7 +122,16 @@ Metrics MetricsAccumulator::metrics() const noexcept {
     m.slip_time_above_r_s = m.slip_time_above_l_s = kNaN;
     m.torque_saturation_time_s = kNaN;
     m.stopping_distance_m = kNaN;
+    m.slip_over_0p3_s = m.min_wheel_load_N = m.peak_anti_tip_load_N = kNaN;
+    m.max_position_error_from_3s_m = m.cross_track_max_m = m.cross_track_rms_m = kNaN;
   } else {
+    m.slip_over_0p3_s = std::max(slip_over_s_[0], slip_over_s_[1]);
+    m.min_wheel_load_N = min_wheel_load_N_;
+    m.peak_anti_tip_load_N = peak_anti_tip_load_N_;
+    m.max_position_error_from_3s_m =
+        prev_.t_s + 1e-12 >= limits_.error_from_s ? max_error_from_m_ : kNaN;
+    m.cross_track_max_m = cross_track_.max_m();
+    m.cross_track_rms_m = cross_track_.rms_m();
     if (!(limits_.wheel_radius_m > 0)) {
       m.peak_slip_ratio_r = m.peak_slip_ratio_l = kNaN;
       m.slip_time_above_r_s = m.slip_time_above_l_s = kNaN;
@@ -157,8 +177,14 @@ std::vector<Check> ExpectationAccumulator::checks() const {
   return out;
 }
 
+void MetricsAccumulator::reserve(std::size_t rows) {
+  cross_track_ = PathErrorAccumulator(kCrossTrackWindow_s, kCrossTrackAhead_s);
+  cross_track_.reserve(std::min(rows, kCrossTrackRows));
+}
+
 Metrics compute_metrics(const std::vector<Row>& rows, const MetricLimits& limits) {
   MetricsAccumulator acc(limits);
+  acc.reserve(rows.size());
   for (const Row& r : rows) acc.add(r);
   return acc.metrics();
 }

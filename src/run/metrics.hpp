@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "run/path_error.hpp"
 #include "run/timeseries_columns.hpp"
 #include "scenario/scenario.hpp"
 
@@ -41,7 +42,26 @@ struct Metrics {
   double stopping_distance_m = 0;
   /// Time any wheel torque sits at the torque limit (within 0.1 %) [s].
   double torque_saturation_time_s = 0;
+  // traction and stability (the envelope Monte Carlo's classification)
+  /// Total time a drive wheel's |slip speed| exceeds MetricLimits::slip_speed_threshold_mps,
+  /// the larger of the two wheels [s].
+  double slip_over_0p3_s = 0;
+  /// Lowest normal load of the drive wheels and casters from the contact solve [N].
+  double min_wheel_load_N = 0;
+  /// Largest normal load on an anti-tip roller [N].
+  double peak_anti_tip_load_N = 0;
+  /// Largest |C - C_r| from MetricLimits::error_from_s on [m].
+  double max_position_error_from_3s_m = 0;
+  /// Largest and RMS distance of P from the reference's path of P_r (the nearest point of
+  /// the path the reference traced within kCrossTrackWindow_s of the instant) [m].
+  double cross_track_max_m = 0, cross_track_rms_m = 0;
 };
+
+/// The reference path searched for the cross-track error: this far back in time from each
+/// instant (a chair that falls behind its clock by up to this is still measured against
+/// the path, not the clock) and kCrossTrackAhead_s ahead [s].
+inline constexpr double kCrossTrackWindow_s = 30.0;
+inline constexpr double kCrossTrackAhead_s = 2.0;
 
 /// What the slip, chattering and constraint metrics need beyond the rows.
 struct MetricLimits {
@@ -52,7 +72,15 @@ struct MetricLimits {
   /// Time the stopping distance counts from (the earliest fault's onset, see
   /// scenario::earliest_fault_onset_s); NaN: from the reference's stop [s].
   double stop_from_s = std::numeric_limits<double>::quiet_NaN();
+  /// |slip speed| above this counts for slip_over_0p3_s [m/s].
+  double slip_speed_threshold_mps = 0.3;
+  /// max_position_error_from_3s_m counts from here [s].
+  double error_from_s = 3.0;
 };
+
+/// The most rows of the cross-track window kept (32 s at a 1 kHz log); a window holding more
+/// is cut to the newest.
+inline constexpr std::size_t kCrossTrackRows = 40000;
 
 /// Result of one expectation of the scenario, measured from expect.from_s on.
 struct Check {
@@ -69,6 +97,9 @@ class MetricsAccumulator {
   /// Without limits: the slip ratio, saturation and stopping metrics stay NaN.
   MetricsAccumulator() = default;
   explicit MetricsAccumulator(const MetricLimits& limits) : limits_(limits), has_limits_(true) {}
+  /// Room for the cross-track window of a run of rows rows (set-up; without it the
+  /// cross-track error stays 0).
+  void reserve(std::size_t rows);
   /// Adds the next row (rows in time order). Allocates nothing.
   void add(const Row& row) noexcept;
   /// The metrics of the rows added so far.
@@ -91,6 +122,10 @@ class MetricsAccumulator {
   double a_prev_[2] = {0.0, 0.0};
   bool prev_moving_ = false;
   bool stopping_ = false;  // the stopping distance counts from a row already added
+  double slip_over_s_[2] = {0.0, 0.0};
+  double min_wheel_load_N_ = std::numeric_limits<double>::infinity();
+  double peak_anti_tip_load_N_ = 0.0, max_error_from_m_ = 0.0;
+  PathErrorAccumulator cross_track_;
 };
 
 /// The expectation checks of a run fed one row at a time: the worst value of each bounded

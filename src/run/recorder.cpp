@@ -52,9 +52,14 @@ void Recorder::stream_to(const std::filesystem::path& dir, std::size_t rows, int
 
 void Recorder::measure(const MetricLimits& limits, const scenario::ExpectSpec& expect) {
   metrics_ = MetricsAccumulator(limits);
+  metrics_.reserve(capacity_);
   checks_ = ExpectationAccumulator(expect);
   traction_ = TractionAccumulator(expect.from_s);
   traction_.reserve(capacity_);
+}
+
+void Recorder::classify_reference(const ChairStatics& c, const scenario::RoadSpec& road) {
+  classifier_ = std::make_shared<ReferenceClassifier>(c, road);
 }
 
 void Recorder::record(const sim::Sample& sample) noexcept {
@@ -66,6 +71,7 @@ void Recorder::record(const sim::Sample& sample) noexcept {
   metrics_.add(sample);
   checks_.add(sample);
   traction_.add(sample);
+  if (classifier_) classifier_->add(sample);
   if (non_finite_field_ == nullptr) {
     non_finite_field_ = run::non_finite_field(sample);
     non_finite_t_s_ = sample.t_s;

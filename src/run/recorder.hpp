@@ -5,9 +5,11 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "run/metrics.hpp"
+#include "run/reference_limits.hpp"
 #include "run/timeseries_columns.hpp"
 #include "run/traction_metrics.hpp"
 #include "sim/sample.hpp"
@@ -29,6 +31,9 @@ class Recorder final : public sim::SampleSink {
   void stream_to(const std::filesystem::path& dir, std::size_t rows, int nq);
   /// The metrics limits and expect block the rows are measured against (before recording).
   void measure(const MetricLimits& limits, const scenario::ExpectSpec& expect);
+  /// Also classifies the logged reference against the friction and load limits of the chair
+  /// c on road (set-up, before recording).
+  void classify_reference(const ChairStatics& c, const scenario::RoadSpec& road);
   void record(const sim::Sample& sample) noexcept override;
 
   /// The rows kept in memory (empty when streaming).
@@ -42,6 +47,11 @@ class Recorder final : public sim::SampleSink {
 
   /// The metrics of the recorded rows (with the limits given to measure()).
   Metrics metrics() const noexcept { return metrics_.metrics(); }
+  /// The reference's verdict (classify_reference() asked and at least two rows recorded).
+  std::optional<ReferenceLimits> reference_limits() const noexcept {
+    if (!classifier_ || recorded_ < 2) return std::nullopt;
+    return classifier_->result();
+  }
   /// The traction stage's metrics of the recorded rows (present when the stage ran).
   TractionMetrics traction() const { return traction_.metrics(); }
   /// The expectation checks of the recorded rows (the expect block given to measure()).
@@ -69,6 +79,7 @@ class Recorder final : public sim::SampleSink {
   MetricsAccumulator metrics_;
   ExpectationAccumulator checks_;
   TractionAccumulator traction_;
+  std::shared_ptr<ReferenceClassifier> classifier_;  // shared: a RunResult stays copyable
   const char* non_finite_field_ = nullptr;
   double non_finite_t_s_ = 0.0;
   std::shared_ptr<Streams> stream_;  // shared: a RunResult stays copyable

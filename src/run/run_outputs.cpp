@@ -95,7 +95,18 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
                   {"peak_lateral_accel_mps2", num(m.peak_lateral_accel_mps2)},
                   {"peak_jerk_mps3", num(m.peak_jerk_mps3)},
                   {"stopping_distance_m", num(m.stopping_distance_m)},
-                  {"torque_saturation_time_s", num(m.torque_saturation_time_s)}};
+                  {"torque_saturation_time_s", num(m.torque_saturation_time_s)},
+                  {"slip_over_0p3_s", num(m.slip_over_0p3_s)},
+                  {"min_wheel_load_N", num(m.min_wheel_load_N)},
+                  {"peak_anti_tip_load_N", num(m.peak_anti_tip_load_N)},
+                  {"max_position_error_from_3s_m", num(m.max_position_error_from_3s_m)},
+                  {"cross_track_max_m", num(m.cross_track_max_m)},
+                  {"cross_track_rms_m", num(m.cross_track_rms_m)},
+                  {"reference_friction_use_max", num(r.reference_limits.friction_use_max)},
+                  {"reference_load_fraction_min", num(r.reference_limits.load_fraction_min)},
+                  {"reference_feasible", r.reference_limits_known
+                                             ? nlohmann::json(r.reference_limits.feasible ? 1 : 0)
+                                             : nlohmann::json()}};
   nlohmann::json checks = nlohmann::json::array();
   bool all = true;
   for (const Check& c : r.checks) {

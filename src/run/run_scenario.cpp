@@ -160,6 +160,9 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
                                     .torque_limit_Nm = s.controller.torque_limit_Nm,
                                     .stop_from_s = scenario::earliest_fault_onset_s(s.faults)},
                        s.expect);
+  // the reference against friction and load margins (models without casters: unknown)
+  if (plant.ids.caster_geom[0] >= 0 && plant.ids.caster_geom[1] >= 0)
+    out.recorder.classify_reference(measure_statics(plant), s.road);
 
   // the flight recorder, when asked for: the runtime's log format, the twin's truth added
   runtime::FlightRecorder recorder;
@@ -263,6 +266,10 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   }
   out.metrics = out.recorder.metrics();
   out.traction = out.recorder.traction();
+  if (const auto limits = out.recorder.reference_limits()) {
+    out.reference_limits = *limits;
+    out.reference_limits_known = true;
+  }
   // a controller that erred in most periods or a non-finite output is never ok
   apply_verdict(out, s.controller.rate_hz, tr.first_error_t_s,
                 scenario::earliest_fault_onset_s(s.faults));

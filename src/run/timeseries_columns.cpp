@@ -38,6 +38,12 @@ constexpr TimeseriesColumn kColumns[] = {
     {"z_l_m", [](const Row& r) { return r.bristle_m.y(); }},
     {"px_m", [](const Row& r) { return r.pose_P.x(); }},
     {"py_m", [](const Row& r) { return r.pose_P.y(); }},
+    {"fn_solve_r_N", [](const Row& r) { return r.loads.wheel_N[0]; }},
+    {"fn_solve_l_N", [](const Row& r) { return r.loads.wheel_N[1]; }},
+    {"fn_caster_r_N", [](const Row& r) { return r.loads.wheel_N[2]; }},
+    {"fn_caster_l_N", [](const Row& r) { return r.loads.wheel_N[3]; }},
+    {"fn_antitip_r_N", [](const Row& r) { return r.loads.anti_tip_N[0]; }},
+    {"fn_antitip_l_N", [](const Row& r) { return r.loads.anti_tip_N[1]; }},
     {"ctrl_status", [](const Row& r) { return static_cast<double>(r.ctrl_status); }, true},
 };
 

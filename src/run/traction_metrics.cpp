@@ -5,22 +5,11 @@
 
 namespace wheeltwin::run {
 
-double distance_to_path(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& path,
-                        std::size_t first, std::size_t last) {
-  double best = (p - path[first]).norm();
-  for (std::size_t i = first; i < last; ++i) {
-    const Eigen::Vector2d a = path[i], ab = path[i + 1] - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (a + t * ab)).norm());
-  }
-  return best;
-}
+TractionAccumulator::TractionAccumulator(double from_s, double slip_bound_mps)
+    : slip_bound_mps_(slip_bound_mps), path_(kCrossTrackWindow_s, kCrossTrackAhead_s, from_s) {}
 
 void TractionAccumulator::reserve(std::size_t rows) {
-  path_.reserve(rows);
-  pose_.reserve(rows);
-  counted_.reserve(rows);
+  path_.reserve(std::min(rows, kCrossTrackRows));
 }
 
 void TractionAccumulator::add(const Row& r) noexcept {
@@ -44,22 +33,12 @@ void TractionAccumulator::add(const Row& r) noexcept {
   m_.final_reference_delay_s = r.reference_delay_s;
   prev_ = r;
   prev_.qpos = nullptr;
-  if (path_.size() < path_.capacity()) {
-    path_.push_back(r.ref_C.head<2>());
-    pose_.push_back(r.pose_C.head<2>());
-    counted_.push_back(r.t_s + 1e-12 >= from_s_);
-  }
+  path_.add(r.t_s, r.ref_C.head<2>(), r.pose_C.head<2>());
 }
 
 TractionMetrics TractionAccumulator::metrics() const {
   TractionMetrics m = m_;
-  const std::size_t n = path_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!counted_[i]) continue;
-    const std::size_t first = i > kPathWindowRows ? i - kPathWindowRows : 0;
-    const std::size_t last = std::min(n - 1, i + kPathWindowRows);
-    m.max_path_error_m = std::max(m.max_path_error_m, distance_to_path(pose_[i], path_, first, last));
-  }
+  m.max_path_error_m = path_.max_m();
   return m;
 }
 

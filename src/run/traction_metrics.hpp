@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "run/metrics.hpp"
+#include "run/path_error.hpp"
 #include "run/timeseries_columns.hpp"
 
 namespace wheeltwin::run {
@@ -18,8 +20,8 @@ struct TractionMetrics {
   double final_reference_delay_s = 0.0;  ///< Delay at the end of the run [s].
   double governor_active_s = 0.0;        ///< Time with the path rate below 1 [s].
   /// Largest distance of C from the reference's path (the polyline through the logged C_r
-  /// within kPathWindowRows rows either side of the row), from from_s on [m]: the tracking
-  /// error that the governor's delay does not count.
+  /// within the cross-track window, kCrossTrackWindow_s back and kCrossTrackAhead_s ahead),
+  /// from from_s on [m]: the tracking error that the governor's delay does not count.
   double max_path_error_m = 0.0;
   /// Longest stretch of time one wheel's |slip speed| stays above the slip bound [s].
   double longest_slip_above_s = 0.0;
@@ -27,19 +29,13 @@ struct TractionMetrics {
   double slip_above_total_s = 0.0;
 };
 
-/// How many logged rows either side of a row its path error searches (20 s at the default
-/// 100 Hz log): the error stays local to the stretch of path the chair is on, and a long run
-/// costs O(rows), not O(rows^2).
-inline constexpr std::size_t kPathWindowRows = 2000;
-
 /// The traction metrics of a run fed one row at a time. reserve() at set-up; add() allocates
 /// nothing after it.
 class TractionAccumulator {
  public:
   /// from_s [s] starts the path error; slip_bound_mps [m/s] is the slip bound.
-  explicit TractionAccumulator(double from_s = 0.0, double slip_bound_mps = 0.3)
-      : from_s_(from_s), slip_bound_mps_(slip_bound_mps) {}
-  /// Room for rows rows of path points (set-up).
+  explicit TractionAccumulator(double from_s = 0.0, double slip_bound_mps = 0.3);
+  /// Room for the path window of a run of rows rows (set-up).
   void reserve(std::size_t rows);
   /// Adds the next row (rows in time order). Allocates nothing within the reservation.
   void add(const Row& row) noexcept;
@@ -48,21 +44,17 @@ class TractionAccumulator {
   TractionMetrics metrics() const;
 
  private:
-  double from_s_, slip_bound_mps_;
+  double slip_bound_mps_;
   TractionMetrics m_;
   bool any_ = false;
   Row prev_{};
   Eigen::Vector2d stretch_ = Eigen::Vector2d::Zero();  // current time above the bound per wheel
-  std::vector<Eigen::Vector2d> path_, pose_;           // C_r and C of every row
-  std::vector<bool> counted_;                          // the row is from from_s on
+  PathErrorAccumulator path_;                          // C against the path of C_r
 };
 
 /// Computes the metrics of rows kept in memory (the same sums as the accumulator).
 TractionMetrics compute_traction_metrics(const std::vector<Row>& rows, double from_s,
                                          double slip_bound_mps = 0.3);
 
-/// Distance [m] of point p from the polyline through path[first, last] (at least one point).
-double distance_to_path(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& path,
-                        std::size_t first, std::size_t last);
 
 }  // namespace wheeltwin::run
