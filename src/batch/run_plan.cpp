@@ -23,8 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 using scenario::IssueLog;
 
-constexpr std::size_t kMaxRunsPerFile = 1000000;
-
 // one swept key: its values and where it was written
 struct AxisKey {
   std::string path;
@@ -271,6 +269,15 @@ std::string read_text(const fs::path& file) {
   return input::read_input_file(file, input::kMaxYamlBytes);
 }
 
+// true when a and b are the same issues (place, key, value and rule), in the same order
+bool same_issues(const std::vector<scenario::Issue>& a, const std::vector<scenario::Issue>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const scenario::Issue& x, const scenario::Issue& y) {
+                      return x.line == y.line && x.column == y.column && x.key_path == y.key_path &&
+                             x.value == y.value && x.rule == y.rule;
+                    });
+}
+
 std::string id_of(const scenario::Scenario& s) {
   std::string name;
   for (char c : s.name) {
@@ -312,10 +319,13 @@ std::vector<fs::path> collect_scenario_files(const std::vector<fs::path>& inputs
   return files;
 }
 
-std::vector<RunSpec> expand_file(const fs::path& file) {
+std::vector<RunSpec> expand_file(const fs::path& file, ExpandStats* stats) {
+  ExpandStats local;
+  ExpandStats& work = stats ? *stats : local;
   const std::string label = file.string();
   const std::string text = read_text(file);
-  const YAML::Node root = scenario::load_document(text, label);
+  YAML::Node root = scenario::load_document(text, label);
+  ++work.documents_parsed;
 
   // the families: sweep axes and Monte Carlo distributions
   IssueLog log(label);
@@ -342,9 +352,28 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
     log.throw_if_any();
   }
 
-  // every (point, sample): a fresh parse of the text keeps the original marks
+  // the base scenario (the file without its families), checked once: a run that fails with
+  // its very issues fails for the file's own reason, and so would every other run
+  const bool family = !axes.empty() || mc.present;
+  if (root.IsMap()) {
+    root.remove("sweep");
+    root.remove("monte_carlo");
+  }
+  std::vector<scenario::Issue> base_issues;
+  if (family) {
+    ++work.scenarios_checked;
+    try {
+      (void)scenario::parse_scenario_node(root, label, file.parent_path(), "");
+    } catch (const scenario::ValidationError& e) {
+      base_issues = e.issues();
+    }
+  }
+
+  // every (point, sample): the first takes the parsed document, the others a fresh parse of
+  // the text (that keeps the original marks)
   std::vector<RunSpec> runs;
   std::vector<scenario::Issue> issues;
+  bool first = true;
   for (std::size_t p = 0; p < n_points; ++p) {
     Values point;
     std::map<std::string, YAML::Mark> marks;
@@ -370,11 +399,16 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
       spec.sample = mc.present ? k : -1;
       spec.sweep_values = point;
       if (mc.present) spec.sample_values = draw(mc, k);
-      YAML::Node doc = YAML::Load(text);
-      if (doc.IsMap()) {
-        doc.remove("sweep");
-        doc.remove("monte_carlo");
+      YAML::Node doc = root;
+      if (!first) {
+        doc = YAML::Load(text);
+        ++work.documents_parsed;
+        if (doc.IsMap()) {
+          doc.remove("sweep");
+          doc.remove("monte_carlo");
+        }
       }
+      first = false;
       const std::string where =
           " (sweep point " + std::to_string(p) +
           (mc.present ? ", sample " + std::to_string(k) : "") + ": " + describe(spec.sweep_values) +
@@ -391,9 +425,11 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
       }
       try {
         set_log.throw_if_any();
+        ++work.scenarios_checked;
         spec.scenario =
             scenario::parse_scenario_node(doc, label, file.parent_path(), YAML::Dump(doc));
       } catch (const scenario::ValidationError& e) {
+        const bool base_error = !base_issues.empty() && same_issues(e.issues(), base_issues);
         // issues at values that did not exist in the file: locate them at the sweep entry
         for (scenario::Issue i : e.issues()) {
           const auto m = marks.find(i.key_path);
@@ -405,7 +441,7 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
           if (n_points > 1 || mc.present) i.rule += where;
           issues.push_back(std::move(i));
         }
-        if (issues.size() > 50) throw scenario::ValidationError(issues);
+        if (base_error || issues.size() > 50) throw scenario::ValidationError(issues);
         continue;
       }
       spec.id = id_of(spec.scenario);

@@ -37,6 +37,15 @@ struct RunSpec {
   scenario::Scenario scenario;  ///< Validated, ready to run.
 };
 
+/// Most runs one file may expand to (sweep points x Monte Carlo samples).
+inline constexpr std::size_t kMaxRunsPerFile = 1000000;
+
+/// The work an expansion did: what a rejected file costs (tests count it).
+struct ExpandStats {
+  std::size_t documents_parsed = 0;   ///< YAML parses of the file's text.
+  std::size_t scenarios_checked = 0;  ///< Scenario validations (one per run, and the base).
+};
+
 /// The runs of a batch, in a fixed order (files in command-line order, folders sorted by
 /// name, then sweep points, then samples); duplicates (same id) appear once.
 struct RunPlan {
@@ -51,7 +60,10 @@ std::vector<std::filesystem::path> collect_scenario_files(
 
 /// Expands one scenario file. Throws scenario::ValidationError listing every issue (with
 /// file, line and the sweep point that caused it) or std::runtime_error for unreadable files.
-std::vector<RunSpec> expand_file(const std::filesystem::path& file);
+/// A run that fails with exactly the issues of the file's base scenario (the file without its
+/// sweep and monte_carlo blocks) stops the expansion: the error is the file's own, and the
+/// other runs would repeat it. When stats is given, it receives the work done.
+std::vector<RunSpec> expand_file(const std::filesystem::path& file, ExpandStats* stats = nullptr);
 
 /// Expands every file of inputs into one plan. Throws like expand_file.
 RunPlan make_plan(const std::vector<std::filesystem::path>& inputs);

@@ -180,6 +180,61 @@ TEST(RunPlan, MalformedFamiliesAreLocatedErrors) {
   }
 }
 
+TEST(RunPlan, AThousandRunFileWhoseBaseScenarioIsInvalidIsRejectedAfterOneParse) {
+  // every sample repeats the base scenario's error: one parse of the text, one check of the
+  // base and one of the first sample, and the error once, at its line
+  const auto dir = fresh_dir("base_error");
+  const auto f = write_file(dir, "s.yaml",
+                            straight_scenario("bogus_key: 1\nmonte_carlo:\n  seed: 1\n  count: "
+                                              "1000\n  vary:\n"
+                                              "    plant.occupant_kg: {uniform: [60, 100]}\n"));
+  ExpandStats work;
+  try {
+    expand_file(f, &work);
+    FAIL() << "expected a validation error";
+  } catch (const scenario::ValidationError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << e.what();
+    EXPECT_EQ(e.issues()[0].key_path, "bogus_key");
+    EXPECT_EQ(e.issues()[0].line, 10);
+    EXPECT_NE(e.issues()[0].rule.find("unknown key"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(work.documents_parsed, 1u);
+  EXPECT_EQ(work.scenarios_checked, 2u);
+}
+
+TEST(RunPlan, ErrorsThatDependOnTheSweptValuesAreReportedForEveryFailingPoint) {
+  // the base (duration 0.5 s) is valid: each failing point is checked and reported
+  const auto dir = fresh_dir("point_errors");
+  const auto f =
+      write_file(dir, "s.yaml", straight_scenario("sweep:\n  duration_s: [-1, 1, -2, -3]\n"));
+  ExpandStats work;
+  try {
+    expand_file(f, &work);
+    FAIL() << "expected a validation error";
+  } catch (const scenario::ValidationError& e) {
+    ASSERT_EQ(e.issues().size(), 3u) << e.what();
+    EXPECT_NE(e.issues()[0].rule.find("sweep point 0"), std::string::npos) << e.what();
+    EXPECT_NE(e.issues()[2].rule.find("sweep point 3"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(work.documents_parsed, 4u);
+  EXPECT_EQ(work.scenarios_checked, 5u);
+}
+
+TEST(RunPlan, AnInvalidBaseScenarioThatEverySweepPointRepairsExpands) {
+  // the base's expectation window starts after its end; every swept duration holds it
+  const auto dir = fresh_dir("base_repaired");
+  const auto f = write_file(
+      dir, "s.yaml",
+      straight_scenario(
+          "expect: {from_s: 2, position_error_below_m: 1}\nsweep:\n  duration_s: [3, 4]\n"));
+  ExpandStats work;
+  const auto runs = expand_file(f, &work);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_DOUBLE_EQ(runs[1].scenario.duration_s, 4.0);
+  EXPECT_EQ(work.documents_parsed, 2u);
+  EXPECT_EQ(work.scenarios_checked, 3u);
+}
+
 }  // namespace
 }  // namespace wheeltwin::batch
 

@@ -332,6 +332,9 @@ fs::path make_workspace(const fs::path& root, std::vector<Source>& sources) {
 struct Tally {
   long mutants = 0, accepted = 0, rejected = 0, runs = 0, violations = 0;
   double slowest_load_s = 0.0, slowest_run_s = 0.0;
+  std::string slowest_load_what;     // the mutant that loaded slowest: "N (kind of file)"
+  double slowest_rejection_s = 0.0;  // the slowest load that ended in a rejection
+  std::string slowest_rejection_what;
   std::map<std::string, long> by_kind, by_status;
   std::map<Kind, long> by_source;
 };
@@ -397,7 +400,16 @@ int main(int argc, char** argv) {
     }
     const double load_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    t.slowest_load_s = std::max(t.slowest_load_s, load_s);
+    const std::string what =
+        std::to_string(k) + " (" + kind + " of " + src.file.filename().string() + ")";
+    if (load_s > t.slowest_load_s) {
+      t.slowest_load_s = load_s;
+      t.slowest_load_what = what;
+    }
+    if (!accepted && load_s > t.slowest_rejection_s) {
+      t.slowest_rejection_s = load_s;
+      t.slowest_rejection_what = what;
+    }
     const double budget_s =
         kLoadBudget_s + kLoadBudgetPerRun_s * static_cast<double>(plan.runs.size());
     if (load_s > budget_s) {
@@ -446,9 +458,10 @@ int main(int argc, char** argv) {
   std::printf("\n  run statuses:");
   for (const auto& [k, n] : t.by_status) std::printf(" %s %ld", k.c_str(), n);
   std::printf(
-      "\n  slowest load %.3f s (budget %.0f s + %.2f s per run), slowest run %.2f s "
-      "(budget %.0f s)\n",
-      t.slowest_load_s, kLoadBudget_s, kLoadBudgetPerRun_s, t.slowest_run_s, kRunBudget_s);
+      "\n  slowest load %.3f s (mutant %s; budget %.0f s + %.2f s per run), slowest rejection "
+      "%.3f s (mutant %s), slowest run %.2f s (budget %.0f s)\n",
+      t.slowest_load_s, t.slowest_load_what.c_str(), kLoadBudget_s, kLoadBudgetPerRun_s,
+      t.slowest_rejection_s, t.slowest_rejection_what.c_str(), t.slowest_run_s, kRunBudget_s);
   if (t.violations == 0) fs::remove_all(ws);
   return t.violations == 0 ? 0 : 1;
 }
