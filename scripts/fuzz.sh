@@ -46,12 +46,15 @@ clang++ "${flags[@]}" -o "$out/fuzz_tuning" "$root/fuzz/fuzz_tuning.cpp" \
   "$root/src/tune/tune_spec.cpp" "$root/src/batch/run_plan.cpp" "$root/src/batch/key_path.cpp" \
   "${scenario_src[@]}" "$root/src/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" \
   -lyaml-cpp -lsodium
+clang++ "${flags[@]}" -o "$out/fuzz_log" "$root/fuzz/fuzz_log.cpp" "$runtime_src/log_reader.cpp" \
+  "$runtime_src/log_format.cpp" "$runtime_src/log_writer.cpp" "$runtime_src/log_summary.cpp" \
+  -lpthread
 wait "$frame_build"
 wait "$config_build"
 
 # bounded runs, each on a scratch copy of its seed corpus
 status=0
-for target in fuzz_frame fuzz_config fuzz_scenario fuzz_tuning; do
+for target in fuzz_frame fuzz_config fuzz_scenario fuzz_tuning fuzz_log; do
   corpus="$out/corpus_${target#fuzz_}"
   mkdir -p "$corpus"
   cp -n "$root/fuzz/corpus/${target#fuzz_}/"* "$corpus/" 2>/dev/null || true

@@ -3,9 +3,21 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 namespace wheeltwin::runtime::flightlog {
 namespace {
+
+// a logged value as an unsigned integer of type T: NaN and negatives 0, too large ones T's
+// maximum (a file's channel table may give any channel any type; a u64 near its maximum reads
+// back as 2^64, one past it)
+template <typename T>
+T to_unsigned(double v) {
+  constexpr double kTop = static_cast<double>(std::numeric_limits<T>::max());
+  if (!(v > 0.0)) return 0;
+  if (v >= kTop) return std::numeric_limits<T>::max();
+  return static_cast<T>(v);
+}
 
 // column c of every record
 std::vector<double> column(const LogData& d, int c) {
@@ -61,8 +73,8 @@ LogSummary summarize(const LogData& d) {
   const int raised = d.channel("faults_raised"), cleared = d.channel("faults_cleared");
   if (raised >= 0 && cleared >= 0) {
     for (std::size_t i = 0; i < d.records(); ++i) {
-      const auto r = static_cast<std::uint32_t>(d.at(i, static_cast<std::size_t>(raised)));
-      const auto c = static_cast<std::uint32_t>(d.at(i, static_cast<std::size_t>(cleared)));
+      const auto r = to_unsigned<std::uint32_t>(d.at(i, static_cast<std::size_t>(raised)));
+      const auto c = to_unsigned<std::uint32_t>(d.at(i, static_cast<std::size_t>(cleared)));
       if (r != 0 || c != 0) s.events.push_back({t.empty() ? NAN : t[i], r, c});
     }
   }
@@ -80,7 +92,7 @@ LogSummary summarize(const LogData& d) {
     s.wake_max_us = quantile(wake, 1.0);
   }
   const std::vector<double> misses = column(d, d.channel("deadline_misses"));
-  if (!misses.empty()) s.deadline_misses = static_cast<std::uint64_t>(misses.back());
+  if (!misses.empty()) s.deadline_misses = to_unsigned<std::uint64_t>(misses.back());
   return s;
 }
 
@@ -111,7 +123,7 @@ void write_csv(const LogData& d, std::ostream& out, bool with_header) {
       } else if (t == ChannelType::kI32) {
         r = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v));
       } else {
-        r = std::to_chars(buf, buf + sizeof buf, static_cast<unsigned long long>(v));
+        r = std::to_chars(buf, buf + sizeof buf, to_unsigned<unsigned long long>(v));
       }
       line.append(buf, r.ptr);
     }

@@ -355,6 +355,42 @@ TEST(FlightLog, SummaryAndCsvSayWhatTheLogHolds) {
   EXPECT_EQ(rows, 50u);
 }
 
+TEST(FlightLog, ValuesOutsideTheirIntegerRangeSummariseAndExportClamped) {
+  // a file may give a known channel any type: a NaN or negative f64 deadline count, a u64 at
+  // its maximum (it reads back as 2^64) and event bits past 32 bits (the fuzzer's finding: a
+  // cast of an out-of-range double is undefined)
+  const fs::path p = scratch_dir("clamped") / "c.wtlog";
+  LogWriter w;
+  std::string error;
+  const std::vector<ChannelSpec> ch = {{"deadline_misses", "-", ChannelType::kF64},
+                                       {"faults_raised", "-", ChannelType::kF64},
+                                       {"faults_cleared", "-", ChannelType::kF64},
+                                       {"cycle", "-", ChannelType::kU64}};
+  ASSERT_TRUE(w.open(p.string(), {}, ch, {}, &error)) << error;
+  std::vector<std::uint8_t> payload(w.payload_bytes());
+  const double rows[2][4] = {{-1.0, 1e30, -5.0, 18446744073709551615.0},
+                             {NAN, 1.0, 0.0, 18446744073709551615.0}};
+  for (const auto& row : rows) {
+    std::uint8_t* q = payload.data();
+    for (std::size_t i = 0; i < ch.size(); ++i) {
+      put_value(ch[i].type, row[i], q);
+      q += type_size(ch[i].type);
+    }
+    ASSERT_TRUE(w.push(payload.data()));
+  }
+  w.close();
+  const LogData d = read_log(p.string());
+  ASSERT_EQ(d.records(), 2u);
+  const LogSummary s = summarize(d);
+  EXPECT_EQ(s.deadline_misses, 0u);
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.events[0].raised, 0xFFFFFFFFu);
+  EXPECT_EQ(s.events[0].cleared, 0u);
+  std::ostringstream csv;
+  write_csv(d, csv, false);
+  EXPECT_EQ(csv.str().substr(0, 40), "-1,1e+30,-5,18446744073709551615\nnan,1,0");
+}
+
 TEST(RuntimeConfig, TheLoggingSectionIsReadAndChecked) {
   const RuntimeConfig c = parse_config(
       "logging:\n  path: /var/log/wheeltwin/\n  max_file_mb: 16\n  max_files: 5\n"
