@@ -9,6 +9,7 @@
 
 #include "batch/batch_runner.hpp"
 #include "batch/results.hpp"
+#include "batch/run_cost.hpp"
 #include "batch/run_plan.hpp"
 #include "batch/shard.hpp"
 #include "cli/commands.hpp"
@@ -119,6 +120,26 @@ Action add_batch(CLI::App& app) {
         std::printf("%s  %s point %d sample %d%s%s\n", r.id.c_str(), r.file.c_str(), r.point,
                     r.sample, values.empty() ? "" : ": ", values.c_str());
       }
+      batch::VideoCost video;
+      video.enabled = o->video;
+      if (o->video) {
+        render::RenderOptions ro;
+        std::string option_error;
+        if (!to_render_options(o->video_options, ro, option_error)) {
+          std::cerr << "batch: " << option_error << '\n';
+          return kExitInvalidInput;
+        }
+        video = {true, ro.fps, ro.width, ro.height, ro.t_begin_s, ro.t_end_s};
+      }
+      try {
+        for (const std::string& line :
+             batch::describe_cost(batch::project_share(plan, share, video), ""))
+          std::printf("%s\n", line.c_str());
+      } catch (const std::exception& e) {
+        std::cerr << e.what() << '\n';
+        return kExitInvalidInput;
+      }
+      // the count last: scripts read it with tail -1
       std::printf("%zu runs", share.size());
       if (shard.count > 1)
         std::printf(" in share %d/%d of %zu", shard.index, shard.count, plan.runs.size());

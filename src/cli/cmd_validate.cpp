@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "batch/referenced_files.hpp"
+#include "batch/run_cost.hpp"
 #include "batch/run_plan.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
@@ -38,8 +39,8 @@ FileKind kind_of(const std::string& file) {
   return FileKind::kScenario;
 }
 
-// checks one file; the text after "FILE: ok"
-std::string validate_file(const std::string& f) {
+// checks one file; the text after "FILE: ok" (with dry_run, the lines of its projected cost)
+std::string validate_file(const std::string& f, bool dry_run) {
   switch (kind_of(f)) {
     case FileKind::kTuning: {
       const tune::TuneSpec t = tune::load_tune_spec(f);
@@ -66,7 +67,12 @@ std::string validate_file(const std::string& f) {
   }
   for (const batch::RunSpec& r : plan.runs) deploy::require_feasible(r.scenario);
   const std::size_t runs = plan.runs.size();
-  return runs != 1 ? " (" + std::to_string(runs) + " runs)" : "";
+  std::string what = runs != 1 ? " (" + std::to_string(runs) + " runs)" : "";
+  if (dry_run) {
+    for (const std::string& line : batch::describe_cost(batch::project_plan(plan)))
+      what += "\n" + line;
+  }
+  return what;
 }
 
 }  // namespace
@@ -77,15 +83,19 @@ Action add_validate(CLI::App& app) {
       "Check scenario files (sweeps and Monte Carlo expanded), tuning files and gains files "
       "without running them");
   auto files = std::make_shared<std::vector<std::string>>();
+  auto dry_run = std::make_shared<bool>(false);
   cmd->add_option("FILE", *files, "Scenario, tuning or gains YAML files")
       ->required()
       ->check(CLI::ExistingFile);
-  return [files] {
+  cmd->add_flag("--dry-run", *dry_run,
+                "Also print what each scenario file will cost: runs, simulated seconds, physics "
+                "steps, log rows, the projected output size and each cap it is checked against");
+  return [files, dry_run] {
     int code = kExitOk;
     for (const std::string& f : *files) {
       try {
         // checked before anything is printed: an invalid file never reads "ok"
-        const std::string what = validate_file(f);
+        const std::string what = validate_file(f, *dry_run);
         std::cout << f << ": ok" << what << '\n';
       } catch (const std::exception& e) {
         std::cerr << e.what() << '\n';

@@ -2,6 +2,7 @@
 // written to a temporary name and renamed, so a reader never sees a half-written file.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -10,8 +11,10 @@
 
 namespace wheeltwin::run {
 
+/// Number of columns of timeseries.csv.
+inline constexpr std::size_t kTimeseriesColumnCount = 30;
 /// Column names of timeseries.csv, in order.
-extern const char* const kTimeseriesColumns[];
+extern const char* const kTimeseriesColumns[kTimeseriesColumnCount];
 
 /// The summary.json document of a run.
 nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r);

@@ -10,6 +10,11 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$wt" batch "$dir/straight_speed_gain.yaml" --dry-run > dry.txt
 cat dry.txt
 grep -q "^6 runs$" dry.txt || fail "the sweep should list 6 runs"
+grep -q "^dry run: 6 runs, 18 s simulated, 18000 physics steps, 1806 log rows$" dry.txt ||
+  fail "the dry run should sum the runs' simulated time, steps and rows"
+grep -q "^projected output: at most [0-9.]* MB (timeseries.csv" dry.txt ||
+  fail "the dry run should project the output size"
+grep -q "^caps: runs 6 of 1000000 per file" dry.txt || fail "the dry run should name the caps"
 grep -q "point 5 sample -1: reference.v_mps=0.4, controller.gains.k_x=3" dry.txt ||
   fail "the last sweep point should be v=0.4, k_x=3"
 "$wt" batch "$dir/occupant_monte_carlo.yaml" --dry-run | grep -q "^16 runs$" ||

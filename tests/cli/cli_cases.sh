@@ -66,6 +66,24 @@ case "$case_name" in
     expect_rc 2 "batch over an empty folder"
     expect_in err.txt "batch: no scenario in empty"
     ;;
+  validate_dry_run_projects_the_cost_and_names_the_cap_it_breaks)
+    straight dry 1 >s.yaml
+    run "$wt" validate --dry-run s.yaml
+    expect_rc 0 "validate --dry-run of a valid file"
+    expect_in out.txt "^s.yaml: ok$"
+    expect_in out.txt "dry run: 1 run, 1.5 s simulated, 1500 physics steps, 151 log rows"
+    expect_in out.txt "projected output: at most [0-9.]* kB (timeseries.csv"
+    expect_in out.txt "log rows 150 of 1000000 per run (log.rate_hz \* duration_s)"
+    # what --dry-run projects is what the run writes: 151 rows and the header
+    run "$wt" run s.yaml --out r
+    [ "$(wc -l <r/timeseries.csv)" -eq 152 ] || fail "timeseries.csv rows differ from the projection"
+    # over the log-rows cap: refused, the cap named at its key, nothing projected
+    sed 's/^duration_s: 1.5/duration_s: 3600\nlog: {rate_hz: 1000}/' s.yaml >big.yaml
+    run "$wt" validate --dry-run big.yaml
+    expect_rc 2 "validate --dry-run of a file over the log-rows cap"
+    expect_in err.txt "big.yaml:[0-9]*:[0-9]*: log.rate_hz = 1000: log.rate_hz \\* duration_s = 3.6e+06 rows: at most 1e+06 per run"
+    if grep -q "dry run" out.txt; then fail "an over-cap file was projected"; fi
+    ;;
   unknown_command_is_named)
     run "$wt" frobnicate x.yaml
     expect_rc 2 "an unknown command"
