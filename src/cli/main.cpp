@@ -52,7 +52,13 @@ int main(int argc, char** argv) {
     try {
       return actions.at(sub->get_name())();
     } catch (const std::bad_alloc&) {
-      std::cerr << "wheeltwin " << sub->get_name()
+      // named with the inputs the command was given (its positional arguments)
+      std::string inputs;
+      for (const CLI::Option* opt : sub->get_options()) {
+        if (!opt->get_positional()) continue;
+        for (const std::string& v : opt->results()) inputs += " " + v;
+      }
+      std::cerr << "wheeltwin " << sub->get_name() << inputs
                 << ": out of memory (an input asks for more than this machine holds; see "
                    "docs/robustness.md for the caps)\n";
       return kExitInternal;

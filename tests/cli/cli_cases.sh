@@ -84,6 +84,31 @@ case "$case_name" in
     expect_in err.txt "big.yaml:[0-9]*:[0-9]*: log.rate_hz = 1000: log.rate_hz \\* duration_s = 3.6e+06 rows: at most 1e+06 per run"
     if grep -q "dry run" out.txt; then fail "an over-cap file was projected"; fi
     ;;
+  out_of_memory_is_named_with_the_input_never_a_bare_bad_alloc)
+    # a 3600 s plan at 1e6 rows under shrinking address-space limits: each ends ok, or with
+    # exit 3 naming the command, its input and the cause, or cannot even load its libraries
+    # (exit 127, before any code of ours); never a signal or a bare std::bad_alloc
+    sed 's/^duration_s: 1.5/duration_s: 3600/' <<YAML >long.yaml
+$(straight oom 1)
+YAML
+    oom=0
+    for kb in 400000 300000 250000 200000; do
+      (ulimit -v $kb && exec "$wt" plan long.yaml --out "p$kb" --dt 0.0036 --no-figure) \
+        </dev/null >out.txt 2>err.txt
+      rc=$?
+      case $rc in
+        0) ;;
+        3)
+          expect_in err.txt "^wheeltwin plan long.yaml: out of memory (an input asks for more"
+          oom=$((oom + 1))
+          ;;
+        127) expect_in err.txt "error while loading shared libraries" ;;
+        *) cat err.txt >&2; fail "exit $rc under ulimit -v $kb" ;;
+      esac
+      if grep -q "bad_alloc" err.txt; then fail "a bare bad_alloc under ulimit -v $kb"; fi
+    done
+    [ $oom -ge 1 ] || fail "no limit ran out of memory"
+    ;;
   unknown_command_is_named)
     run "$wt" frobnicate x.yaml
     expect_rc 2 "an unknown command"
