@@ -1,7 +1,9 @@
 // Running batches: the same results whatever the worker count, failed runs isolated,
 // finished runs never repeated.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <csignal>
 #include <fstream>
 #include <sstream>
 
@@ -88,6 +90,38 @@ TEST(BatchRunner, AFailedRunIsRecordedWithItsCauseAndTheOthersGoOn) {
   EXPECT_EQ(set.rows[1].status, "error");
   EXPECT_NE(set.rows[1].cause.find("no_such_model.xml"), std::string::npos) << set.rows[1].cause;
   for (std::size_t i : {0u, 2u, 3u}) EXPECT_EQ(set.rows[i].status, "ok") << i;
+}
+
+TEST(BatchRunner, ARunWhoseOutputsCannotBeWrittenIsAnErrorWithTheCauseAndTheBatchGoesOn) {
+  // a file-size limit of 64 kB (EFBIG, as a full disk gives ENOSPC): the 3 s run's
+  // timeseries.csv (about 140 kB) cannot be written, its short summary and the short runs can
+  const auto dir = fresh_dir("output_error");
+  const auto f = write_file(dir, "s.yaml",
+                            straight_scenario("sweep:\n  duration_s: [0.4, 3, 0.5]\n"
+                                              "  reference.v_mps: [0.2]\n",
+                                              0.4));
+  const RunPlan plan = make_plan({f});
+  ASSERT_EQ(plan.runs.size(), 3u);
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = 64 * 1024;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  BatchOptions opt{dir / "out", 1, {}, true, nullptr};
+  BatchOutcome o;
+  EXPECT_NO_THROW(o = run_batch(plan, opt));
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(o.failed, 1u);
+  const ResultsSet set = read_results_json(o.results_json);
+  ASSERT_EQ(set.rows.size(), 3u);
+  EXPECT_EQ(set.rows[0].status, "ok");
+  EXPECT_EQ(set.rows[1].status, "error");
+  EXPECT_NE(set.rows[1].cause.find("its outputs could not be written"), std::string::npos)
+      << set.rows[1].cause;
+  EXPECT_NE(set.rows[1].cause.find("timeseries.csv"), std::string::npos) << set.rows[1].cause;
+  EXPECT_EQ(set.rows[2].status, "ok");
 }
 
 TEST(BatchRunner, ShardsWriteTheirOwnResultsAndMergeToTheWholeBatch) {
