@@ -35,6 +35,7 @@ if(TARGET wheeltwin-controller)
       unknown_command_is_named every_help_goes_to_stdout_and_exits_0
       validate_dry_run_projects_the_cost_and_names_the_cap_it_breaks
       out_of_memory_is_named_with_the_input_never_a_bare_bad_alloc
+      output_folder_is_checked_and_locked_before_simulating
       metric_figure_names_are_checked_before_the_batch_runs render_label_count_must_match_the_runs
       plan_works_on_a_sweeps_base_scenario validate_knows_tuning_and_gains_files
       gains_round_trip_tune_scenario_sil_runtime

@@ -109,6 +109,33 @@ YAML
     done
     [ $oom -ge 1 ] || fail "no limit ran out of memory"
     ;;
+  output_folder_is_checked_and_locked_before_simulating)
+    # a 600 s run: an --out that cannot be created fails at once, and a second run on a
+    # folder being written is refused while the first goes on
+    sed 's/^duration_s: 1.5/duration_s: 600/' <<YAML >long.yaml
+$(straight lock 1)
+YAML
+    : >afile
+    run "$wt" run long.yaml --out afile/sub
+    expect_rc 3 "an --out below a file"
+    expect_in err.txt "afile/sub: cannot create the output folder"
+    [ ! -e afile/sub ] || fail "something was written below a file"
+    timeout 120 "$wt" run long.yaml --out r -q </dev/null >first.txt 2>&1 &
+    pid=$!
+    i=0
+    while [ ! -s r/.wheeltwin.lock ] && [ $i -lt 100 ]; do
+      sleep 0.1
+      i=$((i + 1))
+    done
+    run "$wt" run long.yaml --out r
+    expect_rc 3 "a second run on the same --out"
+    expect_in err.txt "r: output folder is being written by another wheeltwin process (pid [0-9]*)"
+    kill -INT "$pid"
+    wait "$pid"
+    rc=$?
+    expect_rc 4 "the first run, interrupted"
+    expect_in r/summary.json '"status": "interrupted"'
+    ;;
   unknown_command_is_named)
     run "$wt" frobnicate x.yaml
     expect_rc 2 "an unknown command"

@@ -5,7 +5,7 @@ add_executable(mutation_suite mutation_suite.cpp)
 target_link_libraries(mutation_suite PRIVATE wheeltwin_batch wheeltwin_tune)
 target_compile_options(mutation_suite PRIVATE ${WHEELTWIN_WARNINGS})
 add_test(NAME mutants_of_bundled_inputs_keep_every_invariant_bounded
-  COMMAND mutation_suite ${WHEELTWIN_SOURCE_DIR} 585 2 1)
+  COMMAND mutation_suite ${WHEELTWIN_SOURCE_DIR} 600 2 1)
 set_tests_properties(mutants_of_bundled_inputs_keep_every_invariant_bounded PROPERTIES
   LABELS robustness_quick TIMEOUT 300
   ENVIRONMENT "WHEELTWIN_CONTROLLER=$<TARGET_FILE:wheeltwin-controller>")
