@@ -36,6 +36,8 @@ if(TARGET wheeltwin-controller)
       validate_dry_run_projects_the_cost_and_names_the_cap_it_breaks
       out_of_memory_is_named_with_the_input_never_a_bare_bad_alloc
       output_folder_is_checked_and_locked_before_simulating
+      unbounded_requests_are_refused_with_the_cap_named
+      validate_loads_what_a_run_loads_and_locates_each_error
       metric_figure_names_are_checked_before_the_batch_runs render_label_count_must_match_the_runs
       plan_works_on_a_sweeps_base_scenario validate_knows_tuning_and_gains_files
       gains_round_trip_tune_scenario_sil_runtime

@@ -136,6 +136,70 @@ YAML
     expect_rc 4 "the first run, interrupted"
     expect_in r/summary.json '"status": "interrupted"'
     ;;
+  unbounded_requests_are_refused_with_the_cap_named)
+    # the requests that hung or ran out of memory before their caps: each exits 2 at once
+    # naming the cap; a file name that is no UTF-8 runs and its summary stays JSON
+    straight caps 1 | sed 's/^duration_s: 1.5/duration_s: 0.3/' >s.yaml
+    run "$wt" run s.yaml --out r -q
+    expect_rc 0 "a short run"
+    for size in 20000x20000 100000x100000; do
+      run "$wt" render r --out v.mp4 --size $size
+      expect_rc 2 "render --size $size"
+      expect_in err.txt "render: --size $size: at most 8192 pixels a side and 7680x4320 pixels in all"
+      if grep -q "Press Enter" out.txt err.txt; then fail "MuJoCo's default handler ran"; fi
+    done
+    run "$wt" plan s.yaml --out p --dt 1e-9
+    expect_rc 2 "plan --dt 1e-9"
+    expect_in err.txt "s.yaml: --dt 1e-09 s gives 3e+08 rows over 0.3 s: at most 1e+06 (raise --dt)"
+    cat s.yaml - >prod.yaml <<YAML
+sweep:
+  reference.v_mps: {from: 0.1, to: 0.2, count: 1000}
+monte_carlo:
+  seed: 1
+  count: 1000000
+  vary:
+    plant.occupant_kg: {uniform: [60, 100]}
+YAML
+    run "$wt" validate prod.yaml
+    expect_rc 2 "1e9 runs of one file"
+    expect_in err.txt "prod.yaml:[0-9]*:[0-9]*: monte_carlo.count = 1000000: sweep points x samples = 1000 x 1000000: at most 1000000 runs per file"
+    bad=$(printf 'bad\377name.yaml')
+    cp s.yaml "$bad"
+    run "$wt" run "$bad" --out u -q
+    expect_rc 0 "a run of a file whose name is no UTF-8"
+    python3 -c 'import json, sys; json.load(open(sys.argv[1], encoding="utf-8"))' u/summary.json ||
+      fail "summary.json of a file name that is no UTF-8 does not parse"
+    ;;
+  validate_loads_what_a_run_loads_and_locates_each_error)
+    # models that are no chair, a deploy configuration that breaks a safety rule, families
+    # without a reference or with a scalar monte_carlo: exit 2, at the scenario's line
+    straight v 1 >s.yaml
+    echo "# notes" >m.md
+    : >empty.xml
+    printf '<mujoco><worldbody><body name="x"' >cut.xml
+    printf '<mujoco><worldbody/></mujoco>' >nochair.xml
+    for m in m.md empty.xml cut.xml nochair.xml; do
+      sed "s/^duration_s: 1.5/duration_s: 1.5\nmodel: $m/" s.yaml >mm.yaml
+      run "$wt" validate mm.yaml
+      expect_rc 2 "a model: $m"
+      expect_in err.txt "^mm.yaml:3:8: model = .*$m: cannot be loaded: "
+    done
+    expect_in err.txt "model has no body named 'chassis'"
+    sed 's/^  speed_limit_mps: 1.0 /  speed_limit_mps: 3.0 /' "$src/config/chair.yaml" >unsafe.yaml
+    sed -e 's/state_source: oracle/state_source: estimated/' -e 's/^expect: .*$/deploy: {mode: sil, config: unsafe.yaml}/' s.yaml >dep.yaml
+    run "$wt" validate dep.yaml
+    expect_rc 2 "a deploy.config over a safety rule"
+    expect_in err.txt "^dep.yaml:7:29: deploy.config = .*unsafe.yaml: rejected by the chair runtime: .*unsafe.yaml:[0-9]*:[0-9]*: safety = {...}: speed limits must be stoppable"
+    grep -v '^reference:' s.yaml | sed 's/^expect: .*$/sweep:\n  reference.v_mps: [0.1, 0.2]/' >noref.yaml
+    run "$wt" validate noref.yaml
+    expect_rc 2 "a sweep without a reference"
+    expect_in err.txt "^noref.yaml:1:1: reference.type: is required (sweep point 0"
+    sed 's/^expect: .*$/monte_carlo: 5/' s.yaml >mc.yaml
+    run "$wt" validate mc.yaml
+    expect_rc 2 "a scalar monte_carlo"
+    expect_in err.txt "^mc.yaml:7:14: monte_carlo = 5: must be a mapping of keys to values"
+    if grep -q ":0:0:" err.txt; then fail "an error at line 0"; fi
+    ;;
   unknown_command_is_named)
     run "$wt" frobnicate x.yaml
     expect_rc 2 "an unknown command"
