@@ -10,7 +10,7 @@
 
 #include "deploy/deployed_run.hpp"
 #include "run/run_outputs.hpp"
-#include "scenario/number_text.hpp"
+#include "wheeltwin/common/lossless_number.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
 namespace wheeltwin::batch {
@@ -21,7 +21,7 @@ namespace {
 
 std::string text_of(double v) {
   std::string out;
-  scenario::append_lossless(out, v);
+  common::append_lossless(out, v);
   return out;
 }
 

@@ -2,6 +2,7 @@
 // written to a temporary name and renamed, so a reader never sees a half-written file.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
