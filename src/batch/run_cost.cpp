@@ -70,9 +70,10 @@ RunCost project_run(const scenario::Scenario& s, int nq, const VideoCost& video)
   // (the traction stage's columns counted as if it ran: an upper bound)
   std::size_t columns = 0;
   double header = 0;
-  for (const auto* group : {&run::timeseries_columns, &run::traction_columns}) {
-    for (const run::TimeseriesColumn& c : (*group)()) {
-      header += static_cast<double>(std::strlen(c.name)) + 1;
+  for (const std::span<const run::TimeseriesColumn> group :
+       {run::timeseries_columns(), run::traction_columns()}) {
+    for (const run::TimeseriesColumn& column : group) {
+      header += static_cast<double>(std::strlen(column.name)) + 1;
       ++columns;
     }
   }

@@ -104,7 +104,8 @@ Action add_plan(CLI::App& app) {
     try {
       feasible = deploy::check_feasibility(
           traj, s.duration_s, s.controller.rate_hz, runtime::load_config(config_file.string()),
-          {s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad});
+          {s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad},
+          deploy::command_mode(s) == "trajectory");
     } catch (const std::exception& e) {
       std::cerr << config_file.string() << ": " << e.what() << '\n';
       return kExitInvalidInput;

@@ -130,8 +130,9 @@ Action add_stability(CLI::App& app) {
         const fs::path dir = out / "runs" / name;
         const sim::ChairModel nominal = sim::load_chair_model(s.model);
         const sim::ChairModel plant = run::load_plant(s);
-        const run::RunResult r = run::run_scenario(s, plant, nominal.platform,
-                                                   run::RunOptions{{}, &catch_stop_signals()});
+        run::RunOptions options;
+        options.stop = &catch_stop_signals();
+        const run::RunResult r = run::run_scenario(s, plant, nominal.platform, options);
         run::write_run_outputs(dir, s, r);
         batch::StabilityRow row;
         row.test = s.name;
