@@ -2,7 +2,7 @@
 # the Slurm array (label slurm, needs root and Debian's Slurm packages)
 add_executable(test_batch test_key_path.cpp test_run_plan.cpp test_shard_merge.cpp
   test_run_metrics.cpp test_batch_runner.cpp test_run_verdict.cpp
-  test_traction_metrics.cpp test_wheel_lift.cpp test_reference_limits.cpp test_envelope_report.cpp
+  test_envelope_metrics.cpp test_path_error.cpp test_wheel_lift.cpp test_reference_limits.cpp test_envelope_report.cpp
   test_run_cost.cpp)
 target_link_libraries(test_batch PRIVATE wheeltwin_batch wheeltwin_testing GTest::gtest_main)
 target_compile_definitions(test_batch PRIVATE WHEELTWIN_SOURCE_DIR="${WHEELTWIN_SOURCE_DIR}")

@@ -4,26 +4,13 @@
 #include <cmath>
 
 #include "run/metrics.hpp"
+#include "synthetic_log.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::run {
 namespace {
 
 using wheeltwin::testing::absolute;
-
-// rows every 0.01 s for duration_s; f fills each row from its time
-template <typename F>
-std::vector<Row> log_of(double duration_s, F f) {
-  std::vector<Row> rows;
-  const int n = static_cast<int>(std::lround(duration_s / 0.01));
-  for (int i = 0; i <= n; ++i) {
-    Row r;
-    r.t_s = 0.01 * i;
-    f(r);
-    rows.push_back(r);
-  }
-  return rows;
-}
 
 TEST(RunMetrics, ChatteringCountsTorqueSignChangesPerSecondAboveTheDeadband) {
   // right wheel flips sign every 0.1 s for 2 s (20 changes), left stays inside the deadband

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "run/metrics.hpp"
+#include "synthetic_log.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::run {
@@ -12,20 +13,7 @@ namespace {
 
 using wheeltwin::testing::absolute;
 
-template <typename F>
-std::vector<Row> log_of(double duration_s, F f) {
-  std::vector<Row> rows;
-  const int n = static_cast<int>(std::lround(duration_s / 0.01));
-  for (int i = 0; i <= n; ++i) {
-    Row r;
-    r.t_s = 0.01 * i;
-    f(r);
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-TEST(TractionMetrics, SlipOverThresholdIsTheLargerWheelsTotalTimeAbove0p3) {
+TEST(EnvelopeMetrics, SlipOverThresholdIsTheLargerWheelsTotalTimeAbove0p3) {
   // right: |slip| 0.4 m/s in two bursts of 0.3 s (braking and driving); left 0.31 for 0.2 s;
   // exactly 0.3 does not count
   const auto rows = log_of(3.0, [](Row& r) {
@@ -38,7 +26,7 @@ TEST(TractionMetrics, SlipOverThresholdIsTheLargerWheelsTotalTimeAbove0p3) {
   EXPECT_WITHIN(m.slip_over_0p3_s, 0.6, absolute(1e-9));
 }
 
-TEST(TractionMetrics, WheelLoadsAreTheLowestGroundWheelAndTheLargestRollerLoad) {
+TEST(EnvelopeMetrics, WheelLoadsAreTheLowestGroundWheelAndTheLargestRollerLoad) {
   const auto rows = log_of(1.0, [](Row& r) {
     r.loads.wheel_N = Eigen::Vector4d(500, 480, 200 - 100 * r.t_s, 210);
     r.loads.anti_tip_N = Eigen::Vector2d(r.t_s > 0.5 ? 30.0 : 0.0, 0.0);
@@ -48,19 +36,19 @@ TEST(TractionMetrics, WheelLoadsAreTheLowestGroundWheelAndTheLargestRollerLoad) 
   EXPECT_WITHIN(m.peak_anti_tip_load_N, 30.0, absolute(1e-12));
 }
 
-TEST(TractionMetrics, PositionErrorFrom3sIgnoresTheStart) {
+TEST(EnvelopeMetrics, PositionErrorFrom3sIgnoresTheStart) {
   const auto rows = log_of(5.0, [](Row& r) { r.pos_err_m = r.t_s < 3.0 - 1e-9 ? 2.0 : 0.04; });
   const Metrics m = compute_metrics(rows, MetricLimits{});
   EXPECT_WITHIN(m.max_position_error_from_3s_m, 0.04, absolute(1e-12));
   EXPECT_WITHIN(m.max_position_error_m, 2.0, absolute(1e-12));
 }
 
-TEST(TractionMetrics, ARunEndingBefore3sHasNoLatePositionError) {
+TEST(EnvelopeMetrics, ARunEndingBefore3sHasNoLatePositionError) {
   const auto rows = log_of(2.0, [](Row& r) { r.pos_err_m = 0.5; });
   EXPECT_TRUE(std::isnan(compute_metrics(rows, MetricLimits{}).max_position_error_from_3s_m));
 }
 
-TEST(TractionMetrics, CrossTrackErrorMeasuresTheDistanceFromThePathNotFromTheClock) {
+TEST(EnvelopeMetrics, CrossTrackErrorMeasuresTheDistanceFromThePathNotFromTheClock) {
   // the reference runs along y = 0 at 1 m/s; the chair follows 1.5 m behind the clock, 0.1 m
   // to the left of the path: position error ~1.5 m, cross-track 0.1 m
   const auto rows = log_of(6.0, [](Row& r) {
@@ -72,7 +60,7 @@ TEST(TractionMetrics, CrossTrackErrorMeasuresTheDistanceFromThePathNotFromTheClo
   EXPECT_WITHIN(m.cross_track_rms_m, 0.1, absolute(1e-9));
 }
 
-TEST(TractionMetrics, CrossTrackErrorOnACircleIsTheRadialOffset) {
+TEST(EnvelopeMetrics, CrossTrackErrorOnACircleIsTheRadialOffset) {
   // reference circle of radius 2 m; the chair on radius 2.2 m, a quarter lap behind
   const double R = 2.0, w = 0.5;
   const auto rows = log_of(8.0, [&](Row& r) {
@@ -85,7 +73,7 @@ TEST(TractionMetrics, CrossTrackErrorOnACircleIsTheRadialOffset) {
   EXPECT_WITHIN(m.cross_track_max_m, 0.2, absolute(R * (1 - std::cos(w * 0.005)) + 1e-9));
 }
 
-TEST(TractionMetrics, WithoutLimitsTheTractionMetricsAreAbsent) {
+TEST(EnvelopeMetrics, WithoutLimitsTheTractionMetricsAreAbsent) {
   const auto rows = log_of(1.0, [](Row&) {});
   const Metrics m = compute_metrics(rows);
   EXPECT_TRUE(std::isnan(m.slip_over_0p3_s));
