@@ -14,7 +14,9 @@ reported: >
 duration_s: 100
 initial_pose: {x_m: 0.0, y_m: 0.0, heading_deg: 0}
 reference: {type: constant, v_mps: 0.3, w_radps: 0.0}
-controller: {type: kanayama, state_source: estimated}
+# the stall needs the law's full torque against the kerb: the traction stage would cut it
+# (the wheels slip at the kerb) and the motors would stay below the latch (54 deg C at 100 s)
+controller: {type: kanayama, state_source: estimated, traction: {enabled: false}}
 road:
   contact: lugre
   theta: 1.0
