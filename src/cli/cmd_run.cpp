@@ -84,9 +84,9 @@ Action add_run(CLI::App& app) {
       const run::OutputLock lock(o->out);
       // SIGINT/SIGTERM end the run at its next logged instant; its outputs are written (the
       // log streams into the folder as the run goes)
-      const run::RunResult r =
-          run::run_scenario(
-          s, run::RunOptions{.flight_log = o->log, .stop = &catch_stop_signals(), .stream_dir = o->out});
+      const run::RunResult r = run::run_scenario(
+          s, run::RunOptions{
+                 .flight_log = o->log, .stop = &catch_stop_signals(), .stream_dir = o->out});
       run::write_run_outputs(o->out, s, r);
       if (!o->quiet) {
         const run::Metrics& m = r.metrics;

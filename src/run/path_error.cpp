@@ -91,7 +91,8 @@ double PathErrorAccumulator::rms_m() const noexcept {
   double max, sum2;
   std::size_t n;
   totals(max, sum2, n);
-  return n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : std::numeric_limits<double>::quiet_NaN();
+  return n > 0 ? std::sqrt(sum2 / static_cast<double>(n))
+               : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::size_t PathErrorAccumulator::counted() const noexcept {

@@ -56,5 +56,4 @@ class TractionAccumulator {
 TractionMetrics compute_traction_metrics(const std::vector<Row>& rows, double from_s,
                                          double slip_bound_mps = 0.3);
 
-
 }  // namespace wheeltwin::run
