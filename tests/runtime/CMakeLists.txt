@@ -33,13 +33,15 @@ if(DEFINED WHEELTWIN_AARCH64_TREE)
     LABELS "aarch64;packaging" TIMEOUT 1200 FIXTURES_REQUIRED aarch64_tree)
 endif()
 
-# the packet parser, the configuration loader, the scenario loader and the tuning loader under
+# the packet parser, the configuration, scenario and tuning loaders and the flight-log reader under
 # libFuzzer with ASan and UBSan, a bounded run (CTest label fuzz, in the default suite): 0
-# crashes, hangs or leaks
+# crashes, hangs or leaks. Most of its time is the sanitizer build of the five targets (one
+# clang++ per target, sharing the cores with the aarch64 cross build in a -j2 suite: 900 s was
+# exceeded with the fifth target), hence the limit
 add_test(NAME packet_parser_and_loaders_survive_bounded_fuzzing
   COMMAND ${WHEELTWIN_SOURCE_DIR}/scripts/fuzz.sh 20 ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(packet_parser_and_loaders_survive_bounded_fuzzing PROPERTIES
-  LABELS fuzz TIMEOUT 900)
+  LABELS fuzz TIMEOUT 1500)
 
 # docs/link-protocol.md implemented from the page alone (Python's standard library): its
 # example frames verify and parse to the values its prose states (skipped without python3)
