@@ -22,7 +22,8 @@ fi
 mkdir -p "$out"
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=undefined -I"$root/src/runtime/include" -I"$root/src/runtime"
-  -I"$root/src/gains/include" -I"$root/src" -I"$root/controllers/include" -I/usr/include/eigen3
+  -I"$root/src/gains/include" -I"$root/src/common/include" -I"$root/src" -I"$root/controllers/include"
+  -I/usr/include/eigen3
   -DWHEELTWIN_MODEL_DIR="\"$root/models\"" -DWHEELTWIN_SOURCE_DIR="\"$root\"")
 runtime_src="$root/src/runtime"
 mapfile -t control_src < <(find "$root/controllers/src" -name '*.cpp' | sort)
