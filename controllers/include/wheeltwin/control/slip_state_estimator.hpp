@@ -19,8 +19,8 @@ struct SlipEstimatorConfig {
   double observer_bandwidth_radps = 20.0;  ///< FrictionObserver omega_o [rad/s].
   double observer_damping = 0.8;           ///< FrictionObserver zeta [-].
   double assumed_theta = 1.0;              ///< Road condition the controller assumes [-] (> 0).
-  double caster_wheelbase_m = 0.47;  ///< Caster-to-axle distance for the static split [m]
-                                     ///< (models/README.md: 0.47 m).
+  double caster_wheelbase_m = 0.47;        ///< Caster-to-axle distance for the static split [m]
+                                           ///< (models/README.md: 0.47 m).
   /// Drive-wheel loads [right, left] [N]; zero means the static split of the weight.
   Eigen::Vector2d normal_load_N = Eigen::Vector2d::Zero();
 };
