@@ -20,6 +20,14 @@ fs::path default_config_path() {
   return fs::path(WHEELTWIN_CONFIG_DIR) / "chair.yaml";
 }
 
+runtime::MotorParams plant_motor(const scenario::Scenario& s,
+                                 const runtime::MotorParams& configured) {
+  runtime::MotorParams m = configured;
+  m.torque_constant_NmpA *= s.plant.motor_constant_scale;
+  m.back_emf_Vsprad *= s.plant.motor_constant_scale;
+  return m;
+}
+
 runtime::RuntimeConfig deployed_config(const scenario::Scenario& s) {
   if (s.controller.state_source == "oracle") {
     throw std::runtime_error("deploy." + s.deploy.mode +
@@ -118,7 +126,7 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   }
 
   // the twin as the chair's I/O, the runtime up at rest, then the loop
-  const ChairIoParams io{config.motor, runtime::MotorThermalParams{}};
+  const ChairIoParams io{plant_motor(s, config.motor), runtime::MotorThermalParams{}};
   DeployedDriver driver(sim, io, *port, hook);
   if (trajectory) driver.stream_reference(&reference, start_P, 1.0 / s.controller.rate_hz);
   if (!driver.prepare(&out.error)) return out;

@@ -51,6 +51,12 @@ std::filesystem::path default_config_path();
 /// oracle).
 runtime::RuntimeConfig deployed_config(const scenario::Scenario& s);
 
+/// The chair motors of s's plant: the configured motor model (deployed_config(s).motor) with
+/// plant.motor_constant_scale on its torque and back-EMF constants. The twin's motors
+/// (ChairIo) run on it; the runtime keeps the configured one.
+runtime::MotorParams plant_motor(const scenario::Scenario& s,
+                                 const runtime::MotorParams& configured);
+
 /// What the host sends the runtime in s's deployed run: s.deploy.command when given, else
 /// "trajectory", or "velocity" when a command fault other than `off` is scripted.
 std::string command_mode(const scenario::Scenario& s);

@@ -160,6 +160,9 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
   j["platform"] = {
       {"m_kg", p.m_kg}, {"m_w_kg", p.m_w_kg}, {"I_kgm2", p.I_kgm2}, {"I_w_kgm2", p.I_w_kgm2},
       {"R_m", p.R_m},   {"r_m", p.r_m},       {"d_m", p.d_m}};
+  // the simulated chair's own (plant keys applied), which the controller may not know
+  const control::PlatformParams& q = r.plant_platform;
+  j["plant_platform"] = {{"m_kg", q.m_kg}, {"I_kgm2", q.I_kgm2}, {"d_m", q.d_m}};
   return j;
 }
 

@@ -48,6 +48,8 @@ sim::PlantChanges plant_changes(const scenario::Scenario& s) {
   sim::PlantChanges c;
   c.occupant_kg = s.plant.occupant_kg.value_or(-1.0);
   c.mass_scale = s.plant.mass_scale;
+  c.inertia_scale = s.plant.inertia_scale;
+  c.wheel_damping_Nms = s.plant.wheel_damping_Nms.value_or(-1.0);
   c.floor_friction = s.road.friction;
   c.nuserdata = contact::contact_state_size(s.road);
   c.extra_world_xml = contact::road_world_xml(s.road);
@@ -123,6 +125,7 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   RunResult out;
   out.model_path = plant.path.string();
   out.nominal = nominal;
+  out.plant_platform = plant.platform;
   const bool deployed =
       (s.deploy.mode == "sil" || s.deploy.mode == "hil") && options.open_loop == nullptr;
 
@@ -194,6 +197,7 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   const auto wall0 = std::chrono::steady_clock::now();
   const sim::StepCheck settled =
       sim.reset(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad);
+  if (settled.ok && options.start_motion) sim.set_motion(*options.start_motion);
   sim::TwinResult tr;
   std::filesystem::path runtime_log;
   sim::CollisionMonitor collisions(plant.model.get(), plant.ids);

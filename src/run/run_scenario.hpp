@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "run/traction_metrics.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/chair_model.hpp"
+#include "sim/simulation.hpp"
 #include "wheeltwin/control/control_loop.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 
@@ -50,11 +52,12 @@ struct RunResult {
   Recorder recorder;  ///< The log: its rows in memory, or the files it streams.
   std::string model_path;
   std::string contact_model;
-  control::PlatformParams nominal;  ///< Parameters the controller was configured with.
-  std::string deploy_report;        ///< SIL/HIL: one line on the runtime's side of the run.
-  deploy::HilStats hil;             ///< HIL: what the link did (zeros otherwise).
-  std::string flight_log_report;    ///< With a flight log: its files, records and losses.
-  std::vector<RunEvent> events;     ///< Supervisor interventions and collisions, by time.
+  control::PlatformParams nominal;         ///< Parameters the controller was configured with.
+  control::PlatformParams plant_platform;  ///< The simulated chair's (plant keys applied).
+  std::string deploy_report;               ///< SIL/HIL: one line on the runtime's side of the run.
+  deploy::HilStats hil;                    ///< HIL: what the link did (zeros otherwise).
+  std::string flight_log_report;           ///< With a flight log: its files, records and losses.
+  std::vector<RunEvent> events;            ///< Supervisor interventions and collisions, by time.
   deploy::Feasibility feasibility;  ///< Deployed: the reference against the runtime's limits.
   /// The reference against the road's friction and the chair's load margins (NaN values
   /// when the model lacks the casters the load-transfer model needs).
@@ -94,6 +97,9 @@ struct RunOptions {
   /// (deploy.mode is not used); motor is the runtime's DC motor model it goes through.
   const deploy::LoggedActuation* open_loop = nullptr;
   runtime::MotorParams open_loop_motor{};
+  /// Set: the chair starts in this motion at the initial pose instead of at rest (segments of
+  /// a log replayed from their logged state).
+  std::optional<sim::StartMotion> start_motion;
   /// Non-empty: timeseries.csv and replay.csv are streamed into this folder as the run goes
   /// (write_run_outputs() then puts them in place) and no row is kept in memory; empty: the
   /// rows are kept in RunResult::recorder.

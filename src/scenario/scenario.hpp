@@ -42,6 +42,15 @@ struct ControllerSpec {
 struct PlantSpec {
   std::optional<double> occupant_kg;  ///< Occupant mass of the plant [kg] (default: the model's).
   double mass_scale = 1.0;            ///< Factor on every body mass and inertia of the plant [-].
+  /// Factor on the rotational inertia (about each body's own centre of mass) of the rigid
+  /// chassis bodies (chassis, frame, seat, occupant: every body without a joint of its own
+  /// below the root), masses unchanged: the yaw inertia's distributed part [-].
+  double inertia_scale = 1.0;
+  /// Factor on the chair motors' torque constant and back-EMF constant in the twin's motor
+  /// model (deployed runs and open-loop PWM replays); the runtime keeps its configured ones [-].
+  double motor_constant_scale = 1.0;
+  /// Viscous drivetrain friction on each drive-wheel hinge (default: the model's) [N m s/rad].
+  std::optional<double> wheel_damping_Nms;
 };
 
 /// What to check a run against (the dissertation's reported behaviour).

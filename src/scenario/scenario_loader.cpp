@@ -206,6 +206,9 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
     MapReader p(r.node("plant"), "plant", log);
     s.plant.occupant_kg = p.optional_number("occupant_kg", in_range(0.0, 250.0));
     s.plant.mass_scale = p.number("mass_scale", 1.0, in_range(0.1, 10.0));
+    s.plant.inertia_scale = p.number("inertia_scale", 1.0, in_range(0.1, 10.0));
+    s.plant.motor_constant_scale = p.number("motor_constant_scale", 1.0, in_range(0.5, 2.0));
+    s.plant.wheel_damping_Nms = p.optional_number("wheel_damping_Nms", in_range(0.0, 10.0));
     p.done();
   }
   {

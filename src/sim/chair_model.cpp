@@ -240,6 +240,18 @@ ChairModel load_chair_model(const std::filesystem::path& path, const PlantChange
       for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] *= changes.mass_scale;
     }
   }
+  if (changes.inertia_scale != 1.0) {
+    // the bodies welded to the chassis: no joint of their own on the way up to the root
+    for (int b = 1; b < m->nbody; ++b) {
+      int a = b;
+      while (a > 0 && a != out.ids.chassis_body && m->body_jntnum[a] == 0) a = m->body_parentid[a];
+      if (a != out.ids.chassis_body) continue;
+      for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] *= changes.inertia_scale;
+    }
+  }
+  if (changes.wheel_damping_Nms >= 0.0) {
+    for (int dof : out.ids.wheel_dof) m->dof_damping[dof] = changes.wheel_damping_Nms;
+  }
   if (changes.floor_friction >= 0.0) {
     m->geom_friction[3 * out.ids.floor_geom] = changes.floor_friction;
     for (int g : out.ids.wheel_geom) m->geom_friction[3 * g] = changes.floor_friction;

@@ -55,13 +55,15 @@ struct ChairModel {
 
 /// Changes applied to the plant (not to the controller's nominal model).
 struct PlantChanges {
-  double occupant_kg = -1.0;    ///< New occupant mass [kg]; negative keeps the model's.
-  double mass_scale = 1.0;      ///< Factor on all body masses and inertias [-].
-  double floor_friction = -1;   ///< Sliding friction of floor and drive wheels; negative keeps.
-  int nuserdata = 0;            ///< userdata slots for contact state.
-  double timestep_s = -1.0;     ///< Physics timestep [s]; negative keeps the model's.
-  int integrator = -1;          ///< mjtIntegrator; negative keeps the model's.
-  std::string extra_world_xml;  ///< MJCF elements added to <worldbody> (ramps, obstacles).
+  double occupant_kg = -1.0;        ///< New occupant mass [kg]; negative keeps the model's.
+  double mass_scale = 1.0;          ///< Factor on all body masses and inertias [-].
+  double inertia_scale = 1.0;       ///< Factor on the rigid chassis bodies' rotational inertia [-].
+  double wheel_damping_Nms = -1.0;  ///< Drive-wheel hinge damping; negative keeps [N m s/rad].
+  double floor_friction = -1;       ///< Sliding friction of floor and drive wheels; negative keeps.
+  int nuserdata = 0;                ///< userdata slots for contact state.
+  double timestep_s = -1.0;         ///< Physics timestep [s]; negative keeps the model's.
+  int integrator = -1;              ///< mjtIntegrator; negative keeps the model's.
+  std::string extra_world_xml;      ///< MJCF elements added to <worldbody> (ramps, obstacles).
 };
 
 /// Loads an MJCF file and resolves every required name. Throws std::runtime_error naming

@@ -98,6 +98,19 @@ StepCheck Simulation::reset(double x_m, double y_m, double heading_rad) noexcept
   return {};
 }
 
+void Simulation::set_motion(const StartMotion& motion) noexcept {
+  // the free joint: linear velocity of P in the world, angular velocity in the chassis frame
+  mjtNum* v = d_->qvel + chair_.ids.root_qvel;
+  const double* R = d_->xmat + 9 * chair_.ids.chassis_body;
+  for (int i = 0; i < 3; ++i) v[i] = motion.v_mps * R[3 * i];
+  v[3] = 0.0;
+  v[4] = 0.0;
+  v[5] = motion.w_radps;
+  for (int i = 0; i < 2; ++i) d_->qvel[chair_.ids.wheel_dof[i]] = motion.wheel_radps[i];
+  mj_forward(m_, d_);
+  sensors_.reset(m_, d_, chair_.ids);
+}
+
 void Simulation::configure_sensors(const scenario::SensorSpec& spec, std::uint64_t seed) {
   sensors_.configure(spec, m_, chair_.ids, seed);
 }

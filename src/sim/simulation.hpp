@@ -26,6 +26,13 @@ struct PhysicsSettings {
   double settle_s = 0.3;  ///< Zero-torque settling before t = 0 so contacts are loaded [s].
 };
 
+/// A state of motion to start from (multiple shooting from a logged state).
+struct StartMotion {
+  double v_mps = 0.0;              ///< Speed of P along the heading [m/s].
+  double w_radps = 0.0;            ///< Yaw rate [rad/s].
+  double wheel_radps[2] = {0, 0};  ///< Drive-wheel speeds [right, left] [rad/s].
+};
+
 /// An mjData and a contact model on a shared ChairModel.
 class Simulation {
  public:
@@ -39,6 +46,10 @@ class Simulation {
   /// Places P at start_pose (x, y, heading), at rest, settles it with zero torque, and sets
   /// the time to 0. Returns a failed check when settling already diverges.
   StepCheck reset(double x_m, double y_m, double heading_rad) noexcept;
+  /// Sets the settled chair in motion (call right after reset()): P at motion.v_mps along the
+  /// heading, turning at motion.w_radps, the drive wheels at motion.wheel_radps; the casters and
+  /// the contacts' internal states start at rest and take up the motion in the first steps.
+  void set_motion(const StartMotion& motion) noexcept;
   /// One physics step holding torque [right, left] [N m] on the motors. Never allocates.
   /// With sensors false, MuJoCo's sensor stage is skipped for this step (sensordata keeps
   /// its previous values); the state evolves identically.
