@@ -14,7 +14,7 @@ option(WHEELTWIN_BUILD_TESTS "Build the test suite" ON)
 option(WHEELTWIN_BUILD_BENCH "Build the benchmarks" ON)
 # layers of src/ (and their tests) to build; a subset helps work on one layer alone (empty:
 # all).
-set(WHEELTWIN_ALL_LAYERS scenario contact sim runtime deploy faults run batch tune render mesh cli)
+set(WHEELTWIN_ALL_LAYERS scenario contact sim runtime deploy faults run batch tune identify render mesh cli)
 set(WHEELTWIN_LAYERS "" CACHE STRING "Layers of src/ to build (empty: all)")
 if(NOT WHEELTWIN_LAYERS)
   set(WHEELTWIN_LAYERS ${WHEELTWIN_ALL_LAYERS})

@@ -11,7 +11,7 @@ twin=(
   build-essential cmake ninja-build pkg-config clang-format clang libclang-rt-dev
   libmujoco-dev libqhull-dev libeigen3-dev libosmesa6-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libsodium-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libceres-dev libsodium-dev
   ffmpeg gnuplot-nox libpng-dev
 )
 # the arm64 cross build of the library and the chair's runtime, its tests under qemu-user and

@@ -57,23 +57,15 @@ Action add_replay(CLI::App& app) {
       return kExitInvalidInput;
     }
     run::flightlog::LogData log;
+    std::vector<std::string> read_warnings;
     try {
-      log = run::flightlog::read_log(o->logs.front());
-      for (std::size_t i = 1; i < o->logs.size(); ++i)
-        run::flightlog::append_segment(&log, run::flightlog::read_log(o->logs[i]), o->logs[i]);
+      log = run::read_log_files(o->logs, read_warnings);
     } catch (const std::exception& e) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;
     }
-    for (const std::string& p : log.problems)
-      std::fprintf(stderr, "replay: warning: %s\n", p.c_str());
-    if (log.trailing_bytes > 0 || !log.clean_end) {
-      std::fprintf(stderr,
-                   "replay: warning: %s was cut (no end record%s): replaying its %zu whole "
-                   "records\n",
-                   o->logs.back().c_str(), log.trailing_bytes > 0 ? ", a partial last record" : "",
-                   log.records());
-    }
+    for (const std::string& w : read_warnings)
+      std::fprintf(stderr, "replay: warning: %s\n", w.c_str());
     run::ReplayOptions opt;
     opt.closed_loop = o->closed_loop;
     opt.model = o->model;

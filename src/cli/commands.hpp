@@ -21,6 +21,7 @@ Action add_mesh(CLI::App& app);
 Action add_plan(CLI::App& app);
 Action add_log(CLI::App& app);
 Action add_replay(CLI::App& app);
+Action add_identify(CLI::App& app);
 Action add_stability(CLI::App& app);
 Action add_envelope(CLI::App& app);
 

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   actions["plan"] = add_plan(app);
   actions["log"] = add_log(app);
   actions["replay"] = add_replay(app);
+  actions["identify"] = add_identify(app);
   actions["stability"] = add_stability(app);
   actions["envelope"] = add_envelope(app);
   // every --help ends with the exit codes

@@ -12,6 +12,7 @@
 #include "scenario/scenario_loader.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
 #include "wheeltwin/runtime/flight_recorder.hpp"
+#include "wheeltwin/runtime/log_summary.hpp"
 
 namespace wheeltwin::run {
 
@@ -66,6 +67,20 @@ nlohmann::json segment_json(const SegmentErrors& s) {
 }
 
 }  // namespace
+
+flightlog::LogData read_log_files(const std::vector<std::string>& files,
+                                  std::vector<std::string>& warnings) {
+  flightlog::LogData log = flightlog::read_log(files.front());
+  for (std::size_t i = 1; i < files.size(); ++i)
+    flightlog::append_segment(&log, flightlog::read_log(files[i]), files[i]);
+  for (const std::string& p : log.problems) warnings.push_back(p);
+  if (log.trailing_bytes > 0 || !log.clean_end) {
+    warnings.push_back(files.back() + " was cut (no end record" +
+                       (log.trailing_bytes > 0 ? ", a partial last record" : "") + "): using its " +
+                       std::to_string(log.records()) + " whole records");
+  }
+  return log;
+}
 
 LoggedRun logged_run(const flightlog::LogData& log, const std::string& log_name,
                      const ReplayOptions& options) {
@@ -286,7 +301,8 @@ ReplayOutcome replay_log(const flightlog::LogData& log, const std::string& log_n
   if (!options.closed_loop) {
     actuation = logged_actuation(log, out.run.deployed);
     ro.open_loop = &actuation;
-    if (out.run.deployed) ro.open_loop_motor = deploy::deployed_config(s).motor;
+    if (out.run.deployed)
+      ro.open_loop_motor = deploy::plant_motor(s, deploy::deployed_config(s).motor);
   }
   out.result = run_scenario(s, ro);
   write_run_outputs(out_dir, s, out.result);

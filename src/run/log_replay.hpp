@@ -35,6 +35,12 @@ struct LoggedRun {
   std::vector<std::string> warnings;  ///< E.g. another build wrote the log.
 };
 
+/// Reads a log's files (rotated segments in order) into one LogData; what a reader should be
+/// told (damaged places, a cut last file) is appended to warnings. Throws LogError naming the
+/// file.
+flightlog::LogData read_log_files(const std::vector<std::string>& files,
+                                  std::vector<std::string>& warnings);
+
 /// Rebuilds the scenario of log (its header's scenario text, resolved against the file it
 /// came from), with options.model and options.scenario applied. Throws std::runtime_error
 /// naming the log and the rule when it cannot be replayed.

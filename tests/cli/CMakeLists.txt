@@ -75,6 +75,17 @@ if(TARGET wheeltwin-controller)
   set_tests_properties(cli_replay_hil_e91_log_holds_the_runtime_estimate_and_replays_within_1cm
     PROPERTIES LABELS "cli;realtime")
 endif()
+# wheeltwin identify: calibration from short SIL and twin logs (docs/identification.md)
+foreach(case recovers_a_hidden_occupant_mass_within_2_percent_from_an_8s_log
+    recovers_a_hidden_motor_constant_within_2_percent_from_an_8s_log
+    reports_an_unexcited_parameter_without_a_number refuses_bad_input_with_a_clear_error)
+  add_test(NAME cli_identify_${case}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/identify_cases.sh ${case} $<TARGET_FILE:wheeltwin>
+            ${WHEELTWIN_SOURCE_DIR}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cli_identify_${case} PROPERTIES LABELS cli TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "case ${case}: ok")
+endforeach()
 # wheeltwin envelope: a batch with a --set override classified per stratum (docs/batch-and-tuning.md)
 add_test(NAME cli_envelope_classifies_a_batch_per_stratum
   COMMAND sh -c "rm -rf env_batch env_report && $<TARGET_FILE:wheeltwin> batch ${WHEELTWIN_SOURCE_DIR}/scenarios/sweeps/straight_speed_gain.yaml --set plant.occupant_kg=100 --out env_batch -q -j 2 && head -1 env_batch/results.csv | grep -q plant.occupant_kg && $<TARGET_FILE:wheeltwin> envelope env_batch --label off --by controller.gains.k_x --out env_report && grep -q '^off,straight_sweep controller.gains.k_x=1,2,' env_report/envelope.csv && grep -q '^off,all,6,6,0,0,0,0,' env_report/envelope.csv && test -s env_report/envelope.png && grep -q '| off | all | 6 |' env_report/envelope.md"
