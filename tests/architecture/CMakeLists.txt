@@ -16,6 +16,7 @@ set(WHEELTWIN_LAYER_TABLE
   "wheeltwin_run=src/run"
   "wheeltwin_batch=src/batch"
   "wheeltwin_tune=src/tune"
+  "wheeltwin_identify=src/identify"
   "wheeltwin_render=src/render"
   "wheeltwin_mesh=src/mesh"
   "wheeltwin=src/cli")
