@@ -5,10 +5,10 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "identify/fit.hpp"
-#include "identify/identify_report.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "wheeltwin/identify/fit.hpp"
+#include "wheeltwin/identify/identify_report.hpp"
 
 namespace wheeltwin::cli {
 

@@ -1,4 +1,4 @@
-#include "identify/fit.hpp"
+#include "wheeltwin/identify/fit.hpp"
 
 #include <ceres/dynamic_numeric_diff_cost_function.h>
 #include <ceres/manifold.h>
@@ -14,8 +14,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "batch/executor.hpp"
-#include "run/run_scenario.hpp"
+#include "wheeltwin/batch/executor.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
 
 namespace wheeltwin::identify {
 

@@ -1,11 +1,11 @@
-#include "identify/identify_report.hpp"
+#include "wheeltwin/identify/identify_report.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "run/run_outputs.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 
 namespace wheeltwin::identify {
 

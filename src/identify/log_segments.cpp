@@ -1,4 +1,4 @@
-#include "identify/log_segments.hpp"
+#include "wheeltwin/identify/log_segments.hpp"
 
 #include <unistd.h>
 
@@ -10,10 +10,10 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "batch/executor.hpp"
-#include "deploy/deployed_run.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/road_loader.hpp"
+#include "wheeltwin/batch/executor.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/road_loader.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
 
 namespace wheeltwin::identify {
@@ -67,7 +67,7 @@ FitLog prepare_log(const std::vector<std::string>& files, const std::string& aga
   // the nominal twin: the unmodified model, the configured motor
   scenario::Scenario bare = out.run.scenario;
   bare.plant = {};
-  const sim::ChairModel plant = run::load_plant(bare);
+  const model::ChairModel plant = run::load_plant(bare);
   out.platform = plant.platform;
   out.nominal.occupant_kg = plant.model->body_mass[plant.ids.occupant_body];
   out.nominal.wheel_damping_Nms = plant.model->dof_damping[plant.ids.wheel_dof[0]];
@@ -104,16 +104,16 @@ std::size_t compared_records(const Segment& seg, std::size_t stride) {
 namespace {
 
 // the plants of the rollouts, by plant key: a fit's rollouts share a few distinct plants
-std::shared_ptr<const sim::ChairModel> cached_plant(const scenario::Scenario& s) {
+std::shared_ptr<const model::ChairModel> cached_plant(const scenario::Scenario& s) {
   static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const sim::ChairModel>> cache;
+  static std::map<std::string, std::shared_ptr<const model::ChairModel>> cache;
   const std::string key = batch::plant_key(s);
   {
     const std::lock_guard<std::mutex> lock(mutex);
     const auto it = cache.find(key);
     if (it != cache.end()) return it->second;
   }
-  auto plant = std::make_shared<const sim::ChairModel>(run::load_plant(s));
+  auto plant = std::make_shared<const model::ChairModel>(run::load_plant(s));
   const std::lock_guard<std::mutex> lock(mutex);
   if (cache.size() >= 64) cache.clear();  // bounded: a fit moves on from old points
   return cache.emplace(key, plant).first->second;
@@ -168,7 +168,7 @@ bool rollout(const FitLog& log, const Segment& seg, const std::vector<ParamDef>&
   run::RunResult r;
   run::flightlog::LogData sim;
   try {
-    const std::shared_ptr<const sim::ChairModel> plant = cached_plant(s);
+    const std::shared_ptr<const model::ChairModel> plant = cached_plant(s);
     r = run::run_scenario(s, *plant, plant->platform, ro);
     if (r.status == run::RunStatus::kOk || r.status == run::RunStatus::kLimited)
       sim = run::flightlog::read_log(tmp.string());

@@ -1,4 +1,4 @@
-#include "identify/params.hpp"
+#include "wheeltwin/identify/params.hpp"
 
 #include <sstream>
 #include <stdexcept>
