@@ -1,5 +1,5 @@
 // libFuzzer target: the runtime configuration loader. Any input must either load or throw
-// ConfigError (with a file:line:column position); anything else escaping is a bug.
+// common::SetupError (with a file:line:column position); anything else escaping is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     (void)wheeltwin::runtime::parse_config(text, "fuzz.yaml");
-  } catch (const wheeltwin::runtime::ConfigError& e) {
+  } catch (const wheeltwin::common::SetupError& e) {
     if (std::string(e.what()).rfind("fuzz.yaml:", 0) != 0) std::abort();
   }
   return 0;

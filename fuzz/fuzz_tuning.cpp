@@ -1,6 +1,6 @@
 // libFuzzer target: the tuning-file loader. The input is written as a tuning file beside the
 // bundled tuning set (so that its scenario references resolve) and loaded; it must load or
-// throw ValidationError whose every issue is located (line >= 1).
+// throw common::SetupError whose every issue is located (line >= 1).
 #include <unistd.h>
 
 #include <cstddef>
@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "scenario/scenario_error.hpp"
 #include "tune/tune_spec.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace {
 
@@ -39,8 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     (void)wheeltwin::tune::load_tune_spec(file);
-  } catch (const wheeltwin::scenario::ValidationError& e) {
-    for (const wheeltwin::scenario::Issue& i : e.issues()) {
+  } catch (const wheeltwin::common::SetupError& e) {
+    for (const wheeltwin::common::Issue& i : e.issues()) {
       if (i.line < 1) std::abort();
     }
   }

@@ -5,6 +5,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "wheeltwin/common/setup_error.hpp"
+
 namespace wheeltwin::batch {
 
 namespace fs = std::filesystem;
@@ -58,7 +60,7 @@ std::vector<fs::path> find_results_files(const std::vector<fs::path>& dirs) {
     }
     if (shards.empty()) {
       if (!fs::is_regular_file(d / "results.json"))
-        throw std::runtime_error(d.string() + ": no results.json or results.shard-*.json");
+        throw common::SetupError(d.string(), "no results.json or results.shard-*.json");
       files.push_back(d / "results.json");
       continue;
     }

@@ -9,6 +9,7 @@
 
 #include "run/run_outputs.hpp"
 #include "wheeltwin/common/lossless_number.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace wheeltwin::batch {
 namespace {
@@ -307,15 +308,15 @@ std::string check_figure_columns(const RunPlan& plan, const std::string& metric,
 
 ResultsSet read_results_json(const fs::path& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open results file");
+  if (!in) throw common::SetupError(path.string(), "cannot open results file");
   json j;
   try {
     j = json::parse(in);
   } catch (const json::exception& e) {
-    throw std::runtime_error(path.string() + ": not valid JSON: " + e.what());
+    throw common::SetupError(path.string(), std::string("not valid JSON: ") + e.what());
   }
   if (j.value("format", "") != "wheeltwin-batch-results/1")
-    throw std::runtime_error(path.string() + ": not a wheeltwin batch results file");
+    throw common::SetupError(path.string(), "not a wheeltwin batch results file");
   ResultsSet set;
   try {
     set.plan = j.at("plan").get<std::vector<std::string>>();
@@ -339,7 +340,7 @@ ResultsSet read_results_json(const fs::path& path) {
       set.rows.push_back(std::move(row));
     }
   } catch (const json::exception& e) {
-    throw std::runtime_error(path.string() + ": malformed results file: " + e.what());
+    throw common::SetupError(path.string(), std::string("malformed results file: ") + e.what());
   }
   return set;
 }

@@ -11,11 +11,11 @@
 
 #include "batch/key_path.hpp"
 #include "input/input_file.hpp"
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "wheeltwin/common/lossless_number.hpp"
 #include "wheeltwin/common/sampler.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace wheeltwin::batch {
 namespace {
@@ -270,9 +270,9 @@ std::string read_text(const fs::path& file) {
 }
 
 // true when a and b are the same issues (place, key, value and rule), in the same order
-bool same_issues(const std::vector<scenario::Issue>& a, const std::vector<scenario::Issue>& b) {
+bool same_issues(const std::vector<common::Issue>& a, const std::vector<common::Issue>& b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(),
-                    [](const scenario::Issue& x, const scenario::Issue& y) {
+                    [](const common::Issue& x, const common::Issue& y) {
                       return x.line == y.line && x.column == y.column && x.key_path == y.key_path &&
                              x.value == y.value && x.rule == y.rule;
                     });
@@ -311,9 +311,9 @@ std::vector<fs::path> collect_scenario_files(const std::vector<fs::path>& inputs
     } else if (fs::is_regular_file(in)) {
       files.push_back(in);
     } else if (fs::exists(in)) {
-      throw input::InputFileError(in, input::regular_file_problem(in, input::kMaxYamlBytes));
+      throw common::SetupError(in.string(), input::regular_file_problem(in, input::kMaxYamlBytes));
     } else {
-      throw std::runtime_error(in.string() + ": no such scenario file or folder");
+      throw common::SetupError(in.string(), "no such scenario file or folder");
     }
   }
   return files;
@@ -360,12 +360,12 @@ std::vector<RunSpec> expand_file(const fs::path& file, const Values& overrides,
     root.remove("sweep");
     root.remove("monte_carlo");
   }
-  std::vector<scenario::Issue> base_issues;
+  std::vector<common::Issue> base_issues;
   if (family) {
     ++work.scenarios_checked;
     try {
       (void)scenario::parse_scenario_node(root, label, file.parent_path(), "");
-    } catch (const scenario::ValidationError& e) {
+    } catch (const common::SetupError& e) {
       base_issues = e.issues();
     }
   }
@@ -373,7 +373,7 @@ std::vector<RunSpec> expand_file(const fs::path& file, const Values& overrides,
   // every (point, sample): the first takes the parsed document, the others a fresh parse of
   // the text (that keeps the original marks)
   std::vector<RunSpec> runs;
-  std::vector<scenario::Issue> issues;
+  std::vector<common::Issue> issues;
   bool first = true;
   for (std::size_t p = 0; p < n_points; ++p) {
     Values point;
@@ -433,10 +433,10 @@ std::vector<RunSpec> expand_file(const fs::path& file, const Values& overrides,
         ++work.scenarios_checked;
         spec.scenario =
             scenario::parse_scenario_node(doc, label, file.parent_path(), YAML::Dump(doc));
-      } catch (const scenario::ValidationError& e) {
+      } catch (const common::SetupError& e) {
         const bool base_error = !base_issues.empty() && same_issues(e.issues(), base_issues);
         // issues at values that did not exist in the file: locate them at the sweep entry
-        for (scenario::Issue i : e.issues()) {
+        for (common::Issue i : e.issues()) {
           const auto m = marks.find(i.key_path);
           if (!i.exact && m != marks.end()) {
             i.line = m->second.line + 1;
@@ -446,14 +446,14 @@ std::vector<RunSpec> expand_file(const fs::path& file, const Values& overrides,
           if (n_points > 1 || mc.present) i.rule += where;
           issues.push_back(std::move(i));
         }
-        if (base_error || issues.size() > 50) throw scenario::ValidationError(issues);
+        if (base_error || issues.size() > 50) throw common::SetupError(issues);
         continue;
       }
       spec.id = id_of(spec.scenario);
       runs.push_back(std::move(spec));
     }
   }
-  if (!issues.empty()) throw scenario::ValidationError(issues);
+  if (!issues.empty()) throw common::SetupError(issues);
   return runs;
 }
 
@@ -471,12 +471,12 @@ std::string parse_override(const std::string& text, Values& overrides) {
 RunPlan make_plan(const std::vector<fs::path>& inputs, const Values& overrides) {
   RunPlan plan;
   std::set<std::string> seen;
-  std::vector<scenario::Issue> issues;
+  std::vector<common::Issue> issues;
   for (const fs::path& f : collect_scenario_files(inputs)) {
     std::vector<RunSpec> runs;
     try {
       runs = expand_file(f, overrides);
-    } catch (const scenario::ValidationError& e) {
+    } catch (const common::SetupError& e) {
       issues.insert(issues.end(), e.issues().begin(), e.issues().end());
       continue;
     }
@@ -488,7 +488,7 @@ RunPlan make_plan(const std::vector<fs::path>& inputs, const Values& overrides) 
       plan.runs.push_back(std::move(r));
     }
   }
-  if (!issues.empty()) throw scenario::ValidationError(issues);
+  if (!issues.empty()) throw common::SetupError(issues);
   return plan;
 }
 

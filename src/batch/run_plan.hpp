@@ -58,7 +58,7 @@ struct RunPlan {
 std::vector<std::filesystem::path> collect_scenario_files(
     const std::vector<std::filesystem::path>& inputs);
 
-/// Expands one scenario file. Throws scenario::ValidationError listing every issue (with
+/// Expands one scenario file. Throws common::SetupError listing every issue (with
 /// file, line and the sweep point that caused it) or std::runtime_error for unreadable files.
 /// overrides (`--set KEY=VALUE`) are set in every run after its sweep and sample values and
 /// join its sweep_values (so results show them as columns and they change the run's id).

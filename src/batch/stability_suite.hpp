@@ -16,7 +16,7 @@ namespace wheeltwin::batch {
 /// The overrides that make every test run as on the chair: deploy.mode sil with config (an
 /// absolute path; empty: deploy::default_config_path()), the configuration's controller (law,
 /// gains) and loop limits (rate, torque, slew), and gains_file (empty: none) layered on top
-/// as wheeltwin-controller --gains does. Throws runtime::ConfigError or std::runtime_error
+/// as wheeltwin-controller --gains does. Throws common::SetupError or std::runtime_error
 /// naming the file for a bad configuration or gains file.
 Values stability_overrides(const std::filesystem::path& config,
                            const std::filesystem::path& gains_file);

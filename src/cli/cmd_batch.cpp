@@ -16,7 +16,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/stop_signal.hpp"
 #include "cli/video_options.hpp"
-#include "scenario/scenario_error.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/render/render_runs.hpp"
 

@@ -147,7 +147,7 @@ Action add_plan(CLI::App& app) {
     if (feasible.ok) {
       std::printf("runtime limits (%s): within them\n", config_file.string().c_str());
     } else {
-      scenario::Issue i;
+      common::Issue i;
       i.file = s.file.string();
       i.line = s.reference.line;
       i.key_path = "reference";

@@ -9,7 +9,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/video_options.hpp"
 #include "run/log_replay.hpp"
-#include "scenario/scenario_error.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/runtime/log_summary.hpp"
 
@@ -82,7 +82,7 @@ Action add_replay(CLI::App& app) {
     run::ReplayOutcome r;
     try {
       r = run::replay_log(log, o->logs.front(), opt, o->out);
-    } catch (const scenario::ValidationError& e) {
+    } catch (const common::SetupError& e) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;
     } catch (const run::flightlog::LogError& e) {

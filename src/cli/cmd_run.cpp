@@ -11,8 +11,8 @@
 #include "run/output_lock.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_scenario.hpp"
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace wheeltwin::cli {
 

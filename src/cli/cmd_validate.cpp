@@ -12,9 +12,9 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "deploy/reference_feasibility.hpp"
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "tune/tune_spec.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
 
 namespace wheeltwin::cli {

@@ -9,6 +9,7 @@
 #include "deploy/deployed_driver.hpp"
 #include "deploy/flight_log_hooks.hpp"
 #include "deploy/sil_runtime.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
 namespace wheeltwin::deploy {
@@ -31,10 +32,11 @@ runtime::RuntimeConfig deployed_config(const scenario::Scenario& s) {
   if (s.deploy.config_as_is) {
     // the chair's own file runs unchanged: the twin only has to keep its pace
     if (c.loop.rate_hz != s.controller.rate_hz) {
-      throw std::runtime_error(file.string() + ": loop.rate_hz " + std::to_string(c.loop.rate_hz) +
-                               " differs from the scenario's controller.rate_hz " +
-                               std::to_string(s.controller.rate_hz) +
-                               " (deploy.config_as_is runs the file unchanged)");
+      throw common::SetupError(file.string(),
+                               "loop.rate_hz " + std::to_string(c.loop.rate_hz) +
+                                   " differs from the scenario's controller.rate_hz " +
+                                   std::to_string(s.controller.rate_hz) +
+                                   " (deploy.config_as_is runs the file unchanged)");
     }
     return c;
   }

@@ -46,7 +46,7 @@ std::filesystem::path default_config_path();
 /// The configuration a deployed scenario runs: deploy.config (default_config_path() when
 /// empty) with the scenario's controller on top (law, gains, rate, torque and slew limits;
 /// the file's controller section is not used; with deploy.config_as_is the file alone, whose
-/// loop.rate_hz must be the scenario's controller.rate_hz). Throws runtime::ConfigError for an
+/// loop.rate_hz must be the scenario's controller.rate_hz). Throws common::SetupError for an
 /// invalid file and std::runtime_error for a controller the runtime cannot run (state_source
 /// oracle).
 runtime::RuntimeConfig deployed_config(const scenario::Scenario& s);

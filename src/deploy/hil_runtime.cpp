@@ -209,7 +209,7 @@ bool HilRuntime::take_config(const fs::path& file, std::string* error) {
   runtime::RuntimeConfig c;
   try {
     c = runtime::load_config(file.string());
-  } catch (const runtime::ConfigError& e) {
+  } catch (const common::SetupError& e) {
     *error = std::string("HIL: ") + e.what();
     return false;
   }

@@ -110,11 +110,11 @@ Feasibility check_feasibility(const scenario::Scenario& s,
                            command_mode(s) == "trajectory");
 }
 
-scenario::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility& f) {
+common::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility& f) {
   const fs::path config = s.deploy.config.empty() ? default_config_path() : s.deploy.config;
   char at[64];
   std::snprintf(at, sizeof at, "%.3f", f.t_s);
-  scenario::Issue i;
+  common::Issue i;
   i.file = s.file.string();
   i.line = s.reference.line;
   i.key_path = "reference";
@@ -131,7 +131,7 @@ void require_feasible(const scenario::Scenario& s) {
   auto built = scenario::build_reference(deployed_reference(s), s.initial_pose);
   if (!built.ok()) throw std::runtime_error("reference: " + built.error().message());
   const Feasibility f = check_feasibility(s, *built.value());
-  if (!f.ok) throw scenario::ValidationError({feasibility_issue(s, f)});
+  if (!f.ok) throw common::SetupError({feasibility_issue(s, f)});
 }
 
 }  // namespace wheeltwin::deploy

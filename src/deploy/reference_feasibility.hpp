@@ -10,7 +10,7 @@
 #include <string>
 
 #include "scenario/scenario.hpp"
-#include "scenario/scenario_error.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
@@ -52,10 +52,10 @@ Feasibility check_feasibility(const scenario::Scenario& s,
 
 /// The located error of an infeasible reference: the scenario file, the `reference` key's
 /// line, the first instant, the limit and the configuration file.
-scenario::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility& f);
+common::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility& f);
 
 /// For `run --deploy` and `validate`: builds s's reference and checks it unless
-/// deploy.allow_limited; throws scenario::ValidationError (located) when infeasible,
+/// deploy.allow_limited; throws common::SetupError (located) when infeasible,
 /// std::runtime_error when the configuration or the reference cannot be built.
 void require_feasible(const scenario::Scenario& s);
 

@@ -20,8 +20,9 @@ void append_joined(std::string& out, const char* sep, const std::string& item) {
   out += item;
 }
 
-GainIssue issue_at(const YAML::Mark& m, std::string key_path, std::string value, std::string rule) {
-  GainIssue i;
+common::Issue issue_at(const YAML::Mark& m, std::string key_path, std::string value,
+                       std::string rule) {
+  common::Issue i;
   i.line = m.line >= 0 ? m.line + 1 : 0;
   i.column = m.column >= 0 ? m.column + 1 : 0;
   i.key_path = std::move(key_path);
@@ -49,29 +50,23 @@ std::string law_list() {
   return s;
 }
 
-[[noreturn]] void throw_issues(const std::string& file, const std::vector<GainIssue>& issues) {
-  std::string s;
-  for (const GainIssue& i : issues) append_joined(s, "\n", issue_text(file, i));
-  throw GainsFileError(s);
+[[noreturn]] void throw_issues(const std::string& file, std::vector<common::Issue> issues) {
+  for (common::Issue& i : issues) i.file = file;
+  throw common::SetupError(std::move(issues));
 }
 
 GainsDocument parse_unguarded(const std::string& text, const std::string& file) {
   GainsDocument doc;
   doc.file = file;
   // strict YAML: one document, no duplicate keys, no control characters
-  input::StrictDocument strict = input::parse_strict(text);
-  if (!strict.problems.empty()) {
-    std::vector<GainIssue> issues;
-    for (const input::YamlProblem& p : strict.problems)
-      issues.push_back(GainIssue{p.line, p.column, p.key_path, "", p.rule});
-    throw_issues(file, issues);
-  }
+  input::StrictDocument strict = input::parse_strict(text, file);
+  if (!strict.problems.empty()) throw common::SetupError(std::move(strict.problems));
   const YAML::Node root = strict.root;
   if (!root.IsMap()) {
     throw_issues(file, {issue_at(root.Mark(), "<document>", text_of(root),
                                  "a gains file is a mapping with law: and gains:")});
   }
-  std::vector<GainIssue> issues;
+  std::vector<common::Issue> issues;
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
     if (key != "law" && key != "gains")
@@ -101,17 +96,10 @@ GainsDocument parse_unguarded(const std::string& text, const std::string& file) 
 
 }  // namespace
 
-std::string issue_text(const std::string& file, const GainIssue& issue) {
-  std::ostringstream s;
-  s << file << ':' << issue.line << ':' << issue.column << ": " << issue.key_path;
-  if (!issue.value.empty()) s << " = " << issue.value;
-  s << ": " << issue.rule;
-  return s.str();
-}
-
-std::vector<GainIssue> read_gain_mapping(const YAML::Node& node, const std::string& law,
-                                         const std::string& key_path, std::vector<GainValue>* out) {
-  std::vector<GainIssue> issues;
+std::vector<common::Issue> read_gain_mapping(const YAML::Node& node, const std::string& law,
+                                             const std::string& key_path,
+                                             std::vector<GainValue>* out) {
+  std::vector<common::Issue> issues;
   const auto made = control::make_law(law);
   if (!made) {
     issues.push_back(issue_at(node.Mark(), key_path, "", "unknown law '" + law + "'"));
@@ -168,18 +156,18 @@ GainsDocument load_gains_file(const std::filesystem::path& path) {
   std::string text;
   try {
     text = input::read_input_file(path, kMaxGainsFileBytes);
-  } catch (const input::InputFileError& e) {
-    throw_issues(path.string(), {GainIssue{1, 1, "(file)", path.string(), e.rule()}});
+  } catch (const common::SetupError& e) {
+    throw common::SetupError(common::Issue{path.string(), 1, 1, "(file)", path.string(), e.rule()});
   }
   return parse_gains_document(text, path.string());
 }
 
 void require_law(const GainsDocument& doc, const std::string& law, const std::string& context) {
   if (doc.law == law) return;
-  throw GainsFileError(issue_text(
-      doc.file, GainIssue{doc.law_line, doc.law_column, "law", doc.law,
-                          "these gains belong to law " + doc.law + ", but " + context + " is " +
-                              law + ": gains of another law cannot be loaded"}));
+  throw common::SetupError(common::Issue{doc.file, doc.law_line, doc.law_column, "law", doc.law,
+                                         "these gains belong to law " + doc.law + ", but " +
+                                             context + " is " + law +
+                                             ": gains of another law cannot be loaded"});
 }
 
 std::string format_gains_document(const std::string& law, std::span<const GainValue> gains,

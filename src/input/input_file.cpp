@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "wheeltwin/common/setup_error.hpp"
+
 namespace wheeltwin::input {
 namespace {
 
@@ -31,9 +33,6 @@ std::string errno_problem(int err) {
 
 }  // namespace
 
-InputFileError::InputFileError(const std::filesystem::path& path, const std::string& rule)
-    : std::runtime_error(path.string() + ": " + rule), rule_(rule) {}
-
 std::string size_text(std::uintmax_t bytes) {
   if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
   return std::to_string(bytes) + " bytes";
@@ -48,7 +47,7 @@ std::string regular_file_problem(const std::filesystem::path& path, std::uintmax
 std::string read_input_file(const std::filesystem::path& path, std::uintmax_t max_bytes) {
   // non-blocking: opening a FIFO must not wait for a writer
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw InputFileError(path, errno_problem(errno));
+  if (fd < 0) throw common::SetupError(path.string(), errno_problem(errno));
   struct stat st {};
   std::string problem = ::fstat(fd, &st) != 0 ? errno_problem(errno) : mode_problem(st, max_bytes);
   std::string text;
@@ -73,7 +72,7 @@ std::string read_input_file(const std::filesystem::path& path, std::uintmax_t ma
     text.resize(used);
   }
   ::close(fd);
-  if (!problem.empty()) throw InputFileError(path, problem);
+  if (!problem.empty()) throw common::SetupError(path.string(), problem);
   return text;
 }
 

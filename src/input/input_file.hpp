@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 
 namespace wheeltwin::input {
@@ -17,23 +16,14 @@ inline constexpr std::uintmax_t kMaxModelBytes = 16u << 20;
 /// Largest mesh file (STL, OBJ) [bytes].
 inline constexpr std::uintmax_t kMaxMeshBytes = 256u << 20;
 
-/// A file that cannot be read as an input; what() is "path: rule".
-class InputFileError : public std::runtime_error {
- public:
-  InputFileError(const std::filesystem::path& path, const std::string& rule);
-  /// The rule alone, e.g. "is a FIFO: must be a regular file".
-  const std::string& rule() const noexcept { return rule_; }
-
- private:
-  std::string rule_;
-};
-
 /// Why path cannot be read as an input of at most max_bytes, e.g. "is a directory: must be a
 /// regular file"; empty when it can. Does not open the file.
 std::string regular_file_problem(const std::filesystem::path& path, std::uintmax_t max_bytes);
 
 /// The whole content of path, a regular file of at most max_bytes. The file is opened without
-/// blocking and checked on the opened descriptor; throws InputFileError otherwise.
+/// blocking and checked on the opened descriptor; throws common::SetupError otherwise, an
+/// issue of the whole file: what() is "path: rule", rule() e.g. "is a FIFO: must be a regular
+/// file".
 std::string read_input_file(const std::filesystem::path& path, std::uintmax_t max_bytes);
 
 /// "16 MiB", "512 bytes": a limit for messages.

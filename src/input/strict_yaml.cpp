@@ -43,7 +43,8 @@ int column_of(const YAML::Mark& m) {
 // walks every node: duplicate keys, and a bound on the nodes reached through aliases
 class Walker {
  public:
-  explicit Walker(std::vector<YamlProblem>& problems) : problems_(problems) {}
+  Walker(std::vector<common::Issue>& problems, const std::string& file)
+      : problems_(problems), file_(file) {}
 
   void walk(const YAML::Node& node, const std::string& path) {
     if (too_large_) return;
@@ -77,10 +78,11 @@ class Walker {
 
  private:
   void add(const YAML::Mark& m, const std::string& path, const std::string& rule) {
-    problems_.push_back({line_of(m), column_of(m), path, rule});
+    problems_.push_back({file_, line_of(m), column_of(m), path, "", rule});
   }
 
-  std::vector<YamlProblem>& problems_;
+  std::vector<common::Issue>& problems_;
+  const std::string& file_;
   std::size_t nodes_ = 0;
   bool too_large_ = false;
 };
@@ -158,12 +160,12 @@ std::optional<std::string> text_problem(std::string_view text, std::size_t* offs
   return std::nullopt;
 }
 
-StrictDocument parse_strict(const std::string& text) {
+StrictDocument parse_strict(const std::string& text, const std::string& file) {
   StrictDocument d;
   std::size_t at = 0;
   if (const auto rule = text_problem(text, &at)) {
     const auto [line, column] = position(text, at);
-    d.problems.push_back({line, column, "<document>", *rule});
+    d.problems.push_back({file, line, column, "<document>", "", *rule});
     return d;
   }
   // the first document, then whether a second one follows: at most two parser calls (yaml-cpp's
@@ -177,17 +179,17 @@ StrictDocument parse_strict(const std::string& text) {
     DocumentCounter counter;
     if (parser.HandleNextDocument(counter)) second = parser.HandleNextDocument(counter);
   } catch (const YAML::Exception& e) {
-    d.problems.push_back(
-        {line_of(e.mark), column_of(e.mark), "<document>", "YAML syntax error: " + e.msg});
+    d.problems.push_back({file, line_of(e.mark), column_of(e.mark), "<document>", "",
+                          "YAML syntax error: " + e.msg});
     return d;
   }
   if (second) {
     const bool starts_with_marker = text.compare(0, 3, "---") == 0;
-    d.problems.push_back({marker_line(text, starts_with_marker ? 1 : 0), 1, "<document>",
+    d.problems.push_back({file, marker_line(text, starts_with_marker ? 1 : 0), 1, "<document>", "",
                           "a second YAML document: a file holds exactly one"});
     return d;
   }
-  Walker(d.problems).walk(root, "");
+  Walker(d.problems, file).walk(root, "");
   if (d.problems.empty()) d.root = root;
   return d;
 }

@@ -11,15 +11,9 @@
 #include <string_view>
 #include <vector>
 
-namespace wheeltwin::input {
+#include "wheeltwin/common/setup_error.hpp"
 
-/// One violated rule of strict YAML, located in its text.
-struct YamlProblem {
-  int line = 0;          ///< 1-based line.
-  int column = 0;        ///< 1-based column.
-  std::string key_path;  ///< Dotted key path ("<document>" for the text as a whole).
-  std::string rule;      ///< What is wrong, e.g. "duplicate key (first given at line 3)".
-};
+namespace wheeltwin::input {
 
 /// Most nodes one document may expand to (aliases included).
 inline constexpr std::size_t kMaxYamlNodes = 1'000'000;
@@ -32,11 +26,14 @@ std::optional<std::string> text_problem(std::string_view text, std::size_t* offs
 /// The parsed document and what breaks strictness; root is null when problems is not empty.
 struct StrictDocument {
   YAML::Node root;
-  std::vector<YamlProblem> problems;
+  /// Each violated rule, located in the text: the key path is "<document>" for the text as
+  /// a whole, the rule e.g. "duplicate key (first given at line 3)".
+  std::vector<common::Issue> problems;
 };
 
 /// Parses text as strict YAML: control characters, invalid UTF-8, syntax errors, a second
 /// document, duplicate keys and documents expanding past kMaxYamlNodes are problems.
-StrictDocument parse_strict(const std::string& text);
+/// file names the text in the problems.
+StrictDocument parse_strict(const std::string& text, const std::string& file = "");
 
 }  // namespace wheeltwin::input

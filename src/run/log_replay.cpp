@@ -10,6 +10,7 @@
 #include "deploy/deployed_run.hpp"
 #include "run/run_outputs.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
 #include "wheeltwin/runtime/flight_recorder.hpp"
 
@@ -22,13 +23,13 @@ namespace {
 // the channel called name, or a located error
 int need(const flightlog::LogData& log, const std::string& log_name, const std::string& name) {
   const int c = log.channel(name);
-  if (c < 0) throw std::runtime_error(log_name + ": no channel '" + name + "' to replay from");
+  if (c < 0) throw common::SetupError(log_name, "no channel '" + name + "' to replay from");
   return c;
 }
 
 std::string text_of(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
-  if (!f) throw std::runtime_error(p.string() + ": cannot read");
+  if (!f) throw common::SetupError(p.string(), "cannot read");
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
@@ -78,7 +79,7 @@ LoggedRun logged_run(const flightlog::LogData& log, const std::string& log_name,
                            ": the controller and the model may differ from the logged run's");
   }
   out.rate_hz = std::atof(log.meta_value("rate_hz", "200").c_str());
-  if (!(out.rate_hz > 0.0)) throw std::runtime_error(log_name + ": rate_hz is not a rate");
+  if (!(out.rate_hz > 0.0)) throw common::SetupError(log_name, "rate_hz is not a rate");
   out.deployed = out.source != "twin";
 
   // the scenario: the header's text, resolved where its file was
@@ -93,21 +94,22 @@ LoggedRun logged_run(const flightlog::LogData& log, const std::string& log_name,
     text = log.meta_value("scenario");
     file = log.meta_value("scenario_file");
   } else {
-    throw std::runtime_error(log_name + ": source '" + out.source +
-                             "' carries no scenario: give --scenario FILE (the road, the "
-                             "model and the chair's start pose to replay it on)");
+    throw common::SetupError(log_name, "source '" + out.source +
+                                           "' carries no scenario: give --scenario FILE (the "
+                                           "road, the model and the chair's start pose to "
+                                           "replay it on)");
   }
   if (text.empty()) {
-    throw std::runtime_error(options.scenario.empty()
-                                 ? log_name + ": the header holds no scenario text"
-                                 : options.scenario + ": empty (no scenario to replay on)");
+    throw options.scenario.empty()
+        ? common::SetupError(log_name, "the header holds no scenario text")
+        : common::SetupError(options.scenario, "empty (no scenario to replay on)");
   }
   const fs::path base = fs::path(file).parent_path();
   out.scenario = scenario::parse_scenario(text, file + " (from " + log_name + ")", base);
   scenario::Scenario& s = out.scenario;
   if (!options.model.empty()) s.model = options.model;
   // the replay lasts as long as the log
-  if (log.records() < 2) throw std::runtime_error(log_name + ": fewer than 2 records to replay");
+  if (log.records() < 2) throw common::SetupError(log_name, "fewer than 2 records to replay");
   s.duration_s = static_cast<double>(log.records() - 1) / out.rate_hz;
   s.controller.rate_hz = out.rate_hz;
   s.expect = {};

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "contact/road_map.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace wheeltwin::run {
 
@@ -27,7 +28,7 @@ ChairStatics measure_statics(const sim::ChairModel& plant) {
   const mjModel* m = plant.model.get();
   const sim::ChairIds& ids = plant.ids;
   if (ids.caster_geom[0] < 0 || ids.caster_geom[1] < 0)
-    throw std::runtime_error(plant.path.string() + ": no caster_right/left_collision geoms");
+    throw common::SetupError(plant.path.string(), "no caster_right/left_collision geoms");
   // settle on level ground: a copy of the model with vertical gravity
   std::unique_ptr<mjModel, sim::ModelDeleter> level(mj_copyModel(nullptr, m));
   level->opt.gravity[0] = level->opt.gravity[1] = 0.0;

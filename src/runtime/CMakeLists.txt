@@ -48,8 +48,8 @@ add_library(wheeltwin_runtime STATIC
 target_include_directories(wheeltwin_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(wheeltwin_runtime PUBLIC wheeltwin::controllers wheeltwin_flightlog
-  PkgConfig::SODIUM PRIVATE wheeltwin_gains wheeltwin_input yaml-cpp)
+target_link_libraries(wheeltwin_runtime PUBLIC wheeltwin::controllers wheeltwin_common
+  wheeltwin_flightlog PkgConfig::SODIUM PRIVATE wheeltwin_gains wheeltwin_input yaml-cpp)
 set_source_files_properties(flight_recorder.cpp PROPERTIES
   COMPILE_DEFINITIONS "WHEELTWIN_BUILD_ID=\"${WHEELTWIN_BUILD_ID}\"")
 target_link_libraries(wheeltwin_runtime PUBLIC Threads::Threads)

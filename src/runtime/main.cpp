@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
   try {
     cfg = opt.config.empty() ? parse_config("", "built-in defaults") : load_config(opt.config);
     if (!opt.gains.empty()) apply_gains_file(opt.gains, &cfg);
-  } catch (const ConfigError& e) {
+  } catch (const wheeltwin::common::SetupError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }

@@ -23,20 +23,16 @@ void set_gains(const std::vector<gains::GainValue>& values, const std::string& l
   const auto made = control::make_law(law);
   for (const gains::GainValue& v : values) {
     const control::GainSpec* spec = control::find_gain(made->gain_specs(), v.name);
-    if (!out->set(spec->name, v.value)) throw ConfigError(law + ": too many gains");
+    if (!out->set(spec->name, v.value)) throw common::SetupError(law, "too many gains");
   }
 }
 
 // a gains file on top of c: its law must be c's (context names where c's law comes from)
 void apply_gains_document(const std::string& path, const std::string& context, RuntimeConfig* c) {
-  try {
-    const gains::GainsDocument doc = gains::load_gains_file(path);
-    gains::require_law(doc, c->law, context);
-    set_gains(doc.gains, c->law, &c->gains);
-    c->gains_file_text = doc.text;
-  } catch (const gains::GainsFileError& e) {
-    throw ConfigError(e.what());
-  }
+  const gains::GainsDocument doc = gains::load_gains_file(path);
+  gains::require_law(doc, c->law, context);
+  set_gains(doc.gains, c->law, &c->gains);
+  c->gains_file_text = doc.text;
 }
 
 // reads one YAML document, turning every problem into "file:line:column: key = value: rule"
@@ -47,10 +43,9 @@ class Reader {
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
                          const std::string& rule) const {
     const YAML::Mark m = node.Mark();
-    std::ostringstream s;
-    s << name_ << ":" << (m.line >= 0 ? m.line + 1 : 0) << ":" << (m.column >= 0 ? m.column + 1 : 0)
-      << ": " << path << " = " << text(node) << ": " << rule;
-    throw ConfigError(s.str());
+    throw common::SetupError(common::Issue{name_, m.line >= 0 ? m.line + 1 : 0,
+                                           m.column >= 0 ? m.column + 1 : 0, path, text(node),
+                                           rule});
   }
 
   // a mapping whose keys are all in allowed
@@ -157,7 +152,11 @@ void read_gains(const Reader& r, const YAML::Node& node, const std::string& path
                 const std::string& law, control::GainSet* gains) {
   std::vector<gains::GainValue> values;
   const auto issues = gains::read_gain_mapping(node, law, path, &values);
-  if (!issues.empty()) throw ConfigError(gains::issue_text(r.name(), issues.front()));
+  if (!issues.empty()) {
+    common::Issue first = issues.front();
+    first.file = r.name();
+    throw common::SetupError(std::move(first));
+  }
   set_gains(values, law, gains);
 }
 
@@ -172,7 +171,7 @@ void read_controller_gains(const Reader& r, const YAML::Node& node, RuntimeConfi
     // located at the configuration's key first, then in the gains file
     try {
       apply_gains_document(file.string(), where, c);
-    } catch (const ConfigError& e) {
+    } catch (const common::SetupError& e) {
       r.fail(node, "controller.gains", e.what());
     }
     return;
@@ -193,33 +192,30 @@ void read_endpoint(const Reader& r, const YAML::Node& node, const std::string& p
 
 // one strict document: duplicate keys, a second document, control characters are errors
 YAML::Node parse_yaml(const std::string& text, const std::string& name) {
-  input::StrictDocument d = input::parse_strict(text);
+  input::StrictDocument d = input::parse_strict(text, name);
   if (d.problems.empty()) return d.root;
-  const input::YamlProblem& p = d.problems.front();
-  std::ostringstream s;
-  s << name << ":" << p.line << ":" << p.column << ": " << p.key_path << " = ?: " << p.rule;
-  throw ConfigError(s.str());
+  common::Issue first = d.problems.front();
+  first.value = "?";
+  throw common::SetupError(std::move(first));
 }
 
 // a regular file of bounded size (a device or FIFO would hang the chair's start)
 std::string read_file(const std::string& path) {
   try {
     return input::read_input_file(path, input::kMaxYamlBytes);
-  } catch (const input::InputFileError& e) {
-    throw ConfigError(path + ":0:0: (file) = " + path + ": " + e.rule());
+  } catch (const common::SetupError& e) {
+    throw common::SetupError(common::Issue{path, 0, 0, "(file)", path, e.rule()});
   }
 }
 
-// yaml-cpp's own exceptions (bad conversions, odd keys) become positioned ConfigErrors
+// yaml-cpp's own exceptions (bad conversions, odd keys) become positioned set-up errors
 template <typename Fn>
 auto positioned(const std::string& name, Fn&& fn) {
   try {
     return fn();
   } catch (const YAML::Exception& e) {
-    std::ostringstream s;
-    s << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
-      << ": (document) = ?: " << e.msg;
-    throw ConfigError(s.str());
+    throw common::SetupError(
+        common::Issue{name, e.mark.line + 1, e.mark.column + 1, "(document)", "?", e.msg});
   }
 }
 

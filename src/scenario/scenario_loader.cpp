@@ -80,11 +80,11 @@ ControllerSpec read_controller(MapReader& parent, const fs::path& base_dir) {
         gains::require_law(doc, c.type,
                            "the scenario's controller.type (" + parent.log().file() + ")");
         values = doc.gains;
-      } catch (const gains::GainsFileError& e) {
+      } catch (const common::SetupError& e) {
         parent.log().add(g, "controller.gains", e.what());
       }
     } else {
-      for (const gains::GainIssue& i :
+      for (const common::Issue& i :
            gains::read_gain_mapping(g, c.type, "controller.gains", &values)) {
         YAML::Mark m;
         m.line = i.line - 1;

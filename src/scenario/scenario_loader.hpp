@@ -12,13 +12,13 @@
 namespace wheeltwin::scenario {
 
 /// Reads and validates the scenario file at path. Relative paths inside it (model) resolve
-/// against the file's folder. Throws ValidationError (all issues found) or
+/// against the file's folder. Throws common::SetupError (all issues found) or
 /// std::runtime_error (unreadable file, YAML syntax error, with file and line).
 Scenario load_scenario(const std::filesystem::path& path);
 
 /// The base scenario of a run family: the file at path with its sweep and monte_carlo
 /// blocks left out (a plain scenario file loads as load_scenario does). *family tells
-/// whether there was such a block. Throws ValidationError or std::runtime_error.
+/// whether there was such a block. Throws common::SetupError or std::runtime_error.
 Scenario load_base_scenario(const std::filesystem::path& path, bool* family);
 
 /// Validates scenario text; file_label names it in messages, base_dir resolves relative paths.
@@ -28,7 +28,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file_label,
 /// Validates an already parsed document root (marks give the lines in messages); file_label
 /// names it, base_dir resolves relative paths, hash_text is hashed into source_sha256. Keys
 /// `sweep` and `monte_carlo` are rejected here: the batch layer expands and strips them.
-/// Throws ValidationError listing every issue.
+/// Throws common::SetupError listing every issue.
 Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_label,
                              const std::filesystem::path& base_dir, const std::string& hash_text);
 

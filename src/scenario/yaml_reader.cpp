@@ -26,7 +26,7 @@ void IssueLog::add(const YAML::Node& node, const std::string& key_path, const st
 
 void IssueLog::add_at(const YAML::Mark& mark, const std::string& key_path, const std::string& value,
                       const std::string& rule) {
-  Issue i;
+  common::Issue i;
   i.file = file_;
   // a node of no position (absent, or built rather than parsed): the document's start
   i.line = mark.line >= 0 ? mark.line + 1 : 1;
@@ -39,7 +39,7 @@ void IssueLog::add_at(const YAML::Mark& mark, const std::string& key_path, const
 }
 
 void IssueLog::throw_if_any() const {
-  if (!issues_.empty()) throw ValidationError(issues_);
+  if (!issues_.empty()) throw common::SetupError(issues_);
 }
 
 std::string node_text(const YAML::Node& node) {
@@ -82,21 +82,17 @@ NumberRule magnitude_at_most(double limit) {
 }
 
 YAML::Node load_document(const std::string& text, const std::string& file_label) {
-  input::StrictDocument d = input::parse_strict(text);
+  input::StrictDocument d = input::parse_strict(text, file_label);
   if (d.problems.empty()) return d.root;
-  std::vector<Issue> issues;
-  for (const input::YamlProblem& p : d.problems) {
-    issues.push_back({file_label, p.line, p.column, p.key_path, "", p.rule});
-  }
-  throw ValidationError(std::move(issues));
+  throw common::SetupError(std::move(d.problems));
 }
 
 YAML::Node load_document_file(const std::filesystem::path& file) {
   std::string text;
   try {
     text = input::read_input_file(file, input::kMaxYamlBytes);
-  } catch (const input::InputFileError& e) {
-    throw ValidationError({Issue{file.string(), 0, 0, "<file>", "", e.rule()}});
+  } catch (const common::SetupError& e) {
+    throw common::SetupError(common::Issue{file.string(), 0, 0, "<file>", "", e.rule()});
   }
   return load_document(text, file.string());
 }

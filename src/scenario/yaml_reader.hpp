@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario/scenario_error.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace wheeltwin::scenario {
 
@@ -27,12 +27,12 @@ class IssueLog {
               const std::string& rule);
   bool empty() const noexcept { return issues_.empty(); }
   const std::string& file() const noexcept { return file_; }
-  /// Throws ValidationError when any issue was recorded.
+  /// Throws common::SetupError when any issue was recorded.
   void throw_if_any() const;
 
  private:
   std::string file_;
-  std::vector<Issue> issues_;
+  std::vector<common::Issue> issues_;
 };
 
 /// A rule on a number: returns an empty string when v passes, else the rule's wording.
@@ -104,11 +104,11 @@ class MapReader {
 };
 
 /// Parses text as one strict YAML document (input::parse_strict): every problem becomes an
-/// Issue located in file_label; throws ValidationError. A null node for an empty text.
+/// issue located in file_label; throws common::SetupError. A null node for an empty text.
 YAML::Node load_document(const std::string& text, const std::string& file_label);
 
 /// Reads file (a regular file of at most input::kMaxYamlBytes) and parses it as load_document()
-/// does; a file that cannot be read throws ValidationError at line 0.
+/// does; a file that cannot be read throws common::SetupError at line 0.
 YAML::Node load_document_file(const std::filesystem::path& file);
 
 /// Text of a node for messages: its scalar, or "<map>"/"<sequence>".

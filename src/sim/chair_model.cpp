@@ -13,6 +13,7 @@
 #include "input/input_file.hpp"
 #include "sim/collision_monitor.hpp"
 #include "sim/mujoco_handlers.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace wheeltwin::sim {
 namespace {
@@ -20,8 +21,8 @@ namespace {
 int need(const mjModel* m, mjtObj type, const char* name, const std::string& file) {
   const int id = mj_name2id(m, type, name);
   if (id < 0) {
-    throw std::runtime_error(file + ": model has no " + mju_type2Str(type) + " named '" + name +
-                             "' (required by the twin, see models/README.md)");
+    throw common::SetupError(file, std::string("model has no ") + mju_type2Str(type) + " named '" +
+                                       name + "' (required by the twin, see models/README.md)");
   }
   return id;
 }
@@ -57,12 +58,12 @@ bool in_subtree(const mjModel* m, int b, int root) {
 mjModel* load_with_world_elements(const std::filesystem::path& path, const std::string& extra,
                                   char* error, int error_size) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open model file");
+  if (!in) throw common::SetupError(path.string(), "cannot open model file");
   std::ostringstream text;
   text << in.rdbuf();
   std::string xml = text.str();
   const std::size_t at = xml.rfind("</worldbody>");
-  if (at == std::string::npos) throw std::runtime_error(path.string() + ": no </worldbody>");
+  if (at == std::string::npos) throw common::SetupError(path.string(), "no </worldbody>");
   xml.insert(at, extra);
   static std::atomic<long> counter{0};
   const std::filesystem::path tmp =
@@ -85,8 +86,7 @@ ChairIds resolve_ids(const mjModel* m, const std::string& file) {
   ChairIds ids;
   ids.chassis_body = need(m, mjOBJ_BODY, "chassis", file);
   const int root = need(m, mjOBJ_JOINT, "root", file);
-  if (m->jnt_type[root] != mjJNT_FREE)
-    throw std::runtime_error(file + ": joint 'root' must be free");
+  if (m->jnt_type[root] != mjJNT_FREE) throw common::SetupError(file, "joint 'root' must be free");
   ids.root_qpos = m->jnt_qposadr[root];
   ids.root_qvel = m->jnt_dofadr[root];
   const char* side[2] = {"right", "left"};
@@ -113,7 +113,7 @@ ChairIds resolve_ids(const mjModel* m, const std::string& file) {
   }
   if (m->geom_type[ids.wheel_geom[0]] != mjGEOM_SPHERE ||
       m->geom_type[ids.wheel_geom[1]] != mjGEOM_SPHERE) {
-    throw std::runtime_error(file + ": drive-wheel collision geoms must be spheres");
+    throw common::SetupError(file, "drive-wheel collision geoms must be spheres");
   }
   return ids;
 }
@@ -211,7 +211,7 @@ ChairModel load_chair_model(const std::filesystem::path& path, const PlantChange
   // a directory, device or FIFO would hang or fill memory in MuJoCo's parser
   if (const std::string bad = input::regular_file_problem(path, input::kMaxModelBytes);
       !bad.empty()) {
-    throw std::runtime_error(path.string() + ": " + bad);
+    throw common::SetupError(path.string(), bad);
   }
   char error[1000] = "";
   mjModel* raw = nullptr;
@@ -220,7 +220,7 @@ ChairModel load_chair_model(const std::filesystem::path& path, const PlantChange
   } else {
     raw = load_with_world_elements(path, changes.extra_world_xml, error, sizeof(error));
   }
-  if (!raw) throw std::runtime_error(path.string() + ": cannot load model: " + error);
+  if (!raw) throw common::SetupError(path.string(), std::string("cannot load model: ") + error);
   std::unique_ptr<mjModel, ModelDeleter> m(raw);
   ChairModel out;
   out.path = path;

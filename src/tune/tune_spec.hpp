@@ -58,7 +58,7 @@ struct TuneSpec {
 const std::vector<std::string>& algorithm_names();
 
 /// Loads and validates a tuning file and expands its scenario sets. Throws
-/// scenario::ValidationError ("file:line:col: key = value: rule") or std::runtime_error.
+/// common::SetupError ("file:line:col: key = value: rule") or std::runtime_error.
 TuneSpec load_tune_spec(const std::filesystem::path& path);
 
 }  // namespace wheeltwin::tune

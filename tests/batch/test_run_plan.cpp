@@ -4,9 +4,9 @@
 #include <set>
 
 #include "batch/run_plan.hpp"
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "test_support.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::batch {
@@ -79,9 +79,9 @@ TEST(RunPlan, AnInvalidSweepValueIsReportedAtItsLineInTheOriginalFile) {
   try {
     expand_file(f);
     FAIL() << "expected a validation error";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     ASSERT_EQ(e.issues().size(), 1u);
-    const scenario::Issue& i = e.issues()[0];
+    const common::Issue& i = e.issues()[0];
     EXPECT_EQ(i.key_path, "duration_s");
     EXPECT_EQ(i.value, "-2");
     EXPECT_EQ(i.line, 2);
@@ -95,7 +95,7 @@ TEST(RunPlan, AnUnknownSweptKeyIsReportedAtTheSweepEntry) {
   try {
     expand_file(f);
     FAIL() << "expected a validation error";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     ASSERT_FALSE(e.issues().empty());
     EXPECT_EQ(e.issues()[0].key_path, "road.thetta");
     EXPECT_EQ(e.issues()[0].line, 11);
@@ -107,7 +107,7 @@ TEST(RunPlan, ThePlainLoaderSendsSweepsToBatch) {
     scenario::parse_scenario(straight_scenario("sweep:\n  reference.v_mps: [0.1]\n"), "x.yaml",
                              ".");
     FAIL() << "expected a validation error";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_NE(std::string(e.what()).find("use wheeltwin batch"), std::string::npos) << e.what();
   }
 }
@@ -174,7 +174,7 @@ TEST(RunPlan, MalformedFamiliesAreLocatedErrors) {
     try {
       expand_file(f);
       ADD_FAILURE() << "expected a validation error for " << extra;
-    } catch (const scenario::ValidationError& e) {
+    } catch (const common::SetupError& e) {
       EXPECT_GE(e.issues().front().line, 10) << e.what();
     }
   }
@@ -192,7 +192,7 @@ TEST(RunPlan, AThousandRunFileWhoseBaseScenarioIsInvalidIsRejectedAfterOneParse)
   try {
     expand_file(f, {}, &work);
     FAIL() << "expected a validation error";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     ASSERT_EQ(e.issues().size(), 1u) << e.what();
     EXPECT_EQ(e.issues()[0].key_path, "bogus_key");
     EXPECT_EQ(e.issues()[0].line, 10);
@@ -211,7 +211,7 @@ TEST(RunPlan, ErrorsThatDependOnTheSweptValuesAreReportedForEveryFailingPoint) {
   try {
     expand_file(f, {}, &work);
     FAIL() << "expected a validation error";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     ASSERT_EQ(e.issues().size(), 3u) << e.what();
     EXPECT_NE(e.issues()[0].rule.find("sweep point 0"), std::string::npos) << e.what();
     EXPECT_NE(e.issues()[2].rule.find("sweep point 3"), std::string::npos) << e.what();

@@ -6,8 +6,8 @@
 
 #include "contact/road_map.hpp"
 #include "scenario/road_loader.hpp"
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 using wheeltwin::testing::absolute;
@@ -57,7 +57,7 @@ TEST(RoadMap, BadPatchThetaIsReportedWithItsKeyAndRule) {
   try {
     log.throw_if_any();
     FAIL() << "no issue recorded";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("road.patches[0].theta"), std::string::npos) << what;
     EXPECT_NE(what.find("must be in [0.001, 100]"), std::string::npos) << what;

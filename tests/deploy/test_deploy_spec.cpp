@@ -4,7 +4,7 @@
 
 #include "deploy/deployed_run.hpp"
 #include "deploy_fixture.hpp"
-#include "scenario/scenario_error.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace wheeltwin::deploy {
 namespace {

@@ -13,8 +13,8 @@
 #include "run/run_outputs.hpp"
 #include "run/run_scenario.hpp"
 #include "scenario/reference_builder.hpp"
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::deploy {
@@ -51,7 +51,7 @@ TEST(DeployedFeasibility, AReferenceBeyondTheSpeedLimitIsALocatedErrorNamingInst
   try {
     require_feasible(s);
     FAIL() << "no error";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("events.yaml:4"), std::string::npos) << m;  // the reference key's line
     EXPECT_NE(m.find("t = 0.000 s"), std::string::npos) << m;
@@ -113,7 +113,7 @@ TEST(DeployedFeasibility, AHoldAtAnotherPoseCannotBeReachedByVelocityCommands) {
   ASSERT_FALSE(f.ok);
   EXPECT_EQ(f.limit, "velocity-command mode");
   EXPECT_WITHIN(f.value, 4.2, absolute(1e-9));
-  EXPECT_THROW(require_feasible(s), scenario::ValidationError);
+  EXPECT_THROW(require_feasible(s), common::SetupError);
 }
 
 TEST(DeployedFeasibility, AHoldAtAnotherPoseIsFollowedInTrajectoryMode) {
@@ -148,7 +148,7 @@ TEST(DeployedCommandMode, ScenariosStreamTheTrajectoryUnlessACommandFaultAltersV
   try {
     garbage_commands(", command: trajectory");
     ADD_FAILURE() << "a garbage command fault accepted in trajectory mode";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("garbage.yaml:7"), std::string::npos) << m;
     EXPECT_NE(m.find("deploy.command"), std::string::npos) << m;

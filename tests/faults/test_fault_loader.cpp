@@ -26,7 +26,7 @@ std::vector<FaultSpec> read(const std::string& text, const std::string& mode = "
 std::string issues(const std::string& text, const std::string& mode = "sil") {
   try {
     read(text, mode);
-  } catch (const ValidationError& e) {
+  } catch (const common::SetupError& e) {
     return e.what();
   }
   return "";
@@ -123,7 +123,7 @@ faults:
   try {
     parse_scenario(text, "s.yaml", ".");
     FAIL() << "a fault without deploy mode sil or hil was accepted";
-  } catch (const ValidationError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_NE(std::string(e.what()).find("s.yaml:6:3: faults = <sequence>: faults act between"),
               std::string::npos)
         << e.what();

@@ -33,8 +33,8 @@
 #include "run/run_outputs.hpp"
 #include "run/run_scenario.hpp"
 #include "scenario/road_loader.hpp"
-#include "scenario/scenario_error.hpp"
 #include "tune/tune_spec.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
 namespace {
@@ -229,8 +229,8 @@ bool located(const std::string& message) {
   return any;
 }
 
-bool all_issues_located(const scenario::ValidationError& e) {
-  for (const scenario::Issue& i : e.issues()) {
+bool all_issues_located(const common::SetupError& e) {
+  for (const common::Issue& i : e.issues()) {
     if (i.line < 1) return false;
   }
   return !e.issues().empty();
@@ -391,10 +391,8 @@ int main(int argc, char** argv) {
         runtime::load_config(file.string());
         accepted = true;
       }
-    } catch (const scenario::ValidationError& e) {
+    } catch (const common::SetupError& e) {
       if (!all_issues_located(e)) violation = std::string("unlocated issue: ") + e.what();
-    } catch (const runtime::ConfigError& e) {
-      if (!located(e.what())) violation = std::string("unlocated config error: ") + e.what();
     } catch (const std::exception& e) {
       violation = std::string("unexpected exception: ") + e.what();
     }

@@ -403,10 +403,10 @@ TEST(RuntimeConfig, TheLoggingSectionIsReadAndChecked) {
   try {
     parse_config("logging:\n  max_files: 1.5\n", "chair.yaml");
     ADD_FAILURE() << "max_files 1.5 accepted";
-  } catch (const ConfigError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_STREQ(e.what(), "chair.yaml:2:14: logging.max_files = 1.5: must be an integer");
   }
-  EXPECT_THROW(parse_config("logging:\n  ring: 4\n", "chair.yaml"), ConfigError);
+  EXPECT_THROW(parse_config("logging:\n  ring: 4\n", "chair.yaml"), common::SetupError);
 }
 
 }  // namespace

@@ -11,9 +11,9 @@
 namespace wheeltwin::gains {
 namespace {
 
-// the message of the GainsFileError that parsing text throws ("" when none)
+// the message of the common::SetupError that parsing text throws ("" when none)
 std::string error_of(const std::string& text) {
-  return testing::error_message<GainsFileError>([&] { parse_gains_document(text, "g.yaml"); });
+  return testing::error_message<common::SetupError>([&] { parse_gains_document(text, "g.yaml"); });
 }
 
 TEST(GainsFile, WhatIsWrittenReadsBackBitIdentical) {
@@ -50,7 +50,7 @@ TEST(GainsFile, GainsOfAnotherLawAreRefusedAtTheLawLine) {
   try {
     require_law(doc, "kanayama", "the test's law");
     ADD_FAILURE() << "another law accepted";
-  } catch (const GainsFileError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_EQ(std::string(e.what()),
               "g.yaml:2:6: law = sliding_mode: these gains belong to law sliding_mode, but the "
               "test's law is kanayama: gains of another law cannot be loaded");

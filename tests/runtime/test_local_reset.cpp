@@ -165,13 +165,13 @@ TEST(LocalResetConfig, SectionIsReadAndCheckedAtFileLine) {
   std::string error;
   try {
     parse_config("local_reset:\n  console: maybe\n", "chair.yaml");
-  } catch (const ConfigError& e) {
+  } catch (const common::SetupError& e) {
     error = e.what();
   }
   EXPECT_EQ(error, "chair.yaml:2:12: local_reset.console = maybe: must be true or false");
   try {
     parse_config("local_reset:\n  button: 3\n", "chair.yaml");
-  } catch (const ConfigError& e) {
+  } catch (const common::SetupError& e) {
     error = e.what();
   }
   EXPECT_EQ(error, "chair.yaml:2:3: local_reset.button = button: unknown key");

@@ -14,9 +14,9 @@ namespace {
 
 using wheeltwin::testing::absolute;
 
-// the message of the ConfigError that parsing text throws ("" when none)
+// the message of the common::SetupError that parsing text throws ("" when none)
 std::string error_of(const std::string& text) {
-  return testing::error_message<ConfigError>([&] { parse_config(text, "chair.yaml"); });
+  return testing::error_message<common::SetupError>([&] { parse_config(text, "chair.yaml"); });
 }
 
 TEST(RuntimeConfig, TheExampleConfigurationLoadsWithItsValues) {
@@ -98,7 +98,7 @@ TEST(RuntimeConfig, AGainsFileAsTuneWritesItOverridesTheConfiguration) {
   try {
     apply_gains_file(path, &c);
     ADD_FAILURE() << "out-of-range gain accepted";
-  } catch (const ConfigError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_EQ(std::string(e.what()), path + ":3:8: gains.k_x = 500: must be in [0, 100]");
   }
   std::remove(path.c_str());
@@ -111,7 +111,7 @@ TEST(RuntimeConfig, AGainsFileOfAnotherLawIsRefusedAtItsLawLine) {
   try {
     apply_gains_file(path, &c);
     ADD_FAILURE() << "gains of backstepping_slip loaded into kanayama";
-  } catch (const ConfigError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(path + ":1:6: law = backstepping_slip: ", 0), 0u)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("kanayama"), std::string::npos) << e.what();
@@ -126,7 +126,7 @@ TEST(RuntimeConfig, AGainsFileWithoutItsLawIsRefused) {
   try {
     apply_gains_file(path, &c);
     ADD_FAILURE() << "a gains file without law: accepted";
-  } catch (const ConfigError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_NE(std::string(e.what()).find(path + ":1:1: k_x: unknown key"), std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("law: is required"), std::string::npos) << e.what();
@@ -146,7 +146,7 @@ TEST(RuntimeConfig, ControllerGainsMayNameAGainsFileBesideTheConfiguration) {
   try {
     load_config(config);
     ADD_FAILURE() << "gains of another law accepted in controller.gains";
-  } catch (const ConfigError& e) {
+  } catch (const common::SetupError& e) {
     const std::string what = e.what();
     EXPECT_EQ(what.rfind(config + ":3:10: controller.gains = wheeltwin_tuned.yaml: ", 0), 0u)
         << what;

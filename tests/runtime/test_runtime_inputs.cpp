@@ -18,15 +18,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// the message of the ConfigError that parsing text throws ("" when none)
+// the message of the common::SetupError that parsing text throws ("" when none)
 std::string error_of(const std::string& text) {
-  return testing::error_message<ConfigError>([&] { parse_config(text, "chair.yaml"); });
+  return testing::error_message<common::SetupError>([&] { parse_config(text, "chair.yaml"); });
 }
 
 std::string load_error(const std::string& path) {
   try {
     load_config(path);
-  } catch (const ConfigError& e) {
+  } catch (const common::SetupError& e) {
     return e.what();
   }
   return "";
@@ -77,7 +77,7 @@ TEST(RuntimeInputs, DeviceFifoAndDirectoryAreRefusedAtOnce) {
   try {
     apply_gains_file(fifo.string(), &c);
     ADD_FAILURE() << "a FIFO gains file was read";
-  } catch (const ConfigError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_NE(std::string(e.what()).find("is a FIFO"), std::string::npos) << e.what();
   }
   fs::remove(fifo);

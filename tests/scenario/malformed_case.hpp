@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace wheeltwin::testing {
 
@@ -25,9 +25,9 @@ inline void expect_rejected(const MalformedCase& c) {
   try {
     scenario::parse_scenario(c.text, "case.yaml", std::filesystem::current_path());
     FAIL() << c.what << ": accepted";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     ASSERT_FALSE(e.issues().empty());
-    const scenario::Issue& i = e.issues().front();
+    const common::Issue& i = e.issues().front();
     EXPECT_EQ(i.file, "case.yaml");
     EXPECT_EQ(i.line, c.line) << e.what();
     EXPECT_EQ(i.key_path, c.key_path) << e.what();

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "malformed_case.hpp"
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace {
 
@@ -26,10 +26,10 @@ std::string scenario_with(const std::string& reference, const std::string& tail 
 }
 
 // the first issue of text, which must be rejected
-scenario::Issue first_issue(const std::string& text) {
+common::Issue first_issue(const std::string& text) {
   try {
     scenario::parse_scenario(text, "case.yaml", fs::current_path());
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     return e.issues().front();
   }
   ADD_FAILURE() << "accepted:\n" << text;

@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "malformed_case.hpp"
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace {
 
@@ -160,7 +160,7 @@ TEST(ScenarioLoader, AllIssuesOfAFileAreReportedTogether) {
   try {
     scenario::parse_scenario(text, "two.yaml", fs::current_path());
     FAIL();
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_EQ(e.issues().size(), 2u) << e.what();
   }
 }
@@ -206,7 +206,7 @@ TEST(ScenarioLoader, AGainsFileOfAnotherLawIsAnErrorAtItsLawLine) {
   try {
     scenario::parse_scenario(with_line(8, "  gains: out/tuned.yaml"), "g.yaml", dir);
     FAIL() << "gains of backstepping_slip loaded into kanayama";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     const std::string what = e.what();
     // located at the scenario's key and at the gains file's law
     EXPECT_EQ(what.rfind("g.yaml:8:10: controller.gains = out/tuned.yaml: ", 0), 0u) << what;
@@ -223,7 +223,7 @@ TEST(ScenarioLoader, AGainsFileOutOfRangeIsReportedAtItsOwnLine) {
   try {
     scenario::parse_scenario(with_line(8, "  gains: out/tuned.yaml"), "g.yaml", dir);
     FAIL() << "gain out of range accepted";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_NE(std::string(e.what()).find("tuned.yaml:3:8: gains.k_x = -4: must be in [0, 100]"),
               std::string::npos)
         << e.what();

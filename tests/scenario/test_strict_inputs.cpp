@@ -12,8 +12,8 @@
 #include "input/input_file.hpp"
 #include "input/json_text.hpp"
 #include "input/strict_yaml.hpp"
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 
 namespace {
 
@@ -27,10 +27,10 @@ const std::string kValid =
     "initial_pose: {x_m: 0, y_m: 0, heading_deg: 0}\n"
     "reference: {type: constant, v_mps: 0.5}\n";
 
-scenario::Issue first_issue(const std::string& text) {
+common::Issue first_issue(const std::string& text) {
   try {
     scenario::parse_scenario(text, "case.yaml", fs::current_path());
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     return e.issues().front();
   }
   ADD_FAILURE() << "accepted";
@@ -44,14 +44,14 @@ fs::path scratch(const std::string& name) {
 }
 
 TEST(StrictYaml, DuplicateKeyIsALocatedErrorNotTheFirstValue) {
-  const scenario::Issue i = first_issue(kValid + "duration_s: 9\n");
+  const common::Issue i = first_issue(kValid + "duration_s: 9\n");
   EXPECT_EQ(i.line, 5) << i.to_string();
   EXPECT_EQ(i.key_path, "duration_s");
   EXPECT_NE(i.rule.find("duplicate key (first given at line 2)"), std::string::npos);
 }
 
 TEST(StrictYaml, DuplicateKeyInsideAFlowMappingIsLocated) {
-  const scenario::Issue i = first_issue(
+  const common::Issue i = first_issue(
       "name: ok\nduration_s: 2\ninitial_pose: {x_m: 0, x_m: 1, y_m: 0, heading_deg: "
       "0}\nreference: {type: constant}\n");
   EXPECT_EQ(i.line, 3) << i.to_string();
@@ -59,13 +59,13 @@ TEST(StrictYaml, DuplicateKeyInsideAFlowMappingIsLocated) {
 }
 
 TEST(StrictYaml, SecondDocumentIsAnErrorEvenWhenWellFormed) {
-  const scenario::Issue i = first_issue(kValid + "---\nname: other\n");
+  const common::Issue i = first_issue(kValid + "---\nname: other\n");
   EXPECT_EQ(i.line, 5) << i.to_string();
   EXPECT_NE(i.rule.find("second YAML document"), std::string::npos);
 }
 
 TEST(StrictYaml, MalformedSecondDocumentIsASyntaxError) {
-  const scenario::Issue i = first_issue(kValid + "---\nname: [unclosed\n");
+  const common::Issue i = first_issue(kValid + "---\nname: [unclosed\n");
   EXPECT_GE(i.line, 5) << i.to_string();
   EXPECT_NE(i.rule.find("YAML syntax error"), std::string::npos);
 }
@@ -73,28 +73,27 @@ TEST(StrictYaml, MalformedSecondDocumentIsASyntaxError) {
 TEST(StrictYaml, RawNulByteIsLocatedAtItsLineAndColumn) {
   std::string text = kValid;
   text[text.find("ok")] = '\0';
-  const scenario::Issue i = first_issue(text);
+  const common::Issue i = first_issue(text);
   EXPECT_EQ(i.line, 1);
   EXPECT_EQ(i.column, 7);
   EXPECT_NE(i.rule.find("control character 0x00"), std::string::npos) << i.to_string();
 }
 
 TEST(StrictYaml, InvalidUtf8IsLocated) {
-  const scenario::Issue i = first_issue("name: caf\xE9\n" + kValid.substr(kValid.find('\n') + 1));
+  const common::Issue i = first_issue("name: caf\xE9\n" + kValid.substr(kValid.find('\n') + 1));
   EXPECT_EQ(i.line, 1);
   EXPECT_NE(i.rule.find("invalid UTF-8"), std::string::npos) << i.to_string();
 }
 
 TEST(StrictYaml, EscapedControlCharacterInANameIsRejectedAtItsKey) {
-  const scenario::Issue i =
-      first_issue("name: \"a\\x01b\"\n" + kValid.substr(kValid.find('\n') + 1));
+  const common::Issue i = first_issue("name: \"a\\x01b\"\n" + kValid.substr(kValid.find('\n') + 1));
   EXPECT_EQ(i.line, 1);
   EXPECT_EQ(i.key_path, "name");
   EXPECT_NE(i.rule.find("printable text"), std::string::npos) << i.to_string();
 }
 
 TEST(StrictYaml, StringLongerThanTenThousandBytesIsRejectedAtItsKey) {
-  const scenario::Issue i = first_issue("description: " + std::string(10001, 'x') + "\n" + kValid);
+  const common::Issue i = first_issue("description: " + std::string(10001, 'x') + "\n" + kValid);
   EXPECT_EQ(i.line, 1);
   EXPECT_EQ(i.key_path, "description");
   EXPECT_NE(i.rule.find("at most 10000 bytes"), std::string::npos) << i.to_string();
@@ -128,14 +127,14 @@ TEST(InputFiles, FifoScenarioIsRefusedWithoutWaitingForAWriter) {
   try {
     scenario::load_scenario(p);
     FAIL() << "a FIFO was read";
-  } catch (const input::InputFileError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_NE(std::string(e.what()).find("is a FIFO: must be a regular file"), std::string::npos);
   }
   fs::remove(p);
 }
 
 TEST(InputFiles, DeviceAndDirectoryAreRefused) {
-  EXPECT_THROW(scenario::load_scenario("/dev/zero"), input::InputFileError);
+  EXPECT_THROW(scenario::load_scenario("/dev/zero"), common::SetupError);
   EXPECT_NE(input::regular_file_problem("/dev/zero", input::kMaxYamlBytes).find("device"),
             std::string::npos);
   EXPECT_NE(
@@ -150,7 +149,7 @@ TEST(InputFiles, YamlOverSixteenMebibytesIsRefusedBeforeReading) {
   try {
     scenario::load_scenario(p);
     FAIL();
-  } catch (const input::InputFileError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_NE(std::string(e.what()).find("must be at most 16 MiB"), std::string::npos) << e.what();
   }
   fs::remove(p);
@@ -162,7 +161,7 @@ TEST(InputFiles, ModelThatIsADirectoryIsAnErrorAtTheModelKey) {
   try {
     scenario::parse_scenario(kValid + "model: m.xml\n", "case.yaml", dir);
     FAIL();
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     EXPECT_EQ(e.issues().front().line, 5) << e.what();
     EXPECT_EQ(e.issues().front().key_path, "model");
     EXPECT_NE(e.issues().front().rule.find("is a directory"), std::string::npos);

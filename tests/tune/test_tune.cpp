@@ -5,10 +5,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "test_support.hpp"
 #include "tune/tuner.hpp"
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::tune {
@@ -48,7 +48,7 @@ TEST(TuneSpec, UnknownGainsAndBadBoundsAreLocatedErrors) {
   try {
     load_tune_spec(f);
     FAIL() << "expected a validation error";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("bad.yaml:6:12: algorithm = newton"), std::string::npos) << what;
   }
@@ -58,7 +58,7 @@ TEST(TuneSpec, UnknownGainsAndBadBoundsAreLocatedErrors) {
   try {
     load_tune_spec(g);
     FAIL() << "expected a validation error";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const common::SetupError& e) {
     ASSERT_EQ(e.issues().size(), 2u) << e.what();
     EXPECT_EQ(e.issues()[0].key_path, "gains.k_q");
     EXPECT_EQ(e.issues()[0].line, 4);

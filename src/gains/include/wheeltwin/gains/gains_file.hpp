@@ -13,20 +13,12 @@
 
 #include <filesystem>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace wheeltwin::gains {
+#include "wheeltwin/common/setup_error.hpp"
 
-/// One violated rule of a gains mapping or file, located by 1-based line and column.
-struct GainIssue {
-  int line = 0;
-  int column = 0;
-  std::string key_path;  ///< Dotted key path, e.g. "gains.k_x".
-  std::string value;     ///< The offending value as written ("" when missing).
-  std::string rule;      ///< The rule it violates, e.g. "must be in [0, 100]".
-};
+namespace wheeltwin::gains {
 
 /// One gain, by its GainSpec name.
 struct GainValue {
@@ -44,29 +36,25 @@ struct GainsDocument {
   std::string text;  ///< The document as read (recorded in flight logs).
 };
 
-/// A gains file error; what() lists "file:line:column: key.path = value: rule", one a line.
-class GainsFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// Largest gains file accepted, in bytes (a gains file has a few dozen lines).
 inline constexpr std::uintmax_t kMaxGainsFileBytes = 1u << 20;
 
 /// Reads node, a mapping of gain name to number for law, into out (file order). Keys that are
 /// not a gain of law, repeated keys, non-numbers, non-finite and out-of-range values are
-/// returned as issues (named key_path.name); an unknown law is one issue.
-std::vector<GainIssue> read_gain_mapping(const YAML::Node& node, const std::string& law,
-                                         const std::string& key_path, std::vector<GainValue>* out);
+/// returned as issues (named key_path.name, their file left empty for the caller to name); an
+/// unknown law is one issue.
+std::vector<common::Issue> read_gain_mapping(const YAML::Node& node, const std::string& law,
+                                             const std::string& key_path,
+                                             std::vector<GainValue>* out);
 
-/// Parses a gains document (file names it in messages). Throws GainsFileError.
+/// Parses a gains document (file names it in messages). Throws common::SetupError.
 GainsDocument parse_gains_document(const std::string& text, const std::string& file);
 
 /// Reads and parses the gains file at path (a regular file of at most kMaxGainsFileBytes).
-/// Throws GainsFileError.
+/// Throws common::SetupError.
 GainsDocument load_gains_file(const std::filesystem::path& path);
 
-/// Throws GainsFileError located at doc's law when it is not law; context says where law
+/// Throws common::SetupError located at doc's law when it is not law; context says where law
 /// comes from (e.g. "the scenario's controller.type").
 void require_law(const GainsDocument& doc, const std::string& law, const std::string& context);
 
@@ -74,8 +62,5 @@ void require_law(const GainsDocument& doc, const std::string& law, const std::st
 /// goes first as "# " lines. Values are written losslessly.
 std::string format_gains_document(const std::string& law, std::span<const GainValue> gains,
                                   const std::string& comment);
-
-/// "file:line:column: key.path = value: rule".
-std::string issue_text(const std::string& file, const GainIssue& issue);
 
 }  // namespace wheeltwin::gains

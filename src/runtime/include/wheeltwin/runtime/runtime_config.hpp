@@ -4,9 +4,9 @@
 #pragma once
 
 #include <span>
-#include <stdexcept>
 #include <string>
 
+#include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/control/control_loop.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"
 #include "wheeltwin/runtime/local_reset.hpp"
@@ -68,19 +68,14 @@ struct ConfigSection {
 /// configuration writer writes, from one table.
 std::span<const ConfigSection> numeric_sections() noexcept;
 
-/// A configuration error; what() is "file:line:column: key.path = value: rule".
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Parses text (named `name` in messages). Throws ConfigError. Set-up only.
+/// Parses text (named `name` in messages). Throws common::SetupError, located as
+/// "file:line:column: key.path = value: rule". Set-up only.
 RuntimeConfig parse_config(const std::string& text, const std::string& name);
-/// Reads and parses the file at path. Throws ConfigError.
+/// Reads and parses the file at path. Throws common::SetupError.
 RuntimeConfig load_config(const std::string& path);
 /// Applies a gains file (the gains format of wheeltwin/gains/gains_file.hpp, as `wheeltwin
 /// tune` writes best_gains.yaml) on top of config. The file's law must be config's law.
-/// Throws ConfigError.
+/// Throws common::SetupError.
 void apply_gains_file(const std::string& path, RuntimeConfig* config);
 
 }  // namespace wheeltwin::runtime
