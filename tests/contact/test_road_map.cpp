@@ -11,6 +11,7 @@
 #include "wheeltwin/testing/tolerance.hpp"
 
 using wheeltwin::testing::absolute;
+namespace common = wheeltwin::common;
 namespace scenario = wheeltwin::scenario;
 
 namespace {

@@ -18,6 +18,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+namespace common = wheeltwin::common;
 namespace scenario = wheeltwin::scenario;
 namespace input = wheeltwin::input;
 
