@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "batch/referenced_files.hpp"
-#include "batch/run_cost.hpp"
-#include "batch/run_plan.hpp"
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "deploy/reference_feasibility.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "tune/tune_spec.hpp"
+#include "wheeltwin/batch/referenced_files.hpp"
+#include "wheeltwin/batch/run_cost.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "wheeltwin/deploy/reference_feasibility.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/tune/tune_spec.hpp"
 #include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
 

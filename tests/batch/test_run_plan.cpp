@@ -3,8 +3,8 @@
 
 #include <set>
 
-#include "batch/run_plan.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "test_support.hpp"
 #include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"

@@ -4,9 +4,9 @@
 
 #include <filesystem>
 
-#include "contact/road_map.hpp"
-#include "scenario/road_loader.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/contact/road_map.hpp"
+#include "wheeltwin/scenario/road_loader.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/common/setup_error.hpp"
 
 namespace wheeltwin::testing {

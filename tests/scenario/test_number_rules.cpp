@@ -8,7 +8,7 @@
 #include <string>
 
 #include "malformed_case.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/common/setup_error.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "malformed_case.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/common/setup_error.hpp"
 
 namespace {

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "input/input_file.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
 

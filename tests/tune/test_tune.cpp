@@ -5,9 +5,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "test_support.hpp"
-#include "tune/tuner.hpp"
+#include "wheeltwin/tune/tuner.hpp"
 #include "wheeltwin/common/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
