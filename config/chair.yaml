@@ -40,7 +40,7 @@ traction:                   # traction and stability stage (docs/traction.md)
   load_filter_hz: 5.0       # low-pass of the measured specific force for the load transfer
   max_delay_s: 10.0
   catch_up: 0.2             # behind the clock the reference may run up to 1.2x
-  rate_change_per_s: 1.0
+  rate_change_per_s: 0.3      # the governor eases the reference in: 1/s left 0.11 m on an infeasible circle, 0.3/s 0.014 m
 
 motor:                      # DC motor and driver, referred to the wheel
   supply_V: 24.0
@@ -70,7 +70,7 @@ sensors:                    # plausibility of finite readings; any breach latche
   angle_tolerance_rad: 0.01         # encoder angle step vs the mean encoder speed
   max_tilt_rad: 0.5                 # roll and pitch
   max_body_rate_radps: 6.0          # each gyro axis
-  max_specific_force_mps2: 30.0     # each accelerometer axis
+  max_specific_force_mps2: 39.24    # each accelerometer axis: its full scale (+-4 g); kerb impacts reach it
   window_s: 0.1                     # yaw vs gyro, encoder angles vs speeds over this
   yaw_tolerance_rad: 0.05
   max_sample_gap_s: 0.02            # longer gaps restart the comparisons

@@ -20,6 +20,7 @@ constexpr TractionParameter kParameters[] = {
     {"max_delay_s", 0.05, 60.0, false, &C::max_delay_s, "s"},
     {"catch_up", 0.0, 1.0, false, &C::catch_up, "-"},
     {"rate_change_per_s", 0.0, 100.0, true, &C::rate_change_per_s, "1/s"},
+    {"mass_kg", 0.0, 1e4, false, &C::mass_kg, "kg"},
 };
 
 bool in_range(const TractionParameter& p, double v) noexcept {
@@ -58,22 +59,31 @@ Status TractionStage::configure(const PlatformParams& platform, const lugre::Par
       config.load_filter_hz >= 0.5 * rate_hz) {
     return Status::kInvalidParameter;
   }
-  if (make_load_geometry(platform, 0.0, &geom_) != Status::kOk) return Status::kInvalidParameter;
+  // the chair as loaded: a configured mass replaces the nominal one; the body's yaw inertia
+  // (the occupant's share of it) scales with the body mass, its centre of mass stays
+  PlatformParams loaded = platform;
+  if (config.mass_kg > 0.0) {
+    const double body_kg = platform.m_kg - 2.0 * platform.m_w_kg;
+    const double loaded_body_kg = config.mass_kg - 2.0 * platform.m_w_kg;
+    if (!(loaded_body_kg > 0.0) || !(body_kg > 0.0)) return Status::kInvalidParameter;
+    loaded.m_kg = config.mass_kg;
+    loaded.I_kgm2 = platform.I_kgm2 * loaded_body_kg / body_kg;
+  }
+  if (make_load_geometry(loaded, 0.0, &geom_) != Status::kOk) return Status::kInvalidParameter;
   mu_peak_ = config.mu_peak > 0.0 ? config.mu_peak : tyre.mu_s;
   if (!positive_finite(mu_peak_)) return Status::kInvalidParameter;
 
-  p_ = platform;
+  p_ = loaded;
   sources_ = sources;
   dt_s_ = 1.0 / rate_hz;
   filter_a_ = 1.0 - std::exp(-2.0 * M_PI * config.load_filter_hz * dt_s_);
   // no-slip inertias (the dissertation, eq. 3.13)
-  const double wheels = 2.0 * platform.I_w_kgm2 / (platform.r_m * platform.r_m);
-  mbar_v_kg_ = platform.m_kg + wheels;
-  mbar_w_kgm2_ = platform.I_kgm2 +
-                 (platform.m_kg - 4.0 * platform.m_w_kg) * platform.d_m * platform.d_m +
-                 wheels * platform.R_m * platform.R_m;
+  const double wheels = 2.0 * p_.I_w_kgm2 / (p_.r_m * p_.r_m);
+  mbar_v_kg_ = p_.m_kg + wheels;
+  mbar_w_kgm2_ =
+      p_.I_kgm2 + (p_.m_kg - 4.0 * p_.m_w_kg) * p_.d_m * p_.d_m + wheels * p_.R_m * p_.R_m;
   // static split of the weight between the drive wheels and the casters
-  const double weight = platform.m_kg * platform.g_mps2;
+  const double weight = p_.m_kg * p_.g_mps2;
   const double L = geom_.wheelbase_m;
   static_wheel_N_ = 0.5 * weight * (L - geom_.x_G_m) / L;
   static_caster_N_ = weight * geom_.x_G_m / L;

@@ -183,6 +183,37 @@ TEST(TractionStage, GuardBoundsTheDriveTorqueThatWouldLiftTheCasters) {
   EXPECT_WITHIN(out.x(), out.y(), absolute(1e-12));
 }
 
+TEST(TractionStage, ConfiguredMassReplacesTheNominalInTheLoadsAndTheGuard) {
+  // a 136 kg occupant in place of the nominal 75 kg: the static wheel load and the drive torque
+  // that keeps the casters at their margin follow the loaded chair's mass and centre of mass
+  const wc::PlatformParams p = wc::models::example_platform();
+  const double mass = p.m_kg + 61.0;
+  wc::TractionConfig c;
+  c.friction_use = 1.0;
+  c.load_margin = 0.3;
+  c.governor = false;
+  c.mass_kg = mass;
+  wc::TractionSources src;
+  src.loads_from_state = true;
+  src.theta_from_state = true;
+  src.eta_sees_slip = true;
+  wc::TractionStage s;
+  ASSERT_EQ(s.configure(p, sharp_tyre(), c, src, kRate), wc::Status::kOk);
+  const double x_G = (mass - 2.0 * p.m_w_kg) * p.d_m / mass;
+  const double wheel_N = 0.5 * mass * kG * (p.wheelbase_m - x_G) / p.wheelbase_m;
+  EXPECT_WITHIN(s.static_wheel_load_N(), wheel_N, relative(1e-12));
+  wc::PlantState st;
+  st.normal_load_N = {5000.0, 5000.0};
+  st.theta = {1.0, 1.0};
+  const wc::Measurements m = level_at_rest();
+  s.govern(wc::Reference{}, st, m);
+  const double sum_Nm = p.r_m * mass * 0.7 * x_G * kG / p.h_cg_m;
+  EXPECT_WITHIN(s.limit({200.0, 200.0}, st, m).sum(), sum_Nm, relative(1e-9));
+  // a mass that leaves no body besides the wheels is refused
+  c.mass_kg = 2.0 * p.m_w_kg;
+  EXPECT_EQ(s.configure(p, sharp_tyre(), c, src, kRate), wc::Status::kInvalidParameter);
+}
+
 TEST(TractionStage, GovernorKeepsAnInfeasibleCircleOnItsPathAndFallsBehindTheClock) {
   // a 1 m circle at 1.5 m/s on theta = 3: the inner wheel cannot carry the turn's yaw moment
   // within its cap at full speed (docs/traction.md: at theta = 4, 0.35 m; not held)
@@ -194,8 +225,9 @@ TEST(TractionStage, GovernorKeepsAnInfeasibleCircleOnItsPathAndFallsBehindTheClo
   lc.platform = p;
   lc.rate_hz = kRate;
   lc.state_source = wc::StateSource::kOracle;
-  // a gentle change of the path rate (the default 1/s leaves 0.12 m here)
-  lc.traction.rate_change_per_s = 0.3;
+  // the default change of the path rate, 0.3/s (1/s left 0.12 m here: it slows the reference
+  // faster than the caps let the chair brake)
+  ASSERT_EQ(lc.traction.rate_change_per_s, 0.3);
   wc::ControlLoop loop;
   ASSERT_EQ(loop.configure(lc, "kanayama", wc::GainSet{}), wc::Status::kOk);
   const wc::ConstantSpeedTrajectory ref(Eigen::Vector3d::Zero(), 1.5, 1.5);

@@ -103,6 +103,11 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairMod
                                                           : control::StateSource::kEstimated;
   lc.slip_estimator.assumed_theta = s.controller.assumed_theta;
   lc.traction = s.controller.traction;
+  // the stage knows the configured occupant (on the chair: traction.mass_kg in its
+  // configuration); the plant's other changes (mass_scale) stay unknown to the controller
+  if (s.plant.occupant_kg && lc.traction.mass_kg == 0.0) {
+    lc.traction.mass_kg = nominal.m_kg + *s.plant.occupant_kg - plant.model_occupant_kg;
+  }
   // the EKF: the road's tyre, the assumed theta as its prior, the IMU where the model has it
   lc.estimator = s.controller.estimator == "ekf" ? control::EstimatorKind::kEkf
                                                  : control::EstimatorKind::kChain;

@@ -228,6 +228,7 @@ ChairModel load_chair_model(const std::filesystem::path& path, const PlantChange
   enable_obstacle_contacts(m.get(), out.ids);
 
   // plant changes: masses first, then constants that depend on them
+  out.model_occupant_kg = m->body_mass[out.ids.occupant_body];
   if (changes.occupant_kg >= 0.0) {
     const int b = out.ids.occupant_body;
     const double k = changes.occupant_kg / m->body_mass[b];

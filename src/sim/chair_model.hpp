@@ -51,6 +51,8 @@ struct ChairModel {
   control::PlatformParams platform;  ///< Derived from the compiled model.
   std::filesystem::path path;        ///< The MJCF it came from.
   int userdata_size = 0;             ///< mjData.userdata slots reserved for contact state.
+  /// The occupant body's mass as the MJCF gives it, before any plant change [kg].
+  double model_occupant_kg = 0.0;
 };
 
 /// Changes applied to the plant (not to the controller's nominal model).

@@ -34,7 +34,11 @@ struct TractionConfig {
   bool governor = true;         ///< Time-scale an infeasible reference along its path.
   double max_delay_s = 10.0;    ///< Longest delay the governor may build up [s].
   double catch_up = 0.2;        ///< While behind, the path rate may reach 1 + catch_up [-].
-  double rate_change_per_s = 1.0;  ///< Largest change of the path rate per second [1/s].
+  double rate_change_per_s = 0.3;  ///< Largest change of the path rate per second [1/s].
+  /// Mass of the chair with its occupant that the stage's loads, slope pull and the governor's
+  /// torque need use [kg]; 0: the platform's m_kg (its nominal occupant). A heavier occupant
+  /// adds weight on the slope and load transfer that the nominal mass does not see.
+  double mass_kg = 0.0;
 };
 
 /// One numeric parameter of TractionConfig with its range [min, max] (min_open: min itself
