@@ -11,6 +11,7 @@
 #include "runtime_rig.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
 #include "wheeltwin/runtime/sensor_monitor.hpp"
+#include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::runtime {
 namespace {
@@ -62,8 +63,8 @@ TEST(SensorMonitor, EachImpossibleReadingBreaksItsOwnRule) {
        kSensorTilt},
       {"gyro beyond its bound", [](control::Measurements& m) { m.gyro_body_radps.x() = -7.0; },
        kSensorBodyRate},
-      {"accelerometer beyond its bound",
-       [](control::Measurements& m) { m.accel_body_mps2.z() = 31.0; }, kSensorAccel},
+      {"accelerometer beyond its full scale",
+       [](control::Measurements& m) { m.accel_body_mps2.z() = 39.25; }, kSensorAccel},
       {"sample time going back", [](control::Measurements& m) { m.t_s -= 0.01; },
        kSensorTimeReversed},
   };
@@ -98,6 +99,26 @@ TEST(SensorMonitor, EachImpossibleReadingBreaksItsOwnRule) {
     EXPECT_EQ(bits, kSensorYawVsGyro);
     EXPECT_GE(k_seen, 300);
     EXPECT_LE(k_seen, 300 + 21);
+  }
+}
+
+TEST(SensorMonitor, AnAccelerometerDrivenToItsFullScaleByAKerbDropIsPlausible) {
+  // the right wheels dropping 50 mm land at sqrt(2 g 0.05) = 0.99 m/s; stopped within a few
+  // millimetres of tyre that is 5-10 g, so the UM6 (+-4 g) reads its full scale on two axes
+  // (the twin's kerb_drop_one_side_50mm at 3.63 s: -39.24, 1.17, 39.24 m/s^2, then 37 on z)
+  const double full_scale = 4.0 * 9.81;
+  EXPECT_WITHIN(SensorLimits{}.max_specific_force_mps2, full_scale,
+                wheeltwin::testing::absolute(1e-12));
+  const CleanChair chair;
+  SensorMonitor mon;
+  for (int k = 0; k < 300; ++k) ASSERT_EQ(mon.check(chair.at(k * kPeriod)), kSensorOk) << k;
+  const double lsb = 1.7957e-3;  // the UM6's output step: a saturated reading rounds below
+  const double rail = std::floor(full_scale / lsb) * lsb;
+  const Eigen::Vector3d impact[] = {{-rail, 1.17, rail}, {-20.1, -0.17, 37.1}, {-9.2, 1.5, 25.8}};
+  for (int i = 0; i < 3; ++i) {
+    control::Measurements m = chair.at((300 + i) * kPeriod);
+    m.accel_body_mps2 = impact[i];
+    EXPECT_EQ(mon.check(m), kSensorOk) << i;
   }
 }
 

@@ -21,7 +21,11 @@ struct SensorLimits {
                                           ///< per window [rad].
   double max_tilt_rad = 0.5;              ///< |roll| and |pitch| bound [rad].
   double max_body_rate_radps = 6.0;       ///< Each gyro axis [rad/s].
-  double max_specific_force_mps2 = 30.0;  ///< Each accelerometer axis [m/s^2].
+  /// Each accelerometer axis [m/s^2]: the sensor's full scale (the UM6's +-4 g,
+  /// models/README.md). A kerb strike or a 50 mm drop drives a real accelerometer to its full
+  /// scale (0.99 m/s landing speed stopped within a tyre's few millimetres is 5-10 g), so
+  /// only a reading beyond what the sensor can report is implausible.
+  double max_specific_force_mps2 = 39.24;
   double window_s = 0.1;  ///< AHRS yaw vs gyro, encoder angles vs speeds: compared over this [s].
   double yaw_tolerance_rad = 0.05;    ///< Allowed yaw difference over one window [rad].
   double max_sample_gap_s = 0.02;     ///< Longer gaps restart the comparisons [s]; a
