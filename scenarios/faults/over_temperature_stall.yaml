@@ -15,7 +15,12 @@ duration_s: 100
 initial_pose: {x_m: 0.0, y_m: 0.0, heading_deg: 0}
 reference: {type: constant, v_mps: 0.3, w_radps: 0.0}
 # the stall needs the law's full torque against the kerb: the traction stage would cut it
-# (the wheels slip at the kerb) and the motors would stay below the latch (54 deg C at 100 s)
+# (the wheels slip at the kerb) and the motors would stay below the latch (54 deg C at 100 s).
+# Reviewed (docs/traction.md): the stage is right to cut a wheel spinning against a kerb (a
+# blocked wheel that does not slip keeps its torque up to its friction cap, 87 N m here, above
+# the 60 N m limit), so with it a chair never reaches stall current this way. This scenario is
+# the test rig of ISO 7176-14's locked-rotor condition, for the supervisor's thermal latch:
+# hence the stage off here only.
 controller: {type: kanayama, state_source: estimated, traction: {enabled: false}}
 road:
   contact: lugre
