@@ -186,6 +186,7 @@ TEST(TractionStage, AnInnerWheelsCappedBrakingGoesToTheOuterWheelNotIntoAForward
   EXPECT_WITHIN(out.sum(), law.sum(), absolute(1e-9));
   // a drive cut on a wheel that spins less (ice under it) leaves the other wheel's torque
   st.normal_load_N = {1000.0, 30.0};
+  s.govern(wc::Reference{}, st, m);
   const Eigen::Vector2d drive(40.0, 40.0);
   const Eigen::Vector2d out2 = s.limit(drive, st, m);
   EXPECT_WITHIN(out2.x(), 40.0, absolute(1e-12));
