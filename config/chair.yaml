@@ -41,6 +41,7 @@ traction:                   # traction and stability stage (docs/traction.md)
   max_delay_s: 10.0
   catch_up: 0.2             # behind the clock the reference may run up to 1.2x
   rate_change_per_s: 0.3      # the governor eases the reference in: 1/s left 0.11 m on an infeasible circle, 0.3/s 0.014 m
+  mass_kg: 0.0              # chair with its occupant [kg]; 0: platform.m_kg (the nominal 75 kg occupant)
 
 motor:                      # DC motor and driver, referred to the wheel
   supply_V: 24.0
