@@ -5,13 +5,16 @@
 
 #include <array>
 
+#include "wheeltwin/control/models/no_slip_model.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
+#include "wheeltwin/control/wheel_speed_pi.hpp"
 
 namespace wheeltwin::control {
 
 /// alpha = [v_r cos e_th + k_x e_x ; w_r + v_r (k_y e_y + k_th sin e_th)] gives the commanded
-/// body speeds; each wheel's speed (alpha_1 +- R alpha_2)/r is held by a PI servo. When the
-/// loop clips the torque, the integrator is back-calculated so that it never winds up.
+/// body speeds; each wheel's speed (alpha_1 +- R alpha_2)/r is held by a PI servo
+/// (WheelSpeedPi) with the no-slip inertia feedforward Bbar^-1 Mbar alpha' (no Coriolis term).
+/// When the loop clips the torque, the integrator is back-calculated so that it never winds up.
 class KanayamaLaw final : public TrackingLaw {
  public:
   static constexpr const char* kName = "kanayama";
@@ -31,16 +34,13 @@ class KanayamaLaw final : public TrackingLaw {
 
  private:
   PlatformParams p_{};
-  double k_x_ = 0, k_y_ = 0, k_th_ = 0;                 // kinematic gains [1/s], [1/m^2], [1/m]
-  double kp_ = 0, ki_ = 0;                              // servo gains [N m s/rad], [N m/rad]
-  double v_ff_ = 0;                                     // friction/inertia feedforward share [-]
-  Eigen::Vector2d integral_ = Eigen::Vector2d::Zero();  // servo integrator states [rad]
-  Eigen::Vector2d speed_error_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d feedforward_Nm_ = Eigen::Vector2d::Zero();
+  models::NoSlipModel model_;            // its inertia Mbar gives the feedforward
+  WheelSpeedPi servo_;                   // the wheel-speed PI servos with back-calculation
+  double k_x_ = 0, k_y_ = 0, k_th_ = 0;  // kinematic gains [1/s], [1/m^2], [1/m]
+  double v_ff_ = 0;                      // share of the no-slip inertia feedforward [-]
   Eigen::Vector2d alpha_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d last_alpha_ = Eigen::Vector2d::Zero();
   bool have_last_alpha_ = false;
-  double dt_s_ = 0.0;
   double lyapunov_ = 0.0;
 };
 

@@ -8,7 +8,7 @@
 
 #include "wheeltwin/control/models/no_slip_model.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
-#include "wheeltwin/control/velocity_loops.hpp"
+#include "wheeltwin/control/wheel_speed_pi.hpp"
 
 namespace wheeltwin::control {
 
