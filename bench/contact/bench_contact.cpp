@@ -15,6 +15,7 @@
 #include "contact/contact_factory.hpp"
 #include "scenario/road_loader.hpp"
 #include "sim/simulation.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 
 namespace wt = wheeltwin;
 
@@ -35,9 +36,7 @@ class DrivenRun {
     run_ = std::make_unique<wt::sim::Simulation>(
         plant_, wt::contact::make_contact_model(road, plant_), wt::sim::PhysicsSettings{});
     ok_ = run_->reset(0.0, 0.0, 0.0).ok;
-    const double R = plant_.platform.R_m, r = plant_.platform.r_m;
-    target_[0] = (1.5 + R) / r;
-    target_[1] = (1.5 - R) / r;
+    target_ = wt::control::wheel_speeds_radps(plant_.platform, {1.5, 1.0});
     every_ = std::max(1L, std::lround(0.005 / timestep_s));
   }
 
@@ -63,7 +62,8 @@ class DrivenRun {
   wt::sim::ChairModel plant_;
   std::unique_ptr<wt::sim::Simulation> run_;
   bool ok_ = true;
-  double target_[2] = {0.0, 0.0}, tau_[2] = {0.0, 0.0};
+  Eigen::Vector2d target_ = Eigen::Vector2d::Zero();  // wheel spin targets [rad/s]
+  double tau_[2] = {0.0, 0.0};
   long every_ = 1, k_ = 0;
 };
 

@@ -3,6 +3,8 @@
 #include <Eigen/LU>
 #include <algorithm>
 
+#include "wheeltwin/control/wheel_kinematics.hpp"
+
 namespace wheeltwin::control {
 
 lugre::Params tyre_from_gains(std::span<const double> v, std::size_t first) noexcept {
@@ -79,8 +81,7 @@ Status SlipBodyStep::update(const PlantState& state, const Reference& ref, doubl
 
   // traction limit: desired slip within +- slip_limit of the rim's body speed
   const PlatformParams& p = model_.platform();
-  const Eigen::Vector2d rim(state.eta.x() + p.R_m * state.eta.y(),
-                            state.eta.x() - p.R_m * state.eta.y());
+  const Eigen::Vector2d rim = rim_speeds_mps(p, state.eta);
   traction_limited_ = false;
   for (int i = 0; i < 2; ++i) {
     const double lo = (rim[i] - slip_limit_mps_) / p.r_m, hi = (rim[i] + slip_limit_mps_) / p.r_m;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "wheeltwin/control/tracking_error.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 
 namespace wheeltwin::control {
 namespace {
@@ -181,7 +182,7 @@ const Reference& TractionStage::govern(const Reference& clock_ref, const PlantSt
   const double md = (p_.m_kg - 2.0 * p_.m_w_kg) * p_.d_m;
   const double f_v = mbar_v_kg_ * at.eta_dot.x() - md * at.eta.y() * at.eta.y();
   const double f_w = mbar_w_kgm2_ * at.eta_dot.y() + md * at.eta.y() * at.eta.x();
-  const Eigen::Vector2d A(0.5 * p_.r_m * (f_v + f_w / p_.R_m), 0.5 * p_.r_m * (f_v - f_w / p_.R_m));
+  const Eigen::Vector2d A = wheel_torques_Nm(p_, f_v, f_w);
   const double G = 0.5 * p_.r_m * p_.m_kg * gravity_mps2_.x();
   for (int i = 0; i < 2; ++i) {
     const double cap = kReferenceShare * friction_torque_Nm(report_.normal_load_N[i], theta_[i]);
@@ -251,7 +252,7 @@ Eigen::Vector2d TractionStage::limit(const Eigen::Vector2d& law_Nm, const PlantS
 
   // traction: each wheel's cap, cut by slip in the torque's direction (TCS / ABS)
   Eigen::Vector2d cap;
-  const Eigen::Vector2d rim(v + R * w, v - R * w);
+  const Eigen::Vector2d rim = rim_speeds_mps(p_, {v, w});
   const bool guarded = sum != law_sum || diff != law_diff;
   const Eigen::Vector2d wanted =
       guarded ? Eigen::Vector2d(0.5 * (sum + diff), 0.5 * (sum - diff)) : law_Nm;

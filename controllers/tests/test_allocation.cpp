@@ -9,6 +9,7 @@
 #include "wheeltwin/control/control_loop.hpp"
 #include "wheeltwin/control/models/example_platform.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -39,9 +40,7 @@ struct Drive {
     wc::Measurements m;
     m.t_s = k / kRate;
     const wc::Reference r = reference(k);
-    const double wr = (r.eta.x() + p.R_m * r.eta.y()) / p.r_m;
-    const double wl = (r.eta.x() - p.R_m * r.eta.y()) / p.r_m;
-    m.wheel_speed_radps = {wr, wl};
+    m.wheel_speed_radps = wc::wheel_speeds_radps(p, r.eta);
     m.wheel_angle_rad = m.wheel_speed_radps * m.t_s;
     m.rpy_rad = {0.0, 0.0, r.pose.z()};
     m.gyro_body_radps = {0.0, 0.0, r.eta.y()};

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "wheeltwin/control/odometry.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wc = wheeltwin::control;
@@ -27,7 +28,7 @@ wc::Measurements circle_at(double t) {
   const wc::PlatformParams p = platform();
   wc::Measurements m;
   m.t_s = t;
-  m.wheel_speed_radps = {(kV + p.R_m * kW) / p.r_m, (kV - p.R_m * kW) / p.r_m};
+  m.wheel_speed_radps = wc::wheel_speeds_radps(p, {kV, kW});
   m.wheel_angle_rad = m.wheel_speed_radps * t;
   m.rpy_rad.z() = kW * t;
   return m;

@@ -15,6 +15,7 @@
 #include "wheeltwin/control/models/plant_simulator.hpp"
 #include "wheeltwin/control/slip_ekf.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -157,9 +158,8 @@ EkfRun run_ekf(const wc::PlatformParams& p, double theta, const Eigen::Vector3d&
 // a wheel-speed servo holding body speeds eta_ref on the plant (what a law would do)
 Eigen::Vector2d servo(const wc::PlatformParams& p, const wc::models::PlantSimulator& plant,
                       const Eigen::Vector2d& eta_ref) {
-  const Eigen::Vector2d wd((eta_ref.x() + p.R_m * eta_ref.y()) / p.r_m,
-                           (eta_ref.x() - p.R_m * eta_ref.y()) / p.r_m);
-  const Eigen::Vector2d tau = 20.0 * (wd - plant.wheel_speed_radps());
+  const Eigen::Vector2d tau =
+      20.0 * (wc::wheel_speeds_radps(p, eta_ref) - plant.wheel_speed_radps());
   return tau.cwiseMax(-40.0).cwiseMin(40.0);
 }
 

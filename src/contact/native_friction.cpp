@@ -1,14 +1,14 @@
 #include "contact/native_friction.hpp"
 
 #include "sim/chassis_state.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 
 namespace wheeltwin::contact {
 
 WheelContact NativeFriction::wheels(const mjModel* m, const mjData* d) const noexcept {
   WheelContact out;
   const sim::ChassisState s = sim::chassis_state(m, d, ids_);
-  const double rim_ground[2] = {s.v_mps + platform_.R_m * s.w_radps,
-                                s.v_mps - platform_.R_m * s.w_radps};
+  const Eigen::Vector2d rim_ground = control::rim_speeds_mps(platform_, {s.v_mps, s.w_radps});
   for (int i = 0; i < 2; ++i) {
     out.normal_load_N[i] = geom_normal_force(m, d, ids_.wheel_geom[i]);
     out.slip_mps[i] = platform_.r_m * d->qvel[ids_.wheel_dof[i]] - rim_ground[i];

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "chair_rig.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -62,11 +63,13 @@ TEST(ChairContact, CoastingChairWithZeroTorqueNeverGainsMechanicalEnergy) {
   // launch: forward speed and yaw rate with matching drive-wheel spin
   mjData* d = rig.run->data();
   const auto& ids = rig.plant.ids;
-  const double v = 1.0, w = 0.6, R = rig.plant.platform.R_m, r = rig.plant.platform.r_m;
+  const double v = 1.0, w = 0.6;
+  const Eigen::Vector2d spin_radps =
+      wheeltwin::control::wheel_speeds_radps(rig.plant.platform, {v, w});
   d->qvel[ids.root_qvel + 0] = v;
   d->qvel[ids.root_qvel + 5] = w;
-  d->qvel[ids.wheel_dof[0]] = (v + R * w) / r;
-  d->qvel[ids.wheel_dof[1]] = (v - R * w) / r;
+  d->qvel[ids.wheel_dof[0]] = spin_radps.x();
+  d->qvel[ids.wheel_dof[1]] = spin_radps.y();
   auto energy = [&] { return d->energy[0] + d->energy[1]; };
   ASSERT_TRUE(rig.run->step(0.0, 0.0).ok);
   const double e0 = energy();

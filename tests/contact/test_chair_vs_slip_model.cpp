@@ -8,6 +8,7 @@
 
 #include "chair_rig.hpp"
 #include "wheeltwin/control/models/slip_model.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 
 using wheeltwin::contact::testing::ChairRig;
 using wheeltwin::contact::testing::RigOptions;
@@ -81,7 +82,7 @@ Comparison compare_with_slip_ode(double contact_timeconst_s) {
   OdeRun fixed{ode}, measured{ode};
   const Eigen::Vector2d theta(2.0, 2.0);
 
-  const double target[2] = {(1.5 + P.R_m) / P.r_m, (1.5 - P.R_m) / P.r_m};
+  const Eigen::Vector2d target = wheeltwin::control::wheel_speeds_radps(P, {1.5, 1.0});
   const long n = std::lround(duration_s / dt), every = std::lround(0.005 / dt);
   Eigen::Vector2d tau = Eigen::Vector2d::Zero();
   for (long k = 0; k < n; ++k) {

@@ -1,5 +1,7 @@
 #include "wheeltwin/control/models/slip_model.hpp"
 
+#include "wheeltwin/control/wheel_kinematics.hpp"
+
 namespace wheeltwin::control::models {
 
 Eigen::Vector2d static_normal_loads(const PlatformParams& platform, double caster_wheelbase_m) {
@@ -27,9 +29,8 @@ void SlipModel::set_normal_load_N(const Eigen::Vector2d& normal_load_N) noexcept
 }
 
 Eigen::Vector2d SlipModel::slip_speed(const State& x) const noexcept {
-  const double body_r = x[kSpeed] + p_.R_m * x[kYawRate];
-  const double body_l = x[kSpeed] - p_.R_m * x[kYawRate];
-  return {p_.r_m * x[kWheelR] - body_r, p_.r_m * x[kWheelL] - body_l};
+  const Eigen::Vector2d rim_mps = rim_speeds_mps(p_, {x[kSpeed], x[kYawRate]});
+  return {p_.r_m * x[kWheelR] - rim_mps.x(), p_.r_m * x[kWheelL] - rim_mps.y()};
 }
 
 Eigen::Vector2d SlipModel::lambda(const State& x, const Eigen::Vector2d& theta) const noexcept {
