@@ -24,7 +24,7 @@
 namespace wheeltwin::control {
 
 /// Specification of an elliptic low-pass. The defaults are the dissertation's filter
-/// (section 8.3): 3rd order, 10 Hz pass band, 40 dB stop band, at 200 Hz, with a 0.5 dB
+/// (ch. 8.3): 3rd order, 10 Hz pass band, 40 dB stop band, at 200 Hz, with a 0.5 dB
 /// pass-band ripple (the dissertation does not state the ripple; 0.5 dB keeps the speed
 /// estimate within 6 % in the pass band).
 struct EllipticSpec {

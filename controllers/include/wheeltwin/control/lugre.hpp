@@ -1,6 +1,6 @@
-// LuGre dynamic friction for a tyre contact patch, normalised by the normal load (reference
-// section 3). The one implementation shared by the controllers' reduced plants and the
-// twin's tyre contact.
+// LuGre dynamic friction for a tyre contact patch, normalised by the normal load (the
+// dissertation, ch. 3.3, eq. 3.25-3.26). The one implementation shared by the controllers' reduced
+// plants and the twin's tyre contact.
 #pragma once
 
 namespace wheeltwin::control::lugre {

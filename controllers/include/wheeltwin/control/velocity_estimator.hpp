@@ -1,5 +1,5 @@
-// Body speed and yaw rate from the IMU fused with the encoders, as on the chair (reference
-// section 7, dissertation ch. 8.3).
+// Body speed and yaw rate from the IMU fused with the encoders, as on the chair (the
+// dissertation, ch. 8.3).
 #pragma once
 
 #include "wheeltwin/control/elliptic_design.hpp"

@@ -16,8 +16,8 @@ namespace wheeltwin::control::models {
 
 /// Which reduced plant the simulator integrates.
 enum class PlantKind {
-  kNoSlip,  ///< Section 2: wheels roll without slip, state [v, w].
-  kSlip,    ///< Section 3: six-state LuGre slip model.
+  kNoSlip,  ///< The dissertation, ch. 3.2: wheels roll without slip, state [v, w].
+  kSlip,    ///< The dissertation, ch. 3.3: six-state LuGre slip model.
 };
 
 /// Set-up of a PlantSimulator.
