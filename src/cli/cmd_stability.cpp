@@ -14,6 +14,7 @@
 #include "deploy/reference_feasibility.hpp"
 #include "run/output_lock.hpp"
 #include "run/run_outputs.hpp"
+#include "wheeltwin/common/timeseries_column_names.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/render/render_runs.hpp"
 
@@ -24,8 +25,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // the ground-wheel load columns of timeseries.csv (contact solve)
-const std::vector<std::string> kLoadColumns = {"fn_solve_r_N", "fn_solve_l_N", "fn_caster_r_N",
-                                               "fn_caster_l_N"};
+const std::vector<std::string> kLoadColumns = {
+    common::column::fn_solve_r_N, common::column::fn_solve_l_N, common::column::fn_caster_r_N,
+    common::column::fn_caster_l_N};
 
 // the file's own sweep values besides the slope (the overrides follow them)
 std::string variant_of(const batch::RunSpec& spec, std::size_t n_overrides) {

@@ -13,12 +13,15 @@
 
 #include "scene_decor.hpp"
 #include "wheeltwin/common/child_process.hpp"
+#include "wheeltwin/common/timeseries_column_names.hpp"
 #include "wheeltwin/render/csv_table.hpp"
 #include "wheeltwin/render/run_record.hpp"
 
 namespace wheeltwin::render {
 
 namespace {
+
+namespace column = common::column;
 
 constexpr double kRadToDeg = 57.29577951308232;
 // run colours of the figures: the Okabe-Ito palette, as in the videos
@@ -33,9 +36,14 @@ std::string quoted(const std::string& text) {
   return out + "'";
 }
 
+// gnuplot's value of a named column
+std::string gp_column(const std::string& name) {
+  return "column(\"" + name + "\")";
+}
+
 // `using` clause of two named columns
 std::string cols(const std::string& x, const std::string& y) {
-  return "using (column(\"" + x + "\")):(column(\"" + y + "\"))";
+  return "using (" + gp_column(x) + "):(" + gp_column(y) + ")";
 }
 
 // the header every script starts with
@@ -114,8 +122,8 @@ std::string xy_ranges(const std::vector<const CsvTable*>& tables, const RunRecor
     y1 = std::max(y1, y);
   };
   for (const CsvTable* t : tables) {
-    const int cx = t->find("x_m"), cy = t->find("y_m"), rx = t->find("ref_x_m"),
-              ry = t->find("ref_y_m");
+    const int cx = t->find(column::x_m), cy = t->find(column::y_m), rx = t->find(column::ref_x_m),
+              ry = t->find(column::ref_y_m);
     for (std::size_t i = 0; i < t->rows(); ++i) {
       add(t->at(i, cx), t->at(i, cy));
       add(t->at(i, rx), t->at(i, ry));
@@ -216,7 +224,7 @@ std::string stem(const std::filesystem::path& p) {
 
 // the key-value column of a heading [deg] from a column [rad]
 std::string degrees(const std::string& col) {
-  return "(column(\"" + col + "\")*" + std::to_string(kRadToDeg) + ")";
+  return "(" + gp_column(col) + "*" + std::to_string(kRadToDeg) + ")";
 }
 
 }  // namespace
@@ -238,9 +246,12 @@ std::string unit_of_column(const std::string& name) {
 Result render_figures(const std::filesystem::path& run_dir, const std::string& gnuplot) {
   const auto csv = run_dir / "timeseries.csv";
   const std::vector<std::string> needed = {
-      "t_s",         "x_m",      "y_m",      "th_rad",     "ref_x_m",    "ref_y_m",   "ref_th_rad",
-      "e_x_m",       "e_y_m",    "e_th_rad", "pos_err_m",  "v_mps",      "ref_v_mps", "w_radps",
-      "ref_w_radps", "tau_r_Nm", "tau_l_Nm", "slip_r_mps", "slip_l_mps", "fn_r_N",    "fn_l_N"};
+      column::t_s,       column::x_m,        column::y_m,         column::th_rad,
+      column::ref_x_m,   column::ref_y_m,    column::ref_th_rad,  column::e_x_m,
+      column::e_y_m,     column::e_th_rad,   column::pos_err_m,   column::v_mps,
+      column::ref_v_mps, column::w_radps,    column::ref_w_radps, column::tau_r_Nm,
+      column::tau_l_Nm,  column::slip_r_mps, column::slip_l_mps,  column::fn_r_N,
+      column::fn_l_N};
   CsvTable table;
   std::string error;
   if (!check_columns(csv, needed, table, error)) return Result::failure("figures: " + error);
@@ -257,13 +268,17 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
          << " noenhanced\n"
          << "  set key outside right top\n  set rmargin at screen 0.80\n"
          << "  set ylabel 'error [m]'\n  unset xlabel\n"
-         << "  plot " << data << " " << cols("t_s", "e_x_m") << " w l lw 2 t 'e_x of P', '' "
-         << cols("t_s", "e_y_m") << " w l lw 2 t 'e_y of P', '' "
-         << "using (column(\"t_s\")):(sqrt(column(\"e_x_m\")**2+column(\"e_y_m\")**2)) w l lw 2 "
-            "t '|e_P| = |P_r - P|', '' "
-         << cols("t_s", "pos_err_m") << " w l lw 1.5 dt 2 t '|C_r - C|'\n"
+         << "  plot " << data << " " << cols(column::t_s, column::e_x_m)
+         << " w l lw 2 t 'e_x of P', '' " << cols(column::t_s, column::e_y_m)
+         << " w l lw 2 t 'e_y of P', '' "
+         << "using (" + gp_column(column::t_s) + "):(sqrt(" + gp_column(column::e_x_m) + "**2+" +
+                gp_column(column::e_y_m) +
+                "**2)) w l lw 2 "
+                "t '|e_P| = |P_r - P|', '' "
+         << cols(column::t_s, column::pos_err_m) << " w l lw 1.5 dt 2 t '|C_r - C|'\n"
          << "  set xlabel 'time [s]'\n  set ylabel 'heading error [deg]'\n"
-         << "  plot " << data << " using (column(\"t_s\")):" << degrees("e_th_rad")
+         << "  plot " << data
+         << " using (" + gp_column(column::t_s) + "):" << degrees(column::e_th_rad)
          << " w l lw 2 t 'e_{/Symbol q}'\n"
          << "  unset multiplot\n  set rmargin -1\n";
   s << figure("fig_errors", errors.str());
@@ -275,21 +290,27 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
          << " noenhanced\n  set key outside right top\n  set rmargin at screen 0.80\n"
          << "  unset xlabel\n  set ylabel 'v_r - v [m/s]'\n"
          << "  plot " << data
-         << " using (column(\"t_s\")):(column(\"ref_v_mps\")-column(\"v_mps\")) w l lw 2 t "
-            "'linear speed error'\n"
+         << " using (" + gp_column(column::t_s) + "):(" + gp_column(column::ref_v_mps) + "-" +
+                gp_column(column::v_mps) +
+                ") w l lw 2 t "
+                "'linear speed error'\n"
          << "  set ylabel '{/Symbol w}_r - {/Symbol w} [deg/s]'\n"
-         << "  plot " << data << " using (column(\"t_s\")):((column(\"ref_w_radps\")-column(\"w_"
-         << "radps\"))*" << kRadToDeg << ") w l lw 2 t 'yaw rate error'\n"
+         << "  plot " << data
+         << " using (" + gp_column(column::t_s) + "):((" + gp_column(column::ref_w_radps) + "-" +
+                gp_column(column::w_radps) + ")*"
+         << kRadToDeg << ") w l lw 2 t 'yaw rate error'\n"
          << "  set xlabel 'time [s]'\n  set ylabel 'torque [N m]'\n"
-         << "  plot " << data << " " << cols("t_s", "tau_r_Nm")
-         << " w l lw 2 t '{/Symbol t}_r', '' " << cols("t_s", "tau_l_Nm")
+         << "  plot " << data << " " << cols(column::t_s, column::tau_r_Nm)
+         << " w l lw 2 t '{/Symbol t}_r', '' " << cols(column::t_s, column::tau_l_Nm)
          << " w l lw 2 t '{/Symbol t}_l'\n"
          << "  unset multiplot\n  set rmargin -1\n";
   s << figure("fig_speeds_torques", speeds.str());
 
   // xy traces with start postures (fig. 4.2) over the road: arrows 0.5 m along the headings
-  const int cx = table.find("x_m"), cy = table.find("y_m"), cth = table.find("th_rad");
-  const int rx = table.find("ref_x_m"), ry = table.find("ref_y_m"), rth = table.find("ref_th_rad");
+  const int cx = table.find(column::x_m), cy = table.find(column::y_m),
+            cth = table.find(column::th_rad);
+  const int rx = table.find(column::ref_x_m), ry = table.find(column::ref_y_m),
+            rth = table.find(column::ref_th_rad);
   const auto arrow = [&](int tag, int x, int y, int th, const char* colour) {
     std::ostringstream a;
     a << "  set arrow " << tag << " from " << table.at(0, x) << "," << table.at(0, y) << " rto "
@@ -304,9 +325,10 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
      << " noenhanced\n  set size ratio -1\n  set key outside right top\n"
      << "  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n"
      << xy_ranges({&table}, rec) << arrow(1, cx, cy, cth, kPalette[0])
-     << arrow(2, rx, ry, rth, kReferenceColour) << "  plot " << data << " " << cols("x_m", "y_m")
-     << " w l lw 2 lc rgb '" << kPalette[0] << "' t 'actual', '' " << cols("ref_x_m", "ref_y_m")
-     << " w l lw 2 dt 2 lc rgb '" << kReferenceColour << "' t 'reference'" << road_keys << "\n"
+     << arrow(2, rx, ry, rth, kReferenceColour) << "  plot " << data << " "
+     << cols(column::x_m, column::y_m) << " w l lw 2 lc rgb '" << kPalette[0] << "' t 'actual', '' "
+     << cols(column::ref_x_m, column::ref_y_m) << " w l lw 2 dt 2 lc rgb '" << kReferenceColour
+     << "' t 'reference'" << road_keys << "\n"
      << "  unset arrow\n  set size noratio\n  unset title\n  set autoscale\n";
   s << road << figure("fig_xy", xy.str()) << "unset object\n";
 
@@ -315,11 +337,12 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
   slip << "  set multiplot layout 2,1 title " << quoted("Slip speeds and normal loads: " + title)
        << " noenhanced\n  set key outside right top\n  set rmargin at screen 0.80\n"
        << "  unset xlabel\n  set ylabel 'slip speed [m/s]'\n"
-       << "  plot " << data << " " << cols("t_s", "slip_r_mps") << " w l lw 2 t 'right', '' "
-       << cols("t_s", "slip_l_mps") << " w l lw 2 t 'left'\n"
+       << "  plot " << data << " " << cols(column::t_s, column::slip_r_mps)
+       << " w l lw 2 t 'right', '' " << cols(column::t_s, column::slip_l_mps)
+       << " w l lw 2 t 'left'\n"
        << "  set xlabel 'time [s]'\n  set ylabel 'normal load [N]'\n"
-       << "  plot " << data << " " << cols("t_s", "fn_r_N") << " w l lw 2 t 'right', '' "
-       << cols("t_s", "fn_l_N") << " w l lw 2 t 'left'\n"
+       << "  plot " << data << " " << cols(column::t_s, column::fn_r_N)
+       << " w l lw 2 t 'right', '' " << cols(column::t_s, column::fn_l_N) << " w l lw 2 t 'left'\n"
        << "  unset multiplot\n  set rmargin -1\n";
   s << figure("fig_slip_loads", slip.str());
 
@@ -341,8 +364,9 @@ Result render_comparison_figures(std::span<const std::filesystem::path> run_dirs
     std::string error;
     const auto csv = run_dirs[i] / "timeseries.csv";
     if (!check_columns(csv,
-                       {"t_s", "x_m", "y_m", "ref_x_m", "ref_y_m", "e_x_m", "e_y_m", "e_th_rad",
-                        "v_mps", "ref_v_mps", "w_radps", "ref_w_radps"},
+                       {column::t_s, column::x_m, column::y_m, column::ref_x_m, column::ref_y_m,
+                        column::e_x_m, column::e_y_m, column::e_th_rad, column::v_mps,
+                        column::ref_v_mps, column::w_radps, column::ref_w_radps},
                        table, error))
       return Result::failure("figures: " + error);
     load_meta(run_dirs[i], recs[i]);
@@ -368,10 +392,12 @@ Result render_comparison_figures(std::span<const std::filesystem::path> run_dirs
          << "  set key outside right top\n  set rmargin at screen 0.72\n  unset xlabel\n"
          << "  set ylabel '|e_P| [m]'\n"
          << "  plot "
-         << series("using (column(\"t_s\")):(sqrt(column(\"e_x_m\")**2+column(\"e_y_m\")**2))", "",
-                   "")
+         << series("using (" + gp_column(column::t_s) + "):(sqrt(" + gp_column(column::e_x_m) +
+                       "**2+" + gp_column(column::e_y_m) + "**2))",
+                   "", "")
          << "\n  set xlabel 'time [s]'\n  set ylabel 'heading error [deg]'\n  plot "
-         << series("using (column(\"t_s\")):" + degrees("e_th_rad"), "", "") << "\n"
+         << series("using (" + gp_column(column::t_s) + "):" + degrees(column::e_th_rad), "", "")
+         << "\n"
          << "  unset multiplot\n  set rmargin -1\n";
   s << figure("compare_errors", errors.str());
 
@@ -383,19 +409,23 @@ Result render_comparison_figures(std::span<const std::filesystem::path> run_dirs
   xy << "  set title " << quoted("Trajectories of C: " + title)
      << "\n  set size ratio -1\n  set key outside right top\n"
      << "  set xlabel 'x [m]'\n  set ylabel 'y [m]'\n"
-     << xy_ranges(table_list, recs.front()) << "  plot " << series(cols("x_m", "y_m"), "", "")
-     << ", " << series(cols("ref_x_m", "ref_y_m"), " (reference)", "dt 2") << road_keys << "\n"
+     << xy_ranges(table_list, recs.front()) << "  plot "
+     << series(cols(column::x_m, column::y_m), "", "") << ", "
+     << series(cols(column::ref_x_m, column::ref_y_m), " (reference)", "dt 2") << road_keys << "\n"
      << "  set size noratio\n  unset title\n  set autoscale\n";
   s << road << figure("compare_xy", xy.str()) << "unset object\n";
 
   std::ostringstream speeds;
   speeds << "  set multiplot layout 2,1 title " << quoted("Speeds: " + title) << "\n"
          << "  set key outside right top\n  set rmargin at screen 0.72\n  unset xlabel\n"
-         << "  set ylabel 'speed [m/s]'\n  plot " << series(cols("t_s", "v_mps"), "", "") << ", "
-         << series(cols("t_s", "ref_v_mps"), " (reference)", "dt 2")
+         << "  set ylabel 'speed [m/s]'\n  plot "
+         << series(cols(column::t_s, column::v_mps), "", "") << ", "
+         << series(cols(column::t_s, column::ref_v_mps), " (reference)", "dt 2")
          << "\n  set xlabel 'time [s]'\n  set ylabel 'yaw rate [deg/s]'\n  plot "
-         << series("using (column(\"t_s\")):" + degrees("w_radps"), "", "") << ", "
-         << series("using (column(\"t_s\")):" + degrees("ref_w_radps"), " (reference)", "dt 2")
+         << series("using (" + gp_column(column::t_s) + "):" + degrees(column::w_radps), "", "")
+         << ", "
+         << series("using (" + gp_column(column::t_s) + "):" + degrees(column::ref_w_radps),
+                   " (reference)", "dt 2")
          << "\n  unset multiplot\n  set rmargin -1\n";
   s << figure("compare_speeds", speeds.str());
   return run_script(out_dir, "compare.gp", s.str(), gnuplot,
@@ -470,8 +500,8 @@ Result render_batch_figure(const std::filesystem::path& results_csv, const std::
                                                      std::filesystem::absolute(folder))
                                .string());
   const std::string ok = status_col >= 0 ? "(strcol(\"status\") eq \"ok\")" : std::string("1");
-  const std::string m = "column(\"" + metric + "\")";
-  const std::string x = "(column(\"" + parameter + "\"))";
+  const std::string m = gp_column(metric);
+  const std::string x = "(" + gp_column(parameter) + ")";
   std::ostringstream body;
   body << "  set title "
        << quoted(metric + " vs " + parameter +
@@ -487,7 +517,7 @@ Result render_batch_figure(const std::filesystem::path& results_csv, const std::
     char value[64];
     std::snprintf(value, sizeof value, "%.17g", groups[g]);
     const std::string in_group =
-        gc >= 0 && std::isfinite(groups[g]) ? "(column(\"" + by + "\") == " + value + ")" : "1";
+        gc >= 0 && std::isfinite(groups[g]) ? "(" + gp_column(by) + " == " + value + ")" : "1";
     char name[128];
     std::snprintf(name, sizeof name, "%s = %g", by.c_str(), groups[g]);
     const std::string label = gc >= 0 ? std::string(name) : std::string("runs");
@@ -600,9 +630,9 @@ Result plot_csv(const std::filesystem::path& csv, const std::filesystem::path& o
 
 // the gnuplot expression of the smallest of several named columns
 std::string min_of_columns(const std::vector<std::string>& columns) {
-  std::string e = "column(\"" + columns.front() + "\")";
+  std::string e = gp_column(columns.front());
   for (std::size_t i = 1; i < columns.size(); ++i) {
-    const std::string c = "column(\"" + columns[i] + "\")";
+    const std::string c = gp_column(columns[i]);
     e = "((" + e + ") < (" + c + ") ? (" + e + ") : (" + c + "))";
   }
   return e;

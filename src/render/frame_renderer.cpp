@@ -10,10 +10,13 @@
 #include "hud.hpp"
 #include "osmesa_context.hpp"
 #include "scene_decor.hpp"
+#include "wheeltwin/common/timeseries_column_names.hpp"
 
 namespace wheeltwin::render {
 
 namespace {
+
+namespace column = common::column;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxTracePoints = 150;  // per trace; older points are decimated
@@ -200,22 +203,22 @@ bool prepare_run(const mjModel* m, const RunRecord& rec, RunView& r, std::string
     if (m->jnt_type[j] == mjJNT_BALL) r.quat_adr.push_back(m->jnt_qposadr[j]);
   }
   const CsvTable& ts = rec.timeseries;
-  r.c_x = ts.find("x_m");
-  r.c_y = ts.find("y_m");
-  r.c_th = ts.find("th_rad");
-  r.c_rx = ts.find("ref_x_m");
-  r.c_ry = ts.find("ref_y_m");
-  r.c_rth = ts.find("ref_th_rad");
-  r.c_v = ts.find("v_mps");
-  r.c_w = ts.find("w_radps");
-  r.c_rv = ts.find("ref_v_mps");
-  r.c_rw = ts.find("ref_w_radps");
-  r.c_pe = ts.find("pos_err_m");
-  r.c_eth = ts.find("e_th_rad");
-  r.c_tr = ts.find("tau_r_Nm");
-  r.c_tl = ts.find("tau_l_Nm");
-  r.c_thr = ts.find("theta_r");
-  r.c_thl = ts.find("theta_l");
+  r.c_x = ts.find(column::x_m);
+  r.c_y = ts.find(column::y_m);
+  r.c_th = ts.find(column::th_rad);
+  r.c_rx = ts.find(column::ref_x_m);
+  r.c_ry = ts.find(column::ref_y_m);
+  r.c_rth = ts.find(column::ref_th_rad);
+  r.c_v = ts.find(column::v_mps);
+  r.c_w = ts.find(column::w_radps);
+  r.c_rv = ts.find(column::ref_v_mps);
+  r.c_rw = ts.find(column::ref_w_radps);
+  r.c_pe = ts.find(column::pos_err_m);
+  r.c_eth = ts.find(column::e_th_rad);
+  r.c_tr = ts.find(column::tau_r_Nm);
+  r.c_tl = ts.find(column::tau_l_Nm);
+  r.c_thr = ts.find(column::theta_r);
+  r.c_thl = ts.find(column::theta_l);
 
   // d: mean offset of C (time series) ahead of P (replay root) along the heading
   const std::size_t n = ts.rows();

@@ -3,9 +3,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "wheeltwin/common/timeseries_column_names.hpp"
+
 namespace wheeltwin::render {
 
 namespace {
+
+namespace column = common::column;
 
 // reads a polygon [[x, y], ...] into a flat list; false when malformed
 bool read_polygon(const nlohmann::json& j, std::vector<double>& xy) {
@@ -74,9 +78,10 @@ bool load_road(const std::filesystem::path& file, RunRecord& out, std::string& e
 
 const std::vector<std::string>& required_timeseries_columns() {
   static const std::vector<std::string> cols = {
-      "t_s",       "ref_x_m",  "ref_y_m",  "ref_th_rad", "ref_v_mps", "ref_w_radps", "x_m",
-      "y_m",       "th_rad",   "v_mps",    "w_radps",    "e_x_m",     "e_y_m",       "e_th_rad",
-      "pos_err_m", "tau_r_Nm", "tau_l_Nm", "theta_r",    "theta_l"};
+      column::t_s,         column::ref_x_m,  column::ref_y_m, column::ref_th_rad, column::ref_v_mps,
+      column::ref_w_radps, column::x_m,      column::y_m,     column::th_rad,     column::v_mps,
+      column::w_radps,     column::e_x_m,    column::e_y_m,   column::e_th_rad,   column::pos_err_m,
+      column::tau_r_Nm,    column::tau_l_Nm, column::theta_r, column::theta_l};
   return cols;
 }
 
@@ -97,7 +102,7 @@ bool load_run(const std::filesystem::path& dir, RunRecord& out, std::string& err
       return false;
     }
   }
-  if (out.timeseries.find("t_s") != 0 || out.timeseries.rows() == 0) {
+  if (out.timeseries.find(column::t_s) != 0 || out.timeseries.rows() == 0) {
     error = (dir / "timeseries.csv").string() + ": needs t_s as first column and at least one row";
     return false;
   }

@@ -8,9 +8,13 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "wheeltwin/common/timeseries_column_names.hpp"
+
 namespace wheeltwin::render {
 
 namespace {
+
+namespace column = common::column;
 
 // the box chair: chassis with free joint root at P, two spinning drive wheels, a caster
 constexpr const char* kModel = R"(<mujoco model="synthetic_chair">
@@ -83,9 +87,35 @@ bool write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunSpe
   // time series and replay rows at the log rate
   std::ofstream ts(dir / "timeseries.csv");
   std::ofstream rp(dir / "replay.csv");
-  ts << "t_s,ref_x_m,ref_y_m,ref_th_rad,ref_v_mps,ref_w_radps,x_m,y_m,th_rad,v_mps,w_radps,"
-        "e_x_m,e_y_m,e_th_rad,pos_err_m,wheel_speed_r_radps,wheel_speed_l_radps,tau_r_Nm,"
-        "tau_l_Nm,fn_r_N,fn_l_N,slip_r_mps,slip_l_mps,theta_r,theta_l,ctrl_status\n";
+  // the columns a run writes up to ctrl_status, without z, P and the load solve
+  const char* const header[] = {column::t_s,
+                                column::ref_x_m,
+                                column::ref_y_m,
+                                column::ref_th_rad,
+                                column::ref_v_mps,
+                                column::ref_w_radps,
+                                column::x_m,
+                                column::y_m,
+                                column::th_rad,
+                                column::v_mps,
+                                column::w_radps,
+                                column::e_x_m,
+                                column::e_y_m,
+                                column::e_th_rad,
+                                column::pos_err_m,
+                                column::wheel_speed_r_radps,
+                                column::wheel_speed_l_radps,
+                                column::tau_r_Nm,
+                                column::tau_l_Nm,
+                                column::fn_r_N,
+                                column::fn_l_N,
+                                column::slip_r_mps,
+                                column::slip_l_mps,
+                                column::theta_r,
+                                column::theta_l,
+                                column::ctrl_status};
+  for (std::size_t i = 0; i < std::size(header); ++i) ts << (i ? "," : "") << header[i];
+  ts << "\n";
   rp << "t_s";
   for (std::size_t i = 0; i < qpos.size(); ++i) rp << ",qpos_" << i;
   rp << "\n";

@@ -1,5 +1,5 @@
-// The columns of timeseries.csv and replay.csv: one table of names and values that the
-// writers use, so a column is added in one place.
+// The columns of timeseries.csv and replay.csv: one table of names (spelled in common's
+// timeseries_column_names.hpp) and values that the writers use, so a column is added once.
 #pragma once
 
 #include <span>
