@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets in fuzz/ with clang under ASan and UBSan and runs each for a
-# bounded time (a hang: one input over 5 s; leaks: LeakSanitizer). Installs clang and its runtime from Debian when missing.
+# bounded time (a hang: one input over 5 s; leaks: LeakSanitizer). Every source is compiled once
+# into an object, nproc at a time, then the five targets are linked from the objects. Installs
+# clang and its runtime from Debian when missing.
 #   scripts/fuzz.sh [seconds per target (default 60)] [build dir (default build-fuzz)]
 set -euo pipefail
 
@@ -19,39 +21,93 @@ if ! command -v clang++ >/dev/null || ! dpkg-query -W -f='${Status}' libclang-rt
     clang libclang-rt-dev >/dev/null
 fi
 
-mkdir -p "$out"
-flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
-  -fno-sanitize-recover=undefined -I"$root/src/runtime/include" -I"$root/src/runtime"
-  -I"$root/src/gains/include" -I"$root/src/common/include" -I"$root/src" -I"$root/controllers/include"
-  -I/usr/include/eigen3
-  -DWHEELTWIN_MODEL_DIR="\"$root/models\"" -DWHEELTWIN_SOURCE_DIR="\"$root\"")
+mkdir -p "$out/obj"
+jobs="$(nproc)"
+include=(-I"$root/src/runtime/include" -I"$root/src/runtime" -I"$root/src/gains/include"
+  -I"$root/src/common/include" -I"$root/src" -I"$root/controllers/include" -I/usr/include/eigen3)
+defines=(-DWHEELTWIN_MODEL_DIR="\"$root/models\"" -DWHEELTWIN_SOURCE_DIR="\"$root\"")
+common=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 runtime_src="$root/src/runtime"
 mapfile -t control_src < <(find "$root/controllers/src" -name '*.cpp' | sort)
 mapfile -t input_src < <(find "$root/src/input" -name '*.cpp' | sort)
 mapfile -t scenario_src < <(find "$root/src/scenario" -name '*.cpp' | sort)
 
-# one binary per target, built side by side
-clang++ "${flags[@]}" -o "$out/fuzz_frame" "$root/fuzz/fuzz_frame.cpp" \
-  "$runtime_src/frame.cpp" "$runtime_src/payloads.cpp" "$runtime_src/link_session.cpp" \
-  -lsodium &
-frame_build=$!
-clang++ "${flags[@]}" -o "$out/fuzz_config" "$root/fuzz/fuzz_config.cpp" \
-  "$runtime_src/runtime_config.cpp" "$runtime_src/safety_supervisor.cpp" \
-  "$runtime_src/sensor_monitor.cpp" "$root/src/gains/gains_file.cpp" "${control_src[@]}" \
-  "${input_src[@]}" -lyaml-cpp &
-config_build=$!
-clang++ "${flags[@]}" -o "$out/fuzz_scenario" "$root/fuzz/fuzz_scenario.cpp" \
-  "${scenario_src[@]}" "$root/src/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" \
-  -lyaml-cpp -lsodium
-clang++ "${flags[@]}" -o "$out/fuzz_tuning" "$root/fuzz/fuzz_tuning.cpp" \
-  "$root/src/tune/tune_spec.cpp" "$root/src/batch/run_plan.cpp" "$root/src/batch/key_path.cpp" \
-  "${scenario_src[@]}" "$root/src/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" \
-  -lyaml-cpp -lsodium
-clang++ "${flags[@]}" -o "$out/fuzz_log" "$root/fuzz/fuzz_log.cpp" "$runtime_src/log_reader.cpp" \
-  "$runtime_src/log_format.cpp" "$runtime_src/log_writer.cpp" "$runtime_src/log_summary.cpp" \
-  -lpthread
-wait "$frame_build"
-wait "$config_build"
+# each target's sources (libraries after the --)
+frame_src=("$root/fuzz/fuzz_frame.cpp" "$runtime_src/frame.cpp" "$runtime_src/payloads.cpp"
+  "$runtime_src/link_session.cpp" -- -lsodium)
+config_src=("$root/fuzz/fuzz_config.cpp" "$runtime_src/runtime_config.cpp"
+  "$runtime_src/safety_supervisor.cpp" "$runtime_src/sensor_monitor.cpp"
+  "$root/src/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" -- -lyaml-cpp)
+scenario_target_src=("$root/fuzz/fuzz_scenario.cpp" "${scenario_src[@]}"
+  "$root/src/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" -- -lyaml-cpp -lsodium)
+tuning_src=("$root/fuzz/fuzz_tuning.cpp" "$root/src/tune/tune_spec.cpp"
+  "$root/src/batch/run_plan.cpp" "$root/src/batch/key_path.cpp" "${scenario_src[@]}"
+  "$root/src/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" -- -lyaml-cpp -lsodium)
+log_src=("$root/fuzz/fuzz_log.cpp" "$runtime_src/log_reader.cpp" "$runtime_src/log_format.cpp"
+  "$runtime_src/log_writer.cpp" "$runtime_src/log_summary.cpp" -- -lpthread)
+
+# the object of a source: its repository path with / as _
+object_of() {
+  local rel="${1#"$root"/}"
+  printf '%s/obj/%s.o' "$out" "${rel//\//_}"
+}
+
+# at most $jobs commands at a time: start() runs one in the background, finish() waits for all
+failed=0
+running=0
+start() {
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || failed=1
+    running=$((running - 1))
+  fi
+  "$@" &
+  running=$((running + 1))
+}
+finish() {
+  while [ "$running" -gt 0 ]; do
+    wait -n || failed=1
+    running=$((running - 1))
+  done
+  if [ "$failed" -ne 0 ]; then
+    echo "fuzz: the sanitizer build failed" >&2
+    exit 1
+  fi
+}
+
+# objects: every source once, instrumented for the fuzzer but without its main
+compile() {
+  clang++ "${common[@]}" -fsanitize=fuzzer-no-link,address,undefined "${include[@]}" \
+    "${defines[@]}" -c "$1" -o "$(object_of "$1")"
+}
+mapfile -t all_src < <(printf '%s\n' "${frame_src[@]}" "${config_src[@]}" \
+  "${scenario_target_src[@]}" "${tuning_src[@]}" "${log_src[@]}" | grep '\.cpp$' | sort -u)
+for src in "${all_src[@]}"; do start compile "$src"; done
+finish
+echo "fuzz: compiled ${#all_src[@]} sources, $jobs at a time" >&2
+
+# one binary per target
+link() {
+  local target="$1"
+  shift
+  local objects=() libs=() seen_libs=0
+  for a in "$@"; do
+    if [ "$a" = "--" ]; then
+      seen_libs=1
+    elif [ "$seen_libs" = 1 ]; then
+      libs+=("$a")
+    else
+      objects+=("$(object_of "$a")")
+    fi
+  done
+  clang++ "${common[@]}" -fsanitize=fuzzer,address,undefined -o "$out/$target" "${objects[@]}" \
+    "${libs[@]}"
+}
+start link fuzz_frame "${frame_src[@]}"
+start link fuzz_config "${config_src[@]}"
+start link fuzz_scenario "${scenario_target_src[@]}"
+start link fuzz_tuning "${tuning_src[@]}"
+start link fuzz_log "${log_src[@]}"
+finish
 
 # bounded runs, each on a scratch copy of its seed corpus
 status=0

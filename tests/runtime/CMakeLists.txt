@@ -35,9 +35,9 @@ endif()
 
 # the packet parser, the configuration, scenario and tuning loaders and the flight-log reader under
 # libFuzzer with ASan and UBSan, a bounded run (CTest label fuzz, in the default suite): 0
-# crashes, hangs or leaks. Most of its time is the sanitizer build of the five targets (one
-# clang++ per target, sharing the cores with the aarch64 cross build in a -j2 suite: 900 s was
-# exceeded with the fifth target), hence the limit
+# crashes, hangs or leaks. Most of its time is the sanitizer build of the five targets: every
+# source is compiled once (68 compilations where one clang++ per target made 158), nproc at a
+# time; the limit stays for a -j2 suite that shares the cores with the aarch64 cross build
 add_test(NAME packet_parser_and_loaders_survive_bounded_fuzzing
   COMMAND ${WHEELTWIN_SOURCE_DIR}/scripts/fuzz.sh 20 ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(packet_parser_and_loaders_survive_bounded_fuzzing PROPERTIES
