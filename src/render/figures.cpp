@@ -224,7 +224,10 @@ std::string stem(const std::filesystem::path& p) {
 
 // the key-value column of a heading [deg] from a column [rad]
 std::string degrees(const std::string& col) {
-  return "(" + gp_column(col) + "*" + std::to_string(kRadToDeg) + ")";
+  std::string out = "(";
+  out += gp_column(col);
+  out += "*" + std::to_string(kRadToDeg) + ")";
+  return out;
 }
 
 }  // namespace
