@@ -1,5 +1,5 @@
 # T4.1 with the plant's mass and inertia off by -30/+30 % from what the controller assumes:
-# plain backstepping against the robust variant (section 4.3), in the twin (MuJoCo, high
+# plain backstepping against the robust variant (the dissertation, ch. 4.3), in the twin (MuJoCo, high
 # friction: no slip). Run with `wheeltwin batch` (6 runs); compare max errors from 6 s.
 name: T4.1-robust-mismatch
 description: >

@@ -2,7 +2,7 @@ name: T5.1-backstepping-slip
 description: >
   Dissertation case T5.1 on the LuGre tyre: tracking v_r = 1.5 m/s, w_r = 1 rad/s (a circle of
   radius 1.5 m) from the reference start (0, 0, 0), chair starting at (3 m, 0, 180 deg), road
-  condition theta = 2, with the dissertation's controller: backstepping with slip (section 4.4)
+  condition theta = 2, with the dissertation's controller: backstepping with slip (ch. 5)
   on oracle states, its LuGre gains matched to the twin's tyre. On the reduced slip plant it
   converges, within 60 N m even; on this chair (casters, load transfer, sideways patch slip)
   the first turn unloads the inner wheel, the wheels spin up in opposite directions (slip

@@ -1,7 +1,7 @@
 name: T6.1-lugre
 description: >
   Dissertation case T6.1 (backstepping + sliding mode) on the LuGre tyre: as T5.1, theta = 2.
-  The dissertation's backstepping + sliding mode (section 4.5, boundary layer) on oracle
+  The dissertation's backstepping + sliding mode (ch. 6.1, boundary layer) on oracle
   states, LuGre gains matched to the twin's tyre. Like T5.1's slip backstepping it converges on
   the reduced slip plant (even with a 60 N m limit) but not on this chair: the turn shifts the
   load off the inner wheel, the wheels spin up in opposite directions, the chair yaws at up to
