@@ -1,13 +1,13 @@
-#include "contact/native_friction.hpp"
+#include "wheeltwin/contact/native_friction.hpp"
 
-#include "sim/chassis_state.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
 #include "wheeltwin/control/wheel_kinematics.hpp"
 
 namespace wheeltwin::contact {
 
 WheelContact NativeFriction::wheels(const mjModel* m, const mjData* d) const noexcept {
   WheelContact out;
-  const sim::ChassisState s = sim::chassis_state(m, d, ids_);
+  const model::ChassisState s = model::chassis_state(m, d, ids_);
   const Eigen::Vector2d rim_ground = control::rim_speeds_mps(platform_, {s.v_mps, s.w_radps});
   for (int i = 0; i < 2; ++i) {
     out.normal_load_N[i] = geom_normal_force(m, d, ids_.wheel_geom[i]);
