@@ -14,7 +14,7 @@ option(WHEELTWIN_BUILD_TESTS "Build the test suite" ON)
 option(WHEELTWIN_BUILD_BENCH "Build the benchmarks" ON)
 # layers of src/ (and their tests) to build; a subset helps work on one layer alone (empty:
 # all).
-set(WHEELTWIN_ALL_LAYERS scenario contact sim runtime deploy faults run batch tune render mesh cli)
+set(WHEELTWIN_ALL_LAYERS scenario contact sim runtime host deploy faults run batch tune render mesh cli)
 set(WHEELTWIN_LAYERS "" CACHE STRING "Layers of src/ to build (empty: all)")
 if(NOT WHEELTWIN_LAYERS)
   set(WHEELTWIN_LAYERS ${WHEELTWIN_ALL_LAYERS})
@@ -34,9 +34,10 @@ endif()
 add_subdirectory(controllers)
 
 # the chair's runtime alone (WHEELTWIN_LAYERS=runtime, as the .deb packages are built) needs
-# neither MuJoCo nor the twin's JSON and command-line libraries
+# neither MuJoCo nor the twin's JSON and command-line libraries, nor does wheeltwin-host
+# (WHEELTWIN_LAYERS="scenario;runtime;host")
 set(WHEELTWIN_TWIN_LAYERS ${WHEELTWIN_LAYERS})
-list(REMOVE_ITEM WHEELTWIN_TWIN_LAYERS runtime)
+list(REMOVE_ITEM WHEELTWIN_TWIN_LAYERS runtime host scenario)
 if(WHEELTWIN_TWIN_LAYERS OR WHEELTWIN_BUILD_TESTS OR WHEELTWIN_BUILD_BENCH)
   find_package(mujoco 2.2 REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)

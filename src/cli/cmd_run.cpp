@@ -26,6 +26,8 @@ Action add_run(CLI::App& app) {
     std::string deploy;
     std::string log;
     std::string traction;
+    std::string deploy_config;
+    double external_host_s = -1.0;
     VideoOptions video_options;
   };
   auto o = std::make_shared<Options>();
@@ -41,6 +43,15 @@ Action add_run(CLI::App& app) {
                   "Run through the chair runtime: sil (in process) or hil (a wheeltwin-controller "
                   "process over the link); overrides the scenario's deploy.mode")
       ->check(CLI::IsMember({"sil", "hil"}));
+  cmd->add_option("--deploy-config", o->deploy_config,
+                  "HIL: run wheeltwin-controller on this configuration file unchanged (its key, "
+                  "its link addresses, its controller); overrides deploy.config")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--external-host", o->external_host_s,
+                  "HIL: the host is another process (wheeltwin-host) at the configuration's "
+                  "link.host peer address; the twin plays the chair alone, for the scenario's "
+                  "duration plus SECONDS of waiting for the host (needs --deploy-config)")
+      ->check(CLI::Range(0.0, 3600.0));
   cmd->add_option("--log", o->log,
                   "Flight log of every control period (a file, or a new file in a directory), "
                   "in the runtime's format: wheeltwin log info|export reads it");
@@ -71,6 +82,31 @@ Action add_run(CLI::App& app) {
         return kExitInvalidInput;
       }
       s.deploy.mode = o->deploy;
+    }
+    if (!o->deploy_config.empty()) {
+      s.deploy.config = std::filesystem::absolute(o->deploy_config);
+      s.deploy.config_as_is = true;
+    }
+    if (o->external_host_s >= 0.0) {
+      if (s.deploy.mode != "hil" || o->deploy_config.empty()) {
+        std::cerr << o->scenario
+                  << ": --external-host needs --deploy hil and --deploy-config FILE (the chair's "
+                     "configuration, whose key and link.host addresses wheeltwin-host uses)\n";
+        return kExitInvalidInput;
+      }
+      s.deploy.external_host = true;
+      s.duration_s += o->external_host_s;
+      // the host's clock, not the twin's, times the reference: the twin's tracking errors
+      // and expectations do not apply (the runtime's log, merged, holds what it followed)
+      s.expect = {};
+      if (!o->quiet) {
+        std::printf(
+            "%s: the twin plays the chair for %.3f s; wheeltwin-host drives it (the "
+            "scenario's tracking errors are against the twin's clock and do not apply; "
+            "expectations are not checked)\n",
+            s.name.c_str(), s.duration_s);
+        std::fflush(stdout);
+      }
     }
     // a deployed reference the runtime's limits cannot follow is refused before the run
     try {

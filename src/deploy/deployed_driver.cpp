@@ -1,8 +1,5 @@
 #include "deploy/deployed_driver.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 namespace wheeltwin::deploy {
 
 DeployedDriver::DeployedDriver(const sim::Simulation& sim, const ChairIoParams& io,
@@ -17,39 +14,13 @@ bool DeployedDriver::prepare(std::string* error) {
 
 void DeployedDriver::stream_reference(const control::ReferenceTrajectory* trajectory,
                                       const Eigen::Vector3d& anchor_P, double period_s) noexcept {
-  trajectory_ = trajectory;
-  anchor_P_ = anchor_P;
-  period_s_ = period_s;
+  stream_.configure(trajectory, anchor_P, period_s);
 }
 
 void DeployedDriver::start(const control::Oracle&) noexcept {
   samples_withheld_ = 0;
   commands_withheld_ = 0;
-  burst_ = true;
-  ++trajectory_id_;
-}
-
-void DeployedDriver::build_frames(double t_s) noexcept {
-  // samples at t_s + k period_s: k = 0 .. lead on the first period (the whole horizon), else
-  // the newest two (each sample goes out in two consecutive frames)
-  const long lead = std::lround(kLead_s / period_s_);
-  const long first = burst_ ? 0 : lead;
-  const long last = lead + 1;
-  frame_count_ = 0;
-  for (long k = first; k <= last && frame_count_ < kMaxFrames; k += 2) {
-    runtime::ReferencePayload& p = frames_[frame_count_++];
-    p = runtime::ReferencePayload{};
-    p.trajectory_id = trajectory_id_;
-    p.host_t_s = t_s;
-    p.anchor = {anchor_P_.x(), anchor_P_.y(), anchor_P_.z()};
-    p.count = static_cast<std::uint8_t>(std::min<long>(2, last - k + 1));
-    for (std::size_t i = 0; i < p.count; ++i) {
-      const double t = t_s + static_cast<double>(k + static_cast<long>(i)) * period_s_;
-      const control::Reference r = trajectory_->at(t);
-      p.samples[i] = {t,         r.pose.x(), r.pose.y(),    r.pose.z(),
-                      r.eta.x(), r.eta.y(),  r.eta_dot.x(), r.eta_dot.y()};
-    }
-  }
+  stream_.restart();
 }
 
 control::Status DeployedDriver::control(double t_s, const control::Oracle&,
@@ -59,15 +30,15 @@ control::Status DeployedDriver::control(double t_s, const control::Oracle&,
   io_.read(t_s, &sample_);
   bool sample_ok = true;
   runtime::MotionCommand command{t_s, ref.eta.x(), ref.eta.y(), ++command_id_};
-  frame_count_ = 0;
-  if (trajectory_ != nullptr) build_frames(t_s);
+  const std::span<const runtime::ReferencePayload> frames =
+      stream_.configured() ? stream_.frames(t_s) : std::span<const runtime::ReferencePayload>();
   bool command_sent = true;
   double thermal_gain_scale = 1.0;
   if (hook_ != nullptr) {
     PeriodIo io{t_s, &sample_, &sample_ok, &command, &command_sent, &thermal_gain_scale};
     hook_->apply(io);
   }
-  if (command_sent) burst_ = false;  // the horizon went out
+  if (command_sent) stream_.sent();  // the horizon went out
   samples_withheld_ += sample_ok ? 0 : 1;
   commands_withheld_ += command_sent ? 0 : 1;
   io_.set_thermal_gain_scale(thermal_gain_scale);
@@ -77,10 +48,8 @@ control::Status DeployedDriver::control(double t_s, const control::Oracle&,
   sample_ok_ = sample_ok;
   command_ = command;
   command_sent_ = command_sent;
-  const control::Status status =
-      port_.exchange(t_s, sample_, sample_ok, command,
-                     std::span<const runtime::ReferencePayload>(frames_.data(), frame_count_),
-                     command_sent, &actuation, abort_cause);
+  const control::Status status = port_.exchange(t_s, sample_, sample_ok, command, frames,
+                                                command_sent, &actuation, abort_cause);
   io_.apply(actuation);
   if (log_ != nullptr) log_->observe(t_s, port_.faults(), command, command_sent);
   return status;

@@ -12,6 +12,7 @@
 #include "deploy/fault_hook.hpp"
 #include "deploy/intervention_log.hpp"
 #include "deploy/runtime_port.hpp"
+#include "host/reference_stream.hpp"
 #include "sim/twin_loop.hpp"
 
 namespace wheeltwin::deploy {
@@ -23,11 +24,8 @@ class DeployedDriver final : public sim::TwinDriver {
   DeployedDriver(const sim::Simulation& sim, const ChairIoParams& io, RuntimePort& port,
                  FaultHook* hook) noexcept;
 
-  /// How far ahead of its time the host streams reference samples [s] (trajectory mode):
-  /// frames lost for up to this long cost nothing.
-  static constexpr double kLead_s = 0.25;
-  /// Frames of the first period's burst at most (two samples each).
-  static constexpr std::size_t kMaxFrames = 64;
+  /// How far ahead of its time the host streams reference samples [s] (trajectory mode).
+  static constexpr double kLead_s = host::ReferenceStream::kLead_s;
 
   /// Trajectory mode from the next start() on: the host streams trajectory (not null; it
   /// must outlive the runs) sampled every period_s [s], anchored at the chair's initial pose
@@ -71,16 +69,8 @@ class DeployedDriver final : public sim::TwinDriver {
   std::uint64_t command_id_ = 0;
   std::uint64_t samples_withheld_ = 0;
   std::uint64_t commands_withheld_ = 0;
-  // trajectory mode: what to stream, and the frames of this period
-  const control::ReferenceTrajectory* trajectory_ = nullptr;
-  Eigen::Vector3d anchor_P_ = Eigen::Vector3d::Zero();
-  double period_s_ = 0.005;
-  bool burst_ = true;  // the next period sends the whole horizon
-  std::uint32_t trajectory_id_ = 0;
-  std::array<runtime::ReferencePayload, kMaxFrames> frames_{};
-  std::size_t frame_count_ = 0;
-  // fills frames_ for the period at t_s: the horizon on the first, then the newest samples
-  void build_frames(double t_s) noexcept;
+  // trajectory mode: the host's reference frames, as wheeltwin-host streams them
+  host::ReferenceStream stream_{};
 };
 
 }  // namespace wheeltwin::deploy

@@ -9,6 +9,7 @@
 #include "deploy/deployed_driver.hpp"
 #include "deploy/flight_log_hooks.hpp"
 #include "deploy/sil_runtime.hpp"
+#include "host/scenario_plan.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
 namespace wheeltwin::deploy {
@@ -67,14 +68,9 @@ std::string command_mode(const scenario::Scenario& s) {
 }
 
 scenario::ReferenceSpec deployed_reference(const scenario::Scenario& s) {
-  scenario::ReferenceSpec r = s.reference;
-  if (s.deploy.mode != "sil" && s.deploy.mode != "hil") return r;
+  if (s.deploy.mode != "sil" && s.deploy.mode != "hil") return s.reference;
   const fs::path file = s.deploy.config.empty() ? default_config_path() : s.deploy.config;
-  const runtime::SafetyLimits safety = runtime::load_config(file.string()).safety;
-  if (std::isinf(r.limits.w_max_radps)) r.limits.w_max_radps = safety.yaw_rate_limit_radps;
-  if (std::isinf(r.limits.w_dot_max_radps2))
-    r.limits.w_dot_max_radps2 = safety.yaw_accel_limit_radps2;
-  return r;
+  return host::runtime_capped(s.reference, runtime::load_config(file.string()).safety);
 }
 
 DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
@@ -109,6 +105,7 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   } else if (s.deploy.mode == "hil") {
     HilOptions ho = options.hil;
     if (s.deploy.config_as_is) ho.controller_config = s.deploy.config;
+    ho.external_host = s.deploy.external_host;
     hil = HilRuntime::launch(config, s.duration_s, ho, &out.error);
     if (!hil) return out;
     port = hil.get();

@@ -140,6 +140,12 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
                          ? h->generate_config(config, &config_file, error)
                          : h->take_config(options.controller_config, error);
   if (!ready) return nullptr;
+  if (options.external_host && options.controller_config.empty()) {
+    *error =
+        "HIL: an external host needs the chair's configuration file (its key and link.host "
+        "addresses): give deploy.config with config_as_is (wheeltwin run --deploy-config)";
+    return nullptr;
+  }
   if (config_file.empty()) config_file = options.controller_config;
 
   // the controller, bounded in time even if the twin were to vanish without a signal
@@ -239,9 +245,10 @@ bool HilRuntime::take_config(const fs::path& file, std::string* error) {
     return t;
   };
   chair_ = runtime::LinkEndpoint::open(twin_side(c.chair_link), key, error);
-  if (chair_) host_ = runtime::LinkEndpoint::open(twin_side(c.host_link), key, error);
+  if (chair_ && !options_.external_host)
+    host_ = runtime::LinkEndpoint::open(twin_side(c.host_link), key, error);
   sodium_memzero(key.data(), key.size());
-  if (!chair_ || !host_) {
+  if (!chair_ || (!host_ && !options_.external_host)) {
     *error = "HIL: " + file.string() + ": the twin's side of the link: " + *error;
     return false;
   }
@@ -282,7 +289,7 @@ void HilRuntime::drain() noexcept {
   runtime::Frame f;
   runtime::OpenResult r{};
   // host side: telemetry, and the handshakes of the command link
-  for (int i = 0; i < 64 && host_->receive(&f, &r); ++i) {
+  for (int i = 0; host_ && i < 64 && host_->receive(&f, &r); ++i) {
     runtime::TelemetryPayload p;
     if (r == runtime::OpenResult::kData && runtime::decode_payload(f, &p)) {
       telemetry_ = p;
@@ -296,6 +303,7 @@ void HilRuntime::drain() noexcept {
     runtime::ActuationPayload p;
     if (r != runtime::OpenResult::kData || !runtime::decode_payload(f, &p)) continue;
     ++stats_.actuation_frames;
+    drive_enabled_frames_ = p.drive_enable ? drive_enabled_frames_ + 1 : 0;
     if (queue_size_ == kQueue) {
       queue_head_ = (queue_head_ + 1) % kQueue;
       --queue_size_;
@@ -336,7 +344,10 @@ bool HilRuntime::start(const runtime::SensorSample& at_rest, std::string* error)
                     "wheeltwin-controller did not reach automatic running within %.1f s (chair "
                     "link bound: %s, host link bound: %s, telemetry %s, faults 0x%x)",
                     options_.connect_timeout_s, chair_->session().bound() ? "yes" : "no",
-                    host_->session().bound() ? "yes" : "no", have_telemetry_ ? "received" : "none",
+                    !host_                     ? "external"
+                    : host_->session().bound() ? "yes"
+                                               : "no",
+                    have_telemetry_ ? "received" : "none",
                     have_telemetry_ ? telemetry_.faults : 0u);
       *error = failure(buf);
       stop_controller();
@@ -345,7 +356,9 @@ bool HilRuntime::start(const runtime::SensorSample& at_rest, std::string* error)
     drain();
     const bool tick = queue_size_ > 0;
     queue_size_ = 0;
-    if (have_telemetry_) {
+    if (options_.external_host) {
+      ready = drive_enabled_frames_ >= HilOptions::kStartupFrames;
+    } else if (have_telemetry_) {
       runtime::SafetyOutput s;
       s.mode = telemetry_.mode == 1 ? runtime::Mode::kAutomatic : runtime::Mode::kManual;
       s.drive_enable = telemetry_.drive_enabled == 1;
@@ -356,7 +369,7 @@ bool HilRuntime::start(const runtime::SensorSample& at_rest, std::string* error)
     if (ready && tick) break;
     if (tick || monotonic_ns() - last_send > period_ns) {
       chair_->send(rest);
-      host_->send(stand_still);
+      if (host_) host_->send(stand_still);
       last_send = monotonic_ns();
     }
     nap_ns(100000);
@@ -384,7 +397,9 @@ control::Status HilRuntime::exchange(double, const runtime::SensorSample& sample
     if (now - last_sample_ns_ > 2 * period_ns_) stats_.realtime = false;
     last_sample_ns_ = now;
   }
-  if (command_sent && reference.empty()) {
+  if (!host_) {
+    // an external host commands the controller
+  } else if (command_sent && reference.empty()) {
     host_->send(runtime::CommandPayload{command.v_mps, command.w_radps});
   } else if (command_sent) {
     for (const runtime::ReferencePayload& p : reference) host_->send(p);

@@ -42,6 +42,12 @@ struct HilOptions {
   /// Non-empty: the controller records its own flight log here (`--log`), merged into the
   /// twin's log after the run (runtime_log_merge.hpp).
   std::filesystem::path runtime_log;
+  /// The host is another process (wheeltwin-host) at controller_config's link.host peer
+  /// address: the twin plays the sub-controller alone, sends no commands and gets no
+  /// telemetry; the run starts once the controller's start-up sequence is done (drive power
+  /// on in kStartupFrames consecutive actuation frames). Needs controller_config.
+  bool external_host = false;
+  static constexpr int kStartupFrames = 3;
 };
 
 /// What the link did during a HIL run.
@@ -110,7 +116,8 @@ class HilRuntime final : public RuntimePort {
   HilOptions options_{};
   std::filesystem::path dir_;
   std::unique_ptr<runtime::LinkEndpoint> chair_;  // twin as sub-controller
-  std::unique_ptr<runtime::LinkEndpoint> host_;   // twin as host
+  std::unique_ptr<runtime::LinkEndpoint> host_;   // twin as host (null: an external host)
+  int drive_enabled_frames_ = 0;                  // consecutive actuation frames with power on
   std::unique_ptr<common::ChildProcess> child_;
   runtime::TelemetryPayload telemetry_{};
   bool have_telemetry_ = false;

@@ -48,6 +48,11 @@ const char* const kMerged[] = {"est_x_m",
                                "over_temperature_latched",
                                nullptr};
 
+const char* const kHost[] = {"cmd_present", "cmd_id",      "cmd_received_t_s", "cmd_v_mps",
+                             "cmd_w_radps", "ref_x_m",     "ref_y_m",          "ref_th_rad",
+                             "ref_v_mps",   "ref_w_radps", "ref_v_dot_mps2",   "ref_w_dot_radps2",
+                             nullptr};
+
 void put_u64(std::uint8_t* p, std::uint64_t v) {
   for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
@@ -58,7 +63,12 @@ const char* const* merged_channels() noexcept {
   return kMerged;
 }
 
-MergeReport merge_runtime_log(const fs::path& twin_log, const fs::path& runtime_log) {
+const char* const* host_channels() noexcept {
+  return kHost;
+}
+
+MergeReport merge_runtime_log(const fs::path& twin_log, const fs::path& runtime_log,
+                              bool with_host) {
   fl::LogData twin = fl::read_log(twin_log.string());
   const fl::LogData rt = fl::read_log(runtime_log.string());
   MergeReport rep;
@@ -67,9 +77,11 @@ MergeReport merge_runtime_log(const fs::path& twin_log, const fs::path& runtime_
 
   // the channel pairs (twin column, runtime column) merged, and the matching keys
   std::vector<std::pair<int, int>> cols;
-  for (const char* const* n = kMerged; *n != nullptr; ++n) {
-    const int a = twin.channel(*n), b = rt.channel(*n);
-    if (a >= 0 && b >= 0) cols.emplace_back(a, b);
+  for (const char* const* list : {kMerged, with_host ? kHost : nullptr}) {
+    for (const char* const* n = list; n != nullptr && *n != nullptr; ++n) {
+      const int a = twin.channel(*n), b = rt.channel(*n);
+      if (a >= 0 && b >= 0) cols.emplace_back(a, b);
+    }
   }
   const int ta = twin.channel("enc_angle_r_rad"), tb = twin.channel("enc_angle_l_rad");
   const int ra = rt.channel("enc_angle_r_rad"), rb = rt.channel("enc_angle_l_rad");

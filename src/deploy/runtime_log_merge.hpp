@@ -25,7 +25,12 @@ const char* const* merged_channels() noexcept;
 /// in order within a window of 50 records. Unmatched periods keep the twin's values (NaN).
 /// The file is replaced atomically (temporary file and rename). Throws std::runtime_error
 /// (file and cause) when either log cannot be read or the result cannot be written.
+/// host_channels: also the host's command and reference as the runtime received them
+/// (host_channels()), for a run whose host was another process.
 MergeReport merge_runtime_log(const std::filesystem::path& twin_log,
-                              const std::filesystem::path& runtime_log);
+                              const std::filesystem::path& runtime_log, bool host_channels = false);
+
+/// The channels merged with host_channels, null-terminated.
+const char* const* host_channels() noexcept;
 
 }  // namespace wheeltwin::deploy

@@ -77,12 +77,13 @@ std::unique_ptr<deploy::FaultHook> fault_hook(const scenario::Scenario& s) {
 
 // the runtime's log of a HIL run merged into the twin's: one line on what happened
 std::string merge_hil_log(const runtime::flightlog::LogWriter& w,
-                          const std::filesystem::path& runtime_log) {
+                          const std::filesystem::path& runtime_log, bool host_channels) {
   if (w.files().size() != 1) return "the twin's log rotated: the runtime's log is not merged";
   if (!std::filesystem::exists(runtime_log))
     return "the controller wrote no log " + runtime_log.string() + ": its estimate is missing";
   try {
-    const deploy::MergeReport m = deploy::merge_runtime_log(w.files().front(), runtime_log);
+    const deploy::MergeReport m =
+        deploy::merge_runtime_log(w.files().front(), runtime_log, host_channels);
     return "the runtime's estimate merged from " + runtime_log.string() + " (" +
            std::to_string(m.matched) + " of " + std::to_string(m.twin_periods) + " periods)";
   } catch (const std::exception& e) {
@@ -241,7 +242,8 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
                             std::to_string(w.records_written()) + " records, " +
                             std::to_string(w.records_lost()) + " lost" +
                             (w.write_error().empty() ? "" : "; " + w.write_error());
-    if (!runtime_log.empty()) out.flight_log_report += "; " + merge_hil_log(w, runtime_log);
+    if (!runtime_log.empty())
+      out.flight_log_report += "; " + merge_hil_log(w, runtime_log, s.deploy.external_host);
   }
 
   out.t_end_s = tr.t_end_s;

@@ -10,6 +10,8 @@ set(WHEELTWIN_LAYER_TABLE
   "wheeltwin_runtime=src/runtime"
   "wheeltwin-controller=src/runtime"
   "wheeltwin_scenario=src/scenario"
+  "wheeltwin_host=src/host"
+  "wheeltwin-host=src/host"
   "wheeltwin_sim=src/sim,src/contact"
   "wheeltwin_deploy=src/deploy"
   "wheeltwin_faults=src/faults"
@@ -21,7 +23,8 @@ set(WHEELTWIN_LAYER_TABLE
   "wheeltwin=src/cli")
 # the chair's software: never includes MuJoCo
 set(WHEELTWIN_CHAIR_LAYERS wheeltwin_controllers wheeltwin_common wheeltwin_input wheeltwin_gains
-  wheeltwin_flightlog wheeltwin_runtime wheeltwin-controller)
+  wheeltwin_flightlog wheeltwin_runtime wheeltwin-controller wheeltwin_scenario wheeltwin_host
+  wheeltwin-host)
 
 # the layer targets each target links, directly or through others
 function(wheeltwin_link_closure target out)
