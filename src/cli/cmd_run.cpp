@@ -44,13 +44,13 @@ Action add_run(CLI::App& app) {
                   "process over the link); overrides the scenario's deploy.mode")
       ->check(CLI::IsMember({"sil", "hil"}));
   cmd->add_option("--deploy-config", o->deploy_config,
-                  "HIL: run wheeltwin-controller on this configuration file unchanged (its key, "
-                  "its link addresses, its controller); overrides deploy.config")
+                  "The runtime configuration of a deployed run (the scenario's controller on "
+                  "top); overrides deploy.config")
       ->check(CLI::ExistingFile);
   cmd->add_option("--external-host", o->external_host_s,
                   "HIL: the host is another process (wheeltwin-host) at the configuration's "
-                  "link.host peer address; the twin plays the chair alone, for the scenario's "
-                  "duration plus SECONDS of waiting for the host (needs --deploy-config)")
+                  "link.host peer address, with its link.key_file; the twin plays the chair "
+                  "alone, for the scenario's duration plus SECONDS of waiting for the host")
       ->check(CLI::Range(0.0, 3600.0));
   cmd->add_option("--log", o->log,
                   "Flight log of every control period (a file, or a new file in a directory), "
@@ -83,15 +83,10 @@ Action add_run(CLI::App& app) {
       }
       s.deploy.mode = o->deploy;
     }
-    if (!o->deploy_config.empty()) {
-      s.deploy.config = std::filesystem::absolute(o->deploy_config);
-      s.deploy.config_as_is = true;
-    }
+    if (!o->deploy_config.empty()) s.deploy.config = std::filesystem::absolute(o->deploy_config);
     if (o->external_host_s >= 0.0) {
-      if (s.deploy.mode != "hil" || o->deploy_config.empty()) {
-        std::cerr << o->scenario
-                  << ": --external-host needs --deploy hil and --deploy-config FILE (the chair's "
-                     "configuration, whose key and link.host addresses wheeltwin-host uses)\n";
+      if (s.deploy.mode != "hil") {
+        std::cerr << o->scenario << ": --external-host needs --deploy hil (or deploy.mode hil)\n";
         return kExitInvalidInput;
       }
       s.deploy.external_host = true;

@@ -129,6 +129,12 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
 
   // a private folder for the controller's log and, unless the chair's own file is taken,
   // the generated link key (0600) and configuration
+  if (options.external_host && options.controller_config.empty() && config.key_file.empty()) {
+    *error =
+        "HIL: an external host needs the link key it holds: the configuration's "
+        "link.key_file is not set";
+    return nullptr;
+  }
   std::string tmpl = (fs::temp_directory_path() / "wheeltwin-hil-XXXXXX").string();
   if (::mkdtemp(tmpl.data()) == nullptr) {
     *error = "HIL: cannot create a temporary folder: " + std::string(std::strerror(errno));
@@ -140,12 +146,6 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
                          ? h->generate_config(config, &config_file, error)
                          : h->take_config(options.controller_config, error);
   if (!ready) return nullptr;
-  if (options.external_host && options.controller_config.empty()) {
-    *error =
-        "HIL: an external host needs the chair's configuration file (its key and link.host "
-        "addresses): give deploy.config with config_as_is (wheeltwin run --deploy-config)";
-    return nullptr;
-  }
   if (config_file.empty()) config_file = options.controller_config;
 
   // the controller, bounded in time even if the twin were to vanish without a signal
@@ -169,8 +169,10 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
 // a fresh key and a loopback configuration on free ports, the twin's endpoints opened
 bool HilRuntime::generate_config(const runtime::RuntimeConfig& config, fs::path* config_file,
                                  std::string* error) {
-  const fs::path key_file = dir_ / "link.key";
-  if (!write_key_file(key_file, error)) return false;
+  // an external host holds the configuration's key and talks to its link.host addresses
+  const bool external = options_.external_host;
+  const fs::path key_file = external ? fs::path(config.key_file) : dir_ / "link.key";
+  if (!external && !write_key_file(key_file, error)) return false;
   runtime::LinkKey key{};
   if (!runtime::load_key_file(key_file.string(), &key, error)) return false;
 
@@ -185,16 +187,18 @@ bool HilRuntime::generate_config(const runtime::RuntimeConfig& config, fs::path*
   twin_host.session = config.host_link.session;
   chair_ = runtime::LinkEndpoint::open(twin_chair, key, error);
   if (!chair_) return false;
-  host_ = runtime::LinkEndpoint::open(twin_host, key, error);
-  if (!host_) return false;
+  if (!external) host_ = runtime::LinkEndpoint::open(twin_host, key, error);
   sodium_memzero(key.data(), key.size());
+  if (!host_ && !external) return false;
 
   runtime::RuntimeConfig c = config;
   c.backend = runtime::Backend::kLink;
   c.key_file = key_file.string();
-  c.host_link.bind_host = c.host_link.peer_host = "127.0.0.1";
-  c.host_link.bind_port = ctl_host;
-  c.host_link.peer_port = host_->bound_port();
+  if (!external) {
+    c.host_link.bind_host = c.host_link.peer_host = "127.0.0.1";
+    c.host_link.bind_port = ctl_host;
+    c.host_link.peer_port = host_->bound_port();
+  }
   c.chair_link.bind_host = c.chair_link.peer_host = "127.0.0.1";
   c.chair_link.bind_port = ctl_chair;
   c.chair_link.peer_port = chair_->bound_port();

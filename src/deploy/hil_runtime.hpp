@@ -42,10 +42,11 @@ struct HilOptions {
   /// Non-empty: the controller records its own flight log here (`--log`), merged into the
   /// twin's log after the run (runtime_log_merge.hpp).
   std::filesystem::path runtime_log;
-  /// The host is another process (wheeltwin-host) at controller_config's link.host peer
-  /// address: the twin plays the sub-controller alone, sends no commands and gets no
-  /// telemetry; the run starts once the controller's start-up sequence is done (drive power
-  /// on in kStartupFrames consecutive actuation frames). Needs controller_config.
+  /// The host is another process (wheeltwin-host): the controller's link.host and
+  /// link.key_file are the configuration's (given or generated from it), the twin plays the
+  /// sub-controller alone, sends no commands and gets no telemetry; the run starts once the
+  /// controller's start-up sequence is done (drive power on in kStartupFrames consecutive
+  /// actuation frames).
   bool external_host = false;
   static constexpr int kStartupFrames = 3;
 };

@@ -16,9 +16,9 @@ struct DeploySpec {
   /// addresses, its controller and gains) instead of a generated copy with the scenario's
   /// controller; the twin plays the sub-controller and the host at the file's peer addresses.
   bool config_as_is = false;
-  /// HIL only: the host is another process (wheeltwin-host) at the file's link.host peer
-  /// address; the twin plays the sub-controller alone and sends no commands (needs
-  /// config_as_is: the host must know the key and the addresses).
+  /// HIL only: the host is another process (wheeltwin-host) at the configuration's link.host
+  /// peer address, holding its link.key_file; the twin plays the sub-controller alone and
+  /// sends no commands.
   bool external_host = false;
   /// Run a reference the runtime's limits cannot follow (its status will say `limited`)
   /// instead of refusing it before the run.
