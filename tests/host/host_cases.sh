@@ -94,5 +94,31 @@ case "$case_name" in
         { cat out.txt err.txt >&2; fail "$mode: beyond 1 cm or 0.01 m/s"; }
     done
     ;;
+  teleop_scripted_keys_drive_the_hil_twin_and_the_deadman_stops_it)
+    "$wt" run "$src/scenarios/deploy/E9.1_straight_hil.yaml" --deploy hil \
+      --deploy-config chair.yaml --external-host 0 --out orig --log orig/flight.wtlog \
+      >twin.txt 2>&1 &
+    sleep 1
+    # 4 s of 'w' every 0.1 s (a held key), then nothing for 2 s, then the end of input
+    { i=0; while [ $i -lt 40 ]; do printf w; sleep 0.1; i=$((i + 1)); done; sleep 2; } |
+      timeout 60 "$host" --config chair.yaml --teleop --speed 0.4 --deadman 0.3 \
+        --connect-timeout 10 --log teleop.wtlog >out.txt 2>err.txt
+    rc=$?
+    wait
+    cat out.txt
+    expect_rc 0 "teleoperation ended by the end of input"
+    expect_in out.txt "wheeltwin-host: ok |"
+    "$wt" log export teleop.wtlog --csv csv >/dev/null || fail "export of the host's log"
+    # commands of 0.4 m/s while the keys came, rest from 0.3 s after the last; the chair
+    # (its telemetry) went forward and stands at the end
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+             $c["phase"] == 1 && $c["cmd_v_mps"] > 0.39 { fwd++; last = $c["drive_t_s"] }
+             $c["phase"] == 1 && $c["tel_v_mps"] > vmax { vmax = $c["tel_v_mps"] }
+             $c["phase"] == 1 && last > 0 && $c["drive_t_s"] > last + 0.31 && $c["cmd_v_mps"] != 0 { bad++ }
+             { vend = $c["tel_v_mps"] }
+             END { print "forward periods " fwd ", top speed " vmax ", end speed " vend;
+                   exit !(fwd > 200 && vmax > 0.3 && bad == 0 && vend < 0.01 && vend > -0.01) }' \
+      csv/log.csv || fail "the keys, the deadman or the chair's speed"
+    ;;
 esac
 echo "case $case_name: ok"
