@@ -127,14 +127,15 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
     return nullptr;
   }
 
-  // a private folder for the controller's log and, unless the chair's own file is taken,
-  // the generated link key (0600) and configuration
   if (options.external_host && options.controller_config.empty() && config.key_file.empty()) {
     *error =
         "HIL: an external host needs the link key it holds: the configuration's "
         "link.key_file is not set";
     return nullptr;
   }
+
+  // a private folder for the controller's log and, unless the chair's own file is taken,
+  // the generated link key (0600) and configuration
   std::string tmpl = (fs::temp_directory_path() / "wheeltwin-hil-XXXXXX").string();
   if (::mkdtemp(tmpl.data()) == nullptr) {
     *error = "HIL: cannot create a temporary folder: " + std::string(std::strerror(errno));

@@ -17,6 +17,13 @@ constexpr std::uint32_t kLimitBits = kFaultAccelClipped | kFaultYawAccelClipped;
 // the chair would not drive what was sent
 constexpr std::uint32_t kRefuseBits = kFaultCommandRange;
 
+// seconds as short text: "1.5 s"
+std::string secs(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g s", s);
+  return buf;
+}
+
 std::string names_of(std::uint32_t bits) {
   std::string s;
   for (int i = 0; i < 32; ++i) {
@@ -162,8 +169,7 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
                    names_of(telemetry.faults & ~kLimitBits);
           if (why.empty()) why = "drive power is off";
           finish(HostStatus::kRefused, "the chair did not become ready to drive within " +
-                                           std::to_string(options.connect_timeout_s) +
-                                           " s: " + why);
+                                           secs(options.connect_timeout_s) + ": " + why);
         }
         msg = nullptr;
       }
@@ -172,7 +178,7 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
     if (phase == 1) {
       if (age > options.link_timeout_s) {
         finish(HostStatus::kLinkLost,
-               "no telemetry from " + options.chair_label + " for " + std::to_string(age) + " s");
+               "no telemetry from " + options.chair_label + " for " + secs(age));
       } else {
         out.faults_seen |= telemetry.faults;
         manual_seen = manual_seen || telemetry.mode != 1;
@@ -202,12 +208,12 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
       if (at_rest && std::isnan(rest_since_s)) rest_since_s = t;
       if (age > options.link_timeout_s) {
         finish(HostStatus::kLinkLost, "no telemetry from " + options.chair_label + " for " +
-                                          std::to_string(age) + " s while stopping");
+                                          secs(age) + " while stopping");
       } else if (!std::isnan(rest_since_s) && t - rest_since_s >= 0.2) {
         finished.store(true);
       } else if (since(stop_t0_ns) > options.stop_timeout_s) {
-        finish(HostStatus::kStopped, "the chair did not come to rest within " +
-                                         std::to_string(options.stop_timeout_s) + " s");
+        finish(HostStatus::kStopped,
+               "the chair did not come to rest within " + secs(options.stop_timeout_s));
       }
     }
 
@@ -248,7 +254,7 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
   const bool stopped = stop_bits != 0 || manual_seen;
   if (interrupted && !(source_done && source.user_ends())) {
     out.status = HostStatus::kInterrupted;
-    out.cause = "stopped by the user after " + std::to_string(out.drive_s) + " s of driving";
+    out.cause = "stopped by the user after " + secs(out.drive_s) + " of driving";
   } else if ((seen & kRefuseBits) != 0) {
     out.status = HostStatus::kRefused;
     out.cause = "the runtime rejected commands or samples: " + names_of(seen & kRefuseBits);

@@ -92,8 +92,9 @@ bool parse(int argc, char** argv, Options* o, std::string* error) {
       const char* v = nullptr;
       if (!value(&v)) return false;
       if (!number(v, lo, hi, out)) {
-        *error = a + " " + v + ": must be a number in [" + std::to_string(lo) + ", " +
-                 std::to_string(hi) + "]";
+        char range[64];
+        std::snprintf(range, sizeof range, ": must be a number in [%g, %g]", lo, hi);
+        *error = a + " " + v + range;
         return false;
       }
       return true;
@@ -256,11 +257,13 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   if (!opt.quiet) {
-    std::fprintf(
-        stderr, "wheeltwin-host: %s to %s (listening on %s:%u), %g Hz\n",
-        plan ? ("streaming " + plan->name + " (" + std::to_string(plan->duration_s) + " s)").c_str()
-             : "teleoperation (arrows/WASD, space stop, q quit)",
-        chair.c_str(), ec.bind_host.c_str(), link->bound_port(), ho.rate_hz);
+    char what[160];
+    if (plan)
+      std::snprintf(what, sizeof what, "streaming %s (%g s)", plan->name.c_str(), plan->duration_s);
+    else
+      std::snprintf(what, sizeof what, "teleoperation (arrows/WASD, space stop, q quit)");
+    std::fprintf(stderr, "wheeltwin-host: %s to %s (listening on %s:%u), %g Hz\n", what,
+                 chair.c_str(), ec.bind_host.c_str(), link->bound_port(), ho.rate_hz);
   }
   const host::HostOutcome r =
       host::run_host(*link, *source, ho, g_stop, opt.log.empty() ? nullptr : &log);
