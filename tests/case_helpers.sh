@@ -19,3 +19,16 @@ expect_rc() {
 expect_in() {
   grep -q -- "$2" "$1" || { cat "$1" >&2; fail "$1 lacks '$2'"; }
 }
+# the replay's printed overall errors within 1 cm and 0.01 m/s
+within_1cm() {
+  awk '/position error rms/ {
+         gsub(/[;,]/, " ");
+         for (i = 1; i <= NF; ++i) {
+           if ($i == "max" && $(i + 2) == "m") pmax = $(i + 1);
+           if ($i == "max" && $(i + 2) == "m/s") vmax = $(i + 1);
+         }
+         found = 1
+       }
+       END { exit !(found && pmax < 0.01 && vmax < 0.01) }' out.txt ||
+    { cat out.txt err.txt >&2; fail "$1: beyond 1 cm or 0.01 m/s"; }
+}

@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -23,6 +22,7 @@
 #include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/runtime/link_key.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
+#include "wheeltwin/runtime/strict_number.hpp"
 
 namespace {
 
@@ -67,68 +67,61 @@ struct Options {
   host::TeleopParams teleop_params{};
 };
 
-bool number(const char* text, double lo, double hi, double* out) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v < lo || v > hi)
-    return false;
-  *out = v;
-  return true;
-}
-
 bool parse(int argc, char** argv, Options* o, std::string* error) {
+  struct Flag {
+    const char* name;
+    bool* to;
+  };
+  struct Text {
+    const char* name;
+    std::string* to;
+  };
+  struct Number {
+    const char* name;
+    double lo, hi;
+    double* to;
+  };
+  const Flag flags[] = {{"--help", &o->help},
+                        {"-h", &o->help},
+                        {"--teleop", &o->teleop},
+                        {"--quiet", &o->quiet},
+                        {"-q", &o->quiet}};
+  const Text texts[] = {{"--config", &o->config}, {"--scenario", &o->scenario}, {"--key", &o->key},
+                        {"--chair", &o->chair},   {"--bind", &o->bind},         {"--log", &o->log}};
+  const Number numbers[] = {{"--connect-timeout", 0.1, 600.0, &o->connect_timeout_s},
+                            {"--link-timeout", 0.05, 60.0, &o->link_timeout_s},
+                            {"--speed", 0.0, 10.0, &o->teleop_params.speed_mps},
+                            {"--yaw-rate", 0.0, 10.0, &o->teleop_params.yaw_rate_radps},
+                            {"--deadman", 0.05, 10.0, &o->teleop_params.deadman_s}};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](const char** v) {
-      if (i + 1 >= argc) {
-        *error = a + ": needs a value";
-        return false;
-      }
-      *v = argv[++i];
-      return true;
-    };
-    auto num = [&](double lo, double hi, double* out) {
-      const char* v = nullptr;
-      if (!value(&v)) return false;
-      if (!number(v, lo, hi, out)) {
-        char range[64];
-        std::snprintf(range, sizeof range, ": must be a number in [%g, %g]", lo, hi);
-        *error = a + " " + v + range;
-        return false;
-      }
-      return true;
-    };
-    const char* v = nullptr;
-    if (a == "--help" || a == "-h") {
-      o->help = true;
-    } else if (a == "--teleop") {
-      o->teleop = true;
-    } else if (a == "--quiet" || a == "-q") {
-      o->quiet = true;
-    } else if (a == "--config" || a == "--scenario" || a == "--key" || a == "--chair" ||
-               a == "--bind" || a == "--log") {
-      if (!value(&v)) return false;
-      (a == "--config"     ? o->config
-       : a == "--scenario" ? o->scenario
-       : a == "--key"      ? o->key
-       : a == "--chair"    ? o->chair
-       : a == "--bind"     ? o->bind
-                           : o->log) = v;
-    } else if (a == "--connect-timeout") {
-      if (!num(0.1, 600.0, &o->connect_timeout_s)) return false;
-    } else if (a == "--link-timeout") {
-      if (!num(0.05, 60.0, &o->link_timeout_s)) return false;
-    } else if (a == "--speed") {
-      if (!num(0.0, 10.0, &o->teleop_params.speed_mps)) return false;
-    } else if (a == "--yaw-rate") {
-      if (!num(0.0, 10.0, &o->teleop_params.yaw_rate_radps)) return false;
-    } else if (a == "--deadman") {
-      if (!num(0.05, 10.0, &o->teleop_params.deadman_s)) return false;
-    } else {
-      *error = a + ": unknown option";
-      return false;
+    bool known = false;
+    for (const Flag& f : flags) {
+      if (a == f.name) *f.to = known = true;
     }
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    for (const Text& t : texts) {
+      if (a != t.name) continue;
+      if (v == nullptr)
+        *error = a + ": needs a value";
+      else
+        *t.to = v;
+      known = true;
+      ++i;
+    }
+    for (const Number& n : numbers) {
+      if (a != n.name) continue;
+      char rule[64];
+      std::snprintf(rule, sizeof rule, ": must be a number in [%g, %g]", n.lo, n.hi);
+      if (v == nullptr)
+        *error = a + ": needs a value";
+      else if (!runtime::strict_number(v, n.lo, n.hi, n.to))
+        *error = a + " " + v + rule;
+      known = true;
+      ++i;
+    }
+    if (!known) *error = a + ": unknown option";
+    if (!error->empty()) return false;
   }
   if (o->help) return true;
   if (o->config.empty())
@@ -144,7 +137,7 @@ bool address(const std::string& text, const char* what, std::string* host, std::
   const auto colon = text.rfind(':');
   double p = 0.0;
   if (colon == std::string::npos || colon == 0 ||
-      !number(text.c_str() + colon + 1, 1.0, 65535.0, &p) || p != std::floor(p)) {
+      !runtime::strict_number(text.c_str() + colon + 1, 1.0, 65535.0, &p) || p != std::floor(p)) {
     *error = std::string(what) + " " + text + ": must be IPV4:PORT, e.g. 192.168.10.1:47810";
     return false;
   }

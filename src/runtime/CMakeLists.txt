@@ -44,7 +44,8 @@ add_library(wheeltwin_runtime STATIC
   runtime_config.cpp
   safety_supervisor.cpp
   sensor_monitor.cpp
-  simulated_hardware.cpp)
+  simulated_hardware.cpp
+  strict_number.cpp)
 target_include_directories(wheeltwin_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -20,8 +20,11 @@
 #include "wheeltwin/runtime/local_reset.hpp"
 #include "wheeltwin/runtime/realtime_loop.hpp"
 #include "wheeltwin/runtime/simulated_hardware.hpp"
+#include "wheeltwin/runtime/strict_number.hpp"
 
 namespace {
+
+using wheeltwin::runtime::strict_number;
 
 std::atomic<bool> g_stop{false};
 std::atomic<bool> g_local_reset{false};
@@ -63,17 +66,6 @@ constexpr const char* kUsage =
     "  inputs ('reset' + Enter on stdin, a named pipe, a GPIO; docs/deploy.md)\n"
     "exit codes: 0 ran and stopped cleanly; 1 could not start (a link endpoint);\n"
     "  2 bad command line, configuration, gains or key file\n";
-
-// a number that is the whole of text, finite and in [lo, hi]
-bool strict_number(const char* text, double lo, double hi, double* out) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v < lo || v > hi)
-    return false;
-  *out = v;
-  return true;
-}
 
 // parses argv into o; on a bad command line, writes the reason to *error
 bool parse(int argc, char** argv, Options* o, std::string* error) {

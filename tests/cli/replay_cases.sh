@@ -8,19 +8,6 @@ case_prefix=replay_case
 . "$(dirname "$0")/../case_helpers.sh"
 export WHEELTWIN_CONTROLLER="$ctl"
 
-# the replay's printed overall errors within 1 cm and 0.01 m/s
-within_1cm() {
-  awk '/position error rms/ {
-         gsub(/[;,]/, " ");
-         for (i = 1; i <= NF; ++i) {
-           if ($i == "max" && $(i + 2) == "m") pmax = $(i + 1);
-           if ($i == "max" && $(i + 2) == "m/s") vmax = $(i + 1);
-         }
-         found = 1
-       }
-       END { exit !(found && pmax < 0.01 && vmax < 0.01) }' out.txt ||
-    { cat out.txt err.txt >&2; fail "$1: beyond 1 cm or 0.01 m/s"; }
-}
 # the last row's x_m, y_m of two runs' timeseries.csv within 1 cm (independent of the
 # replay's own comparison: the run outputs of the log's run and of the replay)
 same_end() {

@@ -82,16 +82,7 @@ case "$case_name" in
       run "$wt" replay orig/flight.wtlog --out "$mode" "--$mode"
       cat out.txt
       expect_rc 0 "$mode replay"
-      awk '/position error rms/ {
-             gsub(/[;,]/, " ");
-             for (i = 1; i <= NF; ++i) {
-               if ($i == "max" && $(i + 2) == "m") pmax = $(i + 1);
-               if ($i == "max" && $(i + 2) == "m/s") vmax = $(i + 1);
-             }
-             found = 1
-           }
-           END { exit !(found && pmax < 0.01 && vmax < 0.01) }' out.txt ||
-        { cat out.txt err.txt >&2; fail "$mode: beyond 1 cm or 0.01 m/s"; }
+      within_1cm "$mode"
     done
     ;;
   teleop_scripted_keys_drive_the_hil_twin_and_the_deadman_stops_it)
