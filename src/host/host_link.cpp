@@ -108,6 +108,7 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
     finished.store(true);
   };
 
+  LoopStats stats;
   auto step = [&](double) {
     // the chair's telemetry (and the handshakes, answered inside receive())
     bool fresh = false;
@@ -237,10 +238,11 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
       hp.telemetry_age_s = age;
       hp.counters = &link.session().counters();
       hp.peer_bound = link.session().bound();
+      hp.wake_late_us = static_cast<double>(stats.last_late_ns) * 1e-3;
+      hp.deadline_misses = stats.deadline_misses;
       observer->observe(hp);
     }
   };
-  LoopStats stats;
   run_fixed_rate(period_s, 0, finished, step, &stats);
 
   out.counters = link.session().counters();

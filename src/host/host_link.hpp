@@ -61,6 +61,8 @@ struct HostPeriod {
   double telemetry_age_s = 0.0;  ///< Since the newest telemetry frame arrived [s].
   const runtime::SessionCounters* counters = nullptr;  ///< The endpoint's link counters.
   bool peer_bound = false;                             ///< The chair's session is bound.
+  double wake_late_us = 0.0;                           ///< How late the host's period woke [us].
+  std::uint64_t deadline_misses = 0;  ///< The host's periods that overran, before this one.
 };
 
 /// Observes every period (the host's log). Never throws.

@@ -11,6 +11,8 @@ std::vector<fl::ChannelSpec> HostLog::channels() {
   const ChannelType f64 = ChannelType::kF64, u8 = ChannelType::kU8, u32 = ChannelType::kU32,
                     u64 = ChannelType::kU64, i32 = ChannelType::kI32;
   return {{"t_s", "s", f64},
+          {"wake_late_us", "us", f64},
+          {"deadline_misses", "-", u64},
           {"drive_t_s", "s", f64},
           {"phase", "-", u8},
           {"sent", "-", u8},
@@ -31,6 +33,8 @@ std::vector<fl::ChannelSpec> HostLog::channels() {
           {"tel_v_mps", "m/s", f64},
           {"tel_w_radps", "rad/s", f64},
           {"faults", "-", u32},
+          {"faults_raised", "-", u32},
+          {"faults_cleared", "-", u32},
           {"mode_automatic", "-", u8},
           {"ctrl_status", "-", i32},
           {"drive_enable", "-", u8},
@@ -67,7 +71,13 @@ void HostLog::observe(const HostPeriod& p) noexcept {
           ? 0.0
           : static_cast<double>(c->rejected_parse + c->rejected_unbound + c->rejected_replay +
                                 c->rejected_stale + c->rejected_challenge);
+  // the supervisor's events: fault bits set or cleared since the previous period
+  const std::uint32_t faults = t ? t->faults : 0u;
+  const std::uint32_t raised = faults & ~last_faults_, cleared = last_faults_ & ~faults;
+  last_faults_ = faults;
   const double v[] = {p.t_s,
+                      p.wake_late_us,
+                      static_cast<double>(p.deadline_misses),
                       p.drive_t_s,
                       static_cast<double>(p.phase),
                       ref   ? 2.0
@@ -91,7 +101,9 @@ void HostLog::observe(const HostPeriod& p) noexcept {
                       t ? t->pwm[1] : nan,
                       t ? t->v_mps : nan,
                       t ? t->w_radps : nan,
-                      t ? static_cast<double>(t->faults) : 0.0,
+                      static_cast<double>(faults),
+                      static_cast<double>(raised),
+                      static_cast<double>(cleared),
                       t ? static_cast<double>(t->mode) : 0.0,
                       t ? static_cast<double>(t->control_status) : 0.0,
                       t ? static_cast<double>(t->drive_enabled) : 0.0,

@@ -29,6 +29,7 @@ class HostLog final : public PeriodObserver {
   runtime::flightlog::LogWriter writer_;
   std::vector<runtime::flightlog::ChannelSpec> channels_;
   std::vector<std::uint8_t> payload_;
+  std::uint32_t last_faults_ = 0;
 };
 
 }  // namespace wheeltwin::host
