@@ -1,6 +1,8 @@
 #include "host/host_log.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace wheeltwin::host {
 
@@ -113,7 +115,7 @@ void HostLog::observe(const HostPeriod& p) noexcept {
                       c ? static_cast<double>(c->accepted) : 0.0,
                       rejected};
   std::size_t off = 0;
-  for (std::size_t i = 0; i < channels_.size(); ++i) {
+  for (std::size_t i = 0; i < std::min(std::size(v), channels_.size()); ++i) {
     fl::put_value(channels_[i].type, v[i], payload_.data() + off);
     off += fl::type_size(channels_[i].type);
   }
