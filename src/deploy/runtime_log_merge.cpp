@@ -77,11 +77,21 @@ MergeReport merge_runtime_log(const fs::path& twin_log, const fs::path& runtime_
 
   // the channel pairs (twin column, runtime column) merged, and the matching keys
   std::vector<std::pair<int, int>> cols;
-  for (const char* const* list : {kMerged, with_host ? kHost : nullptr}) {
-    for (const char* const* n = list; n != nullptr && *n != nullptr; ++n) {
-      const int a = twin.channel(*n), b = rt.channel(*n);
-      if (a >= 0 && b >= 0) cols.emplace_back(a, b);
-    }
+  for (const char* const* n = kMerged; *n != nullptr; ++n) {
+    const int a = twin.channel(*n), b = rt.channel(*n);
+    if (a >= 0 && b >= 0) cols.emplace_back(a, b);
+  }
+  // an external host's message as the runtime followed it: the command speeds are the
+  // reference speeds its law tracked (the trajectory's in trajectory mode, the limited
+  // setpoint in velocity mode), so that a closed-loop replay drives what the chair followed
+  std::vector<std::pair<int, int>> host_cols;
+  for (const char* const* n = kHost; with_host && *n != nullptr; ++n) {
+    const std::string name = *n;
+    const std::string from = name == "cmd_v_mps"     ? "ref_v_mps"
+                             : name == "cmd_w_radps" ? "ref_w_radps"
+                                                     : name;
+    const int a = twin.channel(name), b = rt.channel(from);
+    if (a >= 0 && b >= 0) host_cols.emplace_back(a, b);
   }
   const int ta = twin.channel("enc_angle_r_rad"), tb = twin.channel("enc_angle_l_rad");
   const int ra = rt.channel("enc_angle_r_rad"), rb = rt.channel("enc_angle_l_rad");
@@ -93,6 +103,7 @@ MergeReport merge_runtime_log(const fs::path& twin_log, const fs::path& runtime_
   // in order: the runtime record that read the twin's sample of this period
   const std::size_t nc = twin.channels.size();
   std::size_t j = 0;
+  std::size_t last = 0;  // the runtime record of the last matched period
   for (std::size_t k = 0; k < twin.records(); ++k) {
     const double a = twin.at(k, ta), b = twin.at(k, tb);
     for (std::size_t i = j; i < std::min(rt.records(), j + kMatchWindow); ++i) {
@@ -100,8 +111,13 @@ MergeReport merge_runtime_log(const fs::path& twin_log, const fs::path& runtime_
         for (const auto& [tc, rc] : cols) twin.values[k * nc + tc] = rt.at(i, rc);
         ++rep.matched;
         j = i + 1;
+        last = i;
         break;
       }
+    }
+    // the host's channels: an unmatched period holds the last matched period's
+    for (const auto& [tc, rc] : host_cols) {
+      if (rt.records() > 0) twin.values[k * nc + tc] = rt.at(last, rc);
     }
   }
 

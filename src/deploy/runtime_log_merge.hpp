@@ -25,8 +25,10 @@ const char* const* merged_channels() noexcept;
 /// in order within a window of 50 records. Unmatched periods keep the twin's values (NaN).
 /// The file is replaced atomically (temporary file and rename). Throws std::runtime_error
 /// (file and cause) when either log cannot be read or the result cannot be written.
-/// host_channels: also the host's command and reference as the runtime received them
-/// (host_channels()), for a run whose host was another process.
+/// host_channels: also the host's command and reference as the runtime followed them
+/// (host_channels(); cmd_v_mps and cmd_w_radps from the runtime's ref_v_mps and ref_w_radps,
+/// the speeds its law tracked), for a run whose host was another process; a period without
+/// a match holds the previous period's.
 MergeReport merge_runtime_log(const std::filesystem::path& twin_log,
                               const std::filesystem::path& runtime_log, bool host_channels = false);
 

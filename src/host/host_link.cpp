@@ -99,6 +99,17 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
   bool interrupted = false;
   bool source_done = false;
   bool manual_seen = false;  // the mode switch went to manual while driving
+  // rate limiting: in the start from rest (until the first telemetry without it), or later
+  bool start_ramp_done = false;
+  double start_ramp_s = 0.0;
+  bool limited_later = false;
+  bool end_ramp = false;  // rate limited while stopping after the trajectory's end
+  auto watch_limits = [&](double drive_t) {
+    const bool lim = (telemetry.faults & kLimitBits) != 0;
+    if (lim && !start_ramp_done) start_ramp_s = drive_t;
+    if (!lim && drive_t > 0.05) start_ramp_done = true;
+    if (lim && start_ramp_done) limited_later = true;
+  };
   std::atomic<bool> finished{false};
   const HostMessage rest{{}, CommandPayload{0.0, 0.0}, true};
 
@@ -183,6 +194,7 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
       } else {
         out.faults_seen |= telemetry.faults;
         manual_seen = manual_seen || telemetry.mode != 1;
+        if (fresh) watch_limits(drive_t);
         m = source.message(drive_t);
         msg = &m;
         if (source.done(drive_t)) {
@@ -196,7 +208,9 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
       // a trajectory's final sample holds the chair where it ends (no watchdog once ended);
       // otherwise commands of rest, which the supervisor ramps down at its limits
       if (source_done && !source.user_ends() && !interrupted) {
-        out.faults_seen |= telemetry.faults;
+        out.faults_seen |= telemetry.faults & ~kLimitBits;
+        // the stop after the trajectory's end: rate limiting there is the stop ramp
+        if (fresh && (telemetry.faults & kLimitBits) != 0) end_ramp = true;
         m = source.message(drive_t);
         msg = &m;
       } else {
@@ -264,13 +278,24 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
     out.status = HostStatus::kStopped;
     out.cause = manual_seen ? "the mode switch went to manual; " : "";
     out.cause += "the supervisor stopped the chair: " + names_of(stop_bits);
-  } else if ((seen & kLimitBits) != 0) {
+  } else if (limited_later && !source.limits_expected()) {
     out.status = HostStatus::kLimited;
-    out.cause = "the runtime rate-limited the setpoint: " + names_of(seen & kLimitBits);
+    out.cause =
+        "the runtime rate-limited the setpoint after the start: " + names_of(seen & kLimitBits);
   } else if (out.status == HostStatus::kStopped) {
     // the stop timeout above
   } else {
     out.status = HostStatus::kOk;
+  }
+  if (start_ramp_s > 0.0 && !source.limits_expected()) {
+    out.note = "start from rest: the runtime rate-limited the setpoint for the first " +
+               secs(start_ramp_s) + " (" + names_of(seen & kLimitBits) +
+               "): the reference starts faster than its acceleration limits allow";
+  }
+  if (end_ramp && !source.limits_expected()) {
+    out.note += std::string(out.note.empty() ? "" : "; ") +
+                "the stop at the end: the runtime rate-limited the setpoint to rest (the "
+                "reference ends faster than its deceleration limits allow)";
   }
   return out;
 }

@@ -17,8 +17,9 @@ namespace wheeltwin::host {
 
 /// How a host run ended, most serious first in run_host()'s choice.
 enum class HostStatus {
-  kOk,           ///< Driven as asked: no fault beyond rate limiting was ever set.
-  kLimited,      ///< The runtime rate-limited the setpoint (0x100, 0x200); the path lags.
+  kOk,           ///< Driven as asked (rate limiting only in the start from rest, noted).
+  kLimited,      ///< The runtime rate-limited the setpoint (0x100, 0x200) after the start
+                 ///< from rest: the path lags the reference.
   kStopped,      ///< The supervisor stopped the chair (e-stop, obstacle, watchdog, ...).
   kRefused,      ///< The chair would not drive: manual mode, latched faults, rejected samples.
   kLinkLost,     ///< Telemetry stopped during the run.
@@ -48,6 +49,9 @@ class DriveSource {
   virtual bool done(double t_s) const noexcept = 0;
   /// Whether an end by the user (done() via a quit key) counts as a normal end.
   virtual bool user_ends() const noexcept { return false; }
+  /// Whether the supervisor's rate limiting is the expected shaping of what is sent (velocity
+  /// commands from a keyboard) rather than a departure from it (a reference).
+  virtual bool limits_expected() const noexcept { return false; }
 };
 
 /// One period as the host saw it (for its log).
@@ -86,6 +90,7 @@ struct HostOptions {
 struct HostOutcome {
   HostStatus status = HostStatus::kOk;
   std::string cause;                    ///< Why, when not ok: faults by name, what failed.
+  std::string note;                     ///< What was expected but is worth saying (start ramp).
   std::uint32_t faults_seen = 0;        ///< Every SafetyFault bit seen while driving.
   std::uint64_t periods = 0;            ///< Periods of the run (all phases).
   std::uint64_t telemetry_frames = 0;   ///< Telemetry frames accepted.

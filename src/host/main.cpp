@@ -276,6 +276,7 @@ int main(int argc, char** argv) {
                                       r.counters.rejected_replay + r.counters.rejected_stale +
                                       r.counters.rejected_challenge),
       static_cast<unsigned long long>(r.counters.rejected_parse));
+  if (!r.note.empty()) std::printf("  %s\n", r.note.c_str());
   if (!log_line.empty() && !opt.quiet) std::printf("  %s\n", log_line.c_str());
   return host::exit_code(r.status);
 }

@@ -62,6 +62,7 @@ class TeleopSource final : public DriveSource {
   HostMessage message(double t_s) noexcept override;
   bool done(double) const noexcept override { return teleop_.quit(); }
   bool user_ends() const noexcept override { return true; }
+  bool limits_expected() const noexcept override { return true; }
   bool terminal() const noexcept { return raw_; }
 
  private:

@@ -111,6 +111,9 @@ LoggedRun logged_run(const flightlog::LogData& log, const std::string& log_name,
   s.duration_s = static_cast<double>(log.records() - 1) / out.rate_hz;
   s.controller.rate_hz = out.rate_hz;
   s.expect = {};
+  // the log is what happened: its reference is replayed even where the runtime's limits
+  // shaped it (a host that started the trajectory from rest mid-log, say)
+  s.deploy.allow_limited = true;
   // HIL closed loop runs the same runtime build in process: no link, no real-time pacing
   if (s.deploy.mode == "hil") {
     s.deploy.mode = "sil";
