@@ -10,7 +10,8 @@ gtest_discover_tests(test_host DISCOVERY_MODE PRE_TEST PROPERTIES LABELS host TI
 if(TARGET wheeltwin AND TARGET wheeltwin-controller)
   foreach(case wrong_key_is_reported_as_failed_authentication
       unreachable_chair_is_reported_as_no_link bad_scenario_is_located_by_file_and_line
-      host_drives_the_hil_twin_through_e91_and_its_log_replays_within_1cm
+      host_drives_the_hil_twin_through_e91_and_its_log_replays_open_loop_within_1cm
+      host_drives_the_hil_twin_through_e91_and_its_log_replays_closed_loop_within_1cm
       teleop_scripted_keys_drive_the_hil_twin_and_the_deadman_stops_it)
     add_test(NAME host_${case}
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/host_cases.sh ${case} $<TARGET_FILE:wheeltwin-host>
@@ -20,6 +21,7 @@ if(TARGET wheeltwin AND TARGET wheeltwin-controller)
       PASS_REGULAR_EXPRESSION "case ${case}: ok")
   endforeach()
   # real time against a controller process (a quiet machine), and over 30 s
-  set_tests_properties(host_host_drives_the_hil_twin_through_e91_and_its_log_replays_within_1cm
+  set_tests_properties(host_host_drives_the_hil_twin_through_e91_and_its_log_replays_open_loop_within_1cm
+    host_host_drives_the_hil_twin_through_e91_and_its_log_replays_closed_loop_within_1cm
     host_teleop_scripted_keys_drive_the_hil_twin_and_the_deadman_stops_it PROPERTIES LABELS "host;cli;realtime;long")
 endif()

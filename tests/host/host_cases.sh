@@ -61,7 +61,9 @@ case "$case_name" in
     expect_rc 2 "a key file others can read"
     expect_in err.txt "link.key"
     ;;
-  host_drives_the_hil_twin_through_e91_and_its_log_replays_within_1cm)
+  host_drives_the_hil_twin_through_e91_and_its_log_replays_*_within_1cm)
+    mode=open-loop
+    case "$case_name" in *closed_loop*) mode=closed-loop ;; esac
     # the twin plays the chair (HIL, the real controller process); wheeltwin-host drives it
     "$wt" run "$src/scenarios/deploy/E9.1_straight_hil.yaml" --deploy hil \
       --deploy-config chair.yaml --external-host 3 --out orig --log orig/flight.wtlog \
@@ -78,12 +80,10 @@ case "$case_name" in
     expect_in twin.txt "real time kept"
     "$wt" log info host.wtlog >info.txt 2>&1 || { cat info.txt >&2; fail "log info of the host's log"; }
     expect_in info.txt "host"
-    for mode in open-loop closed-loop; do
-      run "$wt" replay orig/flight.wtlog --out "$mode" "--$mode"
-      cat out.txt
-      expect_rc 0 "$mode replay"
-      within_1cm "$mode"
-    done
+    run "$wt" replay orig/flight.wtlog --out "$mode" "--$mode"
+    cat out.txt
+    expect_rc 0 "$mode replay"
+    within_1cm "$mode"
     ;;
   teleop_scripted_keys_drive_the_hil_twin_and_the_deadman_stops_it)
     "$wt" run "$src/scenarios/deploy/E9.1_straight_hil.yaml" --deploy hil \
