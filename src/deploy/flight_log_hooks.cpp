@@ -116,6 +116,8 @@ runtime::LogIdentity twin_log_identity(const scenario::Scenario& s) {
     id = runtime::runtime_identity(deployed_config(s));
     id.source = "twin-" + s.deploy.mode;
     id.extra.push_back({"scenario_file", s.file.string()});
+    // another process was the host: its reference is in the runtime's ref_* channels
+    if (s.deploy.external_host) id.extra.push_back({"deploy_host", "external"});
     id.extra.push_back({"scenario", scenario_text});
   } else {
     id.source = "twin";

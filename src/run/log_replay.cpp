@@ -273,9 +273,12 @@ ReplayOutcome replay_log(const flightlog::LogData& log, const std::string& log_n
   const Eigen::Vector3d start(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad);
   // closed loop: what the law or the runtime was given; open loop: the logged path (the
   // video's ghost and the run's errors)
+  // (a twin log whose host was another process: the reference the runtime's law tracked)
+  const bool external_host = log.meta_value("deploy_host") == "external";
   const LoggedReference::From from = !options.closed_loop ? LoggedReference::From::kPath
-                                     : out.run.deployed   ? LoggedReference::From::kCommand
-                                                          : LoggedReference::From::kReference;
+                                     : out.run.deployed && !external_host
+                                         ? LoggedReference::From::kCommand
+                                         : LoggedReference::From::kReference;
   for (const char* c : {"cmd_v_mps", "cmd_w_radps", "ref_x_m", "ref_y_m", "ref_th_rad", "ref_v_mps",
                         "ref_w_radps", "ref_v_dot_mps2", "ref_w_dot_radps2", "t_s"})
     need(log, log_name, c);
