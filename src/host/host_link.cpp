@@ -194,7 +194,11 @@ HostOutcome run_host(LinkEndpoint& link, DriveSource& source, const HostOptions&
       } else {
         out.faults_seen |= telemetry.faults;
         manual_seen = manual_seen || telemetry.mode != 1;
-        if (fresh) watch_limits(drive_t);
+        // once the final sample is out, rate limiting is the stop at the trajectory's end
+        if (fresh && source.ending() && (telemetry.faults & kLimitBits) != 0)
+          end_ramp = true;
+        else if (fresh)
+          watch_limits(drive_t);
         m = source.message(drive_t);
         msg = &m;
         if (source.done(drive_t)) {

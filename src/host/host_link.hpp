@@ -52,6 +52,9 @@ class DriveSource {
   /// Whether the supervisor's rate limiting is the expected shaping of what is sent (velocity
   /// commands from a keyboard) rather than a departure from it (a reference).
   virtual bool limits_expected() const noexcept { return false; }
+  /// True once the source has sent the end of what it drives (a trajectory's final sample):
+  /// the runtime's stop to rest may begin.
+  virtual bool ending() const noexcept { return false; }
 };
 
 /// One period as the host saw it (for its log).

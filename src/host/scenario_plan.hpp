@@ -42,6 +42,7 @@ class ScenarioSource final : public DriveSource {
   ScenarioSource(const ScenarioPlan& plan, double period_s) noexcept;
   HostMessage message(double t_s) noexcept override;
   void sent() noexcept override { stream_.sent(); }
+  bool ending() const noexcept override { return stream_.final_sent(); }
   bool done(double t_s) const noexcept override {
     return t_s >= stream_.end_s() && stream_.final_sent();
   }
