@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "scenario/reference_builder.hpp"
+#include "wheeltwin/scenario/reference_builder.hpp"
 
 namespace wheeltwin::host {
 

@@ -9,8 +9,8 @@
 
 #include "host/host_link.hpp"
 #include "host/reference_stream.hpp"
-#include "scenario/reference_spec.hpp"
-#include "scenario/scenario.hpp"
+#include "wheeltwin/scenario/reference_spec.hpp"
+#include "wheeltwin/scenario/scenario.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 #include "wheeltwin/runtime/safety_supervisor.hpp"
 
