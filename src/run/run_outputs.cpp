@@ -44,6 +44,11 @@ const char* const kTimeseriesColumns[] = {"t_s",
                                           "py_m",
                                           "ctrl_status"};
 
+// appended when the controller ran the EKF: its estimates beside the truth columns above
+const char* const kEstimateColumns[] = {
+    "est_px_m",   "est_py_m",       "est_th_rad",     "est_v_mps", "est_w_radps",    "est_fn_r_N",
+    "est_fn_l_N", "est_slip_r_mps", "est_slip_l_mps", "est_theta", "est_theta_sigma"};
+
 namespace {
 
 std::string timeseries_csv(const Recorder& rec) {
@@ -52,6 +57,13 @@ std::string timeseries_csv(const Recorder& rec) {
   for (std::size_t i = 0; i < std::size(kTimeseriesColumns); ++i) {
     if (i) out += ',';
     out += kTimeseriesColumns[i];
+  }
+  const bool estimates = !rec.rows().empty() && rec.rows().front().estimate.present;
+  if (estimates) {
+    for (const char* c : kEstimateColumns) {
+      out += ',';
+      out += c;
+    }
   }
   out += '\n';
   for (const Row& r : rec.rows()) {
@@ -89,6 +101,17 @@ std::string timeseries_csv(const Recorder& rec) {
       out += ',';
     }
     out += std::to_string(r.ctrl_status);
+    if (estimates) {
+      const sim::EstimateSample& e = r.estimate;
+      const double est[] = {
+          e.pose_P.x(),        e.pose_P.y(),        e.pose_P.z(),   e.eta.x(),      e.eta.y(),
+          e.normal_load_N.x(), e.normal_load_N.y(), e.slip_mps.x(), e.slip_mps.y(), e.theta,
+          e.theta_sigma};
+      for (double c : est) {
+        out += ',';
+        scenario::append_lossless(out, c);
+      }
+    }
     out += '\n';
   }
   return out;

@@ -12,6 +12,8 @@ namespace wheeltwin::run {
 
 /// Column names of timeseries.csv, in order.
 extern const char* const kTimeseriesColumns[];
+/// Columns appended to timeseries.csv when the controller runs the EKF (its estimates), in order.
+extern const char* const kEstimateColumns[];
 
 /// The summary.json document of a run.
 nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r);

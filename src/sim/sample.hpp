@@ -9,6 +9,17 @@
 
 namespace wheeltwin::sim {
 
+/// The state estimator's view of one instant (the EKF's, when the controller runs one).
+struct EstimateSample {
+  bool present = false;                                     ///< False: no estimator ran.
+  Eigen::Vector3d pose_P = Eigen::Vector3d::Zero();         ///< Estimated pose of P.
+  Eigen::Vector2d eta = Eigen::Vector2d::Zero();            ///< Estimated v [m/s], w [rad/s].
+  Eigen::Vector2d normal_load_N = Eigen::Vector2d::Zero();  ///< Estimated [right, left] [N].
+  Eigen::Vector2d slip_mps = Eigen::Vector2d::Zero();       ///< Estimated slip speeds [m/s].
+  double theta = 1.0;                                       ///< Estimated road condition [-].
+  double theta_sigma = 0.0;                                 ///< Its standard deviation [-].
+};
+
 /// Everything the run outputs need at one log instant. Poses are x [m], y [m], th [rad].
 struct Sample {
   double t_s = 0.0;
@@ -27,6 +38,7 @@ struct Sample {
   Eigen::Vector2d bristle_m = Eigen::Vector2d::Zero();
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();  ///< IMU specific force.
   int ctrl_status = 0;                                        ///< Last control::Status as int.
+  EstimateSample estimate;                                    ///< The estimator's view.
   const mjtNum* qpos = nullptr;  ///< Full state for replay (nq values).
   int nq = 0;
 };

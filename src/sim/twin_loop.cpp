@@ -1,5 +1,6 @@
 #include "sim/twin_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/chassis_state.hpp"
@@ -28,6 +29,18 @@ class LibraryDriver final : public TwinDriver {
     return cmd_.status;
   }
   Eigen::Vector2d begin_step() noexcept override { return cmd_.torque_Nm; }
+  void estimate(EstimateSample* out) const noexcept override {
+    const control::SlipEkf* ekf = controller_.ekf();
+    out->present = ekf != nullptr;
+    if (!ekf) return;
+    const control::SlipEkfEstimate& e = ekf->estimate();
+    out->pose_P = controller_.state().pose_P;
+    out->eta = {e.v_mps, e.w_radps};
+    out->normal_load_N = e.normal_load_N;
+    out->slip_mps = e.slip_speed_mps;
+    out->theta = e.theta;
+    out->theta_sigma = std::sqrt(std::max(0.0, e.theta_var));
+  }
 
  private:
   const Simulation& sim_;
@@ -128,6 +141,7 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
       s.torque_Nm = tau;
       for (int j = 0; j < 3; ++j) s.accel_body_mps2[j] = sim.data()->sensordata[ids.imu_accel + j];
       s.ctrl_status = static_cast<int>(status);
+      driver.estimate(&s.estimate);
       s.qpos = sim.data()->qpos;
       s.nq = m->nq;
       sink.record(s);

@@ -61,6 +61,9 @@ class TwinDriver {
   virtual Eigen::Vector2d begin_step() noexcept = 0;
   /// After each physics step of dt_s [s].
   virtual void end_step(double dt_s) noexcept { (void)dt_s; }
+  /// The controller's state estimate as of the last control instant (left absent when the
+  /// driver runs no model-based estimator).
+  virtual void estimate(EstimateSample* out) const noexcept { out->present = false; }
 };
 
 /// Called once per control period, after the driver decided (the flight recorder's hook).
