@@ -26,6 +26,10 @@ const PlantState& Odometry::update(const Measurements& meas) noexcept {
 }
 
 const PlantState& Odometry::update(const Measurements& meas, double v) noexcept {
+  return update(meas, v, meas.rpy_rad.z());
+}
+
+const PlantState& Odometry::update(const Measurements& meas, double v, double heading) noexcept {
   const double dt = meas.t_s - last_t_s_;
   last_t_s_ = meas.t_s;
   const Eigen::Vector2d& w = meas.wheel_speed_radps;
@@ -40,9 +44,9 @@ const PlantState& Odometry::update(const Measurements& meas, double v) noexcept 
   have_angles_ = meas.wheel_angle_rad.allFinite();
   if (have_angles_) last_angle_rad_ = meas.wheel_angle_rad;
 
-  // position: midpoint heading over the period, heading itself from the AHRS
+  // position: midpoint heading over the period, heading itself from the AHRS (or the estimator)
   const double th_prev = state_.pose_P.z();
-  const double th_now = start_heading_rad_ + meas.rpy_rad.z();
+  const double th_now = start_heading_rad_ + heading;
   const double th_mid = th_prev + 0.5 * wrap_angle(th_now - th_prev);
   state_.pose_P.x() += ds * std::cos(th_mid);
   state_.pose_P.y() += ds * std::sin(th_mid);

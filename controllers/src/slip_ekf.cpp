@@ -60,7 +60,10 @@ Status SlipEkf::configure(const PlatformParams& platform, const lugre::Params& t
       positive_finite(c.accel_bias_walk) && positive_finite(c.disturbance_walk) &&
       positive_finite(c.theta_walk) && positive_finite(c.initial_speed_sigma_mps) &&
       positive_finite(c.initial_gyro_bias_sigma) && positive_finite(c.initial_accel_bias_sigma) &&
-      positive_finite(c.initial_disturbance_sigma);
+      positive_finite(c.initial_disturbance_sigma) && positive_finite(c.initial_gyro_scale_sigma) &&
+      positive_finite(c.ahrs_yaw_error_sigma_rad) && positive_finite(c.ahrs_yaw_error_time_s) &&
+      std::isfinite(c.encoder_window_s) && c.encoder_window_s >= 0.0 && c.encoder_window_s <= 1.0 &&
+      std::isfinite(c.imu_latency_s) && c.imu_latency_s >= 0.0 && c.imu_latency_s <= 1.0;
   const bool theta_ok = positive_finite(c.theta_min) && std::isfinite(c.theta_max) &&
                         c.theta_max > c.theta_min && c.theta_prior >= c.theta_min &&
                         c.theta_prior <= c.theta_max && positive_finite(c.theta_prior_sigma) &&
@@ -96,6 +99,8 @@ Status SlipEkf::configure(const PlatformParams& platform, const lugre::Params& t
   q[kAccelBiasX] = q[kAccelBiasY] = sq(c.accel_bias_walk);
   q[kDistV] = q[kDistW] = sq(c.disturbance_walk);
   q[kTheta] = sq(c.theta_walk);
+  // Gauss-Markov: e' = -e / tau + n with stationary variance sigma^2
+  q[kYawError] = 2.0 * sq(c.ahrs_yaw_error_sigma_rad) / c.ahrs_yaw_error_time_s;
   Qc_ = q.asDiagonal();
   R_.setZero();
   R_.diagonal() << sq(c.encoder_noise_radps), sq(c.encoder_noise_radps), sq(c.gyro_noise_radps),
@@ -158,6 +163,7 @@ void SlipEkf::dynamics(const StateVector& x, const Eigen::Vector2d& tau_Nm,
   (*A)(kYawRate, kSpeed) += -md * x[kYawRate] / J;
   (*A)(kYawRate, kDistW) = 1.0;
   (*A)(kHeading, kYawRate) = 1.0;
+  (*A)(kYawError, kYawError) = -1.0 / cfg_.ahrs_yaw_error_time_s;
 }
 
 Eigen::Vector2d SlipEkf::loads_from(const StateVector& x, const StateVector& f, double roll_rad,
@@ -165,6 +171,12 @@ Eigen::Vector2d SlipEkf::loads_from(const StateVector& x, const StateVector& f, 
   const Eigen::Vector3d sf = com_specific_force(geometry_, x[kSpeed], x[kYawRate], f[kSpeed],
                                                 f[kYawRate], roll_rad, pitch_rad, p_.g_mps2);
   return drive_wheel_loads(geometry_, sf);
+}
+
+Eigen::Vector3d SlipEkf::imu_model(const StateVector& x, const StateVector& f) const noexcept {
+  const double lx = cfg_.imu_position_m.x(), ly = cfg_.imu_position_m.y();
+  const double w = x[kYawRate], v = x[kSpeed];
+  return {w, f[kSpeed] - ly * f[kYawRate] - lx * w * w, v * w + lx * f[kYawRate] - ly * w * w};
 }
 
 void SlipEkf::initialise(const Measurements& meas) noexcept {
@@ -187,11 +199,15 @@ void SlipEkf::initialise(const Measurements& meas) noexcept {
   p0[kAccelBiasX] = p0[kAccelBiasY] = sq(cfg_.initial_accel_bias_sigma);
   p0[kDistV] = p0[kDistW] = sq(cfg_.initial_disturbance_sigma);
   p0[kTheta] = sq(cfg_.theta_prior_sigma);
+  // the AHRS yaw's zero is its first reading: its slow error starts at zero
+  p0[kYawError] = sq(cfg_.yaw_noise_rad);
+  p0[kGyroScale] = sq(cfg_.initial_gyro_scale_sigma);
   kf_.reset(x, p0.asDiagonal());
   // loads: the static split at the measured attitude
   f_.setZero();
   loads_N_ = loads_from(x, f_, meas.rpy_rad.x(), meas.rpy_rad.y());
   dynamics(x, Eigen::Vector2d::Zero(), loads_N_, &f_, &A_);
+  imu_model_last_ = imu_model(x, f_);
   initialised_ = true;
 }
 
@@ -222,14 +238,19 @@ Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_
   Phi.block<6, 1>(0, kDistW) = E.block<6, 1>(0, 7);
   Phi.block<6, 1>(0, kTheta) = E.block<6, 1>(0, 8);
   Phi.row(kHeading) += 0.5 * dt_s * (Phi.row(kYawRate) + StateMatrix::Identity().row(kYawRate));
+  const double yaw_error_decay = std::exp(-dt_s / cfg_.ahrs_yaw_error_time_s);
+  Phi(kYawError, kYawError) = yaw_error_decay;
   StateVector x_pred = kf_.x();
   x_pred.head<6>() += E.block<6, 1>(0, 9);
   x_pred[kHeading] += 0.5 * dt_s * (kf_.x()[kYawRate] + x_pred[kYawRate]);
   x_pred[kTheta] = std::clamp(x_pred[kTheta], cfg_.theta_min, cfg_.theta_max);
+  x_pred[kYawError] *= yaw_error_decay;
   StateMatrix Qc = Qc_;
   // theta's variance grows back towards its prior, never above it
   if (kf_.P()(kTheta, kTheta) >= sq(cfg_.theta_prior_sigma)) Qc(kTheta, kTheta) = 0.0;
-  const StateMatrix Qd = 0.5 * dt_s * (Phi * Qc * Phi.transpose() + Qc);
+  StateMatrix Qd = 0.5 * dt_s * (Phi * Qc * Phi.transpose() + Qc);
+  // the Gauss-Markov state's exact discrete variance
+  Qd(kYawError, kYawError) = sq(cfg_.ahrs_yaw_error_sigma_rad) * (1.0 - sq(yaw_error_decay));
   kf_.predict(x_pred, Phi, Qd);
 
   // measurement model at the prediction
@@ -242,14 +263,25 @@ Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_
   y << meas.wheel_speed_radps.x(), meas.wheel_speed_radps.y(),
       (meas.gyro_body_radps.y() * std::sin(roll) + meas.gyro_body_radps.z() * std::cos(roll)) / cp,
       meas.accel_body_mps2.x(), meas.accel_body_mps2.y(), meas.rpy_rad.z();
-  h << x[kWheelR], x[kWheelL], w + x[kGyroBias],
-      f_[kSpeed] - ly * f_[kYawRate] - lx * w * w - p_.g_mps2 * std::sin(pitch) + x[kAccelBiasX],
-      v * w + lx * f_[kYawRate] - ly * w * w + p_.g_mps2 * cp * std::sin(roll) + x[kAccelBiasY],
-      x[kHeading];
+  // encoders: the mean speed over their window, w - (window / 2) w' to first order
+  const double half_window = 0.5 * cfg_.encoder_window_s;
+  // gyro and accelerometer: their samples are imu_latency_s old; the model's values are
+  // interpolated between the last estimate and this prediction (the sample is at most one
+  // period old in this model), the Jacobian is the current one
+  const double age = std::min(cfg_.imu_latency_s / dt_s, 1.0);
+  const Eigen::Vector3d imu_now = imu_model(x, f_);
+  const Eigen::Vector3d imu = (1.0 - age) * imu_now + age * imu_model_last_;
+  h << x[kWheelR] - half_window * f_[kWheelR], x[kWheelL] - half_window * f_[kWheelL],
+      (1.0 + x[kGyroScale]) * imu[0] + x[kGyroBias],
+      imu[1] - p_.g_mps2 * std::sin(pitch) + x[kAccelBiasX],
+      imu[2] + p_.g_mps2 * cp * std::sin(roll) + x[kAccelBiasY], x[kHeading] + x[kYawError];
   Filter::MeasJacobian H = Filter::MeasJacobian::Zero();
-  H(0, kWheelR) = 1.0;
-  H(1, kWheelL) = 1.0;
-  H(2, kYawRate) = 1.0;
+  H.row(0) = -half_window * A_.row(kWheelR);
+  H(0, kWheelR) += 1.0;
+  H.row(1) = -half_window * A_.row(kWheelL);
+  H(1, kWheelL) += 1.0;
+  H(2, kYawRate) = 1.0 + x[kGyroScale];
+  H(2, kGyroScale) = imu[0];
   H(2, kGyroBias) = 1.0;
   H.row(3) = A_.row(kSpeed) - ly * A_.row(kYawRate);
   H(3, kYawRate) += -2.0 * lx * w;
@@ -259,6 +291,7 @@ Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_
   H(4, kYawRate) += v - 2.0 * ly * w;
   H(4, kAccelBiasY) = 1.0;
   H(5, kHeading) = 1.0;
+  H(5, kYawError) = 1.0;
   MeasVector nu = y - h;
   nu[5] = wrap_angle(nu[5]);
 
@@ -288,6 +321,7 @@ Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_
   // loads and model rates at the new estimate (the next prediction starts from them)
   dynamics(kf_.x(), applied_torque_Nm, loads_N_, &f_, &A_);
   loads_N_ = loads_from(kf_.x(), f_, roll, pitch);
+  imu_model_last_ = imu_model(kf_.x(), f_);
   est_.friction_use = use;
   est_.theta_updated = excited;
   est_.nis = kf_.nis();
@@ -302,6 +336,8 @@ void SlipEkf::publish(PlantState* state) noexcept {
   e.v_mps = x[kSpeed];
   e.w_radps = x[kYawRate];
   e.heading_rad = x[kHeading];
+  e.ahrs_yaw_error_rad = x[kYawError];
+  e.heading_var = P(kHeading, kHeading);
   e.wheel_speed_radps = {x[kWheelR], x[kWheelL]};
   e.bristle_m = {x[kBristleR], x[kBristleL]};
   e.theta = x[kTheta];

@@ -10,6 +10,7 @@
 #include "contact/road_map.hpp"
 #include "deploy/deployed_run.hpp"
 #include "deploy/flight_log_hooks.hpp"
+#include "run/ekf_sensor_settings.hpp"
 #ifdef WHEELTWIN_HAVE_FAULTS
 #include "faults/fault_injector.hpp"
 #endif
@@ -97,6 +98,7 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairMod
   if (imu >= 0) {
     lc.ekf.imu_position_m = {plant.model->site_pos[3 * imu], plant.model->site_pos[3 * imu + 1]};
   }
+  apply_sensor_settings(s.sensors, &lc.ekf);
   return lc;
 }
 

@@ -24,6 +24,9 @@ class Odometry {
   /// The same with the body speed v_mps [m/s] from elsewhere (an estimator that sees wheel
   /// slip) instead of the encoders; eta is then [v_mps, encoder yaw rate].
   const PlantState& update(const Measurements& meas, double v_mps) noexcept;
+  /// The same with the heading too from elsewhere: heading_rad [rad] relative to the start
+  /// heading, as the AHRS yaw is (an estimator that fuses the gyro with the AHRS yaw).
+  const PlantState& update(const Measurements& meas, double v_mps, double heading_rad) noexcept;
   const PlantState& state() const noexcept { return state_; }
 
  private:

@@ -24,7 +24,20 @@ struct SlipEkfConfig {
   double encoder_noise_radps = 0.02;  ///< Encoder wheel speed [rad/s].
   double gyro_noise_radps = 0.01;     ///< Gyro yaw rate [rad/s].
   double accel_noise_mps2 = 0.1;      ///< Accelerometer x and y [m/s^2].
-  double yaw_noise_rad = 0.02;        ///< AHRS yaw [rad].
+  double yaw_noise_rad = 0.02;        ///< AHRS yaw, white part [rad].
+  // sensor timing and the AHRS's slow yaw error
+  /// The encoder speed is the count difference over this window ending at the sample [s],
+  /// corrected to first order (w - window / 2 w'); 0 (default): taken as the speed now. Off
+  /// for the twin's chair: the tyre mode (about 900 1/s) is far faster than a 5 ms window,
+  /// so the first-order term is wrong there (docs/estimator.md).
+  double encoder_window_s = 0.0;
+  /// Age of the gyro and accelerometer samples when they reach the filter [s] (the UM6's
+  /// 6 ms poll plus half its 500 Hz sample period); 0: current.
+  double imu_latency_s = 0.007;
+  /// Standard deviation of the AHRS yaw's slow error (the magnetometer calibration's
+  /// heading-dependent residual) [rad]; a first-order Gauss-Markov state.
+  double ahrs_yaw_error_sigma_rad = 0.035;
+  double ahrs_yaw_error_time_s = 10.0;  ///< Its correlation time (the magnetometer's pull) [s].
   // process noise, white rates
   double wheel_accel_noise = 5.0;    ///< Unmodelled wheel acceleration [rad/s^2 sqrt(s)].
   double body_accel_noise = 0.05;    ///< Unmodelled body acceleration [m/s^2 sqrt(s)].
@@ -38,6 +51,7 @@ struct SlipEkfConfig {
   // initial uncertainty
   double initial_speed_sigma_mps = 0.05;   ///< v and w x R at start [m/s].
   double initial_gyro_bias_sigma = 0.02;   ///< Gyro bias at start [rad/s].
+  double initial_gyro_scale_sigma = 0.02;  ///< Gyro scale-factor error at start [-].
   double initial_accel_bias_sigma = 0.2;   ///< Accelerometer bias at start [m/s^2].
   double initial_disturbance_sigma = 0.5;  ///< Disturbances at start [m/s^2, rad/s^2].
   // road condition
@@ -59,9 +73,10 @@ struct SlipEkfConfig {
 
 /// One estimate with its variances.
 struct SlipEkfEstimate {
-  double v_mps = 0.0;                                           ///< Body speed [m/s].
-  double w_radps = 0.0;                                         ///< Yaw rate [rad/s].
-  double heading_rad = 0.0;                                     ///< Heading since reset [rad].
+  double v_mps = 0.0;               ///< Body speed [m/s].
+  double w_radps = 0.0;             ///< Yaw rate [rad/s].
+  double heading_rad = 0.0;         ///< Heading since reset, the AHRS yaw's zero [rad].
+  double ahrs_yaw_error_rad = 0.0;  ///< Slow AHRS yaw error [rad].
   Eigen::Vector2d wheel_speed_radps = Eigen::Vector2d::Zero();  ///< [w_r, w_l] [rad/s].
   Eigen::Vector2d slip_speed_mps = Eigen::Vector2d::Zero();     ///< [v_sr, v_sl] [m/s].
   Eigen::Vector2d bristle_m = Eigen::Vector2d::Zero();          ///< [z_r, z_l] [m].
@@ -74,6 +89,7 @@ struct SlipEkfEstimate {
   // variances of the fields above
   double v_var = 0.0;                                         ///< [(m/s)^2].
   double w_var = 0.0;                                         ///< [(rad/s)^2].
+  double heading_var = 0.0;                                   ///< [rad^2].
   Eigen::Vector2d slip_speed_var = Eigen::Vector2d::Zero();   ///< [(m/s)^2].
   Eigen::Vector2d bristle_var = Eigen::Vector2d::Zero();      ///< [m^2].
   Eigen::Vector2d normal_load_var = Eigen::Vector2d::Zero();  ///< [N^2].
@@ -87,8 +103,9 @@ struct SlipEkfEstimate {
 
 /// The slip-model EKF. configure() validates; reset() and update() never allocate or throw.
 ///
-/// State x (13): [w_r, w_l, w, v, z_r, z_l] (the slip model's order), heading th, gyro bias
-/// b_g, accelerometer biases b_ax, b_ay, disturbances d_v, d_w, road condition theta.
+/// State x (15): [w_r, w_l, w, v, z_r, z_l] (the slip model's order), heading th, gyro bias
+/// b_g, accelerometer biases b_ax, b_ay, disturbances d_v, d_w, road condition theta, the
+/// AHRS yaw's slow error e_y (a Gauss-Markov state) and the gyro's scale-factor error s_g.
 /// Process: the slip model's ODE with the applied torques and the estimated loads, plus
 /// v' += d_v, w' += d_w, th' = w; biases, disturbances and theta are random walks. It is
 /// discretised over each period by one matrix exponential of the augmented Jacobian
@@ -96,15 +113,16 @@ struct SlipEkfEstimate {
 /// which gives both the transition Phi = e^(A dt) and the exponential-Euler state step (exact
 /// for a linear model, stable for the stiff tyre); the heading integrates w by the trapezoid
 /// rule.
-/// Measurements (6): encoder speeds, gyro yaw rate (w_y sin(roll) + w_z cos(roll)) /
-/// cos(pitch) = w + b_g, accelerometer x and y at the IMU position with gravity from the AHRS
-/// roll and pitch, and the AHRS yaw = th.
+/// Measurements (6): encoder speeds (the mean over their count window), gyro yaw rate
+/// (w_y sin(roll) + w_z cos(roll)) / cos(pitch) = (1 + s_g) w + b_g and accelerometer x and y at
+/// the IMU position with gravity from the AHRS roll and pitch (both as of imu_latency_s ago), and
+/// the AHRS yaw = th + e_y.
 class SlipEkf {
  public:
-  static constexpr int kN = 13, kM = 6;
+  static constexpr int kN = 15, kM = 6;
   static constexpr int kWheelR = 0, kWheelL = 1, kYawRate = 2, kSpeed = 3, kBristleR = 4,
                        kBristleL = 5, kHeading = 6, kGyroBias = 7, kAccelBiasX = 8, kAccelBiasY = 9,
-                       kDistV = 10, kDistW = 11, kTheta = 12;
+                       kDistV = 10, kDistW = 11, kTheta = 12, kYawError = 13, kGyroScale = 14;
   using Filter = KalmanFilter<kN, kM>;
   using StateVector = Filter::StateVector;
   using StateMatrix = Filter::StateMatrix;
@@ -136,6 +154,8 @@ class SlipEkf {
  private:
   using MeasVector = Filter::MeasVector;
   void initialise(const Measurements& meas) noexcept;
+  // the gyro's and accelerometer x, y rows without bias and gravity: w, a_x, a_y
+  Eigen::Vector3d imu_model(const StateVector& x, const StateVector& f) const noexcept;
   void publish(PlantState* state) noexcept;
   Eigen::Vector2d loads_from(const StateVector& x, const StateVector& f, double roll_rad,
                              double pitch_rad) const noexcept;
@@ -148,6 +168,9 @@ class SlipEkf {
   StateMatrix Qc_ = StateMatrix::Zero();  // continuous process noise densities
   Eigen::Matrix<double, kM, kM> R_ = Eigen::Matrix<double, kM, kM>::Zero();
   Eigen::Vector2d loads_N_ = Eigen::Vector2d::Zero();
+  // model values of the gyro's and accelerometer's rows at the last estimate (no bias, no
+  // gravity): the delayed samples are compared with them
+  Eigen::Vector3d imu_model_last_ = Eigen::Vector3d::Zero();
   StateVector f_ = StateVector::Zero();  // model rates at the estimate
   StateMatrix A_ = StateMatrix::Zero();  // Jacobian at the estimate
   SlipEkfEstimate est_{};
