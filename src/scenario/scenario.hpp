@@ -32,8 +32,10 @@ struct ControllerSpec {
   double torque_limit_Nm = 60.0;        ///< Per-wheel torque limit [N m].
   double torque_rate_limit_Nmps = 4000.0;  ///< Per-wheel torque slew limit [N m/s].
   std::string state_source = "estimated";  ///< "estimated" (encoders + AHRS) or "oracle".
-  double assumed_theta = 1.0;       ///< Road condition slip laws assume on estimated states [-].
-  std::string estimator = "chain";  ///< "chain" (the dissertation's) or "ekf" (slip-model EKF).
+  double assumed_theta = 1.0;  ///< Road condition slip laws assume on estimated states [-].
+  /// "chain" (the dissertation's) or "ekf" (slip-model EKF); absent: "ekf" for the slip laws
+  /// on state_source estimated, "chain" otherwise.
+  std::string estimator = "chain";
 };
 
 /// Differences between the simulated chair and the controller's nominal model.

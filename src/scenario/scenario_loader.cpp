@@ -43,7 +43,11 @@ ControllerSpec read_controller(MapReader& parent, const fs::path& base_dir) {
       r.number("torque_rate_limit_Nmps", c.torque_rate_limit_Nmps, greater_than(0.0));
   c.state_source = r.string("state_source", c.state_source, {"estimated", "oracle"});
   c.assumed_theta = r.number("assumed_theta", c.assumed_theta, in_range(0.1, 100.0));
-  c.estimator = r.string("estimator", c.estimator, {"chain", "ekf"});
+  // the EKF by default for the slip laws on the chair's own sensors, the chain otherwise
+  const auto law = control::make_law(c.type);
+  const bool slip_on_sensors =
+      c.state_source == "estimated" && law != nullptr && law->needs_friction_state();
+  c.estimator = r.string("estimator", slip_on_sensors ? "ekf" : "chain", {"chain", "ekf"});
 
   // gains: a mapping, or a gains file (relative to the scenario) of the same law, both read
   // by the one reader of the gains format
