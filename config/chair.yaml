@@ -2,6 +2,8 @@
 # Every key is optional; the values shown are the defaults.
 controller:
   type: kanayama            # a law of the controller library
+  # estimator: chain        # chain (the dissertation's) or ekf (docs/estimator.md); absent:
+                            # ekf for the slip laws, chain for the others
   gains:                    # the law's GainSpec names, or a gains file of this law (relative
     k_x: 1.5                # to this file): gains: best_gains.yaml; `wheeltwin tune` writes
                             # one (law: + gains:); --gains FILE layers one on top
@@ -19,6 +21,8 @@ platform:                   # the dissertation's symbols (ch. 3): the chair of
   R_m: 0.27
   r_m: 0.1697               # loaded rolling radius (0.17 m tyre less the static deflection)
   d_m: 0.1661
+  h_cg_m: 0.44              # whole chair's centre-of-mass height (the EKF's load transfer)
+  wheelbase_m: 0.47         # drive axle to caster contact (the EKF's load transfer)
 
 loop:
   rate_hz: 200.0

@@ -243,6 +243,8 @@ constexpr ConfigNumber kPlatform[] = {
     {"R_m", 1e-3, 5.0, at<&R::loop, &L::platform, &P::R_m>},
     {"r_m", 1e-3, 2.0, at<&R::loop, &L::platform, &P::r_m>},
     {"d_m", -2.0, 2.0, at<&R::loop, &L::platform, &P::d_m>},
+    {"h_cg_m", 0.01, 3.0, at<&R::loop, &L::platform, &P::h_cg_m>},
+    {"wheelbase_m", 0.05, 5.0, at<&R::loop, &L::platform, &P::wheelbase_m>},
 };
 constexpr ConfigNumber kLoop[] = {
     {"rate_hz", 10.0, 2000.0, at<&R::loop, &L::rate_hz>},
@@ -302,18 +304,34 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   // the chair of models/wheelchair.xml with its 75 kg occupant (models/README.md, derived table;
   // r is the loaded rolling radius the twin derives, which odometry needs)
   c.loop.platform = {196.6, 3.0, 9.13, 0.1609, 0.27, 0.1697, 0.1661, 9.81};
+  // the load transfer's geometry (the EKF): the whole chair's centre-of-mass height and the
+  // drive axle to caster contact distance, as sim::derive_platform gives them
+  c.loop.platform.h_cg_m = 0.44;
+  c.loop.platform.wheelbase_m = 0.47;
   if (!root || root.IsNull()) return c;
   r.mapping(root, "",
             {"controller", "gains", "platform", "loop", "motor", "safety", "sensors", "hardware",
              "local_reset", "link", "logging"});
 
-  // controller: type first, gains checked against that law
+  // controller: type first, gains checked against that law; the estimator by default the
+  // EKF for the slip laws (the chair runs on its own sensors), the chain otherwise
+  std::string estimator;
   if (const YAML::Node ctl = root["controller"]) {
-    r.mapping(ctl, "controller", {"type", "gains"});
+    r.mapping(ctl, "controller", {"type", "gains", "estimator"});
     r.string(ctl, "controller", "type", &c.law);
     if (!control::make_law(c.law)) r.fail(ctl["type"], "controller.type", "unknown law");
+    r.string(ctl, "controller", "estimator", &estimator);
+    if (!estimator.empty() && estimator != "chain" && estimator != "ekf") {
+      r.fail(ctl["estimator"], "controller.estimator", "must be one of chain, ekf");
+    }
     if (ctl["gains"]) read_controller_gains(r, ctl["gains"], &c);
   }
+  if (estimator.empty()) {
+    const auto law = control::make_law(c.law);
+    estimator = law && law->needs_friction_state() ? "ekf" : "chain";
+  }
+  c.loop.estimator =
+      estimator == "ekf" ? control::EstimatorKind::kEkf : control::EstimatorKind::kChain;
   if (root["gains"]) {
     read_gains(r, root["gains"], "gains", c.law, &c.gains);
     c.gains_source = r.name() + " gains";
