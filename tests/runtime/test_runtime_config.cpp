@@ -159,5 +159,22 @@ TEST(RuntimeConfig, TheConfigurationRecordsWhetherItChoseTheBackend) {
   EXPECT_EQ(parse_config("", "built-in defaults").source, "built-in defaults");
 }
 
+TEST(RuntimeConfig, EstimatorDefaultsToTheEkfForSlipLawsAndTheLoadGeometryIsConfigurable) {
+  EXPECT_EQ(parse_config("", "defaults").loop.estimator, control::EstimatorKind::kChain);
+  EXPECT_EQ(parse_config("controller: {type: backstepping_slip}\n", "c.yaml").loop.estimator,
+            control::EstimatorKind::kEkf);
+  EXPECT_EQ(parse_config("controller: {type: backstepping_slip, estimator: chain}\n", "c.yaml")
+                .loop.estimator,
+            control::EstimatorKind::kChain);
+  EXPECT_EQ(parse_config("controller: {type: kanayama, estimator: ekf}\n", "c.yaml").loop.estimator,
+            control::EstimatorKind::kEkf);
+  const RuntimeConfig c = parse_config("platform: {h_cg_m: 0.5, wheelbase_m: 0.6}\n", "c.yaml");
+  EXPECT_WITHIN(c.loop.platform.h_cg_m, 0.5, absolute(0.0));
+  EXPECT_WITHIN(c.loop.platform.wheelbase_m, 0.6, absolute(0.0));
+  EXPECT_WITHIN(parse_config("", "d").loop.platform.h_cg_m, 0.44, absolute(0.0));
+  EXPECT_EQ(error_of("controller: {type: kanayama, estimator: ukf}\n"),
+            "chair.yaml:1:41: controller.estimator = ukf: must be one of chain, ekf");
+}
+
 }  // namespace
 }  // namespace wheeltwin::runtime
