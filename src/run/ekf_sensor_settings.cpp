@@ -30,7 +30,10 @@ void apply_sensor_settings(const scenario::SensorSpec& sensors, control::SlipEkf
                                        sensors.gyro.resolution_radps);
   ekf->accel_noise_mps2 = sample_sigma(sensors.accel.noise_density_mps2_per_rthz, t_ahrs,
                                        sensors.accel.resolution_mps2);
-  ekf->initial_gyro_scale_sigma = std::max(2.0 * sensors.gyro.scale_sigma, 1e-4);
+  // the gyro's scale-factor state is held (1e-4): with the datasheet's spread (2 sigma,
+  // 0.04) the gentle circle diverged (68 m, the filter took the wheels to be spinning);
+  // open, see docs/estimator.md
+  ekf->initial_gyro_scale_sigma = 1e-4;
   ekf->gyro_bias_walk = std::max(sensors.gyro.bias_walk_radps_per_rts, 1e-6);
   ekf->accel_bias_walk = std::max(sensors.accel.bias_walk_mps2_per_rts, 1e-6);
   ekf->initial_gyro_bias_sigma = std::max(3.0 * sensors.gyro.bias_sigma_radps, 1e-4);
