@@ -85,6 +85,7 @@ TEST(EkfTwin, T51EstimatesBodySpeedYawRateAndLoadsOfTheTwin) {
   scenario::Scenario s =
       scenario::load_scenario(kRoot / "scenarios/lugre/T5.1_slip_circle_theta2.yaml");
   s.controller.estimator = "ekf";
+  s.sensors.model = "ideal";  // the filter's sensor settings match the readings below
   const sim::ChairModel nominal = sim::load_chair_model(s.model);
   const sim::ChairModel plant = run::load_plant(s);
   ASSERT_GT(nominal.platform.h_cg_m, 0.3);
