@@ -131,6 +131,7 @@ void SlipEkf::dynamics(const StateVector& x, const Eigen::Vector2d& tau_Nm,
   (*f)[kSpeed] += x[kDistV];
   (*f)[kYawRate] += x[kDistW];
   (*f)[kHeading] = x[kYawRate];
+  (*f)[kYawError] = -x[kYawError] / cfg_.ahrs_yaw_error_time_s;
 
   // Jacobian: each tyre's force and bristle rate through its slip speed, bristle and theta
   A->setZero();

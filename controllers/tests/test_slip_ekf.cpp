@@ -74,6 +74,8 @@ wc::SlipEkfConfig ekf_config(const SensorErrors& e, double theta_prior) {
   c.gyro_noise_radps = e.gyro_sigma;
   c.accel_noise_mps2 = e.accel_sigma;
   c.yaw_noise_rad = e.yaw_sigma;
+  c.imu_latency_s = 0.0;              // the test plant's IMU samples are current
+  c.initial_gyro_scale_sigma = 1e-4;  // its gyro has no scale error
   c.theta_prior = theta_prior;
   return c;
 }
