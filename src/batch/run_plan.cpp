@@ -10,20 +10,18 @@
 #include <stdexcept>
 
 #include "batch/key_path.hpp"
-#include "batch/sampler.hpp"
 #include "input/input_file.hpp"
-#include "scenario/number_text.hpp"
 #include "scenario/scenario_error.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/yaml_reader.hpp"
+#include "wheeltwin/common/lossless_number.hpp"
+#include "wheeltwin/common/sampler.hpp"
 
 namespace wheeltwin::batch {
 namespace {
 
 namespace fs = std::filesystem;
 using scenario::IssueLog;
-
-constexpr std::size_t kMaxRunsPerFile = 1000000;
 
 // one swept key: its values and where it was written
 struct AxisKey {
@@ -109,7 +107,7 @@ bool read_values(const YAML::Node& n, const std::string& path, IssueLog& log,
       }
       const auto k_max = static_cast<long>(std::floor(span + 1e-9));
       for (long k = 0; k <= k_max; ++k)
-        out.push_back(scenario::lossless_text(from + static_cast<double>(k) * step));
+        out.push_back(common::lossless_text(from + static_cast<double>(k) * step));
       return true;
     }
     if (!read_number(n["count"], count) || count < 1 || count != std::floor(count) ||
@@ -120,7 +118,7 @@ bool read_values(const YAML::Node& n, const std::string& path, IssueLog& log,
     const auto c = static_cast<long>(count);
     for (long k = 0; k < c; ++k) {
       const double f = c == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(c - 1);
-      out.push_back(scenario::lossless_text(k + 1 == c ? to : from + f * (to - from)));
+      out.push_back(common::lossless_text(k + 1 == c ? to : from + f * (to - from)));
     }
     return true;
   }
@@ -250,18 +248,18 @@ MonteCarlo read_monte_carlo(const YAML::Node& mc_node, IssueLog& log) {
 // the values of sample k: one draw per key in file order
 Values draw(const MonteCarlo& mc, int k) {
   Values out;
-  Sampler rng(mc.seed, static_cast<std::uint64_t>(k));
+  common::Sampler rng(mc.seed, static_cast<std::uint64_t>(k));
   for (const Distribution& d : mc.vary) {
     if (d.kind == "choice") {
       const auto i =
           static_cast<std::size_t>(rng.uniform01() * static_cast<double>(d.choices.size()));
       out.emplace_back(d.path, d.choices[std::min(i, d.choices.size() - 1)]);
     } else if (d.kind == "uniform") {
-      out.emplace_back(d.path, scenario::lossless_text(d.a + (d.b - d.a) * rng.uniform01()));
+      out.emplace_back(d.path, common::lossless_text(d.a + (d.b - d.a) * rng.uniform01()));
     } else {
       double v = d.a + d.b * rng.normal();
       if (d.clamp) v = std::clamp(v, d.lo, d.hi);
-      out.emplace_back(d.path, scenario::lossless_text(v));
+      out.emplace_back(d.path, common::lossless_text(v));
     }
   }
   return out;
@@ -269,6 +267,15 @@ Values draw(const MonteCarlo& mc, int k) {
 
 std::string read_text(const fs::path& file) {
   return input::read_input_file(file, input::kMaxYamlBytes);
+}
+
+// true when a and b are the same issues (place, key, value and rule), in the same order
+bool same_issues(const std::vector<scenario::Issue>& a, const std::vector<scenario::Issue>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const scenario::Issue& x, const scenario::Issue& y) {
+                      return x.line == y.line && x.column == y.column && x.key_path == y.key_path &&
+                             x.value == y.value && x.rule == y.rule;
+                    });
 }
 
 std::string id_of(const scenario::Scenario& s) {
@@ -312,10 +319,14 @@ std::vector<fs::path> collect_scenario_files(const std::vector<fs::path>& inputs
   return files;
 }
 
-std::vector<RunSpec> expand_file(const fs::path& file) {
+std::vector<RunSpec> expand_file(const fs::path& file, const Values& overrides,
+                                 ExpandStats* stats) {
+  ExpandStats local;
+  ExpandStats& work = stats ? *stats : local;
   const std::string label = file.string();
   const std::string text = read_text(file);
-  const YAML::Node root = scenario::load_document(text, label);
+  YAML::Node root = scenario::load_document(text, label);
+  ++work.documents_parsed;
 
   // the families: sweep axes and Monte Carlo distributions
   IssueLog log(label);
@@ -342,9 +353,28 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
     log.throw_if_any();
   }
 
-  // every (point, sample): a fresh parse of the text keeps the original marks
+  // the base scenario (the file without its families), checked once: a run that fails with
+  // its very issues fails for the file's own reason, and so would every other run
+  const bool family = !axes.empty() || mc.present;
+  if (root.IsMap()) {
+    root.remove("sweep");
+    root.remove("monte_carlo");
+  }
+  std::vector<scenario::Issue> base_issues;
+  if (family) {
+    ++work.scenarios_checked;
+    try {
+      (void)scenario::parse_scenario_node(root, label, file.parent_path(), "");
+    } catch (const scenario::ValidationError& e) {
+      base_issues = e.issues();
+    }
+  }
+
+  // every (point, sample): the first takes the parsed document, the others a fresh parse of
+  // the text (that keeps the original marks)
   std::vector<RunSpec> runs;
   std::vector<scenario::Issue> issues;
+  bool first = true;
   for (std::size_t p = 0; p < n_points; ++p) {
     Values point;
     std::map<std::string, YAML::Mark> marks;
@@ -369,12 +399,18 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
       spec.point = static_cast<int>(p);
       spec.sample = mc.present ? k : -1;
       spec.sweep_values = point;
+      spec.sweep_values.insert(spec.sweep_values.end(), overrides.begin(), overrides.end());
       if (mc.present) spec.sample_values = draw(mc, k);
-      YAML::Node doc = YAML::Load(text);
-      if (doc.IsMap()) {
-        doc.remove("sweep");
-        doc.remove("monte_carlo");
+      YAML::Node doc = root;
+      if (!first) {
+        doc = YAML::Load(text);
+        ++work.documents_parsed;
+        if (doc.IsMap()) {
+          doc.remove("sweep");
+          doc.remove("monte_carlo");
+        }
       }
+      first = false;
       const std::string where =
           " (sweep point " + std::to_string(p) +
           (mc.present ? ", sample " + std::to_string(k) : "") + ": " + describe(spec.sweep_values) +
@@ -386,14 +422,19 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
       for (const Values* vals : {&spec.sweep_values, &spec.sample_values}) {
         for (const auto& [key, value] : *vals) {
           const std::string why = set_scalar(doc, key, value);
-          if (!why.empty()) set_log.add_at(marks[key], key, value, why + where);
+          if (!why.empty()) {
+            const bool set = !marks.count(key);
+            set_log.add_at(marks[key], key, value, why + (set ? " (--set)" : where));
+          }
         }
       }
       try {
         set_log.throw_if_any();
+        ++work.scenarios_checked;
         spec.scenario =
             scenario::parse_scenario_node(doc, label, file.parent_path(), YAML::Dump(doc));
       } catch (const scenario::ValidationError& e) {
+        const bool base_error = !base_issues.empty() && same_issues(e.issues(), base_issues);
         // issues at values that did not exist in the file: locate them at the sweep entry
         for (scenario::Issue i : e.issues()) {
           const auto m = marks.find(i.key_path);
@@ -405,7 +446,7 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
           if (n_points > 1 || mc.present) i.rule += where;
           issues.push_back(std::move(i));
         }
-        if (issues.size() > 50) throw scenario::ValidationError(issues);
+        if (base_error || issues.size() > 50) throw scenario::ValidationError(issues);
         continue;
       }
       spec.id = id_of(spec.scenario);
@@ -416,14 +457,25 @@ std::vector<RunSpec> expand_file(const fs::path& file) {
   return runs;
 }
 
-RunPlan make_plan(const std::vector<fs::path>& inputs) {
+std::string parse_override(const std::string& text, Values& overrides) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    return "--set " + text + ": expected KEY=VALUE, e.g. controller.traction.enabled=false";
+  const std::string key = text.substr(0, eq);
+  if (!valid_key_path(key))
+    return "--set " + text + ": '" + key + "' is no key path (segments of [A-Za-z0-9_], [index])";
+  overrides.emplace_back(key, text.substr(eq + 1));
+  return "";
+}
+
+RunPlan make_plan(const std::vector<fs::path>& inputs, const Values& overrides) {
   RunPlan plan;
   std::set<std::string> seen;
   std::vector<scenario::Issue> issues;
   for (const fs::path& f : collect_scenario_files(inputs)) {
     std::vector<RunSpec> runs;
     try {
-      runs = expand_file(f);
+      runs = expand_file(f, overrides);
     } catch (const scenario::ValidationError& e) {
       issues.insert(issues.end(), e.issues().begin(), e.issues().end());
       continue;

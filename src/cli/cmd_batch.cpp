@@ -9,6 +9,7 @@
 
 #include "batch/batch_runner.hpp"
 #include "batch/results.hpp"
+#include "batch/run_cost.hpp"
 #include "batch/run_plan.hpp"
 #include "batch/shard.hpp"
 #include "cli/commands.hpp"
@@ -52,6 +53,7 @@ Action add_batch(CLI::App& app) {
     bool video = false;
     bool figures = false;
     std::vector<std::string> metric_figures;  // METRIC:PARAMETER
+    std::vector<std::string> sets;            // KEY=VALUE overrides
     VideoOptions video_options;
   };
   auto o = std::make_shared<Options>();
@@ -65,6 +67,9 @@ Action add_batch(CLI::App& app) {
                   "Run only share K/N (K 0-based); default from SLURM_ARRAY_TASK_ID/COUNT");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress output");
   cmd->add_flag("--dry-run", o->dry_run, "List the runs the inputs expand to and exit");
+  cmd->add_option("--set", o->sets,
+                  "KEY=VALUE set in every run after its sweep and sample values (repeatable), "
+                  "e.g. --set controller.traction.enabled=false");
   cmd->add_flag("--video", o->video,
                 "Render runs/<id>/video.mp4 for each run (video options below)");
   cmd->add_flag("--figures", o->figures, "Write each run's PNG figures into runs/<id>/");
@@ -84,7 +89,15 @@ Action add_batch(CLI::App& app) {
         shard = *env;
       }
       std::vector<std::filesystem::path> inputs(o->inputs.begin(), o->inputs.end());
-      plan = batch::make_plan(inputs);
+      batch::Values overrides;
+      for (const std::string& set : o->sets) {
+        const std::string why = batch::parse_override(set, overrides);
+        if (!why.empty()) {
+          std::cerr << "batch: " << why << '\n';
+          return kExitInvalidInput;
+        }
+      }
+      plan = batch::make_plan(inputs, overrides);
     } catch (const std::exception& e) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;
@@ -119,6 +132,26 @@ Action add_batch(CLI::App& app) {
         std::printf("%s  %s point %d sample %d%s%s\n", r.id.c_str(), r.file.c_str(), r.point,
                     r.sample, values.empty() ? "" : ": ", values.c_str());
       }
+      batch::VideoCost video;
+      video.enabled = o->video;
+      if (o->video) {
+        render::RenderOptions ro;
+        std::string option_error;
+        if (!to_render_options(o->video_options, ro, option_error)) {
+          std::cerr << "batch: " << option_error << '\n';
+          return kExitInvalidInput;
+        }
+        video = {true, ro.fps, ro.width, ro.height, ro.t_begin_s, ro.t_end_s};
+      }
+      try {
+        for (const std::string& line :
+             batch::describe_cost(batch::project_share(plan, share, video), ""))
+          std::printf("%s\n", line.c_str());
+      } catch (const std::exception& e) {
+        std::cerr << e.what() << '\n';
+        return kExitInvalidInput;
+      }
+      // the count last: scripts read it with tail -1
       std::printf("%zu runs", share.size());
       if (shard.count > 1)
         std::printf(" in share %d/%d of %zu", shard.index, shard.count, plan.runs.size());

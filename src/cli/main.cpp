@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   actions["mesh"] = add_mesh(app);
   actions["plan"] = add_plan(app);
   actions["log"] = add_log(app);
+  actions["replay"] = add_replay(app);
+  actions["stability"] = add_stability(app);
+  actions["envelope"] = add_envelope(app);
   // every --help ends with the exit codes
   const std::string codes =
       "Exit codes: 0 ok (every run ok, every expectation met); 1 a run failed or missed an "
@@ -52,7 +55,13 @@ int main(int argc, char** argv) {
     try {
       return actions.at(sub->get_name())();
     } catch (const std::bad_alloc&) {
-      std::cerr << "wheeltwin " << sub->get_name()
+      // named with the inputs the command was given (its positional arguments)
+      std::string inputs;
+      for (const CLI::Option* opt : sub->get_options()) {
+        if (!opt->get_positional()) continue;
+        for (const std::string& v : opt->results()) inputs += " " + v;
+      }
+      std::cerr << "wheeltwin " << sub->get_name() << inputs
                 << ": out of memory (an input asks for more than this machine holds; see "
                    "docs/robustness.md for the caps)\n";
       return kExitInternal;

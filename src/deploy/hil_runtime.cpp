@@ -18,6 +18,7 @@
 
 #include "deploy/config_writer.hpp"
 #include "deploy/sil_runtime.hpp"
+#include "wheeltwin/common/temp_file.hpp"
 #include "wheeltwin/runtime/link_hardware.hpp"
 #include "wheeltwin/runtime/link_key.hpp"
 #include "wheeltwin/runtime/payloads.hpp"
@@ -145,9 +146,13 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
   char duration[32];
   std::snprintf(duration, sizeof duration, "%.3f",
                 run_duration_s + options.connect_timeout_s + 30.0);
-  h->child_ =
-      ChildProcess::spawn(binary, {"--config", config_file.string(), "--duration", duration},
-                          h->dir_ / "controller.log", error);
+  std::vector<std::string> args = {"--config", config_file.string(), "--duration", duration};
+  if (!options.runtime_log.empty()) {
+    args.push_back("--log");
+    args.push_back(options.runtime_log.string());
+  }
+  h->child_ = common::ChildProcess::spawn(binary, args,
+                                          {h->dir_ / "controller.log", false, true, {}}, *error);
   if (!h->child_) {
     *error = "HIL: cannot start wheeltwin-controller: " + *error;
     return nullptr;
@@ -265,12 +270,12 @@ std::string HilRuntime::stop_controller() {
   if (!child_) return "not started";
   child_->stop(options_.stop_grace_s);
   return "wheeltwin-controller " + child_->exit_description() +
-         "; its output: " + tail_lines(dir_ / "controller.log", 6);
+         "; its output: " + common::tail_lines(dir_ / "controller.log", 6);
 }
 
 std::string HilRuntime::failure(const std::string& what) const {
   return "HIL: " + what +
-         "; wheeltwin-controller output: " + tail_lines(dir_ / "controller.log", 6);
+         "; wheeltwin-controller output: " + common::tail_lines(dir_ / "controller.log", 6);
 }
 
 void HilRuntime::drain() noexcept {
@@ -366,8 +371,10 @@ bool HilRuntime::start(const runtime::SensorSample& at_rest, std::string* error)
 }
 
 control::Status HilRuntime::exchange(double, const runtime::SensorSample& sample, bool sample_ok,
-                                     const runtime::MotionCommand& command, bool command_sent,
-                                     runtime::Actuation* out, const char** abort_cause) noexcept {
+                                     const runtime::MotionCommand& command,
+                                     std::span<const runtime::ReferencePayload> reference,
+                                     bool command_sent, runtime::Actuation* out,
+                                     const char** abort_cause) noexcept {
   // this period's frames, then the controller's next tick answers
   if (sample_ok) {
     chair_->send(runtime::to_payload(sample));
@@ -377,7 +384,11 @@ control::Status HilRuntime::exchange(double, const runtime::SensorSample& sample
     if (now - last_sample_ns_ > 2 * period_ns_) stats_.realtime = false;
     last_sample_ns_ = now;
   }
-  if (command_sent) host_->send(runtime::CommandPayload{command.v_mps, command.w_radps});
+  if (command_sent && reference.empty()) {
+    host_->send(runtime::CommandPayload{command.v_mps, command.w_radps});
+  } else if (command_sent) {
+    for (const runtime::ReferencePayload& p : reference) host_->send(p);
+  }
   ++stats_.periods;
 
   // a frame already waiting was computed before this sample arrived: use it, and catch up

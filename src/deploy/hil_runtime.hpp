@@ -20,8 +20,8 @@
 #include <memory>
 #include <string>
 
-#include "deploy/controller_process.hpp"
 #include "deploy/runtime_port.hpp"
+#include "wheeltwin/common/child_process.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
@@ -39,6 +39,9 @@ struct HilOptions {
   /// link, its link.key_file, its addresses), and the twin binds the file's link.chair and
   /// link.host peer addresses. Empty: a generated key and loopback configuration.
   std::filesystem::path controller_config;
+  /// Non-empty: the controller records its own flight log here (`--log`), merged into the
+  /// twin's log after the run (runtime_log_merge.hpp).
+  std::filesystem::path runtime_log;
 };
 
 /// What the link did during a HIL run.
@@ -80,7 +83,8 @@ class HilRuntime final : public RuntimePort {
 
   bool start(const runtime::SensorSample& at_rest, std::string* error) override;
   control::Status exchange(double t_s, const runtime::SensorSample& sample, bool sample_ok,
-                           const runtime::MotionCommand& command, bool command_sent,
+                           const runtime::MotionCommand& command,
+                           std::span<const runtime::ReferencePayload> reference, bool command_sent,
                            runtime::Actuation* out, const char** abort_cause) noexcept override;
   std::uint32_t faults() const noexcept override {
     return have_telemetry_ ? telemetry_.faults : 0u;
@@ -107,7 +111,7 @@ class HilRuntime final : public RuntimePort {
   std::filesystem::path dir_;
   std::unique_ptr<runtime::LinkEndpoint> chair_;  // twin as sub-controller
   std::unique_ptr<runtime::LinkEndpoint> host_;   // twin as host
-  std::unique_ptr<ChildProcess> child_;
+  std::unique_ptr<common::ChildProcess> child_;
   runtime::TelemetryPayload telemetry_{};
   bool have_telemetry_ = false;
   std::uint64_t telemetry_seen_ = 0;

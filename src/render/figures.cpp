@@ -4,15 +4,15 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
 
-#include "process.hpp"
 #include "scene_decor.hpp"
-#include "video_encoder.hpp"
+#include "wheeltwin/common/child_process.hpp"
 #include "wheeltwin/render/csv_table.hpp"
 #include "wheeltwin/render/run_record.hpp"
 
@@ -187,14 +187,14 @@ Result run_script(const std::filesystem::path& folder, const std::string& script
     out << text;
     if (!out) return Result::failure(script.string() + ": cannot be written");
   }
-  const auto exe = find_executable(gnuplot);
+  const auto exe = common::find_executable(gnuplot);
   if (exe.empty()) {
     return Result::failure("figures: '" + gnuplot +
                            "' not found on PATH: install Debian's gnuplot-nox (scripts/setup.sh)");
   }
   std::string error;
-  if (!run_program({std::filesystem::absolute(exe).string(), script_name}, error,
-                   std::filesystem::absolute(folder).string()))
+  if (!common::run_program({std::filesystem::absolute(exe).string(), script_name}, error,
+                           std::filesystem::absolute(folder)))
     return Result::failure("figures: " + error + " (script " + script.string() + ")");
   Result r;
   for (const auto& name : figures) {
@@ -576,39 +576,153 @@ std::string timing_or_truth_panel(const CsvTable& table, const std::string& data
   return s.str();
 }
 
-Result render_log_figure(const std::filesystem::path& log_csv, const std::filesystem::path& out_png,
-                         const std::string& gnuplot) {
+namespace {
+
+// a figure of one CSV table's columns: the columns checked, the script beside out_png naming
+// the data relative to itself, gnuplot run on body(table, data)
+Result plot_csv(const std::filesystem::path& csv, const std::filesystem::path& out_png,
+                const std::vector<std::string>& needed, const char* what,
+                const std::function<std::string(const CsvTable&, const std::string&)>& body,
+                const std::string& gnuplot) {
   CsvTable table;
   std::string error;
+  if (!check_columns(csv, needed, table, error))
+    return Result::failure(std::string(what) + ": " + error);
+  const auto folder = std::filesystem::absolute(out_png).parent_path();
+  const std::string data =
+      quoted(std::filesystem::relative(std::filesystem::absolute(csv), folder).string());
+  std::ostringstream s;
+  s << preamble() << figure(stem(out_png), body(table, data));
+  auto script = out_png.filename();
+  script.replace_extension(".gp");
+  return run_script(folder, script.string(), s.str(), gnuplot, {stem(out_png)});
+}
+
+// the gnuplot expression of the smallest of several named columns
+std::string min_of_columns(const std::vector<std::string>& columns) {
+  std::string e = "column(\"" + columns.front() + "\")";
+  for (std::size_t i = 1; i < columns.size(); ++i) {
+    const std::string c = "column(\"" + columns[i] + "\")";
+    e = "((" + e + ") < (" + c + ") ? (" + e + ") : (" + c + "))";
+  }
+  return e;
+}
+
+}  // namespace
+
+Result render_log_figure(const std::filesystem::path& log_csv, const std::filesystem::path& out_png,
+                         const std::string& gnuplot) {
   const std::vector<std::string> needed = {
       "t_s",         "est_x_m",        "est_y_m",   "ref_x_m",         "ref_y_m",
       "est_v_mps",   "setpoint_v_mps", "cmd_v_mps", "law_torque_r_Nm", "law_torque_l_Nm",
       "torque_r_Nm", "torque_l_Nm",    "step_us",   "wake_late_us"};
-  if (!check_columns(log_csv, needed, table, error)) return Result::failure("log figure: " + error);
-  // the script lives beside the figure and names the data relative to it
-  const auto folder = std::filesystem::absolute(out_png).parent_path();
-  const std::string data =
-      quoted(std::filesystem::relative(std::filesystem::absolute(log_csv), folder).string());
+  auto body = [](const CsvTable& table, const std::string& data) {
+    std::ostringstream b;
+    b << "set multiplot layout 2,2 title 'Flight log'\n"
+      << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+      << "plot " << data << " " << cols("ref_x_m", "ref_y_m") << " w l lw 2 t 'reference', '' "
+      << cols("est_x_m", "est_y_m") << " w l lw 2 t 'estimate'\nset size noratio\n"
+      << "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\n"
+      << "plot " << data << " " << cols("t_s", "cmd_v_mps") << " w l lw 1 t 'host command', '' "
+      << cols("t_s", "setpoint_v_mps") << " w l lw 2 t 'setpoint', '' " << cols("t_s", "est_v_mps")
+      << " w l lw 2 t 'estimate'\n"
+      << "set ylabel 'torque [N m]'\n"
+      << "plot " << data << " " << cols("t_s", "law_torque_r_Nm") << " w l lw 1 t 'law right', '' "
+      << cols("t_s", "law_torque_l_Nm") << " w l lw 1 t 'law left', '' "
+      << cols("t_s", "torque_r_Nm") << " w l lw 2 t 'applied right', '' "
+      << cols("t_s", "torque_l_Nm") << " w l lw 2 t 'applied left'\n"
+      << timing_or_truth_panel(table, data) << "unset multiplot\n";
+    return b.str();
+  };
+  return plot_csv(log_csv, out_png, needed, "log figure", body, gnuplot);
+}
+
+Result render_replay_figure(const std::filesystem::path& compare_csv,
+                            const std::filesystem::path& out_png, const std::string& gnuplot) {
+  const std::vector<std::string> needed = {"t_s",         "log_x_m",  "log_y_m", "log_v_mps",
+                                           "log_w_radps", "sim_x_m",  "sim_y_m", "sim_v_mps",
+                                           "sim_w_radps", "pos_err_m"};
+  auto body = [](const CsvTable&, const std::string& data) {
+    std::ostringstream b;
+    b << "set multiplot layout 2,2 title 'Replay: twin vs log'\n"
+      << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+      << "plot " << data << " " << cols("log_x_m", "log_y_m") << " w l lw 3 t 'log', '' "
+      << cols("sim_x_m", "sim_y_m") << " w l lw 1 t 'replay'\nset size noratio\n"
+      << "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\n"
+      << "plot " << data << " " << cols("t_s", "log_v_mps") << " w l lw 3 t 'log', '' "
+      << cols("t_s", "sim_v_mps") << " w l lw 1 t 'replay'\n"
+      << "set ylabel 'yaw rate [rad/s]'\n"
+      << "plot " << data << " " << cols("t_s", "log_w_radps") << " w l lw 3 t 'log', '' "
+      << cols("t_s", "sim_w_radps") << " w l lw 1 t 'replay'\n"
+      << "set ylabel 'position error [m]'\n"
+      << "plot " << data << " " << cols("t_s", "pos_err_m")
+      << " w l lw 2 t '|p_{replay} - p_{log}|'\n"
+      << "unset multiplot\n";
+    return b.str();
+  };
+  return plot_csv(compare_csv, out_png, needed, "replay figure", body, gnuplot);
+}
+
+Result render_min_series_figure(std::span<const FigureSeries> series,
+                                const std::vector<std::string>& columns, const std::string& title,
+                                const std::string& y_label, const std::filesystem::path& out_png,
+                                const std::string& gnuplot) {
+  if (series.empty() || columns.empty())
+    return Result::failure("figure " + out_png.string() + ": no series or no columns");
+  const std::filesystem::path folder = out_png.parent_path().empty() ? "." : out_png.parent_path();
+  for (const FigureSeries& f : series) {
+    CsvTable table;
+    std::string error;
+    if (!check_columns(f.csv, columns, table, error)) return Result::failure("figure: " + error);
+  }
   std::ostringstream body;
-  body << "set multiplot layout 2,2 title 'Flight log'\n"
-       << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-       << "plot " << data << " " << cols("ref_x_m", "ref_y_m") << " w l lw 2 t 'reference', '' "
-       << cols("est_x_m", "est_y_m") << " w l lw 2 t 'estimate'\nset size noratio\n"
-       << "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\n"
-       << "plot " << data << " " << cols("t_s", "cmd_v_mps") << " w l lw 1 t 'host command', '' "
-       << cols("t_s", "setpoint_v_mps") << " w l lw 2 t 'setpoint', '' " << cols("t_s", "est_v_mps")
-       << " w l lw 2 t 'estimate'\n"
-       << "set ylabel 'torque [N m]'\n"
-       << "plot " << data << " " << cols("t_s", "law_torque_r_Nm") << " w l lw 1 t 'law right', '' "
-       << cols("t_s", "law_torque_l_Nm") << " w l lw 1 t 'law left', '' "
-       << cols("t_s", "torque_r_Nm") << " w l lw 2 t 'applied right', '' "
-       << cols("t_s", "torque_l_Nm") << " w l lw 2 t 'applied left'\n"
-       << timing_or_truth_panel(table, data) << "unset multiplot\n";
-  std::ostringstream s;
-  s << preamble() << figure(stem(out_png), body.str());
-  auto script = out_png.filename();
+  body << "  set title " << quoted(title) << " noenhanced\n  set xlabel 't [s]'\n  set ylabel "
+       << quoted(y_label) << "\n  plot ";
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const std::string rel = std::filesystem::relative(std::filesystem::absolute(series[i].csv),
+                                                      std::filesystem::absolute(folder))
+                                .string();
+    body << (i ? ", \\\n    " : "") << quoted(rel) << " using (column(\"t_s\")):("
+         << min_of_columns(columns) << ") w l lw 2 lc rgb '" << kPalette[i % kPalette.size()]
+         << "' t " << quoted(series[i].label) << " noenhanced";
+  }
+  body << "\n";
+  std::filesystem::path script = out_png.filename();
   script.replace_extension(".gp");
-  return run_script(folder, script.string(), s.str(), gnuplot, {stem(out_png)});
+  return run_script(folder, script.string(), preamble() + figure(stem(out_png), body.str()),
+                    gnuplot, {stem(out_png)});
+}
+
+Result render_bars_figure(const std::filesystem::path& table_csv, const std::string& label_column,
+                          const std::vector<std::string>& value_columns, const std::string& title,
+                          const std::string& y_label, const std::filesystem::path& out_png,
+                          const std::string& gnuplot) {
+  CsvTable table;
+  std::string error;
+  std::vector<std::string> needed = value_columns;
+  if (!check_columns(table_csv, needed, table, error)) return Result::failure("figure: " + error);
+  std::vector<std::string> labels;
+  if (!read_csv_text_column(table_csv, label_column, labels, error))
+    return Result::failure("figure: " + error);
+  const std::filesystem::path folder = out_png.parent_path().empty() ? "." : out_png.parent_path();
+  const std::string rel = std::filesystem::relative(std::filesystem::absolute(table_csv),
+                                                    std::filesystem::absolute(folder))
+                              .string();
+  std::ostringstream body;
+  body << "  set title " << quoted(title) << " noenhanced\n  set ylabel " << quoted(y_label)
+       << "\n  set style data histograms\n  set style histogram clustered gap 1\n"
+       << "  set style fill solid 0.8 border -1\n  set xtics rotate by -35 noenhanced\n"
+       << "  set yrange [0:*]\n  set key outside right top\n  plot ";
+  for (std::size_t i = 0; i < value_columns.size(); ++i) {
+    body << (i ? ", \\\n    " : "") << quoted(rel) << " using (column(\"" << value_columns[i]
+         << "\")):xtic(stringcolumn(\"" << label_column << "\")) lc rgb '"
+         << kPalette[i % kPalette.size()] << "' t " << quoted(value_columns[i]) << " noenhanced";
+  }
+  body << "\n";
+  std::filesystem::path script = out_png.filename();
+  script.replace_extension(".gp");
+  return run_script(folder, script.string(), preamble() + figure(stem(out_png), body.str()),
+                    gnuplot, {stem(out_png)});
 }
 
 }  // namespace wheeltwin::render

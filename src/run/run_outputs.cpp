@@ -7,129 +7,30 @@
 #include <stdexcept>
 
 #include "contact/road_map.hpp"
-#include "scenario/number_text.hpp"
+#include "run/timeseries_columns.hpp"
 
 namespace wheeltwin::run {
 
 namespace fs = std::filesystem;
-
-const char* const kTimeseriesColumns[] = {"t_s",
-                                          "ref_x_m",
-                                          "ref_y_m",
-                                          "ref_th_rad",
-                                          "ref_v_mps",
-                                          "ref_w_radps",
-                                          "x_m",
-                                          "y_m",
-                                          "th_rad",
-                                          "v_mps",
-                                          "w_radps",
-                                          "e_x_m",
-                                          "e_y_m",
-                                          "e_th_rad",
-                                          "pos_err_m",
-                                          "wheel_speed_r_radps",
-                                          "wheel_speed_l_radps",
-                                          "tau_r_Nm",
-                                          "tau_l_Nm",
-                                          "fn_r_N",
-                                          "fn_l_N",
-                                          "slip_r_mps",
-                                          "slip_l_mps",
-                                          "theta_r",
-                                          "theta_l",
-                                          "z_r_m",
-                                          "z_l_m",
-                                          "px_m",
-                                          "py_m",
-                                          "ctrl_status"};
-
-// appended when the controller ran the EKF: its estimates beside the truth columns above
-const char* const kEstimateColumns[] = {
-    "est_px_m",   "est_py_m",       "est_th_rad",     "est_v_mps", "est_w_radps",    "est_fn_r_N",
-    "est_fn_l_N", "est_slip_r_mps", "est_slip_l_mps", "est_theta", "est_theta_sigma"};
 
 namespace {
 
 std::string timeseries_csv(const Recorder& rec) {
   std::string out;
   out.reserve(rec.rows().size() * 400 + 512);
-  for (std::size_t i = 0; i < std::size(kTimeseriesColumns); ++i) {
-    if (i) out += ',';
-    out += kTimeseriesColumns[i];
-  }
-  const bool estimates = !rec.rows().empty() && rec.rows().front().estimate.present;
-  if (estimates) {
-    for (const char* c : kEstimateColumns) {
-      out += ',';
-      out += c;
-    }
-  }
-  out += '\n';
-  for (const Row& r : rec.rows()) {
-    const double cols[] = {r.t_s,
-                           r.ref_C.x(),
-                           r.ref_C.y(),
-                           r.ref.pose.z(),
-                           r.ref.eta.x(),
-                           r.ref.eta.y(),
-                           r.pose_C.x(),
-                           r.pose_C.y(),
-                           r.pose_C.z(),
-                           r.eta.x(),
-                           r.eta.y(),
-                           r.error.x(),
-                           r.error.y(),
-                           r.error.z(),
-                           r.pos_err_m,
-                           r.wheel_speed_radps.x(),
-                           r.wheel_speed_radps.y(),
-                           r.torque_Nm.x(),
-                           r.torque_Nm.y(),
-                           r.normal_load_N.x(),
-                           r.normal_load_N.y(),
-                           r.slip_mps.x(),
-                           r.slip_mps.y(),
-                           r.theta.x(),
-                           r.theta.y(),
-                           r.bristle_m.x(),
-                           r.bristle_m.y(),
-                           r.pose_P.x(),
-                           r.pose_P.y()};
-    for (double c : cols) {
-      scenario::append_lossless(out, c);
-      out += ',';
-    }
-    out += std::to_string(r.ctrl_status);
-    if (estimates) {
-      const sim::EstimateSample& e = r.estimate;
-      const double est[] = {
-          e.pose_P.x(),        e.pose_P.y(),        e.pose_P.z(),   e.eta.x(),      e.eta.y(),
-          e.normal_load_N.x(), e.normal_load_N.y(), e.slip_mps.x(), e.slip_mps.y(), e.theta,
-          e.theta_sigma};
-      for (double c : est) {
-        out += ',';
-        scenario::append_lossless(out, c);
-      }
-    }
-    out += '\n';
-  }
+  // the traction stage's and the EKF's columns follow when they ran
+  const ColumnGroups groups =
+      rec.rows().empty() ? ColumnGroups{} : column_groups(rec.rows().front());
+  append_timeseries_header(out, groups);
+  for (const Row& r : rec.rows()) append_timeseries_row(out, r, groups);
   return out;
 }
 
 std::string replay_csv(const Recorder& rec) {
   std::string out;
-  out += "t_s";
-  for (int i = 0; i < rec.nq(); ++i) out += ",qpos_" + std::to_string(i);
-  out += '\n';
+  append_replay_header(out, rec.nq());
   for (std::size_t k = 0; k < rec.rows().size(); ++k) {
-    scenario::append_lossless(out, rec.rows()[k].t_s);
-    const double* q = rec.qpos(k);
-    for (int i = 0; i < rec.nq(); ++i) {
-      out += ',';
-      scenario::append_lossless(out, q[i]);
-    }
-    out += '\n';
+    append_replay_row(out, rec.rows()[k].t_s, rec.qpos(k), rec.nq());
   }
   return out;
 }
@@ -195,7 +96,18 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
                   {"peak_lateral_accel_mps2", num(m.peak_lateral_accel_mps2)},
                   {"peak_jerk_mps3", num(m.peak_jerk_mps3)},
                   {"stopping_distance_m", num(m.stopping_distance_m)},
-                  {"torque_saturation_time_s", num(m.torque_saturation_time_s)}};
+                  {"torque_saturation_time_s", num(m.torque_saturation_time_s)},
+                  {"slip_over_0p3_s", num(m.slip_over_0p3_s)},
+                  {"min_wheel_load_N", num(m.min_wheel_load_N)},
+                  {"peak_anti_tip_load_N", num(m.peak_anti_tip_load_N)},
+                  {"max_position_error_from_3s_m", num(m.max_position_error_from_3s_m)},
+                  {"cross_track_max_m", num(m.cross_track_max_m)},
+                  {"cross_track_rms_m", num(m.cross_track_rms_m)},
+                  {"reference_friction_use_max", num(r.reference_limits.friction_use_max)},
+                  {"reference_load_fraction_min", num(r.reference_limits.load_fraction_min)},
+                  {"reference_feasible", r.reference_limits_known
+                                             ? nlohmann::json(r.reference_limits.feasible ? 1 : 0)
+                                             : nlohmann::json()}};
   nlohmann::json checks = nlohmann::json::array();
   bool all = true;
   for (const Check& c : r.checks) {
@@ -207,6 +119,16 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
     all = all && c.pass;
   }
   j["expectations"] = checks;
+  if (r.traction.present) {
+    const TractionMetrics& t = r.traction;
+    j["traction"] = {{"reference_delay_s", num(t.max_reference_delay_s)},
+                     {"final_reference_delay_s", num(t.final_reference_delay_s)},
+                     {"governor_active_s", num(t.governor_active_s)},
+                     {"max_path_error_m", num(t.max_path_error_m)},
+                     {"path_error_from_s", s.expect.from_s},
+                     {"longest_slip_above_0p3mps_s", num(t.longest_slip_above_s)},
+                     {"slip_above_0p3mps_total_s", num(t.slip_above_total_s)}};
+  }
   nlohmann::json events = nlohmann::json::array();
   for (const RunEvent& e : r.events) {
     nlohmann::json x = {{"t_s", e.t_s},
@@ -246,8 +168,12 @@ void write_run_outputs(const fs::path& dir, const scenario::Scenario& s, const R
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir.string() + ": cannot create directory: " + ec.message());
-  write_file_atomic(dir / "timeseries.csv", timeseries_csv(r.recorder));
-  write_file_atomic(dir / "replay.csv", replay_csv(r.recorder));
+  if (r.recorder.streaming()) {
+    r.recorder.finish_stream(dir);
+  } else {
+    write_file_atomic(dir / "timeseries.csv", timeseries_csv(r.recorder));
+    write_file_atomic(dir / "replay.csv", replay_csv(r.recorder));
+  }
   write_file_atomic(dir / "road.json", contact::road_json(s.road) + "\n");
   write_file_atomic(
       dir / "summary.json",

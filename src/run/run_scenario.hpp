@@ -3,16 +3,20 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "deploy/hil_runtime.hpp"
+#include "deploy/logged_actuation_driver.hpp"
 #include "deploy/reference_feasibility.hpp"
 #include "run/metrics.hpp"
 #include "run/recorder.hpp"
+#include "run/reference_limits.hpp"
 #include "run/run_events.hpp"
+#include "run/traction_metrics.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/chair_model.hpp"
 #include "wheeltwin/control/control_loop.hpp"
@@ -40,9 +44,10 @@ struct RunResult {
   double t_end_s = 0.0;      ///< Simulated time reached [s].
   double wall_time_s = 0.0;  ///< Wall-clock time of the loop [s].
   Metrics metrics;
+  TractionMetrics traction;  ///< The traction stage's metrics (present when it ran).
   std::vector<Check> checks;
   long control_errors = 0;
-  Recorder recorder;
+  Recorder recorder;  ///< The log: its rows in memory, or the files it streams.
   std::string model_path;
   std::string contact_model;
   control::PlatformParams nominal;  ///< Parameters the controller was configured with.
@@ -51,6 +56,10 @@ struct RunResult {
   std::string flight_log_report;    ///< With a flight log: its files, records and losses.
   std::vector<RunEvent> events;     ///< Supervisor interventions and collisions, by time.
   deploy::Feasibility feasibility;  ///< Deployed: the reference against the runtime's limits.
+  /// The reference against the road's friction and the chair's load margins (NaN values
+  /// when the model lacks the casters the load-transfer model needs).
+  ReferenceLimits reference_limits{NAN, NAN, true, -1.0};
+  bool reference_limits_known = false;
 };
 
 /// Plant changes the scenario asks for (the key of a distinct shared model).
@@ -79,6 +88,16 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairMod
 struct RunOptions {
   std::string flight_log;                   ///< A flight-log file or folder (empty: none).
   const std::atomic<bool>* stop = nullptr;  ///< Set: end the run now, keeping its outputs.
+  /// Replaces the scenario's reference (a replay's logged reference); not owned.
+  const control::ReferenceTrajectory* reference = nullptr;
+  /// Open-loop replay: this logged actuation drives the plant instead of the controller
+  /// (deploy.mode is not used); motor is the runtime's DC motor model it goes through.
+  const deploy::LoggedActuation* open_loop = nullptr;
+  runtime::MotorParams open_loop_motor{};
+  /// Non-empty: timeseries.csv and replay.csv are streamed into this folder as the run goes
+  /// (write_run_outputs() then puts them in place) and no row is kept in memory; empty: the
+  /// rows are kept in RunResult::recorder.
+  std::filesystem::path stream_dir;
 };
 
 RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,

@@ -243,8 +243,8 @@ constexpr ConfigNumber kPlatform[] = {
     {"R_m", 1e-3, 5.0, at<&R::loop, &L::platform, &P::R_m>},
     {"r_m", 1e-3, 2.0, at<&R::loop, &L::platform, &P::r_m>},
     {"d_m", -2.0, 2.0, at<&R::loop, &L::platform, &P::d_m>},
-    {"h_cg_m", 0.01, 3.0, at<&R::loop, &L::platform, &P::h_cg_m>},
-    {"wheelbase_m", 0.05, 5.0, at<&R::loop, &L::platform, &P::wheelbase_m>},
+    {"h_cg_m", 0.0, 5.0, at<&R::loop, &L::platform, &P::h_cg_m>},
+    {"wheelbase_m", 0.0, 5.0, at<&R::loop, &L::platform, &P::wheelbase_m>},
 };
 constexpr ConfigNumber kLoop[] = {
     {"rate_hz", 10.0, 2000.0, at<&R::loop, &L::rate_hz>},
@@ -303,15 +303,11 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   c.chair_link.peer_port = 47813;
   // the chair of models/wheelchair.xml with its 75 kg occupant (models/README.md, derived table;
   // r is the loaded rolling radius the twin derives, which odometry needs)
-  c.loop.platform = {196.6, 3.0, 9.13, 0.1609, 0.27, 0.1697, 0.1661, 9.81};
-  // the load transfer's geometry (the EKF): the whole chair's centre-of-mass height and the
-  // drive axle to caster contact distance, as sim::derive_platform gives them
-  c.loop.platform.h_cg_m = 0.44;
-  c.loop.platform.wheelbase_m = 0.47;
+  c.loop.platform = {196.6, 3.0, 9.13, 0.1609, 0.27, 0.1697, 0.1661, 9.81, 0.440, 0.47};
   if (!root || root.IsNull()) return c;
   r.mapping(root, "",
             {"controller", "gains", "platform", "loop", "motor", "safety", "sensors", "hardware",
-             "local_reset", "link", "logging"});
+             "local_reset", "link", "logging", "traction"});
 
   // controller: type first, gains checked against that law; the estimator by default the
   // EKF for the slip laws (the chair runs on its own sensors), the chain otherwise
@@ -354,6 +350,23 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
     if (const char* rule = validate(c.sensors)) r.fail(n, "sensors", rule);
   }
 
+  // traction: the stage's switches and numbers, in the library's ranges
+  if (const YAML::Node n = root["traction"]) {
+    std::vector<const char*> keys{"enabled", "governor"};
+    for (const control::TractionParameter& p : control::traction_parameters())
+      keys.push_back(p.key);
+    r.mapping(n, "traction", keys);
+    control::TractionConfig& t = c.loop.traction;
+    r.boolean(n, "traction", "enabled", &t.enabled);
+    r.boolean(n, "traction", "governor", &t.governor);
+    for (const control::TractionParameter& p : control::traction_parameters()) {
+      r.number(n, "traction", p.key, p.min, p.max, &(t.*p.field));
+      if (p.min_open && n[p.key] && !(t.*p.field > p.min)) {
+        r.fail(n[p.key], std::string("traction.") + p.key, "must be > " + std::to_string(p.min));
+      }
+    }
+  }
+
   // hardware backend
   if (const YAML::Node n = root["hardware"]) {
     r.mapping(n, "hardware", {"backend"});
@@ -382,6 +395,10 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
   if (const YAML::Node n = root["link"]) {
     r.mapping(n, "link", {"key_file", "key_id", "max_age_s", "host", "chair"});
     r.string(n, "link", "key_file", &c.key_file);
+    // a relative key file lies next to the configuration, wherever the runtime starts
+    if (!c.key_file.empty() && std::filesystem::path(c.key_file).is_relative()) {
+      c.key_file = (std::filesystem::path(r.name()).parent_path() / c.key_file).string();
+    }
     if (n["key_file"]) c.key_file_location = r.where(n["key_file"]);
     std::uint16_t key_id = c.host_link.session.key_id;
     r.whole(n, "link", "key_id", 65535, &key_id);

@@ -14,6 +14,7 @@
 #include "scenario/reference_spec.hpp"
 #include "scenario/road_spec.hpp"
 #include "scenario/sensor_spec.hpp"
+#include "wheeltwin/control/traction_stage.hpp"
 
 namespace wheeltwin::scenario {
 
@@ -36,6 +37,7 @@ struct ControllerSpec {
   /// "chain" (the dissertation's) or "ekf" (slip-model EKF); absent: "ekf" for the slip laws
   /// on state_source estimated, "chain" otherwise.
   std::string estimator = "chain";
+  control::TractionConfig traction;  ///< controller.traction: the traction and stability stage.
 };
 
 /// Differences between the simulated chair and the controller's nominal model.

@@ -32,6 +32,27 @@ std::string sha256_hex(const std::string& bytes) {
   return s;
 }
 
+// controller.traction: the stage's switches and numbers, each in the range the stage checks
+control::TractionConfig read_traction(MapReader& ctl, double rate_hz) {
+  control::TractionConfig t;
+  const YAML::Node n = ctl.node("traction");
+  if (!n.IsDefined() || n.IsNull()) return t;
+  MapReader r(n, "controller.traction", ctl.log());
+  t.enabled = r.boolean("enabled", t.enabled);
+  t.governor = r.boolean("governor", t.governor);
+  for (const control::TractionParameter& p : control::traction_parameters()) {
+    const NumberRule rule = p.min_open ? above_up_to(p.min, p.max) : in_range(p.min, p.max);
+    t.*p.field = r.number(p.key, t.*p.field, rule);
+  }
+  if (t.load_filter_hz >= 0.5 * rate_hz) {
+    const YAML::Node at = n["load_filter_hz"] ? n["load_filter_hz"] : n;
+    ctl.log().add(at, "controller.traction.load_filter_hz",
+                  "must be below half the control rate (" + std::to_string(0.5 * rate_hz) + " Hz)");
+  }
+  r.done();
+  return t;
+}
+
 ControllerSpec read_controller(MapReader& parent, const fs::path& base_dir) {
   ControllerSpec c;
   MapReader r(parent.node("controller"), "controller", parent.log());
@@ -48,6 +69,7 @@ ControllerSpec read_controller(MapReader& parent, const fs::path& base_dir) {
   const bool slip_on_sensors =
       c.state_source == "estimated" && law != nullptr && law->needs_friction_state();
   c.estimator = r.string("estimator", slip_on_sensors ? "ekf" : "chain", {"chain", "ekf"});
+  c.traction = read_traction(r, c.rate_hz);
 
   // gains: a mapping, or a gains file (relative to the scenario) of the same law, both read
   // by the one reader of the gains format
@@ -86,6 +108,10 @@ DeploySpec read_deploy(MapReader& parent, const fs::path& base_dir, const Contro
   MapReader r(parent.node("deploy"), "deploy", parent.log());
   d.mode = r.string("mode", d.mode, {"none", "sil", "hil"});
   d.allow_limited = r.boolean("allow_limited", false);
+  if (r.node("command").IsDefined()) {
+    d.command = r.string("command", "", {"trajectory", "velocity"});
+    d.command_line = r.node("command").Mark().line + 1;
+  }
   if (const YAML::Node n = parent.self()["deploy"]; n.IsDefined()) d.line = n.Mark().line + 1;
   const std::string config = r.string("config", "");
   if (!config.empty()) {
@@ -203,6 +229,19 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
   }
   s.deploy = read_deploy(r, base_dir, s.controller);
   s.faults = read_faults(r, s.deploy, s.duration_s);
+  // trajectory mode streams reference frames: only dropping them is a command fault of it
+  if (s.deploy.command == "trajectory") {
+    for (const FaultSpec& f : s.faults) {
+      if (f.target == "command" && f.kind != "off") {
+        const YAML::Node d = root["deploy"];
+        log.add_at(d["command"].Mark(), "deploy.command", "trajectory",
+                   "command fault kind '" + f.kind +
+                       "' acts on velocity commands; use deploy.command: velocity (only the "
+                       "command fault 'off' applies to reference frames)");
+        break;
+      }
+    }
+  }
   r.done();
 
   // rules across keys: rates must fit the physics step; located at whichever key was given

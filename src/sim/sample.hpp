@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "sim/wheel_loads.hpp"
 #include "wheeltwin/control/types.hpp"
 
 namespace wheeltwin::sim {
@@ -37,9 +38,14 @@ struct Sample {
   Eigen::Vector2d theta = Eigen::Vector2d::Ones();
   Eigen::Vector2d bristle_m = Eigen::Vector2d::Zero();
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();  ///< IMU specific force.
-  int ctrl_status = 0;                                        ///< Last control::Status as int.
-  EstimateSample estimate;                                    ///< The estimator's view.
-  const mjtNum* qpos = nullptr;  ///< Full state for replay (nq values).
+  /// Contact-solve normal loads and wheel positions (sim/wheel_loads.hpp).
+  WheelLoads loads;
+  int ctrl_status = 0;             ///< Last control::Status as int.
+  bool traction = false;           ///< The controller's traction stage ran (the fields below).
+  double reference_delay_s = 0.0;  ///< Governor: reference delay behind the clock [s].
+  double path_rate = 1.0;          ///< Governor: path rate ds/dt of the reference [-].
+  EstimateSample estimate;         ///< The estimator's view.
+  const mjtNum* qpos = nullptr;    ///< Full state for replay (nq values).
   int nq = 0;
 };
 

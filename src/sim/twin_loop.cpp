@@ -41,6 +41,9 @@ class LibraryDriver final : public TwinDriver {
     out->theta = e.theta;
     out->theta_sigma = std::sqrt(std::max(0.0, e.theta_var));
   }
+  const control::TractionStage* traction() const noexcept override {
+    return controller_.traction().enabled() ? &controller_.traction() : nullptr;
+  }
 
  private:
   const Simulation& sim_;
@@ -139,9 +142,15 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
         s.bristle_m[i] = wc.bristle_m[i];
       }
       s.torque_Nm = tau;
+      s.loads = wheel_loads(m, sim.data(), ids);
       for (int j = 0; j < 3; ++j) s.accel_body_mps2[j] = sim.data()->sensordata[ids.imu_accel + j];
       s.ctrl_status = static_cast<int>(status);
       driver.estimate(&s.estimate);
+      if (const control::TractionStage* ts = driver.traction()) {
+        s.traction = true;
+        s.reference_delay_s = ts->report().reference_delay_s;
+        s.path_rate = ts->report().path_rate;
+      }
       s.qpos = sim.data()->qpos;
       s.nq = m->nq;
       sink.record(s);

@@ -64,6 +64,8 @@ class TwinDriver {
   /// The controller's state estimate as of the last control instant (left absent when the
   /// driver runs no model-based estimator).
   virtual void estimate(EstimateSample* out) const noexcept { out->present = false; }
+  /// The controller's traction stage when this driver can see it and it is on, else nullptr.
+  virtual const control::TractionStage* traction() const noexcept { return nullptr; }
 };
 
 /// Called once per control period, after the driver decided (the flight recorder's hook).

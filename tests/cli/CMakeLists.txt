@@ -33,6 +33,11 @@ if(TARGET wheeltwin-controller)
       batch_counts_lists_and_rates_failed_expectations
       compare_shows_pass_rates_and_refuses_unpaired_batches batch_over_an_empty_folder_is_an_error
       unknown_command_is_named every_help_goes_to_stdout_and_exits_0
+      validate_dry_run_projects_the_cost_and_names_the_cap_it_breaks
+      out_of_memory_is_named_with_the_input_never_a_bare_bad_alloc
+      output_folder_is_checked_and_locked_before_simulating
+      unbounded_requests_are_refused_with_the_cap_named
+      validate_loads_what_a_run_loads_and_locates_each_error
       metric_figure_names_are_checked_before_the_batch_runs render_label_count_must_match_the_runs
       plan_works_on_a_sweeps_base_scenario validate_knows_tuning_and_gains_files
       gains_round_trip_tune_scenario_sil_runtime
@@ -52,3 +57,32 @@ add_test(NAME cli_flight_logs_of_runtime_and_twin_read_back_with_log_info_and_ex
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_flight_logs_of_runtime_and_twin_read_back_with_log_info_and_export
   PROPERTIES LABELS "cli;runtime" PASS_REGULAR_EXPRESSION "log round trip: ok" TIMEOUT 300)
+
+# replay of flight logs and the identification manoeuvres (docs/log-format.md, docs/identification.md)
+if(TARGET wheeltwin-controller)
+  foreach(case plain_e91_log_replays_open_and_closed_loop_within_1cm
+      sil_e91_log_replays_open_and_closed_loop_within_1cm
+      replay_refuses_bad_logs_with_a_clear_error identification_manoeuvres_pass_validate_and_plan
+      hil_e91_log_holds_the_runtime_estimate_and_replays_within_1cm)
+    add_test(NAME cli_replay_${case}
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/replay_cases.sh ${case} $<TARGET_FILE:wheeltwin>
+              $<TARGET_FILE:wheeltwin-controller> ${WHEELTWIN_SOURCE_DIR}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(cli_replay_${case} PROPERTIES LABELS cli TIMEOUT 300
+      PASS_REGULAR_EXPRESSION "case ${case}: ok")
+  endforeach()
+  # HIL runs in real time against a controller process: a quiet machine
+  set_tests_properties(cli_replay_hil_e91_log_holds_the_runtime_estimate_and_replays_within_1cm
+    PROPERTIES LABELS "cli;realtime")
+endif()
+# wheeltwin envelope: a batch with a --set override classified per stratum (docs/batch-and-tuning.md)
+add_test(NAME cli_envelope_classifies_a_batch_per_stratum
+  COMMAND sh -c "rm -rf env_batch env_report && $<TARGET_FILE:wheeltwin> batch ${WHEELTWIN_SOURCE_DIR}/scenarios/sweeps/straight_speed_gain.yaml --set plant.occupant_kg=100 --out env_batch -q -j 2 && head -1 env_batch/results.csv | grep -q plant.occupant_kg && $<TARGET_FILE:wheeltwin> envelope env_batch --label off --by controller.gains.k_x --out env_report && grep -q '^off,straight_sweep controller.gains.k_x=1,2,' env_report/envelope.csv && grep -q '^off,all,6,6,0,0,0,0,' env_report/envelope.csv && test -s env_report/envelope.png && grep -q '| off | all | 6 |' env_report/envelope.md"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_envelope_classifies_a_batch_per_stratum PROPERTIES LABELS cli TIMEOUT 300)
+# wheeltwin stability (docs/stability.md): one short test end to end, bad input located
+add_test(NAME cli_stability_scores_a_short_test_and_locates_bad_input
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/stability_cli.sh $<TARGET_FILE:wheeltwin> ${WHEELTWIN_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_stability_scores_a_short_test_and_locates_bad_input PROPERTIES LABELS cli
+  TIMEOUT 300 PASS_REGULAR_EXPRESSION "stability cli ok")

@@ -66,13 +66,147 @@ case "$case_name" in
     expect_rc 2 "batch over an empty folder"
     expect_in err.txt "batch: no scenario in empty"
     ;;
+  validate_dry_run_projects_the_cost_and_names_the_cap_it_breaks)
+    straight dry 1 >s.yaml
+    run "$wt" validate --dry-run s.yaml
+    expect_rc 0 "validate --dry-run of a valid file"
+    expect_in out.txt "^s.yaml: ok$"
+    expect_in out.txt "dry run: 1 run, 1.5 s simulated, 1500 physics steps, 151 log rows"
+    expect_in out.txt "projected output: at most [0-9.]* kB (timeseries.csv"
+    expect_in out.txt "log rows 150 of 1000000 per run (log.rate_hz \* duration_s)"
+    # what --dry-run projects is what the run writes: 151 rows and the header
+    run "$wt" run s.yaml --out r
+    [ "$(wc -l <r/timeseries.csv)" -eq 152 ] || fail "timeseries.csv rows differ from the projection"
+    # over the log-rows cap: refused, the cap named at its key, nothing projected
+    sed 's/^duration_s: 1.5/duration_s: 3600\nlog: {rate_hz: 1000}/' s.yaml >big.yaml
+    run "$wt" validate --dry-run big.yaml
+    expect_rc 2 "validate --dry-run of a file over the log-rows cap"
+    expect_in err.txt "big.yaml:[0-9]*:[0-9]*: log.rate_hz = 1000: log.rate_hz \\* duration_s = 3.6e+06 rows: at most 1e+06 per run"
+    if grep -q "dry run" out.txt; then fail "an over-cap file was projected"; fi
+    ;;
+  out_of_memory_is_named_with_the_input_never_a_bare_bad_alloc)
+    # a 3600 s plan at 1e6 rows under shrinking address-space limits: each ends ok, or with
+    # exit 3 naming the command, its input and the cause, or cannot even load its libraries
+    # (exit 127, before any code of ours); never a signal or a bare std::bad_alloc
+    sed 's/^duration_s: 1.5/duration_s: 3600/' <<YAML >long.yaml
+$(straight oom 1)
+YAML
+    oom=0
+    for kb in 400000 300000 250000 200000; do
+      (ulimit -v $kb && exec "$wt" plan long.yaml --out "p$kb" --dt 0.0036 --no-figure) \
+        </dev/null >out.txt 2>err.txt
+      rc=$?
+      case $rc in
+        0) ;;
+        3)
+          expect_in err.txt "^wheeltwin plan long.yaml: out of memory (an input asks for more"
+          oom=$((oom + 1))
+          ;;
+        127) expect_in err.txt "error while loading shared libraries" ;;
+        *) cat err.txt >&2; fail "exit $rc under ulimit -v $kb" ;;
+      esac
+      if grep -q "bad_alloc" err.txt; then fail "a bare bad_alloc under ulimit -v $kb"; fi
+    done
+    [ $oom -ge 1 ] || fail "no limit ran out of memory"
+    ;;
+  output_folder_is_checked_and_locked_before_simulating)
+    # a 600 s run: an --out that cannot be created fails at once, and a second run on a
+    # folder being written is refused while the first goes on
+    sed 's/^duration_s: 1.5/duration_s: 600/' <<YAML >long.yaml
+$(straight lock 1)
+YAML
+    : >afile
+    run "$wt" run long.yaml --out afile/sub
+    expect_rc 3 "an --out below a file"
+    expect_in err.txt "afile/sub: cannot create the output folder"
+    [ ! -e afile/sub ] || fail "something was written below a file"
+    timeout 120 "$wt" run long.yaml --out r -q </dev/null >first.txt 2>&1 &
+    pid=$!
+    i=0
+    while [ ! -s r/.wheeltwin.lock ] && [ $i -lt 100 ]; do
+      sleep 0.1
+      i=$((i + 1))
+    done
+    run "$wt" run long.yaml --out r
+    expect_rc 3 "a second run on the same --out"
+    expect_in err.txt "r: output folder is being written by another wheeltwin process (pid [0-9]*)"
+    kill -INT "$pid"
+    wait "$pid"
+    rc=$?
+    expect_rc 4 "the first run, interrupted"
+    expect_in r/summary.json '"status": "interrupted"'
+    ;;
+  unbounded_requests_are_refused_with_the_cap_named)
+    # the requests that hung or ran out of memory before their caps: each exits 2 at once
+    # naming the cap; a file name that is no UTF-8 runs and its summary stays JSON
+    straight caps 1 | sed 's/^duration_s: 1.5/duration_s: 0.3/' >s.yaml
+    run "$wt" run s.yaml --out r -q
+    expect_rc 0 "a short run"
+    for size in 20000x20000 100000x100000; do
+      run "$wt" render r --out v.mp4 --size $size
+      expect_rc 2 "render --size $size"
+      expect_in err.txt "render: --size $size: at most 8192 pixels a side and 7680x4320 pixels in all"
+      if grep -q "Press Enter" out.txt err.txt; then fail "MuJoCo's default handler ran"; fi
+    done
+    run "$wt" plan s.yaml --out p --dt 1e-9
+    expect_rc 2 "plan --dt 1e-9"
+    expect_in err.txt "s.yaml: --dt 1e-09 s gives 3e+08 rows over 0.3 s: at most 1e+06 (raise --dt)"
+    cat s.yaml - >prod.yaml <<YAML
+sweep:
+  reference.v_mps: {from: 0.1, to: 0.2, count: 1000}
+monte_carlo:
+  seed: 1
+  count: 1000000
+  vary:
+    plant.occupant_kg: {uniform: [60, 100]}
+YAML
+    run "$wt" validate prod.yaml
+    expect_rc 2 "1e9 runs of one file"
+    expect_in err.txt "prod.yaml:[0-9]*:[0-9]*: monte_carlo.count = 1000000: sweep points x samples = 1000 x 1000000: at most 1000000 runs per file"
+    bad=$(printf 'bad\377name.yaml')
+    cp s.yaml "$bad"
+    run "$wt" run "$bad" --out u -q
+    expect_rc 0 "a run of a file whose name is no UTF-8"
+    python3 -c 'import json, sys; json.load(open(sys.argv[1], encoding="utf-8"))' u/summary.json ||
+      fail "summary.json of a file name that is no UTF-8 does not parse"
+    ;;
+  validate_loads_what_a_run_loads_and_locates_each_error)
+    # models that are no chair, a deploy configuration that breaks a safety rule, families
+    # without a reference or with a scalar monte_carlo: exit 2, at the scenario's line
+    straight v 1 >s.yaml
+    echo "# notes" >m.md
+    : >empty.xml
+    printf '<mujoco><worldbody><body name="x"' >cut.xml
+    printf '<mujoco><worldbody/></mujoco>' >nochair.xml
+    for m in m.md empty.xml cut.xml nochair.xml; do
+      sed "s/^duration_s: 1.5/duration_s: 1.5\nmodel: $m/" s.yaml >mm.yaml
+      run "$wt" validate mm.yaml
+      expect_rc 2 "a model: $m"
+      expect_in err.txt "^mm.yaml:3:8: model = .*$m: cannot be loaded: "
+    done
+    expect_in err.txt "model has no body named 'chassis'"
+    sed 's/^  speed_limit_mps: 1.0 /  speed_limit_mps: 3.0 /' "$src/config/chair.yaml" >unsafe.yaml
+    sed -e 's/state_source: oracle/state_source: estimated/' -e 's/^expect: .*$/deploy: {mode: sil, config: unsafe.yaml}/' s.yaml >dep.yaml
+    run "$wt" validate dep.yaml
+    expect_rc 2 "a deploy.config over a safety rule"
+    expect_in err.txt "^dep.yaml:7:29: deploy.config = .*unsafe.yaml: rejected by the chair runtime: .*unsafe.yaml:[0-9]*:[0-9]*: safety = {...}: speed limits must be stoppable"
+    grep -v '^reference:' s.yaml | sed 's/^expect: .*$/sweep:\n  reference.v_mps: [0.1, 0.2]/' >noref.yaml
+    run "$wt" validate noref.yaml
+    expect_rc 2 "a sweep without a reference"
+    expect_in err.txt "^noref.yaml:1:1: reference.type: is required (sweep point 0"
+    sed 's/^expect: .*$/monte_carlo: 5/' s.yaml >mc.yaml
+    run "$wt" validate mc.yaml
+    expect_rc 2 "a scalar monte_carlo"
+    expect_in err.txt "^mc.yaml:7:14: monte_carlo = 5: must be a mapping of keys to values"
+    if grep -q ":0:0:" err.txt; then fail "an error at line 0"; fi
+    ;;
   unknown_command_is_named)
     run "$wt" frobnicate x.yaml
     expect_rc 2 "an unknown command"
     expect_in err.txt "wheeltwin: unknown command 'frobnicate'"
     ;;
   every_help_goes_to_stdout_and_exits_0)
-    for sub in "" run validate batch merge compare tune controllers render mesh plan; do
+    for sub in "" run validate batch merge compare tune controllers render mesh plan log replay; do
       # shellcheck disable=SC2086
       run "$wt" $sub --help
       expect_rc 0 "wheeltwin $sub --help"
