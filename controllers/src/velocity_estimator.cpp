@@ -39,7 +39,8 @@ const VelocityEstimate& VelocityEstimator::update(double accel_x_mps2, double ro
                                                   double pitch_rad, double gyro_y_radps,
                                                   double gyro_z_radps,
                                                   double v_encoder_mps) noexcept {
-  const double gravity = cfg_.g_mps2 * std::sin(pitch_rad);
+  // gravity's share of the forward specific force (pitch positive nose down)
+  const double gravity = -cfg_.g_mps2 * std::sin(pitch_rad);
   const double cos_pitch = std::cos(pitch_rad);
   const double yaw_rate_raw =
       (gyro_y_radps * std::sin(roll_rad) + gyro_z_radps * std::cos(roll_rad)) / cos_pitch;

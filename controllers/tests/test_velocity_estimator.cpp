@@ -43,7 +43,8 @@ struct SpeedRun {
   double offset = 0.0;
 };
 
-// accelerometer: a cos(pitch) + g sin(pitch) + bias + noise; encoder: truth + noise
+// accelerometer: a cos(pitch) - g sin(pitch) + bias + noise (pitch positive nose down, as the
+// AHRS reports it); encoder: truth + noise
 SpeedRun simulate(wc::VelocityEstimatorConfig cfg, double accel_bias, double accel_noise,
                   double encoder_noise, unsigned seed) {
   wc::VelocityEstimator est;
@@ -57,7 +58,7 @@ SpeedRun simulate(wc::VelocityEstimatorConfig cfg, double accel_bias, double acc
     const double t = k * kDt;
     const double pitch = true_pitch(t);
     const double a_xs =
-        true_accel(t) * std::cos(pitch) + kG * std::sin(pitch) + accel_bias + na(rng);
+        true_accel(t) * std::cos(pitch) - kG * std::sin(pitch) + accel_bias + na(rng);
     const double v_enc = true_speed(t) + ne(rng);
     const wc::VelocityEstimate& e = est.update(a_xs, 0.0, pitch, 0.0, 0.0, v_enc);
     if (k >= cfg.offset_samples) {

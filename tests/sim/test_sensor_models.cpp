@@ -16,6 +16,7 @@
 #include "sim/sensors.hpp"
 #include "sim/simulation.hpp"
 #include "sim/twin_loop.hpp"
+#include "wheeltwin/control/velocity_estimator.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -184,6 +185,49 @@ TEST(SensorModels, IdealModelReadsMuJoCosSensordataAsItIs) {
   EXPECT_EQ(a.rpy_rad, b.rpy_rad);
   EXPECT_EQ(a.range_m, b.range_m);
   EXPECT_EQ(s->sensors().motor_temperature_C(1, 31.25, 1.0), 31.25);
+}
+
+TEST(SensorModels, AccelerometerAtRestOnASlopeReadsMinusGSinPitchAndTheChainRemovesIt) {
+  // the chassis held still at a pitch (about its y axis, left; positive nose down): MuJoCo's
+  // accelerometer gives the specific force of rest, -g sin(pitch) forward, and the AHRS
+  // reports that pitch; the chain calibrated on the flat must then see no acceleration
+  const sim::ChairModel chair = chair_model();
+  const mjModel* m = chair.model.get();
+  scenario::SensorSpec ideal;
+  ideal.model = "ideal";
+  auto s = parked(chair, ideal, 3);
+  mjData* d = s->data();
+  const double g = -m->opt.gravity[2];
+  const auto at_rest = [&](double pitch) {
+    mjtNum* q = d->qpos + chair.ids.root_qpos;
+    q[3] = std::cos(0.5 * pitch);
+    q[4] = 0.0;
+    q[5] = std::sin(0.5 * pitch);
+    q[6] = 0.0;
+    mju_zero(d->qvel, m->nv);
+    mj_forward(m, d);
+    mju_zero(d->qacc, m->nv);  // held: no acceleration
+    mj_rnePostConstraint(m, d);
+    mj_sensorAcc(m, d);
+    return sim::read_measurements(m, d, chair.ids, 0.0, s->start_heading_rad());
+  };
+  wheeltwin::control::VelocityEstimatorConfig cfg;
+  cfg.encoder_gain_per_s = 0.0;  // the accelerometer alone
+  cfg.dead_band_mps2 = 0.0;
+  wheeltwin::control::VelocityEstimator chain;
+  ASSERT_EQ(chain.configure(cfg), wheeltwin::control::Status::kOk);
+  const auto flat = at_rest(0.0);
+  for (int k = 0; k < cfg.offset_samples; ++k) chain.update(flat, 0.17);
+  for (const double pitch : {0.1, -0.1}) {
+    const auto meas = at_rest(pitch);
+    EXPECT_WITHIN(meas.rpy_rad.y(), pitch, absolute(1e-9));
+    EXPECT_WITHIN(meas.accel_body_mps2.x(), -g * std::sin(pitch), absolute(1e-6));
+    EXPECT_WITHIN(meas.accel_body_mps2.z(), g * std::cos(pitch), absolute(1e-6));
+    // 2 s on the slope: the filter settles on the compensated acceleration, 0 (a wrong sign
+    // would leave 2 g sin(0.1) = 1.96 m/s^2)
+    for (int k = 0; k < 400; ++k) chain.update(meas, 0.17);
+    EXPECT_WITHIN(chain.estimate().a_body_mps2, 0.0, absolute(1e-3)) << "pitch " << pitch;
+  }
 }
 
 TEST(SensorModels, AhrsSampleReachesTheControllerAfterItsLatency) {

@@ -31,9 +31,12 @@ struct VelocityEstimate {
 
 /// The chair's speed estimator:
 ///  1. offsets: the first offset_samples samples, taken at rest, average the accelerometer's
-///     bias b = mean(a_xs - g sin(pitch)) and the gyro bias (the dissertation averages the
+///     bias b = mean(a_xs + g sin(pitch)) and the gyro bias (the dissertation averages the
 ///     first 200 samples); meanwhile the estimate is the encoder speed and zero yaw rate;
-///  2. gravity compensation a_xb = (a_xs - b - g sin(pitch)) / cos(pitch);
+///  2. gravity compensation a_xb = (a_xs - b + g sin(pitch)) / cos(pitch). Pitch is the
+///     rotation about the chassis's y axis (left), positive nose down, as Measurements::rpy_rad
+///     has it, so gravity puts -g sin(pitch) on the forward specific force; the dissertation
+///     writes a_xs - g sin(pitch) with pitch positive nose up;
 ///  3. the elliptic low-pass (3rd order, 10 Hz pass band, 40 dB, at 200 Hz);
 ///  4. a dead band on the filtered acceleration (it rejects residual bias and noise, not the
 ///     signal, which would be lost if the raw noisy samples were dead-banded);
