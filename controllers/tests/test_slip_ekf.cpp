@@ -374,6 +374,9 @@ TEST(SlipEkf, ControlLoopStepWithTheEkfAllocatesNothing) {
       cfg.platform = p;
       cfg.state_source = source;
       cfg.estimator = wc::EstimatorKind::kEkf;
+      // the test plant's IMU samples are current (the default assumes the UM6's 7 ms: with
+      // that mismatch kanayama's start-up torque steps break the filter once, a safe stop)
+      cfg.ekf.imu_latency_s = 0.0;
       wc::ControlLoop loop;
       ASSERT_EQ(loop.configure(cfg, name, wc::GainSet{}), wc::Status::kOk) << name;
       ASSERT_NE(loop.ekf(), nullptr);
@@ -392,11 +395,21 @@ TEST(SlipEkf, ControlLoopStepWithTheEkfAllocatesNothing) {
       };
       for (int k = 0; k < 5; ++k) period();
       wheeltwin::testing::AllocationCounter counter;
+      // statuses are checked after the count: a failed expectation's message allocates
+      wc::Status worst = wc::Status::kOk;
+      int worst_k = -1;
       for (int k = 0; k < 300; ++k) {
         const wc::Command c = period();
-        EXPECT_TRUE(wc::is_usable(c.status)) << name << " " << wc::to_string(c.status);
+        if (!wc::is_usable(c.status) && worst_k < 0) {
+          worst = c.status;
+          worst_k = k;
+        }
       }
-      EXPECT_EQ(counter.count(), 0u) << name;
+      const std::size_t allocations = counter.count();
+      EXPECT_EQ(allocations, 0u) << name;
+      EXPECT_LT(worst_k, 0) << name << " "
+                            << (source == wc::StateSource::kOracle ? "oracle" : "estimated") << ": "
+                            << wc::to_string(worst) << " at period " << worst_k;
     }
   }
 }
