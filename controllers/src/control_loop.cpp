@@ -121,7 +121,7 @@ Command ControlLoop::step(const Measurements& meas, const Oracle* oracle,
     if (ekf_.update(meas, last_torque_Nm_, age, &est) != Status::kOk) {
       return stop(Status::kNumericalFailure);
     }
-    state_ = odometry_.update(meas, est.eta.x(), ekf_.estimate().heading_rad);
+    state_ = odometry_.update(meas, est.eta.x(), ekf_.estimate().ahrs_heading_rad);
     state_.eta = est.eta;
     state_.bristle_m = est.bristle_m;
     state_.normal_load_N = est.normal_load_N;

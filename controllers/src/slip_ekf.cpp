@@ -216,6 +216,7 @@ Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_
                        double dt_s, PlantState* state) noexcept {
   if (!initialised_ || !(dt_s > 0.0) || !std::isfinite(dt_s)) {
     initialise(meas);
+    est_.ahrs_heading_rad = meas.rpy_rad.z();
     publish(state);
     return Status::kOk;
   }
@@ -326,6 +327,7 @@ Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_
   est_.friction_use = use;
   est_.theta_updated = excited;
   est_.nis = kf_.nis();
+  est_.ahrs_heading_rad = wrap_angle(meas.rpy_rad.z() + cfg_.imu_latency_s * kf_.x()[kYawRate]);
   publish(state);
   return Status::kOk;
 }

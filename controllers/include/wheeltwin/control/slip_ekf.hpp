@@ -73,10 +73,13 @@ struct SlipEkfConfig {
 
 /// One estimate with its variances.
 struct SlipEkfEstimate {
-  double v_mps = 0.0;               ///< Body speed [m/s].
-  double w_radps = 0.0;             ///< Yaw rate [rad/s].
-  double heading_rad = 0.0;         ///< Heading since reset, the AHRS yaw's zero [rad].
-  double ahrs_yaw_error_rad = 0.0;  ///< Slow AHRS yaw error [rad].
+  double v_mps = 0.0;        ///< Body speed [m/s].
+  double w_radps = 0.0;      ///< Yaw rate [rad/s].
+  double heading_rad = 0.0;  ///< Heading since reset, the AHRS yaw's zero [rad].
+  /// The AHRS yaw brought forward over its latency with the estimated yaw rate, yaw +
+  /// imu_latency_s w [rad] (the AHRS yaw's zero): the heading the odometry integrates with.
+  double ahrs_heading_rad = 0.0;
+  double ahrs_yaw_error_rad = 0.0;                              ///< Slow AHRS yaw error [rad].
   Eigen::Vector2d wheel_speed_radps = Eigen::Vector2d::Zero();  ///< [w_r, w_l] [rad/s].
   Eigen::Vector2d slip_speed_mps = Eigen::Vector2d::Zero();     ///< [v_sr, v_sl] [m/s].
   Eigen::Vector2d bristle_m = Eigen::Vector2d::Zero();          ///< [z_r, z_l] [m].
