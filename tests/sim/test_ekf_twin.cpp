@@ -1,6 +1,6 @@
-// The slip-model EKF in the twin, on the ideal sensors (MuJoCo's sensordata; on the chair
-// sensors the filter breaks down on this transient, docs/estimator.md, not yet asserted): T5.1 (kanayama on oracle states, the
-// EKF alongside) against the ground truth and the contact solve's normal loads.
+// The slip-model EKF in the twin on T5.1 (kanayama on oracle states, the EKF alongside), on
+// the ideal sensors (MuJoCo's sensordata) and on the chair sensors, against the ground truth
+// and the contact solve's normal loads.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,13 +37,16 @@ struct Errors {
 // the library's ControlLoop on the twin's sensors, recording the EKF's errors after each step
 class EkfProbe final : public sim::TwinDriver {
  public:
-  EkfProbe(const sim::Simulation& s, control::ControlLoop& loop, double loads_from_s)
-      : sim_(s), loop_(loop), loads_from_s_(loads_from_s) {}
+  // chair: the twin's sensor models (Simulation::measurements), else MuJoCo's sensordata
+  EkfProbe(const sim::Simulation& s, control::ControlLoop& loop, double loads_from_s, bool chair)
+      : sim_(s), loop_(loop), loads_from_s_(loads_from_s), chair_(chair) {}
   void start(const control::Oracle& truth) noexcept override { loop_.reset(truth.pose_P, 0.0); }
   control::Status control(double t_s, const control::Oracle& truth, const control::Reference& ref,
                           const char**) noexcept override {
-    const control::Measurements meas = sim::read_measurements(
-        sim_.model(), sim_.data(), sim_.chair().ids, t_s, sim_.start_heading_rad());
+    const control::Measurements meas =
+        chair_ ? sim_.measurements(t_s)
+               : sim::read_measurements(sim_.model(), sim_.data(), sim_.chair().ids, t_s,
+                                        sim_.start_heading_rad());
     cmd_ = loop_.step(meas, &truth, ref);
     const control::SlipEkfEstimate& e = loop_.ekf()->estimate();
     if (t_s >= 1.0) {
@@ -71,6 +74,7 @@ class EkfProbe final : public sim::TwinDriver {
   const sim::Simulation& sim_;
   control::ControlLoop& loop_;
   double loads_from_s_;
+  bool chair_;
   control::Command cmd_{};
 };
 
@@ -81,11 +85,15 @@ class NullSink final : public sim::SampleSink {
 
 }  // namespace
 
-TEST(EkfTwin, T51EstimatesBodySpeedYawRateAndLoadsOfTheTwin) {
+namespace {
+
+// T5.1 with the EKF alongside on the ideal or the chair sensors: the bounds
+void t51_estimates_within_bounds(bool chair) {
   scenario::Scenario s =
       scenario::load_scenario(kRoot / "scenarios/lugre/T5.1_slip_circle_theta2.yaml");
   s.controller.estimator = "ekf";
-  s.sensors.model = "ideal";  // the filter's sensor settings match the readings below
+  // the filter's sensor settings come from the sensor block: they match the readings below
+  s.sensors.model = chair ? "chair" : "ideal";
   const sim::ChairModel nominal = sim::load_chair_model(s.model);
   const sim::ChairModel plant = run::load_plant(s);
   ASSERT_GT(nominal.platform.h_cg_m, 0.3);
@@ -97,10 +105,11 @@ TEST(EkfTwin, T51EstimatesBodySpeedYawRateAndLoadsOfTheTwin) {
   ASSERT_NE(loop.ekf(), nullptr);
   sim::Simulation simulation(plant, wheeltwin::contact::make_contact_model(s.road, plant),
                              sim::PhysicsSettings{});
+  if (chair) simulation.configure_sensors(s.sensors, s.seed);
   ASSERT_TRUE(
       simulation.reset(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad).ok);
   const auto reference = run::make_reference(s);
-  EkfProbe probe(simulation, loop, 8.0);
+  EkfProbe probe(simulation, loop, 8.0, chair);
   NullSink sink;
   const sim::TwinResult r =
       sim::run_twin(simulation, probe, *reference,
@@ -111,13 +120,22 @@ TEST(EkfTwin, T51EstimatesBodySpeedYawRateAndLoadsOfTheTwin) {
   const double outer = e.load_outer_sum / e.n_loads, inner = e.load_inner_sum / e.n_loads;
   const double true_outer = e.true_outer_sum / e.n_loads, true_inner = e.true_inner_sum / e.n_loads;
   std::printf(
-      "T5.1 EKF: v rms %.4f max %.4f m/s, w rms %.4f rad/s; loads from 8 s: outer %.0f "
+      "T5.1 EKF, %s sensors: v rms %.4f max %.4f m/s, w rms %.4f rad/s; loads from 8 s: outer %.0f "
       "(contact %.0f) N, inner %.0f (contact %.0f) N\n",
-      v_rms, e.v_max, w_rms, outer, true_outer, inner, true_inner);
-  // the 0.08 m/s bound on the largest error is not met (0.115 m/s, in the turn-in
-  // from the 180 deg start): reported in docs/estimator.md, not asserted here
+      chair ? "chair" : "ideal", v_rms, e.v_max, w_rms, outer, true_outer, inner, true_inner);
   EXPECT_LT(v_rms, 0.03);
+  EXPECT_LT(e.v_max, 0.08);
   EXPECT_LT(w_rms, 0.02);
   EXPECT_WITHIN(outer, true_outer, relative(0.1));
   EXPECT_WITHIN(inner, true_inner, relative(0.1));
+}
+
+}  // namespace
+
+TEST(EkfTwin, T51EstimatesBodySpeedYawRateAndLoadsOfTheTwin) {
+  t51_estimates_within_bounds(false);
+}
+
+TEST(EkfTwin, T51EstimatesBodySpeedYawRateAndLoadsOnTheChairSensors) {
+  t51_estimates_within_bounds(true);
 }
