@@ -33,6 +33,7 @@ void Recorder::reserve(std::size_t rows, int nq) {
   recorded_ = dropped_ = 0;
   stream_.reset();
   traction_.reserve(rows);
+  estimation_ = EstimationAccumulator{};
 }
 
 void Recorder::stream_to(const std::filesystem::path& dir, std::size_t rows, int nq) {
@@ -71,6 +72,7 @@ void Recorder::record(const sim::Sample& sample) noexcept {
   metrics_.add(sample);
   checks_.add(sample);
   traction_.add(sample);
+  estimation_.add(sample);
   if (classifier_) classifier_->add(sample);
   if (non_finite_field_ == nullptr) {
     non_finite_field_ = run::non_finite_field(sample);

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "run/estimation_metrics.hpp"
 #include "run/metrics.hpp"
 #include "run/reference_limits.hpp"
 #include "run/timeseries_columns.hpp"
@@ -54,6 +55,8 @@ class Recorder final : public sim::SampleSink {
   }
   /// The traction stage's metrics of the recorded rows (present when the stage ran).
   TractionMetrics traction() const { return traction_.metrics(); }
+  /// The EKF's estimation errors of the recorded rows (present when the controller ran it).
+  EstimationMetrics estimation() const noexcept { return estimation_.metrics(); }
   /// The expectation checks of the recorded rows (the expect block given to measure()).
   std::vector<Check> checks() const { return checks_.checks(); }
   /// The first recorded row with a non-finite logged quantity: its field (nullptr: none).
@@ -80,6 +83,7 @@ class Recorder final : public sim::SampleSink {
   MetricsAccumulator metrics_;
   ExpectationAccumulator checks_;
   TractionAccumulator traction_;
+  EstimationAccumulator estimation_;
   std::shared_ptr<ReferenceClassifier> classifier_;  // shared: a RunResult stays copyable
   const char* non_finite_field_ = nullptr;
   double non_finite_t_s_ = 0.0;

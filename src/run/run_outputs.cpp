@@ -129,6 +129,17 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
                      {"longest_slip_above_0p3mps_s", num(t.longest_slip_above_s)},
                      {"slip_above_0p3mps_total_s", num(t.slip_above_total_s)}};
   }
+  if (r.estimation.present) {
+    // the EKF's estimates against the truth over every logged row
+    nlohmann::json est = {
+        {"rows", r.estimation.rows},
+        {"theta_within_2sigma_share", num(r.estimation.theta_within_2sigma_share)}};
+    for (std::size_t i = 0; i < kEstimatedCount; ++i) {
+      const ErrorStats& e = r.estimation.errors[i];
+      est[estimated_name(static_cast<Estimated>(i))] = {{"rms", num(e.rms)}, {"max", num(e.max)}};
+    }
+    j["estimation"] = est;
+  }
   nlohmann::json events = nlohmann::json::array();
   for (const RunEvent& e : r.events) {
     nlohmann::json x = {{"t_s", e.t_s},

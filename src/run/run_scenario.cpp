@@ -268,6 +268,7 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   }
   out.metrics = out.recorder.metrics();
   out.traction = out.recorder.traction();
+  out.estimation = out.recorder.estimation();
   if (const auto limits = out.recorder.reference_limits()) {
     out.reference_limits = *limits;
     out.reference_limits_known = true;

@@ -44,7 +44,8 @@ struct RunResult {
   double t_end_s = 0.0;      ///< Simulated time reached [s].
   double wall_time_s = 0.0;  ///< Wall-clock time of the loop [s].
   Metrics metrics;
-  TractionMetrics traction;  ///< The traction stage's metrics (present when it ran).
+  TractionMetrics traction;      ///< The traction stage's metrics (present when it ran).
+  EstimationMetrics estimation;  ///< The EKF's estimation errors (present when it ran).
   std::vector<Check> checks;
   long control_errors = 0;
   Recorder recorder;  ///< The log: its rows in memory, or the files it streams.
