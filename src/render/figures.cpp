@@ -323,8 +323,43 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
        << "  unset multiplot\n  set rmargin -1\n";
   s << figure("fig_slip_loads", slip.str());
 
-  return run_script(run_dir, "figures.gp", s.str(), gnuplot,
-                    {"fig_errors", "fig_speeds_torques", "fig_xy", "fig_slip_loads"});
+  // the EKF's estimates against the truth, when the controller ran it (the est_* columns)
+  std::vector<std::string> names = {"fig_errors", "fig_speeds_torques", "fig_xy", "fig_slip_loads"};
+  if (table.find("est_v_mps") >= 0) {
+    const auto pair = [&](const char* truth, const char* est, const char* label) {
+      std::ostringstream p;
+      p << data << " " << cols("t_s", truth) << " w l lw 2 t 'true " << label << "', '' "
+        << cols("t_s", est) << " w l lw 1.5 dt 2 t 'estimated " << label << "'";
+      return p.str();
+    };
+    std::ostringstream est;
+    est << "  set multiplot layout 5,1 title " << quoted("Estimated and true states: " + title)
+        << " noenhanced\n  set key outside right top\n  set rmargin at screen 0.78\n"
+        << "  unset xlabel\n  set ylabel 'v [m/s]'\n"
+        << "  plot " << pair("v_mps", "est_v_mps", "v") << "\n"
+        << "  set ylabel '{/Symbol w} [rad/s]'\n"
+        << "  plot " << pair("w_radps", "est_w_radps", "{/Symbol w}") << "\n"
+        << "  set ylabel 'normal load [N]'\n"
+        << "  plot " << pair("fn_r_N", "est_fn_r_N", "right") << ", '' " << cols("t_s", "fn_l_N")
+        << " w l lw 2 t 'true left', '' " << cols("t_s", "est_fn_l_N")
+        << " w l lw 1.5 dt 2 t 'estimated left'\n"
+        << "  set ylabel 'slip speed [m/s]'\n"
+        << "  plot " << pair("slip_r_mps", "est_slip_r_mps", "right") << ", '' "
+        << cols("t_s", "slip_l_mps") << " w l lw 2 t 'true left', '' "
+        << cols("t_s", "est_slip_l_mps") << " w l lw 1.5 dt 2 t 'estimated left'\n"
+        << "  set xlabel 'time [s]'\n  set ylabel '{/Symbol q} [-]'\n"
+        << "  plot " << data
+        << " using (column(\"t_s\")):(column(\"est_theta\")-2*column(\"est_theta_sigma\")):"
+           "(column(\"est_theta\")+2*column(\"est_theta_sigma\")) w filledcurves fs "
+           "transparent solid 0.2 t 'estimate +- 2{/Symbol s}', '' "
+        << cols("t_s", "theta_r") << " w l lw 2 t 'true (right tyre)', '' "
+        << cols("t_s", "est_theta") << " w l lw 1.5 dt 2 t 'estimated'\n"
+        << "  unset multiplot\n  set rmargin -1\n";
+    s << figure("fig_estimation", est.str());
+    names.push_back("fig_estimation");
+  }
+
+  return run_script(run_dir, "figures.gp", s.str(), gnuplot, names);
 }
 
 Result render_comparison_figures(std::span<const std::filesystem::path> run_dirs,
