@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <vector>
 
-#include "contact/native_friction.hpp"
-#include "run/recorder.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "sim/simulation.hpp"
-#include "sim/twin_loop.hpp"
+#include "wheeltwin/contact/native_friction.hpp"
+#include "wheeltwin/run/recorder.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/sim/simulation.hpp"
+#include "wheeltwin/sim/twin_loop.hpp"
 
 namespace {
 

@@ -1,11 +1,11 @@
-#include "contact/road_map.hpp"
+#include "wheeltwin/contact/road_map.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "input/json_text.hpp"
+#include "wheeltwin/input/json_text.hpp"
 
 namespace wheeltwin::contact {
 namespace {

@@ -5,6 +5,6 @@ add_library(wheeltwin_deploy ${WHEELTWIN_DEPLOY_SOURCES})
 target_include_directories(wheeltwin_deploy PUBLIC ${WHEELTWIN_SOURCE_DIR}/src)
 target_link_libraries(wheeltwin_deploy PUBLIC wheeltwin_sim wheeltwin_runtime wheeltwin_scenario wheeltwin_common)
 target_compile_definitions(wheeltwin_deploy PRIVATE
-  WHEELTWIN_CONFIG_DIR="${WHEELTWIN_SOURCE_DIR}/config"
+  WHEELTWIN_CONFIG_DIR="${WHEELTWIN_SOURCE_DIR}/controllers/config"
   WHEELTWIN_CONTROLLER_BUILD_PATH="$<TARGET_FILE:wheeltwin-controller>")
 target_compile_options(wheeltwin_deploy PRIVATE ${WHEELTWIN_WARNINGS})

@@ -1,4 +1,4 @@
-#include "run/ekf_sensor_settings.hpp"
+#include "ekf_sensor_settings.hpp"
 
 #include <algorithm>
 #include <cmath>

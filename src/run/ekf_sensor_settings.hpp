@@ -4,7 +4,7 @@
 // tuning.
 #pragma once
 
-#include "scenario/sensor_spec.hpp"
+#include "wheeltwin/scenario/sensor_spec.hpp"
 #include "wheeltwin/control/slip_ekf.hpp"
 
 namespace wheeltwin::run {

@@ -1,4 +1,4 @@
-#include "run/estimation_metrics.hpp"
+#include "wheeltwin/run/estimation_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

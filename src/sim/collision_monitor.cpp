@@ -1,4 +1,4 @@
-#include "sim/collision_monitor.hpp"
+#include "wheeltwin/sim/collision_monitor.hpp"
 
 #include <cmath>
 #include <string_view>
@@ -6,7 +6,7 @@
 namespace wheeltwin::sim {
 namespace {
 
-bool in_chair(const mjModel* m, int geom, const ChairIds& ids) {
+bool in_chair(const mjModel* m, int geom, const model::ChairIds& ids) {
   return m->body_rootid[m->geom_bodyid[geom]] == m->body_rootid[ids.chassis_body];
 }
 
@@ -17,7 +17,7 @@ std::string geom_label(const mjModel* m, int g) {
 
 }  // namespace
 
-void enable_obstacle_contacts(mjModel* m, const ChairIds& ids) noexcept {
+void model::enable_obstacle_contacts(mjModel* m, const model::ChairIds& ids) noexcept {
   for (int g = 0; g < m->ngeom; ++g) {
     if (!in_chair(m, g, ids) || m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0) continue;
     if (m->geom_type[g] == mjGEOM_MESH) continue;
@@ -29,7 +29,7 @@ void enable_obstacle_contacts(mjModel* m, const ChairIds& ids) noexcept {
   }
 }
 
-CollisionMonitor::CollisionMonitor(const mjModel* m, const ChairIds& ids, std::size_t capacity)
+CollisionMonitor::CollisionMonitor(const mjModel* m, const model::ChairIds& ids, std::size_t capacity)
     : chair_geom_(m->ngeom, 0), rolling_geom_(m->ngeom, 0), floor_geom_(ids.floor_geom) {
   for (int g = 0; g < m->ngeom; ++g) {
     if (!in_chair(m, g, ids)) continue;

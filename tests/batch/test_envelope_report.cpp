@@ -6,8 +6,8 @@
 #include <fstream>
 #include <limits>
 
-#include "batch/envelope_report.hpp"
-#include "batch/stability_suite.hpp"
+#include "wheeltwin/batch/envelope_report.hpp"
+#include "wheeltwin/batch/stability_suite.hpp"
 
 namespace wheeltwin::batch {
 namespace {
@@ -68,7 +68,7 @@ TEST(EnvelopeReport, AStratumWhoseRunsAllMeetTheBoundsIsMet) {
 }
 
 TEST(StabilityOverrides, RunTheConfigurationsControllerAndLimitsThroughSil) {
-  const Values v = stability_overrides(WHEELTWIN_SOURCE_DIR "/config/chair.yaml", {});
+  const Values v = stability_overrides(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml", {});
   auto value = [&](const std::string& key) {
     for (const auto& [k, x] : v) {
       if (k == key) return x;
@@ -85,7 +85,7 @@ TEST(StabilityOverrides, RunTheConfigurationsControllerAndLimitsThroughSil) {
 TEST(StabilityOverrides, AGainsFileOfAnotherLawIsRefused) {
   const std::string file = "stability_other_law_gains.yaml";
   std::ofstream(file) << "law: backstepping_slip\ngains: {k_x: 2}\n";
-  EXPECT_THROW(stability_overrides(WHEELTWIN_SOURCE_DIR "/config/chair.yaml", file),
+  EXPECT_THROW(stability_overrides(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml", file),
                std::exception);
 }
 

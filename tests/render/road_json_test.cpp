@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "contact/road_map.hpp"
+#include "wheeltwin/contact/road_map.hpp"
 #include "render/scene_decor.hpp"
 #include "render_test_support.hpp"
 #include "wheeltwin/render/run_record.hpp"

@@ -1,5 +1,5 @@
 // The mutation suite: mutants of every bundled scenario, tuning file, tyre file and
-// config/chair.yaml (deleted keys, swapped types, non-finite and extreme numbers, long strings,
+// controllers/config/chair.yaml (deleted keys, swapped types, non-finite and extreme numbers, long strings,
 // anchors and aliases, duplicate keys, extra documents, invalid UTF-8, NUL bytes, truncation,
 // byte flips), each loaded as `validate` loads it; a share of the accepted scenarios is run.
 // It checks invariants, not outputs:
@@ -27,14 +27,14 @@
 #include <string>
 #include <vector>
 
-#include "batch/referenced_files.hpp"
-#include "batch/run_plan.hpp"
-#include "input/input_file.hpp"
-#include "run/run_outputs.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/road_loader.hpp"
-#include "scenario/scenario_error.hpp"
-#include "tune/tune_spec.hpp"
+#include "wheeltwin/batch/referenced_files.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
+#include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/road_loader.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/tune/tune_spec.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
 namespace {

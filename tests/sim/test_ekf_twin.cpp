@@ -7,12 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "contact/contact_factory.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "sim/sensors.hpp"
-#include "sim/simulation.hpp"
-#include "sim/twin_loop.hpp"
+#include "wheeltwin/contact/contact_factory.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/sim/sensors.hpp"
+#include "wheeltwin/sim/simulation.hpp"
+#include "wheeltwin/sim/twin_loop.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace {
@@ -22,6 +22,7 @@ namespace control = wheeltwin::control;
 namespace run = wheeltwin::run;
 namespace scenario = wheeltwin::scenario;
 namespace sim = wheeltwin::sim;
+namespace model = wheeltwin::model;
 using wheeltwin::testing::relative;
 
 const fs::path kRoot = WHEELTWIN_SOURCE_DIR;
@@ -94,8 +95,8 @@ void t51_estimates_within_bounds(bool chair) {
   s.controller.estimator = "ekf";
   // the filter's sensor settings come from the sensor block: they match the readings below
   s.sensors.model = chair ? "chair" : "ideal";
-  const sim::ChairModel nominal = sim::load_chair_model(s.model);
-  const sim::ChairModel plant = run::load_plant(s);
+  const model::ChairModel nominal = model::load_chair_model(s.model);
+  const model::ChairModel plant = run::load_plant(s);
   ASSERT_GT(nominal.platform.h_cg_m, 0.3);
   ASSERT_GT(nominal.platform.wheelbase_m, 0.3);
   control::ControlLoop loop;

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "../batch/synthetic_log.hpp"
-#include "run/estimation_metrics.hpp"
+#include "wheeltwin/run/estimation_metrics.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::run {
