@@ -35,6 +35,7 @@
 #include "scenario/road_loader.hpp"
 #include "scenario/scenario_error.hpp"
 #include "tune/tune_spec.hpp"
+#include "wheeltwin/gains/gains_file.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
 namespace {
@@ -42,7 +43,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace wheeltwin;
 
-enum class Kind { kScenario, kTuning, kTyre, kConfig };
+enum class Kind { kScenario, kTuning, kGains, kTyre, kConfig };
 
 struct Source {
   fs::path file;  // the original
@@ -317,8 +318,12 @@ fs::path make_workspace(const fs::path& root, std::vector<Source>& sources) {
   for (const auto& e : fs::recursive_directory_iterator(root / "scenarios")) {
     if (e.path().extension() != ".yaml") continue;
     const fs::path rel = fs::relative(e.path().parent_path(), root);
-    const bool tuning = e.path().parent_path().filename() == "tuning";
-    add(e.path(), ws / rel, tuning ? Kind::kTuning : Kind::kScenario);
+    // tuning specifications sit in scenarios/tuning/, the gains files they write in its gains/
+    const fs::path folder = e.path().parent_path().filename();
+    const bool tuning = folder == "tuning";
+    const bool gains =
+        folder == "gains" && e.path().parent_path().parent_path().filename() == "tuning";
+    add(e.path(), ws / rel, tuning ? Kind::kTuning : gains ? Kind::kGains : Kind::kScenario);
   }
   for (const auto& e : fs::directory_iterator(root / "models" / "tyres")) {
     if (e.path().extension() == ".yaml") add(e.path(), ws / "tyres", Kind::kTyre);
@@ -384,6 +389,9 @@ int main(int argc, char** argv) {
       } else if (src.kind == Kind::kTuning) {
         tune::load_tune_spec(file);
         accepted = true;
+      } else if (src.kind == Kind::kGains) {
+        gains::load_gains_file(file);
+        accepted = true;
       } else if (src.kind == Kind::kTyre) {
         scenario::load_tyre(file);
         accepted = true;
@@ -395,6 +403,8 @@ int main(int argc, char** argv) {
       if (!all_issues_located(e)) violation = std::string("unlocated issue: ") + e.what();
     } catch (const runtime::ConfigError& e) {
       if (!located(e.what())) violation = std::string("unlocated config error: ") + e.what();
+    } catch (const gains::GainsFileError& e) {
+      if (!located(e.what())) violation = std::string("unlocated gains error: ") + e.what();
     } catch (const std::exception& e) {
       violation = std::string("unexpected exception: ") + e.what();
     }
@@ -450,9 +460,9 @@ int main(int argc, char** argv) {
       "%ld runs, %ld invariant violations\n",
       t.mutants, sources.size(), static_cast<unsigned long long>(seed), t.accepted, t.rejected,
       t.runs, t.violations);
-  std::printf("  by source: %ld scenario, %ld tuning, %ld tyre, %ld runtime config\n",
-              t.by_source[Kind::kScenario], t.by_source[Kind::kTuning], t.by_source[Kind::kTyre],
-              t.by_source[Kind::kConfig]);
+  std::printf("  by source: %ld scenario, %ld tuning, %ld gains, %ld tyre, %ld runtime config\n",
+              t.by_source[Kind::kScenario], t.by_source[Kind::kTuning], t.by_source[Kind::kGains],
+              t.by_source[Kind::kTyre], t.by_source[Kind::kConfig]);
   std::printf("  by mutation:");
   for (const auto& [k, n] : t.by_kind) std::printf(" %s %ld", k.c_str(), n);
   std::printf("\n  run statuses:");
