@@ -1,9 +1,24 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 
-# one test executable per folder; each folder's CMakeLists.txt says what it links
-foreach(area model ${WHEELTWIN_LAYERS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+# one test executable per folder; each folder's CMakeLists.txt says what it links. A folder
+# whose tests link layers above its own is built when those layers are (WHEELTWIN_LAYERS).
+set(WHEELTWIN_TESTS_NEED_contact sim)
+set(WHEELTWIN_TESTS_NEED_sim run)
+set(WHEELTWIN_TESTS_NEED_deploy run)
+set(WHEELTWIN_TESTS_NEED_faults batch)
+set(WHEELTWIN_TESTS_NEED_render batch)
+set(WHEELTWIN_TESTS_NEED_cli cli)
+set(areas model ${WHEELTWIN_LAYERS})
+list(REMOVE_DUPLICATES areas)
+foreach(area IN LISTS areas)
+  set(built TRUE)
+  foreach(need IN LISTS WHEELTWIN_TESTS_NEED_${area})
+    if(NOT need IN_LIST WHEELTWIN_LAYERS)
+      set(built FALSE)
+    endif()
+  endforeach()
+  if(built AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
 endforeach()

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "batch/executor.hpp"
-#include "batch/run_plan.hpp"
+#include "wheeltwin/batch/executor.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
 
 namespace {
 

@@ -12,9 +12,9 @@
 #include <memory>
 #include <vector>
 
-#include "contact/contact_factory.hpp"
-#include "scenario/road_loader.hpp"
-#include "sim/simulation.hpp"
+#include "wheeltwin/contact/contact_factory.hpp"
+#include "wheeltwin/scenario/road_loader.hpp"
+#include "wheeltwin/sim/simulation.hpp"
 
 namespace wt = wheeltwin;
 
@@ -27,10 +27,10 @@ class DrivenRun {
     wt::scenario::RoadSpec road;
     road.contact = contact;
     road.tyre = wt::scenario::load_tyre(wt::scenario::tyre_file("wheelchair_pneumatic_indoor"));
-    wt::sim::PlantChanges c;
+    wt::model::PlantChanges c;
     c.nuserdata = wt::contact::contact_state_size(road);
     c.timestep_s = timestep_s;
-    const wt::sim::ChairModel base = wt::sim::load_chair_model(WHEELTWIN_BENCH_MODEL, c);
+    const wt::model::ChairModel base = wt::model::load_chair_model(WHEELTWIN_BENCH_MODEL, c);
     plant_ = wt::contact::prepare_chair(base, road);
     run_ = std::make_unique<wt::sim::Simulation>(
         plant_, wt::contact::make_contact_model(road, plant_), wt::sim::PhysicsSettings{});
@@ -60,7 +60,7 @@ class DrivenRun {
 
  private:
   double timestep_s_;
-  wt::sim::ChairModel plant_;
+  wt::model::ChairModel plant_;
   std::unique_ptr<wt::sim::Simulation> run_;
   bool ok_ = true;
   double target_[2] = {0.0, 0.0}, tau_[2] = {0.0, 0.0};

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <vector>
 
-#include "contact/native_friction.hpp"
-#include "run/recorder.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "sim/simulation.hpp"
-#include "sim/twin_loop.hpp"
+#include "wheeltwin/contact/native_friction.hpp"
+#include "wheeltwin/run/recorder.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/sim/simulation.hpp"
+#include "wheeltwin/sim/twin_loop.hpp"
 
 namespace {
 
@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   const int reps = argc > 2 ? std::atoi(argv[2]) : 5;
   const auto s = wheeltwin::scenario::load_scenario(
       WHEELTWIN_SOURCE_DIR "/scenarios/dissertation/T4.1_circle_no_slip.yaml");
-  const ws::ChairModel chair = ws::load_chair_model(s.model, wheeltwin::run::plant_changes(s));
+  const wheeltwin::model::ChairModel chair =
+      wheeltwin::model::load_chair_model(s.model, wheeltwin::run::plant_changes(s));
   const mjModel* m = chair.model.get();
   const long n = std::lround(sim_s / m->opt.timestep);
 

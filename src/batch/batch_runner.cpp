@@ -1,12 +1,12 @@
-#include "batch/batch_runner.hpp"
+#include "wheeltwin/batch/batch_runner.hpp"
 
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
 
-#include "batch/executor.hpp"
-#include "batch/progress.hpp"
-#include "run/run_outputs.hpp"
+#include "wheeltwin/batch/executor.hpp"
+#include "progress.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 
 namespace wheeltwin::batch {
 

@@ -1,4 +1,4 @@
-#include "batch/compare.hpp"
+#include "wheeltwin/batch/compare.hpp"
 
 #include <cmath>
 #include <cstdio>

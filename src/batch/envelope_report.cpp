@@ -1,4 +1,4 @@
-#include "batch/envelope_report.hpp"
+#include "wheeltwin/batch/envelope_report.hpp"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "run/run_outputs.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 
 namespace wheeltwin::batch {
 

@@ -1,4 +1,4 @@
-#include "batch/executor.hpp"
+#include "wheeltwin/batch/executor.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +7,7 @@
 namespace wheeltwin::batch {
 
 std::string plant_key(const scenario::Scenario& s) {
-  const sim::PlantChanges c = run::plant_changes(s);
+  const model::PlantChanges c = run::plant_changes(s);
   char buf[256];
   std::snprintf(buf, sizeof(buf), "|%.17g|%.17g|%.17g|%d|%.17g|%d|", c.occupant_kg, c.mass_scale,
                 c.floor_friction, c.nuserdata, c.timestep_s, c.integrator);
@@ -19,17 +19,17 @@ void ModelCache::prepare(const std::vector<const scenario::Scenario*>& scenarios
   for (const scenario::Scenario* s : scenarios) {
     // one load per distinct key, in the calling thread
     auto load = [](std::map<std::string, Entry>& into, const std::string& key,
-                   const std::filesystem::path& path, const sim::PlantChanges& changes) {
+                   const std::filesystem::path& path, const model::PlantChanges& changes) {
       if (into.count(key)) return;
       Entry e;
       try {
-        e.model = sim::load_chair_model(path, changes);
+        e.model = model::load_chair_model(path, changes);
       } catch (const std::exception& ex) {
         e.error = ex.what();
       }
       into.emplace(key, std::move(e));
     };
-    load(nominal_, s->model.string(), s->model, sim::PlantChanges{});
+    load(nominal_, s->model.string(), s->model, model::PlantChanges{});
     if (!plants_.count(plant_key(*s))) {
       Entry e;
       try {

@@ -1,4 +1,4 @@
-#include "batch/key_path.hpp"
+#include "wheeltwin/batch/key_path.hpp"
 
 #include <cctype>
 #include <vector>

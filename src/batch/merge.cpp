@@ -1,4 +1,4 @@
-#include "batch/merge.hpp"
+#include "wheeltwin/batch/merge.hpp"
 
 #include <algorithm>
 #include <map>

@@ -1,4 +1,4 @@
-#include "batch/progress.hpp"
+#include "progress.hpp"
 
 #include <unistd.h>
 

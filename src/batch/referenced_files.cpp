@@ -1,10 +1,10 @@
-#include "batch/referenced_files.hpp"
+#include "wheeltwin/batch/referenced_files.hpp"
 
 #include <map>
 #include <set>
 
-#include "scenario/yaml_reader.hpp"
-#include "sim/chair_model.hpp"
+#include "wheeltwin/scenario/yaml_reader.hpp"
+#include "wheeltwin/model/chair_model.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
 namespace wheeltwin::batch {
@@ -35,7 +35,7 @@ std::vector<std::string> referenced_file_errors(const RunPlan& plan) {
     const std::string model = s.model.string();
     if (!model_error.count(model)) {
       try {
-        sim::load_chair_model(s.model);
+        model::load_chair_model(s.model);
         model_error[model] = "";
       } catch (const std::exception& e) {
         model_error[model] = e.what();

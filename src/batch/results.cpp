@@ -1,4 +1,4 @@
-#include "batch/results.hpp"
+#include "wheeltwin/batch/results.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "run/run_outputs.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/common/lossless_number.hpp"
 
 namespace wheeltwin::batch {

@@ -1,4 +1,4 @@
-#include "batch/run_cost.hpp"
+#include "wheeltwin/batch/run_cost.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,10 +9,10 @@
 #include <numeric>
 #include <string>
 
-#include "run/run_outputs.hpp"
-#include "run/timeseries_columns.hpp"
-#include "scenario/run_bounds.hpp"
-#include "sim/chair_model.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/run/timeseries_columns.hpp"
+#include "wheeltwin/scenario/run_bounds.hpp"
+#include "wheeltwin/model/chair_model.hpp"
 
 namespace wheeltwin::batch {
 namespace {
@@ -102,7 +102,7 @@ PlanCost project_share(const RunPlan& plan, const std::vector<std::size_t>& indi
     const std::string model = r.scenario.model.string();
     auto it = nq_of.find(model);
     if (it == nq_of.end()) {
-      it = nq_of.emplace(model, sim::load_chair_model(r.scenario.model).model->nq).first;
+      it = nq_of.emplace(model, model::load_chair_model(r.scenario.model).model->nq).first;
     }
     add_to(cost.total, cost.largest, project_run(r.scenario, it->second, video));
     cost.largest_file_runs = std::max(cost.largest_file_runs, ++per_file[r.file]);

@@ -1,4 +1,4 @@
-#include "batch/run_plan.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -9,11 +9,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "batch/key_path.hpp"
-#include "input/input_file.hpp"
-#include "scenario/scenario_error.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "scenario/yaml_reader.hpp"
+#include "wheeltwin/batch/key_path.hpp"
+#include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/yaml_reader.hpp"
 #include "wheeltwin/common/lossless_number.hpp"
 #include "wheeltwin/common/sampler.hpp"
 

@@ -1,4 +1,4 @@
-#include "batch/shard.hpp"
+#include "wheeltwin/batch/shard.hpp"
 
 #include <cstdlib>
 #include <stdexcept>

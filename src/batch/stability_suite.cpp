@@ -1,4 +1,4 @@
-#include "batch/stability_suite.hpp"
+#include "wheeltwin/batch/stability_suite.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "deploy/deployed_run.hpp"
-#include "run/run_outputs.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/common/lossless_number.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
@@ -117,7 +117,7 @@ std::vector<std::array<bool, 4>> step_transitions(const scenario::RoadSpec& road
 }
 
 run::LoadTrace load_trace(const run::RunResult& r, const scenario::Scenario& s,
-                          const sim::ChairModel& plant) {
+                          const model::ChairModel& plant) {
   run::LoadTrace tr;
   // the test's phase: from expect.from_s on (the rows before, e.g. a start, do not count)
   const auto& all = r.recorder.rows();
@@ -132,7 +132,7 @@ run::LoadTrace load_trace(const run::RunResult& r, const scenario::Scenario& s,
     tr.anti_tip_N.push_back({row.loads.anti_tip_N[0], row.loads.anti_tip_N[1]});
   }
   const mjModel* m = plant.model.get();
-  const sim::ChairIds& ids = plant.ids;
+  const model::ChairIds& ids = plant.ids;
   const int geoms[4] = {ids.wheel_geom[0], ids.wheel_geom[1], ids.caster_geom[0],
                         ids.caster_geom[1]};
   double radius[4];

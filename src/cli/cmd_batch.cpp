@@ -7,16 +7,16 @@
 #include <string>
 #include <thread>
 
-#include "batch/batch_runner.hpp"
-#include "batch/results.hpp"
-#include "batch/run_cost.hpp"
-#include "batch/run_plan.hpp"
-#include "batch/shard.hpp"
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "cli/stop_signal.hpp"
-#include "cli/video_options.hpp"
-#include "scenario/scenario_error.hpp"
+#include "wheeltwin/batch/batch_runner.hpp"
+#include "wheeltwin/batch/results.hpp"
+#include "wheeltwin/batch/run_cost.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
+#include "wheeltwin/batch/shard.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "stop_signal.hpp"
+#include "video_options.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/render/render_runs.hpp"
 

@@ -1,7 +1,7 @@
 #include <cstdio>
 
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
 namespace wheeltwin::cli {

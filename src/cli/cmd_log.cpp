@@ -7,8 +7,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/runtime/log_summary.hpp"
 

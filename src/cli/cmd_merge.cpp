@@ -1,9 +1,9 @@
 #include <cstdio>
 #include <iostream>
 
-#include "batch/merge.hpp"
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
+#include "wheeltwin/batch/merge.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
 
 namespace wheeltwin::cli {
 

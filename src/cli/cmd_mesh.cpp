@@ -1,7 +1,7 @@
 #include <iostream>
 
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
 #include "wheeltwin/mesh/mesh_import.hpp"
 
 namespace wheeltwin::cli {

@@ -4,13 +4,13 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "deploy/deployed_run.hpp"
-#include "deploy/reference_feasibility.hpp"
-#include "run/run_outputs.hpp"
-#include "scenario/reference_builder.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/deploy/reference_feasibility.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/scenario/reference_builder.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/control/trajectory/plan_summary.hpp"
 #include "wheeltwin/render/figures.hpp"
 
@@ -44,7 +44,7 @@ Action add_plan(CLI::App& app) {
   cmd->add_option("--runtime-config", o->runtime_config,
                   "Runtime configuration whose limits the reference must keep (exit 1 when "
                   "beyond them; without it the scenario's deploy.config, else "
-                  "config/chair.yaml, is checked and only a deployed scenario must keep them)")
+                  "controllers/config/chair.yaml, is checked and only a deployed scenario must keep them)")
       ->check(CLI::ExistingFile);
   return [o] {
     scenario::Scenario s;

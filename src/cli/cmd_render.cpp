@@ -1,9 +1,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "cli/video_options.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "video_options.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/render/render_runs.hpp"
 

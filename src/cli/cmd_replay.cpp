@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "cli/video_options.hpp"
-#include "run/log_replay.hpp"
-#include "scenario/scenario_error.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "video_options.hpp"
+#include "wheeltwin/run/log_replay.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/runtime/log_summary.hpp"
 

@@ -2,17 +2,17 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "cli/stop_signal.hpp"
-#include "cli/video_options.hpp"
-#include "deploy/reference_feasibility.hpp"
-#include "run/metrics.hpp"
-#include "run/output_lock.hpp"
-#include "run/run_outputs.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_error.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "stop_signal.hpp"
+#include "video_options.hpp"
+#include "wheeltwin/deploy/reference_feasibility.hpp"
+#include "wheeltwin/run/metrics.hpp"
+#include "wheeltwin/run/output_lock.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace wheeltwin::cli {
 

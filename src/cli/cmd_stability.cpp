@@ -5,15 +5,15 @@
 #include <iostream>
 #include <map>
 
-#include "batch/run_plan.hpp"
-#include "batch/stability_suite.hpp"
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "cli/stop_signal.hpp"
-#include "cli/video_options.hpp"
-#include "deploy/reference_feasibility.hpp"
-#include "run/output_lock.hpp"
-#include "run/run_outputs.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
+#include "wheeltwin/batch/stability_suite.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "stop_signal.hpp"
+#include "video_options.hpp"
+#include "wheeltwin/deploy/reference_feasibility.hpp"
+#include "wheeltwin/run/output_lock.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/render/render_runs.hpp"
 
@@ -71,7 +71,7 @@ Action add_stability(CLI::App& app) {
                   "Test scenarios or folders of them (default: scenarios/stability)");
   cmd->add_option("--config", o->config,
                   "Runtime configuration whose controller and limits the tests run (default: "
-                  "config/chair.yaml)");
+                  "controllers/config/chair.yaml)");
   cmd->add_option("--gains", o->gains, "Gains file layered on the configuration's gains");
   cmd->add_option("--out", o->out, "Output folder: runs/, stability.csv/.json/.md, figures, videos")
       ->required();
@@ -128,8 +128,8 @@ Action add_stability(CLI::App& app) {
         const std::string variant = variant_of(spec, n_overrides);
         const std::string name = run_name(spec, slope_deg, !variant.empty());
         const fs::path dir = out / "runs" / name;
-        const sim::ChairModel nominal = sim::load_chair_model(s.model);
-        const sim::ChairModel plant = run::load_plant(s);
+        const model::ChairModel nominal = model::load_chair_model(s.model);
+        const model::ChairModel plant = run::load_plant(s);
         run::RunOptions options;
         options.stop = &catch_stop_signals();
         const run::RunResult r = run::run_scenario(s, plant, nominal.platform, options);

@@ -3,9 +3,9 @@
 #include <iostream>
 #include <thread>
 
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "tune/tuner.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "wheeltwin/tune/tuner.hpp"
 
 namespace wheeltwin::cli {
 

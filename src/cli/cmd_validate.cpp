@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "batch/referenced_files.hpp"
-#include "batch/run_cost.hpp"
-#include "batch/run_plan.hpp"
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "deploy/reference_feasibility.hpp"
-#include "scenario/scenario_error.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "tune/tune_spec.hpp"
+#include "wheeltwin/batch/referenced_files.hpp"
+#include "wheeltwin/batch/run_cost.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "wheeltwin/deploy/reference_feasibility.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/tune/tune_spec.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
 
 namespace wheeltwin::cli {

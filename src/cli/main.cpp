@@ -3,14 +3,14 @@
 #include <iostream>
 #include <map>
 
-#include "cli/commands.hpp"
-#include "cli/exit_codes.hpp"
-#include "sim/mujoco_handlers.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "wheeltwin/model/mujoco_handlers.hpp"
 
 int main(int argc, char** argv) {
   using namespace wheeltwin::cli;
   // no MuJoCo path may wait on stdin or exit: its errors become exceptions
-  wheeltwin::sim::install_mujoco_handlers();
+  wheeltwin::model::install_mujoco_handlers();
   CLI::App app{"wheeltwin: digital twin of a power wheelchair (MuJoCo + LuGre tyres)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "wheeltwin 0.1.0");

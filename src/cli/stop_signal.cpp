@@ -1,4 +1,4 @@
-#include "cli/stop_signal.hpp"
+#include "stop_signal.hpp"
 
 #include <csignal>
 

@@ -1,4 +1,4 @@
-#include "cli/video_options.hpp"
+#include "video_options.hpp"
 
 #include <iostream>
 

@@ -1,12 +1,12 @@
-#include "contact/contact_factory.hpp"
+#include "wheeltwin/contact/contact_factory.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "contact/lugre_tyre.hpp"
-#include "contact/native_friction.hpp"
-#include "contact/relaxation_tyre.hpp"
+#include "wheeltwin/contact/lugre_tyre.hpp"
+#include "wheeltwin/contact/native_friction.hpp"
+#include "relaxation_tyre.hpp"
 
 namespace wheeltwin::contact {
 namespace {
@@ -21,7 +21,7 @@ int contact_state_size(const scenario::RoadSpec& road) {
   return is_tyre_model(road) ? 2 * PatchContact::kSlotsPerWheel : 0;
 }
 
-sim::ChairModel prepare_chair(const sim::ChairModel& chair, const scenario::RoadSpec& road) {
+model::ChairModel prepare_chair(const model::ChairModel& chair, const scenario::RoadSpec& road) {
   mjModel* m = mj_copyModel(nullptr, chair.model.get());
   if (!m) throw std::runtime_error("prepare_chair: mj_copyModel failed");
   if (is_tyre_model(road)) {
@@ -38,15 +38,15 @@ sim::ChairModel prepare_chair(const sim::ChairModel& chair, const scenario::Road
     m->opt.gravity[2] = -g * std::cos(road.slope_rad);
   }
   m->nuserdata = std::max(m->nuserdata, contact_state_size(road));
-  sim::ChairModel out = chair;
+  model::ChairModel out = chair;
   out.userdata_size = m->nuserdata;
-  out.model = std::shared_ptr<const mjModel>(m, sim::ModelDeleter{});
-  sim::refresh_model_without_sensors(out);
+  out.model = std::shared_ptr<const mjModel>(m, model::ModelDeleter{});
+  model::refresh_model_without_sensors(out);
   return out;
 }
 
 std::unique_ptr<ContactModel> make_contact_model(const scenario::RoadSpec& road,
-                                                 const sim::ChairModel& chair) {
+                                                 const model::ChairModel& chair) {
   if (road.contact == "mujoco") return std::make_unique<NativeFriction>(chair);
   const TyreWheels wheels = TyreWheels::of_chair(chair.ids);
   if (road.contact == "lugre") return std::make_unique<LugreTyre>(wheels, RoadMap(road), road.tyre);

@@ -1,4 +1,4 @@
-#include "contact/contact_model.hpp"
+#include "wheeltwin/contact/contact_model.hpp"
 
 namespace wheeltwin::contact {
 

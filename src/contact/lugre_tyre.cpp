@@ -1,4 +1,4 @@
-#include "contact/lugre_tyre.hpp"
+#include "wheeltwin/contact/lugre_tyre.hpp"
 
 namespace wheeltwin::contact {
 

@@ -1,12 +1,12 @@
-#include "contact/native_friction.hpp"
+#include "wheeltwin/contact/native_friction.hpp"
 
-#include "sim/chassis_state.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
 
 namespace wheeltwin::contact {
 
 WheelContact NativeFriction::wheels(const mjModel* m, const mjData* d) const noexcept {
   WheelContact out;
-  const sim::ChassisState s = sim::chassis_state(m, d, ids_);
+  const model::ChassisState s = model::chassis_state(m, d, ids_);
   const double rim_ground[2] = {s.v_mps + platform_.R_m * s.w_radps,
                                 s.v_mps - platform_.R_m * s.w_radps};
   for (int i = 0; i < 2; ++i) {

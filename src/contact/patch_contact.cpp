@@ -1,4 +1,4 @@
-#include "contact/patch_contact.hpp"
+#include "wheeltwin/contact/patch_contact.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -64,7 +64,7 @@ double dot_nv(const mjtNum* a, const mjtNum* b, int n) noexcept {
 
 }  // namespace
 
-TyreWheels TyreWheels::of_chair(const sim::ChairIds& ids) noexcept {
+TyreWheels TyreWheels::of_chair(const model::ChairIds& ids) noexcept {
   TyreWheels w;
   w.count = 2;
   for (int i = 0; i < 2; ++i) {

@@ -1,4 +1,4 @@
-#include "contact/relaxation_tyre.hpp"
+#include "relaxation_tyre.hpp"
 
 #include <algorithm>
 #include <cmath>

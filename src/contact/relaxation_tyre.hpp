@@ -9,8 +9,8 @@
 // friction circle mu_s F_n / theta (the seed's model has no limit of its own).
 #pragma once
 
-#include "contact/patch_contact.hpp"
-#include "scenario/road_spec.hpp"
+#include "wheeltwin/contact/patch_contact.hpp"
+#include "wheeltwin/scenario/road_spec.hpp"
 
 namespace wheeltwin::contact {
 

@@ -1,11 +1,11 @@
-#include "contact/road_map.hpp"
+#include "wheeltwin/contact/road_map.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "input/json_text.hpp"
+#include "wheeltwin/input/json_text.hpp"
 
 namespace wheeltwin::contact {
 namespace {
@@ -34,7 +34,7 @@ std::string quat_text(double yaw_rad, double pitch_rad) {
   return num(cy * cp) + " " + num(-sy * sp) + " " + num(cy * sp) + " " + num(sy * cp);
 }
 
-// the floor's contact classes, plus the chair body geoms' bit (sim::kObstacleContactBit = 4)
+// the floor's contact classes, plus the chair body geoms' bit (model::kObstacleContactBit = 4)
 const char* kGroundAttrs = R"( contype="1" conaffinity="6" condim="3" friction="1 0.005 0.0001")";
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "deploy/chair_io.hpp"
+#include "wheeltwin/deploy/chair_io.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -39,7 +39,7 @@ void ChairIo::apply(const runtime::Actuation& actuation) noexcept {
 
 Eigen::Vector2d ChairIo::begin_step() noexcept {
   const mjData* d = sim_.data();
-  const sim::ChairIds& ids = sim_.chair().ids;
+  const model::ChairIds& ids = sim_.chair().ids;
   if (applied_.drive_enable) {
     braking_ = false;
     for (int i = 0; i < 2; ++i) {

@@ -1,4 +1,4 @@
-#include "deploy/config_writer.hpp"
+#include "wheeltwin/deploy/config_writer.hpp"
 
 #include "wheeltwin/common/lossless_number.hpp"
 

@@ -1,4 +1,4 @@
-#include "deploy/deployed_driver.hpp"
+#include "wheeltwin/deploy/deployed_driver.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "deploy/deployed_run.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,9 +6,9 @@
 #include <optional>
 #include <stdexcept>
 
-#include "deploy/deployed_driver.hpp"
-#include "deploy/flight_log_hooks.hpp"
-#include "deploy/sil_runtime.hpp"
+#include "wheeltwin/deploy/deployed_driver.hpp"
+#include "wheeltwin/deploy/flight_log_hooks.hpp"
+#include "wheeltwin/deploy/sil_runtime.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
 namespace wheeltwin::deploy {

@@ -1,10 +1,10 @@
-#include "deploy/flight_log_hooks.hpp"
+#include "wheeltwin/deploy/flight_log_hooks.hpp"
 
 #include <fstream>
 #include <iterator>
 
-#include "deploy/deployed_run.hpp"
-#include "sim/sensors.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/sim/sensors.hpp"
 
 namespace wheeltwin::deploy {
 namespace {

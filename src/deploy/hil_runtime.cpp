@@ -1,4 +1,4 @@
-#include "deploy/hil_runtime.hpp"
+#include "wheeltwin/deploy/hil_runtime.hpp"
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -16,8 +16,8 @@
 #include <cstring>
 #include <fstream>
 
-#include "deploy/config_writer.hpp"
-#include "deploy/sil_runtime.hpp"
+#include "wheeltwin/deploy/config_writer.hpp"
+#include "wheeltwin/deploy/sil_runtime.hpp"
 #include "wheeltwin/common/temp_file.hpp"
 #include "wheeltwin/runtime/link_hardware.hpp"
 #include "wheeltwin/runtime/link_key.hpp"

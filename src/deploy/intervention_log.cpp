@@ -1,4 +1,4 @@
-#include "deploy/intervention_log.hpp"
+#include "wheeltwin/deploy/intervention_log.hpp"
 
 #include <bit>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "deploy/logged_actuation_driver.hpp"
+#include "wheeltwin/deploy/logged_actuation_driver.hpp"
 
 #include <algorithm>
 #include <cmath>

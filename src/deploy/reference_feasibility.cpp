@@ -1,11 +1,11 @@
-#include "deploy/reference_feasibility.hpp"
+#include "wheeltwin/deploy/reference_feasibility.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-#include "deploy/deployed_run.hpp"
-#include "scenario/reference_builder.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/scenario/reference_builder.hpp"
 
 namespace wheeltwin::deploy {
 

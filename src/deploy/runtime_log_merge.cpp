@@ -1,4 +1,4 @@
-#include "deploy/runtime_log_merge.hpp"
+#include "wheeltwin/deploy/runtime_log_merge.hpp"
 
 #include <cmath>
 #include <fstream>

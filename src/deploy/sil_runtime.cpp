@@ -1,4 +1,4 @@
-#include "deploy/sil_runtime.hpp"
+#include "wheeltwin/deploy/sil_runtime.hpp"
 
 #include <cstdio>
 

@@ -1,10 +1,10 @@
-#include "faults/command_faults.hpp"
+#include "command_faults.hpp"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "faults/sensor_faults.hpp"
+#include "wheeltwin/faults/sensor_faults.hpp"
 #include "wheeltwin/common/sampler.hpp"
 
 namespace wheeltwin::faults {

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "faults/fault.hpp"
+#include "wheeltwin/faults/fault.hpp"
 
 namespace wheeltwin::faults {
 

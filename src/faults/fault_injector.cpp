@@ -1,10 +1,10 @@
-#include "faults/fault_injector.hpp"
+#include "wheeltwin/faults/fault_injector.hpp"
 
 #include <stdexcept>
 
-#include "faults/command_faults.hpp"
-#include "faults/local_input_faults.hpp"
-#include "faults/sensor_faults.hpp"
+#include "command_faults.hpp"
+#include "local_input_faults.hpp"
+#include "wheeltwin/faults/sensor_faults.hpp"
 
 namespace wheeltwin::faults {
 namespace {

@@ -1,4 +1,4 @@
-#include "faults/local_input_faults.hpp"
+#include "local_input_faults.hpp"
 
 namespace wheeltwin::faults {
 

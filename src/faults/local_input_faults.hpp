@@ -4,7 +4,7 @@
 //                       copper-loss watt (PeriodIo::thermal_gain_scale) while open
 #pragma once
 
-#include "faults/fault.hpp"
+#include "wheeltwin/faults/fault.hpp"
 
 namespace wheeltwin::faults {
 

@@ -1,10 +1,10 @@
-#include "faults/sensor_faults.hpp"
+#include "wheeltwin/faults/sensor_faults.hpp"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "scenario/fault_loader.hpp"
+#include "wheeltwin/scenario/fault_loader.hpp"
 #include "wheeltwin/common/sampler.hpp"
 
 namespace wheeltwin::faults {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "input/input_file.hpp"
+#include "wheeltwin/input/input_file.hpp"
 #include "wheeltwin/mesh/mesh_writers.hpp"
 #include "wheeltwin/mesh/vertex_clustering.hpp"
 

@@ -1,4 +1,4 @@
-#include "run/csv_stream.hpp"
+#include "wheeltwin/run/csv_stream.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "run/log_replay.hpp"
+#include "wheeltwin/run/log_replay.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "deploy/deployed_run.hpp"
-#include "run/run_outputs.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
 #include "wheeltwin/runtime/flight_recorder.hpp"
 

@@ -1,4 +1,4 @@
-#include "run/metrics.hpp"
+#include "wheeltwin/run/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "run/path_error.hpp"
+#include "wheeltwin/run/path_error.hpp"
 
 #include <algorithm>
 #include <cmath>

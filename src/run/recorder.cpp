@@ -1,9 +1,9 @@
-#include "run/recorder.hpp"
+#include "wheeltwin/run/recorder.hpp"
 
 #include <cmath>
 #include <optional>
 
-#include "run/csv_stream.hpp"
+#include "wheeltwin/run/csv_stream.hpp"
 
 namespace wheeltwin::run {
 

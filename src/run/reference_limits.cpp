@@ -1,4 +1,4 @@
-#include "run/reference_limits.hpp"
+#include "wheeltwin/run/reference_limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "contact/road_map.hpp"
+#include "wheeltwin/contact/road_map.hpp"
 
 namespace wheeltwin::run {
 
@@ -23,17 +23,17 @@ Eigen::Vector3d in_chassis(const mjData* d, int chassis, const mjtNum* world) {
 
 }  // namespace
 
-ChairStatics measure_statics(const sim::ChairModel& plant) {
+ChairStatics measure_statics(const model::ChairModel& plant) {
   const mjModel* m = plant.model.get();
-  const sim::ChairIds& ids = plant.ids;
+  const model::ChairIds& ids = plant.ids;
   if (ids.caster_geom[0] < 0 || ids.caster_geom[1] < 0)
     throw std::runtime_error(plant.path.string() + ": no caster_right/left_collision geoms");
   // settle on level ground: a copy of the model with vertical gravity
-  std::unique_ptr<mjModel, sim::ModelDeleter> level(mj_copyModel(nullptr, m));
+  std::unique_ptr<mjModel, model::ModelDeleter> level(mj_copyModel(nullptr, m));
   level->opt.gravity[0] = level->opt.gravity[1] = 0.0;
   level->opt.gravity[2] = -kG_mps2;
   std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(level.get()), mj_deleteData);
-  sim::settle_standing(level.get(), d.get());
+  model::settle_standing(level.get(), d.get());
   const int chassis = ids.chassis_body;
   ChairStatics c;
   c.m_kg = m->body_subtreemass[chassis];

@@ -1,4 +1,4 @@
-#include "run/run_events.hpp"
+#include "wheeltwin/run/run_events.hpp"
 
 #include <cstdarg>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "run/run_outputs.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 
 #include <unistd.h>
 
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "contact/road_map.hpp"
-#include "run/timeseries_columns.hpp"
+#include "wheeltwin/contact/road_map.hpp"
+#include "wheeltwin/run/timeseries_columns.hpp"
 
 namespace wheeltwin::run {
 

@@ -1,4 +1,4 @@
-#include "run/run_scenario.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,18 +6,16 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "contact/contact_factory.hpp"
-#include "contact/road_map.hpp"
-#include "deploy/deployed_run.hpp"
-#include "deploy/flight_log_hooks.hpp"
-#include "deploy/runtime_log_merge.hpp"
-#ifdef WHEELTWIN_HAVE_FAULTS
-#include "faults/fault_injector.hpp"
-#endif
-#include "run/run_verdict.hpp"
-#include "scenario/reference_builder.hpp"
-#include "sim/simulation.hpp"
-#include "sim/twin_loop.hpp"
+#include "wheeltwin/contact/contact_factory.hpp"
+#include "wheeltwin/contact/road_map.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/deploy/flight_log_hooks.hpp"
+#include "wheeltwin/deploy/runtime_log_merge.hpp"
+#include "wheeltwin/faults/fault_injector.hpp"
+#include "wheeltwin/run/run_verdict.hpp"
+#include "wheeltwin/scenario/reference_builder.hpp"
+#include "wheeltwin/sim/simulation.hpp"
+#include "wheeltwin/sim/twin_loop.hpp"
 #include "wheeltwin/control/control_loop.hpp"
 
 namespace wheeltwin::run {
@@ -44,8 +42,8 @@ const char* to_string(RunStatus s) noexcept {
   return "error";
 }
 
-sim::PlantChanges plant_changes(const scenario::Scenario& s) {
-  sim::PlantChanges c;
+model::PlantChanges plant_changes(const scenario::Scenario& s) {
+  model::PlantChanges c;
   c.occupant_kg = s.plant.occupant_kg.value_or(-1.0);
   c.mass_scale = s.plant.mass_scale;
   c.floor_friction = s.road.friction;
@@ -68,11 +66,7 @@ namespace {
 // the fault hook of the scenario's faults (null when none)
 std::unique_ptr<deploy::FaultHook> fault_hook(const scenario::Scenario& s) {
   if (s.faults.empty()) return nullptr;
-#ifdef WHEELTWIN_HAVE_FAULTS
   return faults::make_fault_hook(s.faults, s.seed);
-#else
-  throw std::runtime_error("faults: this build has no fault injection (layer faults)");
-#endif
 }
 
 // the runtime's log of a HIL run merged into the twin's: one line on what happened
@@ -92,7 +86,7 @@ std::string merge_hil_log(const runtime::flightlog::LogWriter& w,
 
 }  // namespace
 
-control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairModel& plant,
+control::LoopConfig loop_config(const scenario::Scenario& s, const model::ChairModel& plant,
                                 const control::PlatformParams& nominal) {
   control::LoopConfig lc;
   lc.platform = nominal;
@@ -117,7 +111,7 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const sim::ChairMod
   return lc;
 }
 
-RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant,
+RunResult run_scenario(const scenario::Scenario& s, const model::ChairModel& plant,
                        const control::PlatformParams& nominal, const RunOptions& options) {
   const std::string& flight_log = options.flight_log;
   RunResult out;
@@ -309,12 +303,12 @@ RunResult run_scenario(const scenario::Scenario& s, const sim::ChairModel& plant
   return out;
 }
 
-sim::ChairModel load_plant(const scenario::Scenario& s) {
-  return contact::prepare_chair(sim::load_chair_model(s.model, plant_changes(s)), s.road);
+model::ChairModel load_plant(const scenario::Scenario& s) {
+  return contact::prepare_chair(model::load_chair_model(s.model, plant_changes(s)), s.road);
 }
 
 RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options) {
-  const sim::ChairModel nominal = sim::load_chair_model(s.model);
+  const model::ChairModel nominal = model::load_chair_model(s.model);
   return run_scenario(s, load_plant(s), nominal.platform, options);
 }
 

@@ -1,4 +1,4 @@
-#include "run/run_verdict.hpp"
+#include "wheeltwin/run/run_verdict.hpp"
 
 #include <cmath>
 #include <cstdio>

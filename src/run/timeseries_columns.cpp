@@ -1,4 +1,4 @@
-#include "run/timeseries_columns.hpp"
+#include "wheeltwin/run/timeseries_columns.hpp"
 
 #include <cstdio>
 

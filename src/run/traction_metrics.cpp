@@ -1,4 +1,4 @@
-#include "run/traction_metrics.hpp"
+#include "wheeltwin/run/traction_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "run/wheel_lift.hpp"
+#include "wheeltwin/run/wheel_lift.hpp"
 
 #include <algorithm>
 #include <cstdio>

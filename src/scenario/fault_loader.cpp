@@ -1,4 +1,4 @@
-#include "scenario/fault_loader.hpp"
+#include "wheeltwin/scenario/fault_loader.hpp"
 
 #include <cmath>
 #include <limits>

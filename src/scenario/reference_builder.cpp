@@ -1,4 +1,4 @@
-#include "scenario/reference_builder.hpp"
+#include "wheeltwin/scenario/reference_builder.hpp"
 
 #include "wheeltwin/control/trajectory/sequence_trajectory.hpp"
 #include "wheeltwin/control/trajectory/turn_on_spot_trajectory.hpp"

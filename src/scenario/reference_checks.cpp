@@ -1,4 +1,4 @@
-#include "scenario/reference_checks.hpp"
+#include "reference_checks.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "scenario/reference_spec.hpp"
+#include "wheeltwin/scenario/reference_spec.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 
 namespace wheeltwin::scenario {

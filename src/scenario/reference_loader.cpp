@@ -1,7 +1,7 @@
-#include "scenario/reference_loader.hpp"
+#include "reference_loader.hpp"
 
-#include "scenario/reference_builder.hpp"
-#include "scenario/reference_checks.hpp"
+#include "wheeltwin/scenario/reference_builder.hpp"
+#include "reference_checks.hpp"
 
 namespace wheeltwin::scenario {
 namespace {

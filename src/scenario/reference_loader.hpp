@@ -1,8 +1,8 @@
 // Reading the `reference` block (and poses) of a scenario.
 #pragma once
 
-#include "scenario/reference_spec.hpp"
-#include "scenario/yaml_reader.hpp"
+#include "wheeltwin/scenario/reference_spec.hpp"
+#include "wheeltwin/scenario/yaml_reader.hpp"
 
 namespace wheeltwin::scenario {
 

@@ -1,9 +1,9 @@
-#include "scenario/road_loader.hpp"
+#include "wheeltwin/scenario/road_loader.hpp"
 
 #include <cmath>
 #include <cstdlib>
 
-#include "input/input_file.hpp"
+#include "wheeltwin/input/input_file.hpp"
 
 namespace wheeltwin::scenario {
 namespace {

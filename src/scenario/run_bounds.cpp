@@ -1,4 +1,4 @@
-#include "scenario/run_bounds.hpp"
+#include "wheeltwin/scenario/run_bounds.hpp"
 
 #include <cstdio>
 

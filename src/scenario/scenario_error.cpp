@@ -1,4 +1,4 @@
-#include "scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
 
 #include <sstream>
 

@@ -1,16 +1,16 @@
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 #include <sodium.h>
 
 #include <cstdlib>
 
-#include "input/input_file.hpp"
-#include "scenario/fault_loader.hpp"
-#include "scenario/reference_loader.hpp"
-#include "scenario/road_loader.hpp"
-#include "scenario/run_bounds.hpp"
-#include "scenario/sensors_loader.hpp"
-#include "scenario/yaml_reader.hpp"
+#include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/scenario/fault_loader.hpp"
+#include "reference_loader.hpp"
+#include "wheeltwin/scenario/road_loader.hpp"
+#include "wheeltwin/scenario/run_bounds.hpp"
+#include "sensors_loader.hpp"
+#include "wheeltwin/scenario/yaml_reader.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
 

@@ -1,4 +1,4 @@
-#include "scenario/sensors_loader.hpp"
+#include "sensors_loader.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "scenario/sensor_spec.hpp"
-#include "scenario/yaml_reader.hpp"
+#include "wheeltwin/scenario/sensor_spec.hpp"
+#include "wheeltwin/scenario/yaml_reader.hpp"
 
 namespace wheeltwin::scenario {
 

@@ -1,10 +1,10 @@
-#include "scenario/yaml_reader.hpp"
+#include "wheeltwin/scenario/yaml_reader.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "input/input_file.hpp"
-#include "input/strict_yaml.hpp"
+#include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/input/strict_yaml.hpp"
 
 namespace wheeltwin::scenario {
 namespace {

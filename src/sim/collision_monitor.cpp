@@ -1,14 +1,12 @@
-#include "sim/collision_monitor.hpp"
+#include "wheeltwin/sim/collision_monitor.hpp"
 
 #include <cmath>
 #include <string_view>
 
+#include "wheeltwin/model/chair_geoms.hpp"
+
 namespace wheeltwin::sim {
 namespace {
-
-bool in_chair(const mjModel* m, int geom, const ChairIds& ids) {
-  return m->body_rootid[m->geom_bodyid[geom]] == m->body_rootid[ids.chassis_body];
-}
 
 std::string geom_label(const mjModel* m, int g) {
   const char* n = mj_id2name(m, mjOBJ_GEOM, g);
@@ -17,22 +15,10 @@ std::string geom_label(const mjModel* m, int g) {
 
 }  // namespace
 
-void enable_obstacle_contacts(mjModel* m, const ChairIds& ids) noexcept {
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (!in_chair(m, g, ids) || m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0) continue;
-    if (m->geom_type[g] == mjGEOM_MESH) continue;
-    // wheels, casters and rollers touch through their spheres; their visual tyres do not
-    const char* n = mj_id2name(m, mjOBJ_GEOM, g);
-    const std::string_view name = n != nullptr ? n : "";
-    if (name.ends_with("_visual") || name.find("wheel") != std::string_view::npos) continue;
-    m->geom_contype[g] = kObstacleContactBit;
-  }
-}
-
-CollisionMonitor::CollisionMonitor(const mjModel* m, const ChairIds& ids, std::size_t capacity)
+CollisionMonitor::CollisionMonitor(const mjModel* m, const model::ChairIds& ids, std::size_t capacity)
     : chair_geom_(m->ngeom, 0), rolling_geom_(m->ngeom, 0), floor_geom_(ids.floor_geom) {
   for (int g = 0; g < m->ngeom; ++g) {
-    if (!in_chair(m, g, ids)) continue;
+    if (!model::in_chair(m, g, ids)) continue;
     chair_geom_[g] = 1;
     // the rolling spheres: the geoms that collide with the floor
     rolling_geom_[g] = (m->geom_contype[g] & m->geom_conaffinity[ids.floor_geom]) != 0 ||

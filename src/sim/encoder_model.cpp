@@ -1,4 +1,4 @@
-#include "sim/encoder_model.hpp"
+#include "wheeltwin/sim/encoder_model.hpp"
 
 #include <algorithm>
 #include <cmath>

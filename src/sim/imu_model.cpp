@@ -1,11 +1,11 @@
-#include "sim/imu_model.hpp"
+#include "wheeltwin/sim/imu_model.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "sim/chassis_state.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
 
 namespace wheeltwin::sim {
@@ -100,7 +100,7 @@ void ImuModel::take(double t_s, const mjtNum* gyro, const mjtNum* accel,
   const Eigen::Quaterniond q(q_ws.normalized().toRotationMatrix() * site_from_sensor_);
   const mjtNum qa[4] = {q.w(), q.x(), q.y(), q.z()};
   double rpy[3];
-  quat_to_rpy(qa, rpy);
+  model::quat_to_rpy(qa, rpy);
   if (index_ > 0) {
     yaw_err_rad_ += yaw_drift_radps_ * period_s_ + yaw_walk_ * rng_.normal(kStreamYawWalk, index_);
     const double residual = h_.mag_heading_error_rad * std::sin(rpy[2] + mag_phase_rad_);

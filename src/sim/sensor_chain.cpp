@@ -1,17 +1,17 @@
-#include "sim/sensor_chain.hpp"
+#include "wheeltwin/sim/sensor_chain.hpp"
 
-#include "sim/sensors.hpp"
+#include "wheeltwin/sim/sensors.hpp"
 
 namespace wheeltwin::sim {
 namespace {
 
-void wheel_angles(const mjData* d, const ChairIds& ids, double out[2]) noexcept {
+void wheel_angles(const mjData* d, const model::ChairIds& ids, double out[2]) noexcept {
   for (int i = 0; i < 2; ++i) out[i] = d->qpos[ids.wheel_qpos[i]];
 }
 
 }  // namespace
 
-void SensorChain::configure(const scenario::SensorSpec& spec, const mjModel* m, const ChairIds& ids,
+void SensorChain::configure(const scenario::SensorSpec& spec, const mjModel* m, const model::ChairIds& ids,
                             std::uint64_t seed) {
   ideal_ = spec.ideal();
   dt_s_ = m->opt.timestep;
@@ -23,7 +23,7 @@ void SensorChain::configure(const scenario::SensorSpec& spec, const mjModel* m, 
   temperature_.configure(spec.temperature, rng);
 }
 
-void SensorChain::reset(const mjModel* m, const mjData* d, const ChairIds& ids) noexcept {
+void SensorChain::reset(const mjModel* m, const mjData* d, const model::ChairIds& ids) noexcept {
   (void)m;
   if (ideal_) return;
   double q[2];
@@ -40,7 +40,7 @@ bool SensorChain::needs_sensor_stage(long step) const noexcept {
   return !ideal_ && imu_.samples_at(step);
 }
 
-void SensorChain::after_step(const mjModel* m, const mjData* d, const ChairIds& ids,
+void SensorChain::after_step(const mjModel* m, const mjData* d, const model::ChairIds& ids,
                              long step) noexcept {
   if (ideal_) return;
   const double t_start = static_cast<double>(step) * dt_s_;
@@ -56,7 +56,7 @@ void SensorChain::after_step(const mjModel* m, const mjData* d, const ChairIds& 
   }
 }
 
-control::Measurements SensorChain::read(const mjModel* m, const mjData* d, const ChairIds& ids,
+control::Measurements SensorChain::read(const mjModel* m, const mjData* d, const model::ChairIds& ids,
                                         double t_s, double start_yaw_rad) const noexcept {
   if (ideal_) return read_measurements(m, d, ids, t_s, start_yaw_rad);
   control::Measurements out;

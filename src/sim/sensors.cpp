@@ -1,13 +1,13 @@
-#include "sim/sensors.hpp"
+#include "wheeltwin/sim/sensors.hpp"
 
 #include <algorithm>
 
-#include "sim/chassis_state.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
 
 namespace wheeltwin::sim {
 
-control::Measurements read_measurements(const mjModel* m, const mjData* d, const ChairIds& ids,
+control::Measurements read_measurements(const mjModel* m, const mjData* d, const model::ChairIds& ids,
                                         double t_s, double start_yaw_rad) noexcept {
   (void)m;
   control::Measurements out;
@@ -22,7 +22,7 @@ control::Measurements read_measurements(const mjModel* m, const mjData* d, const
     out.gyro_body_radps[k] = s[ids.imu_gyro + k];
   }
   double rpy[3];
-  quat_to_rpy(s + ids.imu_quat, rpy);
+  model::quat_to_rpy(s + ids.imu_quat, rpy);
   out.rpy_rad = {rpy[0], rpy[1], control::wrap_angle(rpy[2] - start_yaw_rad)};
   for (int i = 0; i < 4; ++i) {
     const double r = s[ids.range[i]];

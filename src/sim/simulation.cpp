@@ -1,4 +1,4 @@
-#include "sim/simulation.hpp"
+#include "wheeltwin/sim/simulation.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -36,7 +36,7 @@ const char* warning_name(int w) noexcept {
 
 }  // namespace
 
-Simulation::Simulation(const ChairModel& chair, std::unique_ptr<contact::ContactModel> contact,
+Simulation::Simulation(const model::ChairModel& chair, std::unique_ptr<contact::ContactModel> contact,
                        const PhysicsSettings& settings)
     : chair_(chair),
       m_(chair.model.get()),

@@ -1,8 +1,8 @@
-#include "sim/twin_loop.hpp"
+#include "wheeltwin/sim/twin_loop.hpp"
 
 #include <cmath>
 
-#include "sim/chassis_state.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
 
 namespace wheeltwin::sim {
@@ -45,7 +45,7 @@ control::Oracle make_oracle(const Simulation& sim) noexcept {
 }
 
 control::Oracle make_oracle(const Simulation& sim, const contact::WheelContact& w) noexcept {
-  const ChassisState s = chassis_state(sim.model(), sim.data(), sim.chair().ids);
+  const model::ChassisState s = model::chassis_state(sim.model(), sim.data(), sim.chair().ids);
   control::Oracle o;
   o.pose_P = {s.x_m, s.y_m, s.heading_rad};
   o.eta = {s.v_mps, s.w_radps};
@@ -67,7 +67,7 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
                     SampleSink& sink, const TwinObservers& observers) noexcept {
   TwinResult result;
   const mjModel* m = sim.model();
-  const ChairIds& ids = sim.chair().ids;
+  const model::ChairIds& ids = sim.chair().ids;
   const double dt = m->opt.timestep;
   const double d_m = sim.chair().platform.d_m;
   const long n_steps = std::lround(schedule.duration_s / dt);
@@ -171,7 +171,7 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
       observers.collisions->observe(m, sim.data(), t);  // contacts of the state at t
     // a physical end: the chair went over (rolled, or pitched past its anti-tip rollers)
     if (k % log_every == 0) {
-      const ChassisState cs = chassis_state(m, sim.data(), ids);
+      const model::ChassisState cs = model::chassis_state(m, sim.data(), ids);
       if (std::abs(cs.roll_rad) > kTipAngle_rad || std::abs(cs.pitch_rad) > kTipAngle_rad) {
         result.tipped = true;
         result.cause = std::abs(cs.roll_rad) > kTipAngle_rad

@@ -1,4 +1,4 @@
-#include "sim/ultrasound_model.hpp"
+#include "wheeltwin/sim/ultrasound_model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 namespace wheeltwin::sim {
 
 void UltrasoundModel::configure(const scenario::UltrasoundSpec& p, const mjModel* m,
-                                const ChairIds& ids, double dt_s, const CounterRng& rng) {
+                                const model::ChairIds& ids, double dt_s, const CounterRng& rng) {
   p_ = p;
   rng_ = rng;
   floor_geom_ = ids.floor_geom;

@@ -1,8 +1,8 @@
-#include "sim/wheel_loads.hpp"
+#include "wheeltwin/sim/wheel_loads.hpp"
 
 namespace wheeltwin::sim {
 
-WheelLoads wheel_loads(const mjModel* m, const mjData* d, const ChairIds& ids) noexcept {
+WheelLoads wheel_loads(const mjModel* m, const mjData* d, const model::ChairIds& ids) noexcept {
   WheelLoads out;
   const int ground[kGroundWheels] = {ids.wheel_geom[0], ids.wheel_geom[1], ids.caster_geom[0],
                                      ids.caster_geom[1]};

@@ -1,4 +1,4 @@
-#include "tune/evaluator.hpp"
+#include "wheeltwin/tune/evaluator.hpp"
 
 #include <algorithm>
 #include <cmath>

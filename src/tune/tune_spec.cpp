@@ -1,11 +1,11 @@
-#include "tune/tune_spec.hpp"
+#include "wheeltwin/tune/tune_spec.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 
-#include "input/input_file.hpp"
-#include "scenario/yaml_reader.hpp"
+#include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/scenario/yaml_reader.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
 namespace wheeltwin::tune {

@@ -1,4 +1,4 @@
-#include "tune/tuner.hpp"
+#include "wheeltwin/tune/tuner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
-#include "run/run_outputs.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
 

@@ -4,13 +4,15 @@
 set(WHEELTWIN_LAYER_TABLE
   "wheeltwin_controllers=controllers"
   "wheeltwin_common=src/common"
-  "wheeltwin_input=src/input"
-  "wheeltwin_gains=src/gains"
-  "wheeltwin_flightlog=src/runtime"
-  "wheeltwin_runtime=src/runtime"
-  "wheeltwin-controller=src/runtime"
+  "wheeltwin_input=controllers/input"
+  "wheeltwin_gains=controllers/gains"
+  "wheeltwin_flightlog=controllers/runtime"
+  "wheeltwin_runtime=controllers/runtime"
+  "wheeltwin-controller=controllers/runtime"
   "wheeltwin_scenario=src/scenario"
-  "wheeltwin_sim=src/sim,src/contact"
+  "wheeltwin_model=src/model"
+  "wheeltwin_contact=src/contact"
+  "wheeltwin_sim=src/sim"
   "wheeltwin_deploy=src/deploy"
   "wheeltwin_faults=src/faults"
   "wheeltwin_run=src/run"
@@ -102,10 +104,23 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fixture_graph.cmake
   "set(SOURCES_upper \"${fixture}/src/upper/upper.cpp\")\n"
   "set(FOLDERS_chair \"src/chair\")\nset(CLOSURE_chair \"chair\")\n"
   "set(SOURCES_chair \"${fixture}/src/chair/chair.cpp\")\n"
-  "set(LAYERS \"lower;upper;chair\")\nset(CHAIR_LAYERS \"chair\")\n")
+  "set(FOLDERS_pingpong \"src/ping;src/pong\")\nset(CLOSURE_pingpong \"pingpong\")\n"
+  "set(SOURCES_pingpong \"${fixture}/src/ping/ping.cpp;${fixture}/src/pong/pong.cpp\")\n"
+  "set(FOLDERS_loose \"src/loose\")\nset(CLOSURE_loose \"loose;lower\")\n"
+  "set(SOURCES_loose \"${fixture}/src/loose/loose.cpp\")\n"
+  "set(LAYERS \"lower;upper;chair;pingpong;loose\")\nset(CHAIR_LAYERS \"chair\")\n")
 add_test(NAME Architecture.TheCheckFailsOnEachBrokenRule
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${fixture}
           -DGRAPH=${CMAKE_CURRENT_BINARY_DIR}/fixture_graph.cmake
           -P ${CMAKE_CURRENT_SOURCE_DIR}/include_graph.cmake)
 set_tests_properties(Architecture.TheCheckFailsOnEachBrokenRule PROPERTIES LABELS architecture
-  PASS_REGULAR_EXPRESSION "3 violation.*src/stray: a folder of src/ that no layer owns.*src/upper/upper.cpp \\(upper\\) includes src/lower/lower.hpp of lower, which it does not link.*src/chair/chair.cpp: the chair's software includes MuJoCo")
+  PASS_REGULAR_EXPRESSION "6 violation.*src/stray: a folder of src/ that no layer owns.*src/upper/upper.cpp \\(upper\\) includes src/lower/include/fixture/lower/lower.hpp of lower, which it does not link.*src/chair/chair.cpp: the chair's software includes MuJoCo.*src/loose/loose.cpp includes src/lower/internal.hpp by a path that no layer's include/ folder exports.*src/ping: in a cycle of folders: it includes src/pong, which leads back to it.*src/pong: in a cycle of folders: it includes src/ping")
+
+# every layer alone configures (WHEELTWIN_LAYERS=<layer> brings what it links); the aarch64
+# cross build (ctest -L aarch64) builds one such subset, the runtime alone
+add_test(NAME Architecture.EveryLayerAloneConfiguresWithWhatItLinks
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${WHEELTWIN_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/subsets "-DLAYERS=${WHEELTWIN_ALL_LAYERS}"
+          "-DGENERATOR=${CMAKE_GENERATOR}" -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_subsets.cmake)
+set_tests_properties(Architecture.EveryLayerAloneConfiguresWithWhatItLinks PROPERTIES
+  LABELS architecture TIMEOUT 600)

@@ -2,6 +2,9 @@
 # -DSOURCE_DIR=<repository> -DGRAPH=<build>/tests/architecture/layer_graph.cmake):
 # * a quoted include resolves to a header of the file's own layer or of a layer it links;
 # * the chair's software (controllers, runtime, and the layers it links) never includes MuJoCo;
+# * a quoted include of a header of src/ resolves through an include/ folder a layer exports
+#   (or the including file's own folder), never through src/ itself;
+# * no cycle of folders: no folder includes, through others, a header of itself;
 # * every folder of src/ belongs to a layer.
 # A header belongs to the layer that compiles the .cpp of the same name in its folder, else to
 # every layer that owns the folder.
@@ -24,6 +27,10 @@ function(folder_of rel out)
   set(best "")
   foreach(folder IN LISTS all_folders)
     string(LENGTH "${folder}" n)
+    string(LENGTH "${rel}/" nr)
+    if(n GREATER_EQUAL nr)
+      continue()
+    endif()
     string(SUBSTRING "${rel}/" 0 ${n} head)
     string(SUBSTRING "${rel}/" ${n} 1 sep)
     if(head STREQUAL folder AND sep STREQUAL "/")
@@ -66,9 +73,10 @@ function(owners_of rel out)
   set(${out} ${FOLDER_OWNERS_${fk}} PARENT_SCOPE)
 endfunction()
 
-# include roots: src/, controllers/include and every layer's include/
-set(roots "${SOURCE_DIR}/src" "${SOURCE_DIR}/controllers/include")
-file(GLOB layer_includes LIST_DIRECTORIES true "${SOURCE_DIR}/src/*/include")
+# include roots: controllers/include and every layer's include/ (what the layers export)
+set(roots "${SOURCE_DIR}/controllers/include")
+file(GLOB layer_includes LIST_DIRECTORIES true "${SOURCE_DIR}/src/*/include"
+     "${SOURCE_DIR}/controllers/*/include")
 list(APPEND roots ${layer_includes})
 
 # every folder of src/ belongs to a layer
@@ -88,8 +96,8 @@ foreach(folder IN LISTS all_folders)
        "${SOURCE_DIR}/${folder}/*.h")
   foreach(f IN LISTS files)
     file(RELATIVE_PATH rel "${SOURCE_DIR}" "${f}")
-    # tests and tools inside a layer folder are not the layer
-    if(rel MATCHES "/tests/")
+    # tests and fuzz targets inside a layer folder are not the layer
+    if(rel MATCHES "/tests/" OR rel MATCHES "/fuzz/")
       continue()
     endif()
     folder_of("${rel}" own_folder)
@@ -127,10 +135,19 @@ foreach(folder IN LISTS all_folders)
         endif()
       endforeach()
       if(NOT found)
+        if(EXISTS "${SOURCE_DIR}/src/${inc}")
+          list(APPEND violations
+               "${rel} includes src/${inc} by a path that no layer's include/ folder exports")
+        endif()
         continue()
       endif()
       file(REAL_PATH "${found}" found)
       file(RELATIVE_PATH hrel "${SOURCE_DIR}" "${found}")
+      folder_of("${hrel}" hfolder)
+      if(hfolder AND NOT hfolder STREQUAL folder)
+        string(MAKE_C_IDENTIFIER "${folder}" fk)
+        list(APPEND EDGES_${fk} "${hfolder}")
+      endif()
       owners_of("${hrel}" hown)
       if(NOT hown)
         continue()
@@ -150,6 +167,42 @@ foreach(folder IN LISTS all_folders)
     endforeach()
   endforeach()
 endforeach()
+
+# folder cycles: peel off folders that include no remaining folder; what is left is in cycles
+set(remaining ${all_folders})
+set(peeled TRUE)
+while(peeled)
+  set(peeled FALSE)
+  foreach(f IN LISTS remaining)
+    string(MAKE_C_IDENTIFIER "${f}" fk)
+    set(out_edges ${EDGES_${fk}})
+    set(blocked FALSE)
+    foreach(e IN LISTS out_edges)
+      if(e IN_LIST remaining)
+        set(blocked TRUE)
+      endif()
+    endforeach()
+    if(NOT blocked)
+      list(REMOVE_ITEM remaining "${f}")
+      set(peeled TRUE)
+    endif()
+  endforeach()
+endwhile()
+if(remaining)
+  foreach(f IN LISTS remaining)
+    string(MAKE_C_IDENTIFIER "${f}" fk)
+    set(targets ${EDGES_${fk}})
+    list(REMOVE_DUPLICATES targets)
+    set(in_cycle "")
+    foreach(e IN LISTS targets)
+      if(e IN_LIST remaining)
+        list(APPEND in_cycle "${e}")
+      endif()
+    endforeach()
+    list(JOIN in_cycle ", " t)
+    list(APPEND violations "${f}: in a cycle of folders: it includes ${t}, which leads back to it")
+  endforeach()
+endif()
 
 list(LENGTH violations nv)
 if(nv GREATER 0)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "run/metrics.hpp"
+#include "wheeltwin/run/metrics.hpp"
 
 namespace wheeltwin::run {
 

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "batch/batch_runner.hpp"
-#include "batch/executor.hpp"
-#include "batch/merge.hpp"
+#include "wheeltwin/batch/batch_runner.hpp"
+#include "wheeltwin/batch/executor.hpp"
+#include "wheeltwin/batch/merge.hpp"
 #include "test_support.hpp"
 
 namespace wheeltwin::batch {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "run/metrics.hpp"
+#include "wheeltwin/run/metrics.hpp"
 #include "synthetic_log.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 

@@ -1,13 +1,15 @@
 // The envelope report's classification per stratum on hand-made result rows, and the
 // stability command's overrides from a runtime configuration.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 
-#include "batch/envelope_report.hpp"
-#include "batch/stability_suite.hpp"
+#include "wheeltwin/batch/envelope_report.hpp"
+#include "wheeltwin/batch/stability_suite.hpp"
 
 namespace wheeltwin::batch {
 namespace {
@@ -68,7 +70,7 @@ TEST(EnvelopeReport, AStratumWhoseRunsAllMeetTheBoundsIsMet) {
 }
 
 TEST(StabilityOverrides, RunTheConfigurationsControllerAndLimitsThroughSil) {
-  const Values v = stability_overrides(WHEELTWIN_SOURCE_DIR "/config/chair.yaml", {});
+  const Values v = stability_overrides(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml", {});
   auto value = [&](const std::string& key) {
     for (const auto& [k, x] : v) {
       if (k == key) return x;
@@ -83,10 +85,14 @@ TEST(StabilityOverrides, RunTheConfigurationsControllerAndLimitsThroughSil) {
 }
 
 TEST(StabilityOverrides, AGainsFileOfAnotherLawIsRefused) {
-  const std::string file = "stability_other_law_gains.yaml";
+  // a scratch file, never one in the folder the test happens to run from
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("stability_other_law_gains_" + std::to_string(::getpid()) + ".yaml"))
+                               .string();
   std::ofstream(file) << "law: backstepping_slip\ngains: {k_x: 2}\n";
-  EXPECT_THROW(stability_overrides(WHEELTWIN_SOURCE_DIR "/config/chair.yaml", file),
+  EXPECT_THROW(stability_overrides(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml", file),
                std::exception);
+  std::filesystem::remove(file);
 }
 
 TEST(RunPlanOverrides, ASetIsAppliedAfterTheSweepAndShowsAsASweepValue) {

@@ -1,7 +1,7 @@
 // Key paths into YAML documents: what sweeps use to change one scalar.
 #include <gtest/gtest.h>
 
-#include "batch/key_path.hpp"
+#include "wheeltwin/batch/key_path.hpp"
 
 namespace wheeltwin::batch {
 namespace {

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <utility>
 
-#include "run/path_error.hpp"
+#include "wheeltwin/run/path_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::run {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "run/reference_limits.hpp"
+#include "wheeltwin/run/reference_limits.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::run {

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <string>
 
-#include "batch/batch_runner.hpp"
-#include "batch/run_cost.hpp"
+#include "wheeltwin/batch/batch_runner.hpp"
+#include "wheeltwin/batch/run_cost.hpp"
 #include "test_support.hpp"
 
 namespace wheeltwin::batch {

@@ -3,9 +3,9 @@
 
 #include <set>
 
-#include "batch/run_plan.hpp"
-#include "scenario/scenario_error.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "test_support.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 

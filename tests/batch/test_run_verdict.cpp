@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "run/run_verdict.hpp"
+#include "wheeltwin/run/run_verdict.hpp"
 
 namespace wheeltwin::run {
 namespace {

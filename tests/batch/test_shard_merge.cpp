@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <set>
 
-#include "batch/merge.hpp"
-#include "batch/shard.hpp"
+#include "wheeltwin/batch/merge.hpp"
+#include "wheeltwin/batch/shard.hpp"
 
 namespace wheeltwin::batch {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "run/wheel_lift.hpp"
+#include "wheeltwin/run/wheel_lift.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::run {

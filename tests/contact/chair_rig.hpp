@@ -4,11 +4,11 @@
 
 #include <memory>
 
-#include "contact/contact_factory.hpp"
-#include "contact/road_map.hpp"
-#include "scenario/road_loader.hpp"
-#include "sim/chassis_state.hpp"
-#include "sim/simulation.hpp"
+#include "wheeltwin/contact/contact_factory.hpp"
+#include "wheeltwin/contact/road_map.hpp"
+#include "wheeltwin/scenario/road_loader.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
+#include "wheeltwin/sim/simulation.hpp"
 
 namespace wheeltwin::contact::testing {
 
@@ -35,11 +35,11 @@ struct RigOptions {
 /// The chair, prepared for road, and one run on it.
 struct ChairRig {
   ChairRig(const scenario::RoadSpec& road, double timestep_s, RigOptions options = {}) {
-    sim::PlantChanges c;
+    model::PlantChanges c;
     c.nuserdata = contact_state_size(road);
     c.timestep_s = timestep_s;
     c.extra_world_xml = road_world_xml(road);
-    base = sim::load_chair_model(WHEELTWIN_TEST_MODEL, c);
+    base = model::load_chair_model(WHEELTWIN_TEST_MODEL, c);
     plant = prepare_chair(base, road);
     if (options.energy || !options.anti_tip_rollers || options.frictionless_casters ||
         options.undamped_joints || options.locked_swivels || options.contact_timeconst_s > 0.0) {
@@ -72,19 +72,19 @@ struct ChairRig {
       if (options.contact_timeconst_s > 0.0) {
         for (int g = 0; g < m->ngeom; ++g) m->geom_solref[mjNREF * g] = options.contact_timeconst_s;
       }
-      plant.model = std::shared_ptr<const mjModel>(m, sim::ModelDeleter{});
-      plant.platform = sim::derive_platform(plant.model.get(), plant.ids);
+      plant.model = std::shared_ptr<const mjModel>(m, model::ModelDeleter{});
+      plant.platform = model::derive_platform(plant.model.get(), plant.ids);
     }
     run = std::make_unique<sim::Simulation>(plant, make_contact_model(road, plant),
                                             sim::PhysicsSettings{});
   }
-  sim::ChassisState state() const {
-    return sim::chassis_state(run->model(), run->data(), plant.ids);
+  model::ChassisState state() const {
+    return model::chassis_state(run->model(), run->data(), plant.ids);
   }
   double wheel_angle_rad(int i) const { return run->data()->qpos[plant.ids.wheel_qpos[i]]; }
   double wheel_rate_radps(int i) const { return run->data()->qvel[plant.ids.wheel_dof[i]]; }
 
-  sim::ChairModel base, plant;
+  model::ChairModel base, plant;
   std::unique_ptr<sim::Simulation> run;
 };
 

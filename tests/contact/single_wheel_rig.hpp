@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "contact/lugre_tyre.hpp"
+#include "wheeltwin/contact/lugre_tyre.hpp"
 
 namespace wheeltwin::contact::testing {
 

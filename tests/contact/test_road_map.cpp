@@ -4,10 +4,10 @@
 
 #include <filesystem>
 
-#include "contact/road_map.hpp"
-#include "scenario/road_loader.hpp"
-#include "scenario/scenario_error.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/contact/road_map.hpp"
+#include "wheeltwin/scenario/road_loader.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 using wheeltwin::testing::absolute;

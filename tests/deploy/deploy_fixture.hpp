@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <string>
 
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace wheeltwin::deploy::testing {
 

@@ -2,8 +2,8 @@
 // DC motor model, motors heating through the runtime's thermal model.
 #include <gtest/gtest.h>
 
-#include "contact/contact_factory.hpp"
-#include "deploy/chair_io.hpp"
+#include "wheeltwin/contact/contact_factory.hpp"
+#include "wheeltwin/deploy/chair_io.hpp"
 #include "deploy_fixture.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -22,7 +22,7 @@ struct IoRig {
     EXPECT_TRUE(sim.reset(0.0, 0.0, 0.0).ok);
   }
   scenario::Scenario s;
-  sim::ChairModel plant;
+  model::ChairModel plant;
   sim::Simulation sim;
   ChairIo io;
 };

@@ -2,7 +2,7 @@
 // runtime's own loader, to exactly the configuration the twin resolved.
 #include <gtest/gtest.h>
 
-#include "deploy/config_writer.hpp"
+#include "wheeltwin/deploy/config_writer.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::deploy {

@@ -2,9 +2,9 @@
 // located errors.
 #include <gtest/gtest.h>
 
-#include "deploy/deployed_run.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
 #include "deploy_fixture.hpp"
-#include "scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
 
 namespace wheeltwin::deploy {
 namespace {
@@ -31,11 +31,11 @@ TEST(DeploySpec, ModeAndConfigPathRelativeToTheScenario) {
   const std::string text =
       "name: d\nduration_s: 1\ninitial_pose: {x_m: 0, y_m: 0, heading_deg: "
       "0}\nreference: {type: constant, v_mps: 0.1, w_radps: 0}\n"
-      "deploy: {mode: sil, config: ../config/chair.yaml}\n";
+      "deploy: {mode: sil, config: ../controllers/config/chair.yaml}\n";
   const scenario::Scenario t =
       scenario::parse_scenario(text, "d.yaml", fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios");
   EXPECT_EQ(fs::weakly_canonical(t.deploy.config),
-            fs::weakly_canonical(fs::path(WHEELTWIN_SOURCE_DIR) / "config/chair.yaml"));
+            fs::weakly_canonical(fs::path(WHEELTWIN_SOURCE_DIR) / "controllers/config/chair.yaml"));
   // absent: the library alone
   EXPECT_EQ(error_of(""), "");
 }
@@ -64,7 +64,7 @@ TEST(DeploySpec, TheScenariosControllerReplacesTheConfigurationsOne) {
   s.controller.torque_limit_Nm = 40.0;
   const runtime::RuntimeConfig c = deployed_config(s);
   EXPECT_EQ(c.law, "backstepping");
-  EXPECT_EQ(c.gains.size(), 0u);  // config/chair.yaml's kanayama gains are not carried over
+  EXPECT_EQ(c.gains.size(), 0u);  // controllers/config/chair.yaml's kanayama gains are not carried over
   EXPECT_DOUBLE_EQ(c.loop.rate_hz, 100.0);
   EXPECT_DOUBLE_EQ(c.loop.torque_limit_Nm, 40.0);
   // the rest is the configuration file's
@@ -75,7 +75,7 @@ TEST(DeploySpec, TheScenariosControllerReplacesTheConfigurationsOne) {
 TEST(DeploySpec, ConfigAsIsRunsTheFileUnchangedAndNeedsHilAndAFile) {
   scenario::Scenario s = testing::straight_scenario("hil", 1.0);
   s.controller.type = "backstepping";
-  s.deploy.config = fs::path(WHEELTWIN_SOURCE_DIR) / "config/chair.yaml";
+  s.deploy.config = fs::path(WHEELTWIN_SOURCE_DIR) / "controllers/config/chair.yaml";
   s.deploy.config_as_is = true;
   const runtime::RuntimeConfig c = deployed_config(s);
   EXPECT_EQ(c.law, "kanayama");  // the file's controller, not the scenario's
@@ -89,14 +89,14 @@ TEST(DeploySpec, ConfigAsIsRunsTheFileUnchangedAndNeedsHilAndAFile) {
   }
 
   const std::string sil = error_of(
-      "deploy: {mode: sil, config: ../config/chair.yaml, "
+      "deploy: {mode: sil, config: ../controllers/config/chair.yaml, "
       "config_as_is: true}\n");
   EXPECT_NE(sil.find("d.yaml:5:"), std::string::npos) << sil;
   EXPECT_NE(sil.find("deploy.config_as_is"), std::string::npos) << sil;
   EXPECT_NE(sil.find("needs deploy.mode hil and deploy.config"), std::string::npos) << sil;
   EXPECT_NE(error_of("deploy: {mode: hil, config_as_is: true}\n").find("deploy.config_as_is"),
             std::string::npos);
-  EXPECT_EQ(error_of("deploy: {mode: hil, config: ../config/chair.yaml, config_as_is: true}\n"),
+  EXPECT_EQ(error_of("deploy: {mode: hil, config: ../controllers/config/chair.yaml, config_as_is: true}\n"),
             "");
 }
 

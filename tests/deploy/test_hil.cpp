@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "deploy/hil_runtime.hpp"
+#include "wheeltwin/deploy/hil_runtime.hpp"
 #include "deploy_fixture.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 

@@ -13,7 +13,7 @@
 #include <fstream>
 #include <thread>
 
-#include "deploy/hil_runtime.hpp"
+#include "wheeltwin/deploy/hil_runtime.hpp"
 #include "wheeltwin/common/child_process.hpp"
 #include "wheeltwin/common/temp_file.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "deploy/runtime_log_merge.hpp"
+#include "wheeltwin/deploy/runtime_log_merge.hpp"
 #include "wheeltwin/runtime/log_format.hpp"
 #include "wheeltwin/runtime/log_reader.hpp"
 #include "wheeltwin/runtime/log_writer.hpp"

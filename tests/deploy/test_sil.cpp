@@ -3,12 +3,12 @@
 
 #include <cstdio>
 
-#include "contact/contact_factory.hpp"
-#include "deploy/deployed_driver.hpp"
-#include "deploy/deployed_run.hpp"
-#include "deploy/sil_runtime.hpp"
+#include "wheeltwin/contact/contact_factory.hpp"
+#include "wheeltwin/deploy/deployed_driver.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/deploy/sil_runtime.hpp"
 #include "deploy_fixture.hpp"
-#include "run/run_outputs.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -53,7 +53,7 @@ TEST(Sil, SameScenarioGivesBitIdenticalRuns) {
 
 TEST(Sil, LoopAllocatesNothingAfterSetUp) {
   const scenario::Scenario s = straight_scenario("sil", 2.0);
-  const sim::ChairModel plant = run::load_plant(s);
+  const model::ChairModel plant = run::load_plant(s);
   sim::Simulation sim(plant, contact::make_contact_model(s.road, plant), sim::PhysicsSettings{});
   ASSERT_TRUE(sim.reset(0.0, 0.0, 0.0).ok);
   const auto reference = run::make_reference(s);
@@ -84,7 +84,7 @@ TEST(Sil, SummaryRecordsTheDeployModeAndTheRuntimePlatform) {
   ASSERT_EQ(r.status, run::RunStatus::kOk) << r.cause;
   const nlohmann::json j = run::summary_json(s, r);
   EXPECT_EQ(j["deploy"], "sil");
-  // the runtime ran on config/chair.yaml's platform (r 0.1697 m), not the model's own
+  // the runtime ran on controllers/config/chair.yaml's platform (r 0.1697 m), not the model's own
   EXPECT_WITHIN(j["platform"]["r_m"].get<double>(), 0.1697, absolute(0.0));
 }
 

@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "contact/contact_factory.hpp"
-#include "deploy/deployed_driver.hpp"
-#include "deploy/deployed_run.hpp"
-#include "deploy/sil_runtime.hpp"
+#include "wheeltwin/contact/contact_factory.hpp"
+#include "wheeltwin/deploy/deployed_driver.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/deploy/sil_runtime.hpp"
 #include "deploy_fixture.hpp"
-#include "run/run_outputs.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -62,7 +62,7 @@ TEST(SilTrajectory, TheSameShowcasePathInVelocityModeEndsFarOff) {
 
 TEST(SilTrajectory, LoopAllocatesNothingAfterSetUp) {
   const scenario::Scenario s = testing::straight_scenario("sil", 2.0);
-  const sim::ChairModel plant = run::load_plant(s);
+  const model::ChairModel plant = run::load_plant(s);
   sim::Simulation sim(plant, contact::make_contact_model(s.road, plant), sim::PhysicsSettings{});
   ASSERT_TRUE(sim.reset(0.0, 0.0, 0.0).ok);
   const auto reference = run::make_reference(s);

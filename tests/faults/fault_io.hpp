@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "deploy/fault_hook.hpp"
-#include "scenario/fault_spec.hpp"
+#include "wheeltwin/deploy/fault_hook.hpp"
+#include "wheeltwin/scenario/fault_spec.hpp"
 
 namespace wheeltwin::faults::test {
 

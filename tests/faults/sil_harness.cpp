@@ -70,7 +70,7 @@ class ContactSink final : public sim::SampleSink {
 ObservedRun run_observed(const scenario::Scenario& s) {
   if (s.deploy.mode != "sil") throw std::runtime_error("run_observed: needs deploy.mode sil");
   ObservedRun out;
-  const sim::ChairModel plant = run::load_plant(s);
+  const model::ChairModel plant = run::load_plant(s);
   const runtime::RuntimeConfig config = deploy::deployed_config(s);
   out.limits = config.safety;
   deploy::SilRuntime sil;

@@ -7,15 +7,15 @@
 #include <memory>
 #include <vector>
 
-#include "contact/contact_factory.hpp"
-#include "deploy/deployed_driver.hpp"
-#include "deploy/deployed_run.hpp"
-#include "deploy/sil_runtime.hpp"
-#include "faults/fault_injector.hpp"
-#include "run/metrics.hpp"
-#include "run/recorder.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/contact/contact_factory.hpp"
+#include "wheeltwin/deploy/deployed_driver.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/deploy/sil_runtime.hpp"
+#include "wheeltwin/faults/fault_injector.hpp"
+#include "wheeltwin/run/metrics.hpp"
+#include "wheeltwin/run/recorder.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace wheeltwin::faults::test {
 

@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "fault_io.hpp"
-#include "faults/fault_injector.hpp"
+#include "wheeltwin/faults/fault_injector.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "scenario/fault_loader.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/fault_loader.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace wheeltwin::scenario {
 namespace {

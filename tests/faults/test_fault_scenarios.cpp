@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "batch/run_plan.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
 #include "sil_harness.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 

@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "fault_io.hpp"
-#include "faults/fault_injector.hpp"
-#include "faults/sensor_faults.hpp"
+#include "wheeltwin/faults/fault_injector.hpp"
+#include "wheeltwin/faults/sensor_faults.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::faults::test {

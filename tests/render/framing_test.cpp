@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "batch/run_plan.hpp"
-#include "scenario/reference_builder.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
+#include "wheeltwin/scenario/reference_builder.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::render {

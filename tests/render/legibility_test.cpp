@@ -7,8 +7,8 @@
 #include <set>
 #include <string>
 
-#include "render/hud.hpp"
-#include "render/scene_decor.hpp"
+#include "hud.hpp"
+#include "scene_decor.hpp"
 #include "render_test_support.hpp"
 #include "wheeltwin/render/frame_renderer.hpp"
 #include "wheeltwin/render/nice_axis.hpp"

@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "contact/road_map.hpp"
-#include "render/scene_decor.hpp"
+#include "wheeltwin/contact/road_map.hpp"
+#include "scene_decor.hpp"
 #include "render_test_support.hpp"
 #include "wheeltwin/render/run_record.hpp"
 #include "wheeltwin/render/synthetic_run.hpp"

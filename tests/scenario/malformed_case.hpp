@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "scenario/scenario_error.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace wheeltwin::testing {
 

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "malformed_case.hpp"
-#include "scenario/scenario_error.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "malformed_case.hpp"
-#include "scenario/scenario_error.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace {
 

@@ -9,11 +9,11 @@
 #include <fstream>
 #include <string>
 
-#include "input/input_file.hpp"
-#include "input/json_text.hpp"
-#include "input/strict_yaml.hpp"
-#include "scenario/scenario_error.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/input/json_text.hpp"
+#include "wheeltwin/input/strict_yaml.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace {
 

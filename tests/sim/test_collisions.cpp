@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <string>
 
-#include "run/run_outputs.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace wheeltwin::run {
 namespace {

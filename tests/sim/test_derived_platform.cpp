@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "sim/chair_model.hpp"
+#include "wheeltwin/model/chair_model.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace {
@@ -14,12 +14,12 @@ using wheeltwin::testing::relative;
 
 TEST(DerivedPlatform, MassesAndInertiasAgreeWithMuJoCosMassMatrix) {
   const auto chair =
-      wheeltwin::sim::load_chair_model(WHEELTWIN_SOURCE_DIR "/models/wheelchair.xml");
+      wheeltwin::model::load_chair_model(WHEELTWIN_SOURCE_DIR "/models/wheelchair.xml");
   const mjModel* m = chair.model.get();
   const auto& p = chair.platform;
   // the pose the derivation uses: the chair settled on its soft contacts
   mjData* d = mj_makeData(m);
-  wheeltwin::sim::settle_standing(m, d);
+  wheeltwin::model::settle_standing(m, d);
   std::vector<mjtNum> M(static_cast<std::size_t>(m->nv * m->nv));
   mj_fullM(m, M.data(), d->qM);
   const auto at = [&](int i, int j) { return M[static_cast<std::size_t>(i * m->nv + j)]; };

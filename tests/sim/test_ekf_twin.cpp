@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "contact/contact_factory.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "sim/sensors.hpp"
-#include "sim/simulation.hpp"
-#include "sim/twin_loop.hpp"
+#include "wheeltwin/contact/contact_factory.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/sim/sensors.hpp"
+#include "wheeltwin/sim/simulation.hpp"
+#include "wheeltwin/sim/twin_loop.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace {
@@ -21,6 +21,7 @@ namespace control = wheeltwin::control;
 namespace run = wheeltwin::run;
 namespace scenario = wheeltwin::scenario;
 namespace sim = wheeltwin::sim;
+namespace model = wheeltwin::model;
 using wheeltwin::testing::relative;
 
 const fs::path kRoot = WHEELTWIN_SOURCE_DIR;
@@ -84,8 +85,8 @@ TEST(EkfTwin, T51EstimatesBodySpeedYawRateAndLoadsOfTheTwin) {
   scenario::Scenario s =
       scenario::load_scenario(kRoot / "scenarios/lugre/T5.1_slip_circle_theta2.yaml");
   s.controller.estimator = "ekf";
-  const sim::ChairModel nominal = sim::load_chair_model(s.model);
-  const sim::ChairModel plant = run::load_plant(s);
+  const model::ChairModel nominal = model::load_chair_model(s.model);
+  const model::ChairModel plant = run::load_plant(s);
   ASSERT_GT(nominal.platform.h_cg_m, 0.3);
   ASSERT_GT(nominal.platform.wheelbase_m, 0.3);
   control::ControlLoop loop;

@@ -5,17 +5,17 @@
 
 #include <string>
 
-#include "sim/mujoco_handlers.hpp"
+#include "wheeltwin/model/mujoco_handlers.hpp"
 
 namespace wheeltwin::sim {
 namespace {
 
 TEST(MujocoHandlers, AnErrorThrowsWithMujocosMessageInsteadOfWaitingOnStdin) {
-  install_mujoco_handlers();
+  model::install_mujoco_handlers();
   try {
     mju_error_i("offscreen buffer of %d pixels", 400000000);
     FAIL() << "mju_error returned";
-  } catch (const MujocoError& e) {
+  } catch (const model::MujocoError& e) {
     EXPECT_EQ(std::string(e.what()), "MuJoCo: offscreen buffer of 400000000 pixels");
   }
   mju_warning("a warning");  // quiet: no MUJOCO_LOG.TXT, no exception

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "contact/native_friction.hpp"
-#include "sim/chair_model.hpp"
-#include "sim/chassis_state.hpp"
-#include "sim/simulation.hpp"
+#include "wheeltwin/contact/native_friction.hpp"
+#include "wheeltwin/model/chair_model.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
+#include "wheeltwin/sim/simulation.hpp"
 #include "wheeltwin/control/models/no_slip_model.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -16,6 +16,7 @@ namespace {
 
 using wheeltwin::testing::Tolerance;
 namespace sim = wheeltwin::sim;
+namespace model = wheeltwin::model;
 namespace models = wheeltwin::control::models;
 
 const char* kModel = WHEELTWIN_SOURCE_DIR "/models/wheelchair.xml";
@@ -28,7 +29,7 @@ Eigen::Vector2d torque_at(double t) {
 }
 
 TEST(NoSlipAgreement, MjcfChairFollowsTheNoSlipModelUnderATorqueHistory) {
-  const sim::ChairModel chair = sim::load_chair_model(kModel);
+  const model::ChairModel chair = model::load_chair_model(kModel);
   sim::Simulation s(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair), {});
   ASSERT_TRUE(s.reset(0.0, 0.0, 0.0).ok);
   const models::NoSlipModel plant(chair.platform);
@@ -51,7 +52,7 @@ TEST(NoSlipAgreement, MjcfChairFollowsTheNoSlipModelUnderATorqueHistory) {
                           k4 = f(eta + dt * k3);
     eta += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     ASSERT_TRUE(s.step(tau.x(), tau.y()).ok);
-    const sim::ChassisState c = sim::chassis_state(s.model(), s.data(), chair.ids);
+    const model::ChassisState c = model::chassis_state(s.model(), s.data(), chair.ids);
     max_dv = std::max(max_dv, std::abs(c.v_mps - eta.x()));
     max_dw = std::max(max_dw, std::abs(c.w_radps - eta.y()));
     max_v = std::max(max_v, std::abs(eta.x()));

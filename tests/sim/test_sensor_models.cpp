@@ -9,13 +9,13 @@
 #include <thread>
 #include <vector>
 
-#include "contact/native_friction.hpp"
-#include "run/recorder.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "sim/sensors.hpp"
-#include "sim/simulation.hpp"
-#include "sim/twin_loop.hpp"
+#include "wheeltwin/contact/native_friction.hpp"
+#include "wheeltwin/run/recorder.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/sim/sensors.hpp"
+#include "wheeltwin/sim/simulation.hpp"
+#include "wheeltwin/sim/twin_loop.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -23,6 +23,7 @@ namespace {
 
 namespace scenario = wheeltwin::scenario;
 namespace sim = wheeltwin::sim;
+namespace model = wheeltwin::model;
 using wheeltwin::testing::absolute;
 using wheeltwin::testing::relative;
 
@@ -32,13 +33,13 @@ scenario::SensorSpec chair_sensors() {
   return s;
 }
 
-sim::ChairModel chair_model(const std::string& extra_world_xml = "") {
-  sim::PlantChanges c;
+model::ChairModel chair_model(const std::string& extra_world_xml = "") {
+  model::PlantChanges c;
   c.extra_world_xml = extra_world_xml;
-  return sim::load_chair_model(scenario::default_model_path(), c);
+  return model::load_chair_model(scenario::default_model_path(), c);
 }
 
-std::unique_ptr<sim::Simulation> parked(const sim::ChairModel& chair,
+std::unique_ptr<sim::Simulation> parked(const model::ChairModel& chair,
                                         const scenario::SensorSpec& spec, std::uint64_t seed) {
   auto s = std::make_unique<sim::Simulation>(
       chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair), sim::PhysicsSettings{});
@@ -70,7 +71,7 @@ double model_allan_variance(double N, double K, double lsb, double T, double tau
 }
 
 TEST(SensorModels, ParkedChairGyroAndAccelAllanDeviationMatchTheModelWithinTenPercent) {
-  const sim::ChairModel chair = chair_model();
+  const model::ChairModel chair = chair_model();
   const scenario::SensorSpec spec = chair_sensors();
   auto s = parked(chair, spec, 7);
   const double T = s->sensors().imu().period_s();
@@ -110,7 +111,7 @@ TEST(SensorModels, ParkedChairGyroAndAccelAllanDeviationMatchTheModelWithinTenPe
 }
 
 TEST(SensorModels, EncoderSpeedIsAWholeNumberOfCountsPerSamplePeriod) {
-  const sim::ChairModel chair = chair_model();
+  const model::ChairModel chair = chair_model();
   auto s = parked(chair, chair_sensors(), 3);
   const sim::EncoderModel& enc = s->sensors().encoders();
   // 500 ppr x4 on the motor shaft through the 32:1 gearbox
@@ -146,7 +147,7 @@ TEST(SensorModels, EncoderSpeedIsAWholeNumberOfCountsPerSamplePeriod) {
 }
 
 TEST(SensorModels, SameSeedGivesBitIdenticalReadingsOnAnyThreadAndAnotherSeedDiffers) {
-  const sim::ChairModel chair = chair_model();
+  const model::ChairModel chair = chair_model();
   const auto record = [&chair](std::uint64_t seed, std::vector<double>* out) {
     auto s = parked(chair, chair_sensors(), seed);
     for (int k = 0; k < 300; ++k) {
@@ -171,7 +172,7 @@ TEST(SensorModels, SameSeedGivesBitIdenticalReadingsOnAnyThreadAndAnotherSeedDif
 }
 
 TEST(SensorModels, IdealModelReadsMuJoCosSensordataAsItIs) {
-  const sim::ChairModel chair = chair_model();
+  const model::ChairModel chair = chair_model();
   scenario::SensorSpec ideal;
   ideal.model = "ideal";
   auto s = parked(chair, ideal, 5);
@@ -187,7 +188,7 @@ TEST(SensorModels, IdealModelReadsMuJoCosSensordataAsItIs) {
 }
 
 TEST(SensorModels, AhrsSampleReachesTheControllerAfterItsLatency) {
-  const sim::ChairModel chair = chair_model();
+  const model::ChairModel chair = chair_model();
   scenario::SensorSpec spec = chair_sensors();
   // a gyro that only quantises, so the delay shows alone
   spec.ahrs.latency_s = 0.02;
@@ -208,7 +209,7 @@ TEST(SensorModels, AhrsSampleReachesTheControllerAfterItsLatency) {
 }
 
 TEST(SensorModels, AhrsYawDriftsWithoutTheMagnetometerAndStaysBoundedWithIt) {
-  const sim::ChairModel chair = chair_model();
+  const model::ChairModel chair = chair_model();
   scenario::SensorSpec spec = chair_sensors();
   // drift alone: no walk, no noise
   spec.ahrs.yaw_walk_rad_per_rts = 0.0;
@@ -242,7 +243,7 @@ TEST(SensorModels, RangerSeesAPostInsideItsConeThatItsAxisMisses) {
   const std::string post =
       "<geom name=\"post\" type=\"box\" pos=\"2.55 -0.62 0.5\" size=\"0.15 0.15 0.5\" "
       "contype=\"0\" conaffinity=\"0\"/>";
-  const sim::ChairModel chair = chair_model(post);
+  const model::ChairModel chair = chair_model(post);
   scenario::SensorSpec ideal;
   ideal.model = "ideal";
   scenario::SensorSpec spec = chair_sensors();
@@ -272,7 +273,7 @@ TEST(SensorModels, RangerReadingsChangeOncePerRangingCycle) {
   const std::string wall =
       "<geom name=\"wall\" type=\"box\" pos=\"3.5 0 0.5\" size=\"0.05 2 0.5\" contype=\"0\" "
       "conaffinity=\"0\"/>";
-  const sim::ChairModel chair = chair_model(wall);
+  const model::ChairModel chair = chair_model(wall);
   scenario::SensorSpec spec = chair_sensors();
   spec.ultrasound.dropout_probability = 0.0;
   auto s = parked(chair, spec, 2);
@@ -289,7 +290,7 @@ TEST(SensorModels, RangerReadingsChangeOncePerRangingCycle) {
 }
 
 TEST(SensorModels, TemperatureReadingsAreWholeAdcStepsAroundTheTruthPlusTheSensorsOffset) {
-  const sim::ChairModel chair = chair_model();
+  const model::ChairModel chair = chair_model();
   const scenario::SensorSpec spec = chair_sensors();
   auto s = parked(chair, spec, 4);
   double sum = 0.0, sum2 = 0.0;
@@ -315,7 +316,7 @@ TEST(SensorModels, TwinStepWithTheChairSensorsAllocatesNothingAfterSetUp) {
   scenario::Scenario s = scenario::load_scenario(
       WHEELTWIN_SOURCE_DIR "/scenarios/dissertation/T4.1_circle_no_slip.yaml");
   s.sensors.model = "chair";
-  const sim::ChairModel chair = sim::load_chair_model(s.model, wheeltwin::run::plant_changes(s));
+  const model::ChairModel chair = model::load_chair_model(s.model, wheeltwin::run::plant_changes(s));
   sim::Simulation twin(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair), {});
   twin.configure_sensors(s.sensors, s.seed);
   wheeltwin::control::ControlLoop ctl;

@@ -8,12 +8,12 @@
 #include <regex>
 #include <sstream>
 
-#include "contact/native_friction.hpp"
-#include "run/run_outputs.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_loader.hpp"
-#include "sim/simulation.hpp"
-#include "sim/twin_loop.hpp"
+#include "wheeltwin/contact/native_friction.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/sim/simulation.hpp"
+#include "wheeltwin/sim/twin_loop.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -85,8 +85,8 @@ TEST(StepLoop, ExplodingJointSpringIsReportedDivergedWithItsCause) {
 
 TEST(StepLoop, PhysicsAndControlStepsAllocateNothingAfterSetUp) {
   const scenario::Scenario s = short_t41(1.0);
-  const wheeltwin::sim::ChairModel chair =
-      wheeltwin::sim::load_chair_model(s.model, run::plant_changes(s));
+  const wheeltwin::model::ChairModel chair =
+      wheeltwin::model::load_chair_model(s.model, run::plant_changes(s));
   wheeltwin::sim::Simulation sim(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair),
                                  {});
   wheeltwin::control::ControlLoop ctl;
@@ -148,7 +148,7 @@ TEST(StepLoop, ChairAtRestStaysAtRestUnderTheController) {
 namespace {
 
 TEST(StepLoop, SkippingTheSensorStageLeavesTheStateBitIdentical) {
-  const auto chair = wheeltwin::sim::load_chair_model(kRoot / "models/wheelchair.xml");
+  const auto chair = wheeltwin::model::load_chair_model(kRoot / "models/wheelchair.xml");
   wheeltwin::sim::Simulation a(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair),
                                {});
   wheeltwin::sim::Simulation b(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair),

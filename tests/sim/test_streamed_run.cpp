@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "run/csv_stream.hpp"
-#include "run/run_outputs.hpp"
-#include "run/run_scenario.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/run/csv_stream.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 
 namespace {

@@ -5,10 +5,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "scenario/scenario_error.hpp"
-#include "scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "test_support.hpp"
-#include "tune/tuner.hpp"
+#include "wheeltwin/tune/tuner.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::tune {

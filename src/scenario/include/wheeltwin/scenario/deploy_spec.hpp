@@ -1,0 +1,31 @@
+// How a scenario's controller is deployed: through the library alone (the default), through
+// the chair runtime's own per-period code in the twin's process (SIL), or in a separate
+// wheeltwin-controller process over the authenticated link on loopback (HIL).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace wheeltwin::scenario {
+
+/// The deployment path of the controller.
+struct DeploySpec {
+  std::string mode = "none";     ///< "none" (library only), "sil" or "hil".
+  std::filesystem::path config;  ///< Runtime configuration (empty: controllers/config/chair.yaml).
+  /// HIL only: start the controller on `config` unchanged (its key file, its link
+  /// addresses, its controller and gains) instead of a generated copy with the scenario's
+  /// controller; the twin plays the sub-controller and the host at the file's peer addresses.
+  bool config_as_is = false;
+  /// Run a reference the runtime's limits cannot follow (its status will say `limited`)
+  /// instead of refusing it before the run.
+  bool allow_limited = false;
+  /// What the host sends the runtime: "trajectory" (reference frames; the runtime's law
+  /// follows the path), "velocity" (v, w commands, as a joystick or teleoperation host), or
+  /// empty: trajectory, unless a command fault other than `off` is scripted (those act on
+  /// velocity commands).
+  std::string command;
+  int command_line = 0;  ///< Line of deploy.command (0: not given).
+  int line = 0;          ///< Line of the `deploy` key in the file (0: not given), for errors.
+};
+
+}  // namespace wheeltwin::scenario

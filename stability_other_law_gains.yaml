@@ -1,2 +1,0 @@
-law: backstepping_slip
-gains: {k_x: 2}
