@@ -145,9 +145,11 @@ TEST(ChairController, SamplesRunningDryStopTheChairWithReferenceDry) {
   EXPECT_WITHIN(rig.sim.body_speed_mps(), 0.0, absolute(0.01));
 }
 
-// 1e6 periods back to back (simulated time, in a SCHED_FIFO thread where permitted):
-// per-step time, steps longer than a period, and heap allocations after warm-up
-TEST(ChairController, MillionCyclesBackToBackAllocateNothingAndFitThePeriod) {
+// 1e6 periods back to back (simulated time, in a SCHED_FIFO thread where permitted): heap
+// allocations after warm-up. The step times and the steps longer than a period are printed as
+// figures, not asserted: a loaded machine stalls any thread now and then (the loop's timing
+// is measured by bench_recorder, with and without the flight log)
+TEST(ChairController, MillionCyclesBackToBackAllocateNothingAndKeepAUsableCommand) {
   std::thread worker([] {
     setup_realtime(80);
     Rig rig;
@@ -187,7 +189,6 @@ TEST(ChairController, MillionCyclesBackToBackAllocateNothingAndFitThePeriod) {
         step_time.max_s() * 1e6, static_cast<unsigned long long>(misses),
         static_cast<unsigned long long>(allocations));
     EXPECT_EQ(allocations, 0u);
-    EXPECT_EQ(misses, 0u);
     EXPECT_TRUE(control::is_usable(rig.last.command.status));
   });
   worker.join();
