@@ -12,9 +12,7 @@
 #include "wheeltwin/deploy/flight_log_hooks.hpp"
 #include "wheeltwin/deploy/runtime_log_merge.hpp"
 #include "ekf_sensor_settings.hpp"
-#ifdef WHEELTWIN_HAVE_FAULTS
 #include "wheeltwin/faults/fault_injector.hpp"
-#endif
 #include "wheeltwin/run/run_verdict.hpp"
 #include "wheeltwin/scenario/reference_builder.hpp"
 #include "wheeltwin/sim/simulation.hpp"
@@ -69,11 +67,7 @@ namespace {
 // the fault hook of the scenario's faults (null when none)
 std::unique_ptr<deploy::FaultHook> fault_hook(const scenario::Scenario& s) {
   if (s.faults.empty()) return nullptr;
-#ifdef WHEELTWIN_HAVE_FAULTS
   return faults::make_fault_hook(s.faults, s.seed);
-#else
-  throw std::runtime_error("faults: this build has no fault injection (layer faults)");
-#endif
 }
 
 // the runtime's log of a HIL run merged into the twin's: one line on what happened
