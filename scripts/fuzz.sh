@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets in fuzz/ with clang under ASan and UBSan and runs each for a
+# Builds the libFuzzer targets in controllers/fuzz/ (the chair's parsers) and tests/fuzz/ (the
+# twin's loaders) with clang under ASan and UBSan and runs each for a
 # bounded time (a hang: one input over 5 s; leaks: LeakSanitizer). Installs clang and its runtime from Debian when missing.
 #   scripts/fuzz.sh [seconds per target (default 60)] [build dir (default build-fuzz)]
 set -euo pipefail
@@ -22,7 +23,9 @@ fi
 mkdir -p "$out"
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=undefined -I"$root/controllers/runtime/include" -I"$root/controllers/runtime"
-  -I"$root/controllers/gains/include" -I"$root/src/common/include" -I"$root/src" -I"$root/controllers/include"
+  -I"$root/controllers/gains/include" -I"$root/src/common/include" -I"$root/controllers/include"
+  -I"$root/controllers/input/include" -I"$root/src/scenario/include" -I"$root/src/batch/include"
+  -I"$root/src/tune/include"
   -I/usr/include/eigen3
   -DWHEELTWIN_MODEL_DIR="\"$root/models\"" -DWHEELTWIN_SOURCE_DIR="\"$root\"")
 runtime_src="$root/controllers/runtime"
@@ -58,7 +61,9 @@ status=0
 for target in fuzz_frame fuzz_config fuzz_scenario fuzz_tuning fuzz_log; do
   corpus="$out/corpus_${target#fuzz_}"
   mkdir -p "$corpus"
-  cp -n "$root/controllers/fuzz/corpus/${target#fuzz_}/"* "$corpus/" 2>/dev/null || true
+  # the chair's parsers' corpora in controllers/fuzz, the twin's loaders' in tests/fuzz
+  cp -n "$root/controllers/fuzz/corpus/${target#fuzz_}/"* "$root/tests/fuzz/corpus/${target#fuzz_}/"* \
+    "$corpus/" 2>/dev/null || true
   echo "fuzz: $target for ${seconds} s" >&2
   if ! "$out/$target" -max_total_time="$seconds" -max_len=4096 -timeout=5 -print_final_stats=1 \
       -artifact_prefix="$out/$target-" "$corpus" 2>"$out/$target.log"; then

@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   const int reps = argc > 2 ? std::atoi(argv[2]) : 5;
   const auto s = wheeltwin::scenario::load_scenario(
       WHEELTWIN_SOURCE_DIR "/scenarios/dissertation/T4.1_circle_no_slip.yaml");
-  const ws::ChairModel chair = ws::load_chair_model(s.model, wheeltwin::run::plant_changes(s));
+  const wheeltwin::model::ChairModel chair =
+      wheeltwin::model::load_chair_model(s.model, wheeltwin::run::plant_changes(s));
   const mjModel* m = chair.model.get();
   const long n = std::lround(sim_s / m->opt.timestep);
 

@@ -1,5 +1,8 @@
 #include "wheeltwin/deploy/deployed_driver.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace wheeltwin::deploy {
 
 DeployedDriver::DeployedDriver(const sim::Simulation& sim, const ChairIoParams& io,

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "wheeltwin/input/input_file.hpp"
-#include "wheeltwin/sim/collision_monitor.hpp"
+#include "wheeltwin/model/chair_geoms.hpp"
 #include "wheeltwin/model/mujoco_handlers.hpp"
 
 namespace wheeltwin::model {

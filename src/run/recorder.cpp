@@ -33,6 +33,7 @@ void Recorder::reserve(std::size_t rows, int nq) {
   recorded_ = dropped_ = 0;
   stream_.reset();
   traction_.reserve(rows);
+  estimation_ = EstimationAccumulator{};
 }
 
 void Recorder::stream_to(const std::filesystem::path& dir, std::size_t rows, int nq) {
@@ -71,18 +72,21 @@ void Recorder::record(const sim::Sample& sample) noexcept {
   metrics_.add(sample);
   checks_.add(sample);
   traction_.add(sample);
+  estimation_.add(sample);
   if (classifier_) classifier_->add(sample);
   if (non_finite_field_ == nullptr) {
     non_finite_field_ = run::non_finite_field(sample);
     non_finite_t_s_ = sample.t_s;
   }
   if (stream_) {
-    // the header once the first row says whether the traction stage's columns follow
+    // the header once the first row says whether the traction stage's and the EKF's columns
+    // follow
     if (recorded_ == 1) {
-      append_timeseries_header(stream_->timeseries->line_buffer(), sample.traction);
+      groups_ = column_groups(sample);
+      append_timeseries_header(stream_->timeseries->line_buffer(), groups_);
       stream_->timeseries->commit_line();
     }
-    append_timeseries_row(stream_->timeseries->line_buffer(), sample, sample.traction);
+    append_timeseries_row(stream_->timeseries->line_buffer(), sample, groups_);
     stream_->timeseries->commit_line();
     append_replay_row(stream_->replay->line_buffer(), sample.t_s, sample.qpos,
                       std::min(nq_, sample.nq));
@@ -97,7 +101,7 @@ void Recorder::record(const sim::Sample& sample) noexcept {
 void Recorder::finish_stream(const std::filesystem::path& dir) const {
   if (!stream_) return;
   if (recorded_ == 0 && !stream_->timeseries->finished()) {
-    append_timeseries_header(stream_->timeseries->line_buffer(), false);
+    append_timeseries_header(stream_->timeseries->line_buffer(), {});
     stream_->timeseries->commit_line();
   }
   stream_->timeseries->finish(dir);

@@ -11,9 +11,8 @@
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/deploy/flight_log_hooks.hpp"
 #include "wheeltwin/deploy/runtime_log_merge.hpp"
-#ifdef WHEELTWIN_HAVE_FAULTS
+#include "ekf_sensor_settings.hpp"
 #include "wheeltwin/faults/fault_injector.hpp"
-#endif
 #include "wheeltwin/run/run_verdict.hpp"
 #include "wheeltwin/scenario/reference_builder.hpp"
 #include "wheeltwin/sim/simulation.hpp"
@@ -68,11 +67,7 @@ namespace {
 // the fault hook of the scenario's faults (null when none)
 std::unique_ptr<deploy::FaultHook> fault_hook(const scenario::Scenario& s) {
   if (s.faults.empty()) return nullptr;
-#ifdef WHEELTWIN_HAVE_FAULTS
   return faults::make_fault_hook(s.faults, s.seed);
-#else
-  throw std::runtime_error("faults: this build has no fault injection (layer faults)");
-#endif
 }
 
 // the runtime's log of a HIL run merged into the twin's: one line on what happened
@@ -115,6 +110,7 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const model::ChairM
   if (imu >= 0) {
     lc.ekf.imu_position_m = {plant.model->site_pos[3 * imu], plant.model->site_pos[3 * imu + 1]};
   }
+  apply_sensor_settings(s.sensors, &lc.ekf);
   return lc;
 }
 
@@ -268,6 +264,7 @@ RunResult run_scenario(const scenario::Scenario& s, const model::ChairModel& pla
   }
   out.metrics = out.recorder.metrics();
   out.traction = out.recorder.traction();
+  out.estimation = out.recorder.estimation();
   if (const auto limits = out.recorder.reference_limits()) {
     out.reference_limits = *limits;
     out.reference_limits_known = true;

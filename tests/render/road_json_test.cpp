@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "wheeltwin/contact/road_map.hpp"
-#include "render/scene_decor.hpp"
+#include "scene_decor.hpp"
 #include "render_test_support.hpp"
 #include "wheeltwin/render/run_record.hpp"
 #include "wheeltwin/render/synthetic_run.hpp"

@@ -25,12 +25,24 @@ std::span<const TimeseriesColumn> timeseries_columns() noexcept;
 /// The columns that follow when the controller's traction stage ran (Row::traction).
 std::span<const TimeseriesColumn> traction_columns() noexcept;
 
-/// Appends the header line of timeseries.csv (names, newline) to out; traction: with the
-/// traction stage's columns.
-void append_timeseries_header(std::string& out, bool traction);
+/// The columns that follow when the controller ran the EKF (Row::estimate.present): its
+/// estimates beside the truth columns.
+std::span<const TimeseriesColumn> estimate_columns() noexcept;
 
-/// Appends the line of row to out (lossless numbers, newline); traction as for the header.
-void append_timeseries_row(std::string& out, const Row& row, bool traction);
+/// Which optional column groups a timeseries.csv carries (fixed by its first row).
+struct ColumnGroups {
+  bool traction = false;  ///< traction_columns() follow.
+  bool estimate = false;  ///< estimate_columns() follow (after the traction columns).
+};
+
+/// The groups the first row of a run asks for.
+ColumnGroups column_groups(const Row& first) noexcept;
+
+/// Appends the header line of timeseries.csv (names, newline) to out, with the groups asked.
+void append_timeseries_header(std::string& out, ColumnGroups groups);
+
+/// Appends the line of row to out (lossless numbers, newline), groups as for the header.
+void append_timeseries_row(std::string& out, const Row& row, ColumnGroups groups);
 
 /// Appends the header line of replay.csv (t_s and nq state columns, newline) to out.
 void append_replay_header(std::string& out, int nq);
