@@ -9,7 +9,7 @@
 #include "wheeltwin/deploy/deployed_driver.hpp"
 #include "wheeltwin/deploy/flight_log_hooks.hpp"
 #include "wheeltwin/deploy/sil_runtime.hpp"
-#include "host/scenario_plan.hpp"
+#include "wheeltwin/host/scenario_plan.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 
 namespace wheeltwin::deploy {

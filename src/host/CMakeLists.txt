@@ -5,7 +5,7 @@
 # ReferenceStream.
 add_library(wheeltwin_host STATIC host_link.cpp host_log.cpp reference_stream.cpp
   scenario_plan.cpp teleop.cpp)
-target_include_directories(wheeltwin_host PUBLIC ${WHEELTWIN_SOURCE_DIR}/src)
+target_include_directories(wheeltwin_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(wheeltwin_host PUBLIC wheeltwin_runtime wheeltwin_scenario)
 target_compile_options(wheeltwin_host PRIVATE ${WHEELTWIN_WARNINGS})
 

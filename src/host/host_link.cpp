@@ -1,4 +1,4 @@
-#include "host/host_link.hpp"
+#include "wheeltwin/host/host_link.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "host/host_log.hpp"
+#include "wheeltwin/host/host_log.hpp"
 
 #include <algorithm>
 #include <cmath>

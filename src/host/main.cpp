@@ -14,10 +14,10 @@
 #include <optional>
 #include <string>
 
-#include "host/host_link.hpp"
-#include "host/host_log.hpp"
-#include "host/scenario_plan.hpp"
-#include "host/teleop.hpp"
+#include "wheeltwin/host/host_link.hpp"
+#include "wheeltwin/host/host_log.hpp"
+#include "wheeltwin/host/scenario_plan.hpp"
+#include "wheeltwin/host/teleop.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/runtime/link_key.hpp"

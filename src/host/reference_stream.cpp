@@ -1,4 +1,4 @@
-#include "host/reference_stream.hpp"
+#include "wheeltwin/host/reference_stream.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "host/scenario_plan.hpp"
+#include "wheeltwin/host/scenario_plan.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "host/teleop.hpp"
+#include "wheeltwin/host/teleop.hpp"
 
 #include <fcntl.h>
 #include <termios.h>

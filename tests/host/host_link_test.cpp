@@ -1,7 +1,7 @@
 // run_host against a stand-in for the runtime's host link (a LinkEndpoint in a thread that
 // answers the handshake and sends telemetry at 20 Hz): the status it reports for what the
 // chair says.
-#include "host/host_link.hpp"
+#include "wheeltwin/host/host_link.hpp"
 
 #include <gtest/gtest.h>
 #include <sodium.h>

@@ -1,6 +1,6 @@
 // The host's log: what each period sent and received reads back from the file, column by
 // column, with the supervisor's events derived from the fault bits.
-#include "host/host_log.hpp"
+#include "wheeltwin/host/host_log.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

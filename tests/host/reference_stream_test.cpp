@@ -1,6 +1,6 @@
 // The host's reference frames: the horizon burst, then two samples a period, each sample in
 // two consecutive frames, and the final flag on the trajectory's last instant.
-#include "host/reference_stream.hpp"
+#include "wheeltwin/host/reference_stream.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Teleoperation: keys to commands, and the deadman that stops the chair when keys stop.
-#include "host/teleop.hpp"
+#include "wheeltwin/host/teleop.hpp"
 
 #include <gtest/gtest.h>
 

@@ -12,7 +12,7 @@
 #include "wheeltwin/deploy/fault_hook.hpp"
 #include "wheeltwin/deploy/intervention_log.hpp"
 #include "wheeltwin/deploy/runtime_port.hpp"
-#include "host/reference_stream.hpp"
+#include "wheeltwin/host/reference_stream.hpp"
 #include "wheeltwin/sim/twin_loop.hpp"
 
 namespace wheeltwin::deploy {

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "host/host_link.hpp"
+#include "wheeltwin/host/host_link.hpp"
 
 namespace wheeltwin::host {
 

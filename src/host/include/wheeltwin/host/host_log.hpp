@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "host/host_link.hpp"
+#include "wheeltwin/host/host_link.hpp"
 #include "wheeltwin/runtime/log_writer.hpp"
 
 namespace wheeltwin::host {

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "host/host_link.hpp"
-#include "host/reference_stream.hpp"
+#include "wheeltwin/host/host_link.hpp"
+#include "wheeltwin/host/reference_stream.hpp"
 #include "wheeltwin/scenario/reference_spec.hpp"
 #include "wheeltwin/scenario/scenario.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
