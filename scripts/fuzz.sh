@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets in fuzz/ with clang under ASan and UBSan and runs each for a
+# Builds the libFuzzer targets in controllers/fuzz/ (the chair's parsers) and tests/fuzz/ (the
+# twin's loaders) with clang under ASan and UBSan and runs each for a
 # bounded time (a hang: one input over 5 s; leaks: LeakSanitizer). Every source is compiled once
 # into an object, nproc at a time, then the five targets are linked from the objects. Installs
 # clang and its runtime from Debian when missing.
@@ -24,7 +25,9 @@ fi
 mkdir -p "$out/obj"
 jobs="$(nproc)"
 include=(-I"$root/controllers/runtime/include" -I"$root/controllers/runtime" -I"$root/controllers/gains/include"
-  -I"$root/src/common/include" -I"$root/src" -I"$root/controllers/include" -I/usr/include/eigen3)
+  -I"$root/src/common/include" -I"$root/controllers/include" -I"$root/controllers/input/include"
+  -I"$root/src/scenario/include" -I"$root/src/batch/include" -I"$root/src/tune/include"
+  -I/usr/include/eigen3)
 defines=(-DWHEELTWIN_MODEL_DIR="\"$root/models\"" -DWHEELTWIN_SOURCE_DIR="\"$root\"")
 common=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 runtime_src="$root/controllers/runtime"

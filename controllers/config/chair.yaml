@@ -2,6 +2,8 @@
 # Every key is optional; the values shown are the defaults.
 controller:
   type: kanayama            # a law of the controller library
+  # estimator: chain        # chain (the dissertation's) or ekf (docs/estimator.md); absent:
+                            # ekf for the slip laws, chain for the others
   gains:                    # the law's GainSpec names, or a gains file of this law (relative
     k_x: 1.5                # to this file): gains: best_gains.yaml; `wheeltwin tune` writes
                             # one (law: + gains:); --gains FILE layers one on top

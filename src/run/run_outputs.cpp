@@ -18,10 +18,11 @@ namespace {
 std::string timeseries_csv(const Recorder& rec) {
   std::string out;
   out.reserve(rec.rows().size() * 400 + 512);
-  // the traction stage's columns follow when it ran
-  const bool traction = !rec.rows().empty() && rec.rows().front().traction;
-  append_timeseries_header(out, traction);
-  for (const Row& r : rec.rows()) append_timeseries_row(out, r, traction);
+  // the traction stage's and the EKF's columns follow when they ran
+  const ColumnGroups groups =
+      rec.rows().empty() ? ColumnGroups{} : column_groups(rec.rows().front());
+  append_timeseries_header(out, groups);
+  for (const Row& r : rec.rows()) append_timeseries_row(out, r, groups);
   return out;
 }
 
@@ -127,6 +128,17 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
                      {"path_error_from_s", s.expect.from_s},
                      {"longest_slip_above_0p3mps_s", num(t.longest_slip_above_s)},
                      {"slip_above_0p3mps_total_s", num(t.slip_above_total_s)}};
+  }
+  if (r.estimation.present) {
+    // the EKF's estimates against the truth over every logged row
+    nlohmann::json est = {
+        {"rows", r.estimation.rows},
+        {"theta_within_2sigma_share", num(r.estimation.theta_within_2sigma_share)}};
+    for (std::size_t i = 0; i < kEstimatedCount; ++i) {
+      const ErrorStats& e = r.estimation.errors[i];
+      est[estimated_name(static_cast<Estimated>(i))] = {{"rms", num(e.rms)}, {"max", num(e.max)}};
+    }
+    j["estimation"] = est;
   }
   nlohmann::json events = nlohmann::json::array();
   for (const RunEvent& e : r.events) {

@@ -55,6 +55,20 @@ constexpr TimeseriesColumn kTractionColumns[] = {
     {column::governor_active, [](const Row& r) { return r.path_rate < 1.0 ? 1.0 : 0.0; }, true},
 };
 
+constexpr TimeseriesColumn kEstimateColumns[] = {
+    {"est_px_m", [](const Row& r) { return r.estimate.pose_P.x(); }},
+    {"est_py_m", [](const Row& r) { return r.estimate.pose_P.y(); }},
+    {"est_th_rad", [](const Row& r) { return r.estimate.pose_P.z(); }},
+    {"est_v_mps", [](const Row& r) { return r.estimate.eta.x(); }},
+    {"est_w_radps", [](const Row& r) { return r.estimate.eta.y(); }},
+    {"est_fn_r_N", [](const Row& r) { return r.estimate.normal_load_N.x(); }},
+    {"est_fn_l_N", [](const Row& r) { return r.estimate.normal_load_N.y(); }},
+    {"est_slip_r_mps", [](const Row& r) { return r.estimate.slip_mps.x(); }},
+    {"est_slip_l_mps", [](const Row& r) { return r.estimate.slip_mps.y(); }},
+    {"est_theta", [](const Row& r) { return r.estimate.theta; }},
+    {"est_theta_sigma", [](const Row& r) { return r.estimate.theta_sigma; }},
+};
+
 void append_values(std::string& out, const Row& row, std::span<const TimeseriesColumn> columns,
                    bool first) {
   for (const TimeseriesColumn& c : columns) {
@@ -81,23 +95,33 @@ std::span<const TimeseriesColumn> traction_columns() noexcept {
   return kTractionColumns;
 }
 
-void append_timeseries_header(std::string& out, bool traction) {
-  for (std::size_t i = 0; i < std::size(kColumns); ++i) {
-    if (i) out += ',';
-    out += kColumns[i].name;
-  }
-  if (traction) {
-    for (const TimeseriesColumn& c : kTractionColumns) {
-      out += ',';
+std::span<const TimeseriesColumn> estimate_columns() noexcept {
+  return kEstimateColumns;
+}
+
+ColumnGroups column_groups(const Row& first) noexcept {
+  return {first.traction, first.estimate.present};
+}
+
+void append_timeseries_header(std::string& out, ColumnGroups groups) {
+  bool first = true;
+  const auto names = [&](std::span<const TimeseriesColumn> columns) {
+    for (const TimeseriesColumn& c : columns) {
+      if (!first) out += ',';
+      first = false;
       out += c.name;
     }
-  }
+  };
+  names(kColumns);
+  if (groups.traction) names(kTractionColumns);
+  if (groups.estimate) names(kEstimateColumns);
   out += '\n';
 }
 
-void append_timeseries_row(std::string& out, const Row& row, bool traction) {
+void append_timeseries_row(std::string& out, const Row& row, ColumnGroups groups) {
   append_values(out, row, kColumns, true);
-  if (traction) append_values(out, row, kTractionColumns, false);
+  if (groups.traction) append_values(out, row, kTractionColumns, false);
+  if (groups.estimate) append_values(out, row, kEstimateColumns, false);
   out += '\n';
 }
 
