@@ -13,12 +13,42 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(WHEELTWIN_BUILD_TESTS "Build the test suite" ON)
 option(WHEELTWIN_BUILD_BENCH "Build the benchmarks" ON)
 # layers of src/ (and their tests) to build; a subset helps work on one layer alone (empty:
-# all).
-set(WHEELTWIN_ALL_LAYERS scenario contact sim runtime deploy faults run batch tune render mesh cli)
+# all). A subset brings the layers it needs, from the table below (a layer: the layers it links).
+set(WHEELTWIN_ALL_LAYERS scenario model contact sim runtime host deploy faults run batch tune render mesh cli)
+set(WHEELTWIN_NEEDS_contact scenario model)
+set(WHEELTWIN_NEEDS_sim scenario model contact)
+set(WHEELTWIN_NEEDS_host scenario runtime)
+set(WHEELTWIN_NEEDS_deploy sim runtime host)
+set(WHEELTWIN_NEEDS_faults deploy)
+set(WHEELTWIN_NEEDS_run sim deploy faults)
+set(WHEELTWIN_NEEDS_batch run)
+set(WHEELTWIN_NEEDS_tune batch)
+set(WHEELTWIN_NEEDS_cli run batch tune render mesh)
 set(WHEELTWIN_LAYERS "" CACHE STRING "Layers of src/ to build (empty: all)")
 if(NOT WHEELTWIN_LAYERS)
   set(WHEELTWIN_LAYERS ${WHEELTWIN_ALL_LAYERS})
 endif()
+set(wheeltwin_wanted ${WHEELTWIN_LAYERS})
+set(WHEELTWIN_LAYERS "")
+while(wheeltwin_wanted)
+  list(POP_FRONT wheeltwin_wanted layer)
+  if(NOT layer IN_LIST WHEELTWIN_ALL_LAYERS)
+    message(FATAL_ERROR "WHEELTWIN_LAYERS: '${layer}' is not a layer (${WHEELTWIN_ALL_LAYERS})")
+  endif()
+  if(NOT layer IN_LIST WHEELTWIN_LAYERS)
+    list(APPEND WHEELTWIN_LAYERS ${layer})
+    list(APPEND wheeltwin_wanted ${WHEELTWIN_NEEDS_${layer}})
+  endif()
+endwhile()
+# in the order of the table, each layer after the ones it links
+set(wheeltwin_ordered "")
+foreach(layer IN LISTS WHEELTWIN_ALL_LAYERS)
+  if(layer IN_LIST WHEELTWIN_LAYERS)
+    list(APPEND wheeltwin_ordered ${layer})
+  endif()
+endforeach()
+set(WHEELTWIN_LAYERS ${wheeltwin_ordered})
+message(STATUS "wheeltwin layers: ${WHEELTWIN_LAYERS}")
 
 # warnings for the twin's own targets
 set(WHEELTWIN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-sign-conversion)
@@ -34,9 +64,10 @@ endif()
 add_subdirectory(controllers)
 
 # the chair's runtime alone (WHEELTWIN_LAYERS=runtime, as the .deb packages are built) needs
-# neither MuJoCo nor the twin's JSON and command-line libraries
+# neither MuJoCo nor the twin's JSON and command-line libraries, nor does wheeltwin-host
+# (WHEELTWIN_LAYERS="scenario;runtime;host")
 set(WHEELTWIN_TWIN_LAYERS ${WHEELTWIN_LAYERS})
-list(REMOVE_ITEM WHEELTWIN_TWIN_LAYERS runtime)
+list(REMOVE_ITEM WHEELTWIN_TWIN_LAYERS runtime host scenario)
 if(WHEELTWIN_TWIN_LAYERS OR WHEELTWIN_BUILD_TESTS OR WHEELTWIN_BUILD_BENCH)
   find_package(mujoco 2.2 REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
@@ -49,6 +80,13 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # the source folder the executables find models and scenarios in by default
 set(WHEELTWIN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# the rest of the chair's software (controllers/): the input readers and the gains file format
+# it shares with the twin, and the runtime wheeltwin-controller
+add_subdirectory(controllers/input)
+add_subdirectory(controllers/gains)
+if(runtime IN_LIST WHEELTWIN_LAYERS)
+  add_subdirectory(controllers/runtime)
+endif()
 add_subdirectory(src)
 if(WHEELTWIN_BUILD_TESTS)
   enable_testing()

@@ -309,13 +309,25 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
             {"controller", "gains", "platform", "loop", "motor", "safety", "sensors", "hardware",
              "local_reset", "link", "logging", "traction"});
 
-  // controller: type first, gains checked against that law
+  // controller: type first, gains checked against that law; the estimator by default the
+  // EKF for the slip laws (the chair runs on its own sensors), the chain otherwise
+  std::string estimator;
   if (const YAML::Node ctl = root["controller"]) {
-    r.mapping(ctl, "controller", {"type", "gains"});
+    r.mapping(ctl, "controller", {"type", "gains", "estimator"});
     r.string(ctl, "controller", "type", &c.law);
     if (!control::make_law(c.law)) r.fail(ctl["type"], "controller.type", "unknown law");
+    r.string(ctl, "controller", "estimator", &estimator);
+    if (!estimator.empty() && estimator != "chain" && estimator != "ekf") {
+      r.fail(ctl["estimator"], "controller.estimator", "must be one of chain, ekf");
+    }
     if (ctl["gains"]) read_controller_gains(r, ctl["gains"], &c);
   }
+  if (estimator.empty()) {
+    const auto law = control::make_law(c.law);
+    estimator = law && law->needs_friction_state() ? "ekf" : "chain";
+  }
+  c.loop.estimator =
+      estimator == "ekf" ? control::EstimatorKind::kEkf : control::EstimatorKind::kChain;
   if (root["gains"]) {
     read_gains(r, root["gains"], "gains", c.law, &c.gains);
     c.gains_source = r.name() + " gains";

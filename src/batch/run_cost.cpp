@@ -67,11 +67,11 @@ RunCost project_run(const scenario::Scenario& s, int nq, const VideoCost& video)
   c.rate_rows = s.log.rate_hz * s.duration_s;
 
   // timeseries.csv: the header, then per row every column a number (ctrl_status an int)
-  // (the traction stage's columns counted as if it ran: an upper bound)
+  // (the traction stage's and the EKF's columns counted as if they ran: an upper bound)
   std::size_t columns = 0;
   double header = 0;
   for (const std::span<const run::TimeseriesColumn> group :
-       {run::timeseries_columns(), run::traction_columns()}) {
+       {run::timeseries_columns(), run::traction_columns(), run::estimate_columns()}) {
     for (const run::TimeseriesColumn& column : group) {
       header += static_cast<double>(std::strlen(column.name)) + 1;
       ++columns;

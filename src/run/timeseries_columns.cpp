@@ -3,53 +3,70 @@
 #include <cstdio>
 
 #include "wheeltwin/common/lossless_number.hpp"
+#include "wheeltwin/common/timeseries_column_names.hpp"
 
 namespace wheeltwin::run {
 
 namespace {
 
+namespace column = common::column;
+
 constexpr TimeseriesColumn kColumns[] = {
-    {"t_s", [](const Row& r) { return r.t_s; }},
-    {"ref_x_m", [](const Row& r) { return r.ref_C.x(); }},
-    {"ref_y_m", [](const Row& r) { return r.ref_C.y(); }},
-    {"ref_th_rad", [](const Row& r) { return r.ref.pose.z(); }},
-    {"ref_v_mps", [](const Row& r) { return r.ref.eta.x(); }},
-    {"ref_w_radps", [](const Row& r) { return r.ref.eta.y(); }},
-    {"x_m", [](const Row& r) { return r.pose_C.x(); }},
-    {"y_m", [](const Row& r) { return r.pose_C.y(); }},
-    {"th_rad", [](const Row& r) { return r.pose_C.z(); }},
-    {"v_mps", [](const Row& r) { return r.eta.x(); }},
-    {"w_radps", [](const Row& r) { return r.eta.y(); }},
-    {"e_x_m", [](const Row& r) { return r.error.x(); }},
-    {"e_y_m", [](const Row& r) { return r.error.y(); }},
-    {"e_th_rad", [](const Row& r) { return r.error.z(); }},
-    {"pos_err_m", [](const Row& r) { return r.pos_err_m; }},
-    {"wheel_speed_r_radps", [](const Row& r) { return r.wheel_speed_radps.x(); }},
-    {"wheel_speed_l_radps", [](const Row& r) { return r.wheel_speed_radps.y(); }},
-    {"tau_r_Nm", [](const Row& r) { return r.torque_Nm.x(); }},
-    {"tau_l_Nm", [](const Row& r) { return r.torque_Nm.y(); }},
-    {"fn_r_N", [](const Row& r) { return r.normal_load_N.x(); }},
-    {"fn_l_N", [](const Row& r) { return r.normal_load_N.y(); }},
-    {"slip_r_mps", [](const Row& r) { return r.slip_mps.x(); }},
-    {"slip_l_mps", [](const Row& r) { return r.slip_mps.y(); }},
-    {"theta_r", [](const Row& r) { return r.theta.x(); }},
-    {"theta_l", [](const Row& r) { return r.theta.y(); }},
-    {"z_r_m", [](const Row& r) { return r.bristle_m.x(); }},
-    {"z_l_m", [](const Row& r) { return r.bristle_m.y(); }},
-    {"px_m", [](const Row& r) { return r.pose_P.x(); }},
-    {"py_m", [](const Row& r) { return r.pose_P.y(); }},
-    {"fn_solve_r_N", [](const Row& r) { return r.loads.wheel_N[0]; }},
-    {"fn_solve_l_N", [](const Row& r) { return r.loads.wheel_N[1]; }},
-    {"fn_caster_r_N", [](const Row& r) { return r.loads.wheel_N[2]; }},
-    {"fn_caster_l_N", [](const Row& r) { return r.loads.wheel_N[3]; }},
-    {"fn_antitip_r_N", [](const Row& r) { return r.loads.anti_tip_N[0]; }},
-    {"fn_antitip_l_N", [](const Row& r) { return r.loads.anti_tip_N[1]; }},
-    {"ctrl_status", [](const Row& r) { return static_cast<double>(r.ctrl_status); }, true},
+    {column::t_s, [](const Row& r) { return r.t_s; }},
+    {column::ref_x_m, [](const Row& r) { return r.ref_C.x(); }},
+    {column::ref_y_m, [](const Row& r) { return r.ref_C.y(); }},
+    {column::ref_th_rad, [](const Row& r) { return r.ref.pose.z(); }},
+    {column::ref_v_mps, [](const Row& r) { return r.ref.eta.x(); }},
+    {column::ref_w_radps, [](const Row& r) { return r.ref.eta.y(); }},
+    {column::x_m, [](const Row& r) { return r.pose_C.x(); }},
+    {column::y_m, [](const Row& r) { return r.pose_C.y(); }},
+    {column::th_rad, [](const Row& r) { return r.pose_C.z(); }},
+    {column::v_mps, [](const Row& r) { return r.eta.x(); }},
+    {column::w_radps, [](const Row& r) { return r.eta.y(); }},
+    {column::e_x_m, [](const Row& r) { return r.error.x(); }},
+    {column::e_y_m, [](const Row& r) { return r.error.y(); }},
+    {column::e_th_rad, [](const Row& r) { return r.error.z(); }},
+    {column::pos_err_m, [](const Row& r) { return r.pos_err_m; }},
+    {column::wheel_speed_r_radps, [](const Row& r) { return r.wheel_speed_radps.x(); }},
+    {column::wheel_speed_l_radps, [](const Row& r) { return r.wheel_speed_radps.y(); }},
+    {column::tau_r_Nm, [](const Row& r) { return r.torque_Nm.x(); }},
+    {column::tau_l_Nm, [](const Row& r) { return r.torque_Nm.y(); }},
+    {column::fn_r_N, [](const Row& r) { return r.normal_load_N.x(); }},
+    {column::fn_l_N, [](const Row& r) { return r.normal_load_N.y(); }},
+    {column::slip_r_mps, [](const Row& r) { return r.slip_mps.x(); }},
+    {column::slip_l_mps, [](const Row& r) { return r.slip_mps.y(); }},
+    {column::theta_r, [](const Row& r) { return r.theta.x(); }},
+    {column::theta_l, [](const Row& r) { return r.theta.y(); }},
+    {column::z_r_m, [](const Row& r) { return r.bristle_m.x(); }},
+    {column::z_l_m, [](const Row& r) { return r.bristle_m.y(); }},
+    {column::px_m, [](const Row& r) { return r.pose_P.x(); }},
+    {column::py_m, [](const Row& r) { return r.pose_P.y(); }},
+    {column::fn_solve_r_N, [](const Row& r) { return r.loads.wheel_N[0]; }},
+    {column::fn_solve_l_N, [](const Row& r) { return r.loads.wheel_N[1]; }},
+    {column::fn_caster_r_N, [](const Row& r) { return r.loads.wheel_N[2]; }},
+    {column::fn_caster_l_N, [](const Row& r) { return r.loads.wheel_N[3]; }},
+    {column::fn_antitip_r_N, [](const Row& r) { return r.loads.anti_tip_N[0]; }},
+    {column::fn_antitip_l_N, [](const Row& r) { return r.loads.anti_tip_N[1]; }},
+    {column::ctrl_status, [](const Row& r) { return static_cast<double>(r.ctrl_status); }, true},
 };
 
 constexpr TimeseriesColumn kTractionColumns[] = {
-    {"reference_delay_s", [](const Row& r) { return r.reference_delay_s; }},
-    {"governor_active", [](const Row& r) { return r.path_rate < 1.0 ? 1.0 : 0.0; }, true},
+    {column::reference_delay_s, [](const Row& r) { return r.reference_delay_s; }},
+    {column::governor_active, [](const Row& r) { return r.path_rate < 1.0 ? 1.0 : 0.0; }, true},
+};
+
+constexpr TimeseriesColumn kEstimateColumns[] = {
+    {"est_px_m", [](const Row& r) { return r.estimate.pose_P.x(); }},
+    {"est_py_m", [](const Row& r) { return r.estimate.pose_P.y(); }},
+    {"est_th_rad", [](const Row& r) { return r.estimate.pose_P.z(); }},
+    {"est_v_mps", [](const Row& r) { return r.estimate.eta.x(); }},
+    {"est_w_radps", [](const Row& r) { return r.estimate.eta.y(); }},
+    {"est_fn_r_N", [](const Row& r) { return r.estimate.normal_load_N.x(); }},
+    {"est_fn_l_N", [](const Row& r) { return r.estimate.normal_load_N.y(); }},
+    {"est_slip_r_mps", [](const Row& r) { return r.estimate.slip_mps.x(); }},
+    {"est_slip_l_mps", [](const Row& r) { return r.estimate.slip_mps.y(); }},
+    {"est_theta", [](const Row& r) { return r.estimate.theta; }},
+    {"est_theta_sigma", [](const Row& r) { return r.estimate.theta_sigma; }},
 };
 
 void append_values(std::string& out, const Row& row, std::span<const TimeseriesColumn> columns,
@@ -78,23 +95,33 @@ std::span<const TimeseriesColumn> traction_columns() noexcept {
   return kTractionColumns;
 }
 
-void append_timeseries_header(std::string& out, bool traction) {
-  for (std::size_t i = 0; i < std::size(kColumns); ++i) {
-    if (i) out += ',';
-    out += kColumns[i].name;
-  }
-  if (traction) {
-    for (const TimeseriesColumn& c : kTractionColumns) {
-      out += ',';
+std::span<const TimeseriesColumn> estimate_columns() noexcept {
+  return kEstimateColumns;
+}
+
+ColumnGroups column_groups(const Row& first) noexcept {
+  return {first.traction, first.estimate.present};
+}
+
+void append_timeseries_header(std::string& out, ColumnGroups groups) {
+  bool first = true;
+  const auto names = [&](std::span<const TimeseriesColumn> columns) {
+    for (const TimeseriesColumn& c : columns) {
+      if (!first) out += ',';
+      first = false;
       out += c.name;
     }
-  }
+  };
+  names(kColumns);
+  if (groups.traction) names(kTractionColumns);
+  if (groups.estimate) names(kEstimateColumns);
   out += '\n';
 }
 
-void append_timeseries_row(std::string& out, const Row& row, bool traction) {
+void append_timeseries_row(std::string& out, const Row& row, ColumnGroups groups) {
   append_values(out, row, kColumns, true);
-  if (traction) append_values(out, row, kTractionColumns, false);
+  if (groups.traction) append_values(out, row, kTractionColumns, false);
+  if (groups.estimate) append_values(out, row, kEstimateColumns, false);
   out += '\n';
 }
 
