@@ -20,9 +20,9 @@ void append_joined(std::string& out, const char* sep, const std::string& item) {
   out += item;
 }
 
-common::Issue issue_at(const YAML::Mark& m, std::string key_path, std::string value,
+input::Issue issue_at(const YAML::Mark& m, std::string key_path, std::string value,
                        std::string rule) {
-  common::Issue i;
+  input::Issue i;
   i.line = m.line >= 0 ? m.line + 1 : 0;
   i.column = m.column >= 0 ? m.column + 1 : 0;
   i.key_path = std::move(key_path);
@@ -50,9 +50,9 @@ std::string law_list() {
   return s;
 }
 
-[[noreturn]] void throw_issues(const std::string& file, std::vector<common::Issue> issues) {
-  for (common::Issue& i : issues) i.file = file;
-  throw common::SetupError(std::move(issues));
+[[noreturn]] void throw_issues(const std::string& file, std::vector<input::Issue> issues) {
+  for (input::Issue& i : issues) i.file = file;
+  throw input::SetupError(std::move(issues));
 }
 
 GainsDocument parse_unguarded(const std::string& text, const std::string& file) {
@@ -60,13 +60,13 @@ GainsDocument parse_unguarded(const std::string& text, const std::string& file) 
   doc.file = file;
   // strict YAML: one document, no duplicate keys, no control characters
   input::StrictDocument strict = input::parse_strict(text, file);
-  if (!strict.problems.empty()) throw common::SetupError(std::move(strict.problems));
+  if (!strict.problems.empty()) throw input::SetupError(std::move(strict.problems));
   const YAML::Node root = strict.root;
   if (!root.IsMap()) {
     throw_issues(file, {issue_at(root.Mark(), "<document>", text_of(root),
                                  "a gains file is a mapping with law: and gains:")});
   }
-  std::vector<common::Issue> issues;
+  std::vector<input::Issue> issues;
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
     if (key != "law" && key != "gains")
@@ -96,10 +96,10 @@ GainsDocument parse_unguarded(const std::string& text, const std::string& file) 
 
 }  // namespace
 
-std::vector<common::Issue> read_gain_mapping(const YAML::Node& node, const std::string& law,
+std::vector<input::Issue> read_gain_mapping(const YAML::Node& node, const std::string& law,
                                              const std::string& key_path,
                                              std::vector<GainValue>* out) {
-  std::vector<common::Issue> issues;
+  std::vector<input::Issue> issues;
   const auto made = control::make_law(law);
   if (!made) {
     issues.push_back(issue_at(node.Mark(), key_path, "", "unknown law '" + law + "'"));
@@ -156,15 +156,15 @@ GainsDocument load_gains_file(const std::filesystem::path& path) {
   std::string text;
   try {
     text = input::read_input_file(path, kMaxGainsFileBytes);
-  } catch (const common::SetupError& e) {
-    throw common::SetupError(common::Issue{path.string(), 1, 1, "(file)", path.string(), e.rule()});
+  } catch (const input::SetupError& e) {
+    throw input::SetupError(input::Issue{path.string(), 1, 1, "(file)", path.string(), e.rule()});
   }
   return parse_gains_document(text, path.string());
 }
 
 void require_law(const GainsDocument& doc, const std::string& law, const std::string& context) {
   if (doc.law == law) return;
-  throw common::SetupError(common::Issue{doc.file, doc.law_line, doc.law_column, "law", doc.law,
+  throw input::SetupError(input::Issue{doc.file, doc.law_line, doc.law_column, "law", doc.law,
                                          "these gains belong to law " + doc.law + ", but " +
                                              context + " is " + law +
                                              ": gains of another law cannot be loaded"});

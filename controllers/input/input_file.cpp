@@ -7,7 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 
 namespace wheeltwin::input {
 namespace {
@@ -47,7 +47,7 @@ std::string regular_file_problem(const std::filesystem::path& path, std::uintmax
 std::string read_input_file(const std::filesystem::path& path, std::uintmax_t max_bytes) {
   // non-blocking: opening a FIFO must not wait for a writer
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw common::SetupError(path.string(), errno_problem(errno));
+  if (fd < 0) throw input::SetupError(path.string(), errno_problem(errno));
   struct stat st {};
   std::string problem = ::fstat(fd, &st) != 0 ? errno_problem(errno) : mode_problem(st, max_bytes);
   std::string text;
@@ -72,7 +72,7 @@ std::string read_input_file(const std::filesystem::path& path, std::uintmax_t ma
     text.resize(used);
   }
   ::close(fd);
-  if (!problem.empty()) throw common::SetupError(path.string(), problem);
+  if (!problem.empty()) throw input::SetupError(path.string(), problem);
   return text;
 }
 

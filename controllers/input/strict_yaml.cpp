@@ -43,7 +43,7 @@ int column_of(const YAML::Mark& m) {
 // walks every node: duplicate keys, and a bound on the nodes reached through aliases
 class Walker {
  public:
-  Walker(std::vector<common::Issue>& problems, const std::string& file)
+  Walker(std::vector<input::Issue>& problems, const std::string& file)
       : problems_(problems), file_(file) {}
 
   void walk(const YAML::Node& node, const std::string& path) {
@@ -81,7 +81,7 @@ class Walker {
     problems_.push_back({file_, line_of(m), column_of(m), path, "", rule});
   }
 
-  std::vector<common::Issue>& problems_;
+  std::vector<input::Issue>& problems_;
   const std::string& file_;
   std::size_t nodes_ = 0;
   bool too_large_ = false;

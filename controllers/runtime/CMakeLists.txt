@@ -44,11 +44,12 @@ add_library(wheeltwin_runtime STATIC
   runtime_config.cpp
   safety_supervisor.cpp
   sensor_monitor.cpp
-  simulated_hardware.cpp)
+  simulated_hardware.cpp
+  strict_number.cpp)
 target_include_directories(wheeltwin_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(wheeltwin_runtime PUBLIC wheeltwin::controllers wheeltwin_common
+target_link_libraries(wheeltwin_runtime PUBLIC wheeltwin::controllers
   wheeltwin_flightlog PkgConfig::SODIUM PRIVATE wheeltwin_gains wheeltwin_input yaml-cpp)
 set_source_files_properties(flight_recorder.cpp PROPERTIES
   COMPILE_DEFINITIONS "WHEELTWIN_BUILD_ID=\"${WHEELTWIN_BUILD_ID}\"")

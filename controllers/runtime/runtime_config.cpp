@@ -23,7 +23,7 @@ void set_gains(const std::vector<gains::GainValue>& values, const std::string& l
   const auto made = control::make_law(law);
   for (const gains::GainValue& v : values) {
     const control::GainSpec* spec = control::find_gain(made->gain_specs(), v.name);
-    if (!out->set(spec->name, v.value)) throw common::SetupError(law, "too many gains");
+    if (!out->set(spec->name, v.value)) throw input::SetupError(law, "too many gains");
   }
 }
 
@@ -43,7 +43,7 @@ class Reader {
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
                          const std::string& rule) const {
     const YAML::Mark m = node.Mark();
-    throw common::SetupError(common::Issue{name_, m.line >= 0 ? m.line + 1 : 0,
+    throw input::SetupError(input::Issue{name_, m.line >= 0 ? m.line + 1 : 0,
                                            m.column >= 0 ? m.column + 1 : 0, path, text(node),
                                            rule});
   }
@@ -153,9 +153,9 @@ void read_gains(const Reader& r, const YAML::Node& node, const std::string& path
   std::vector<gains::GainValue> values;
   const auto issues = gains::read_gain_mapping(node, law, path, &values);
   if (!issues.empty()) {
-    common::Issue first = issues.front();
+    input::Issue first = issues.front();
     first.file = r.name();
-    throw common::SetupError(std::move(first));
+    throw input::SetupError(std::move(first));
   }
   set_gains(values, law, gains);
 }
@@ -171,7 +171,7 @@ void read_controller_gains(const Reader& r, const YAML::Node& node, RuntimeConfi
     // located at the configuration's key first, then in the gains file
     try {
       apply_gains_document(file.string(), where, c);
-    } catch (const common::SetupError& e) {
+    } catch (const input::SetupError& e) {
       r.fail(node, "controller.gains", e.what());
     }
     return;
@@ -194,17 +194,17 @@ void read_endpoint(const Reader& r, const YAML::Node& node, const std::string& p
 YAML::Node parse_yaml(const std::string& text, const std::string& name) {
   input::StrictDocument d = input::parse_strict(text, name);
   if (d.problems.empty()) return d.root;
-  common::Issue first = d.problems.front();
+  input::Issue first = d.problems.front();
   first.value = "?";
-  throw common::SetupError(std::move(first));
+  throw input::SetupError(std::move(first));
 }
 
 // a regular file of bounded size (a device or FIFO would hang the chair's start)
 std::string read_file(const std::string& path) {
   try {
     return input::read_input_file(path, input::kMaxYamlBytes);
-  } catch (const common::SetupError& e) {
-    throw common::SetupError(common::Issue{path, 0, 0, "(file)", path, e.rule()});
+  } catch (const input::SetupError& e) {
+    throw input::SetupError(input::Issue{path, 0, 0, "(file)", path, e.rule()});
   }
 }
 
@@ -214,8 +214,8 @@ auto positioned(const std::string& name, Fn&& fn) {
   try {
     return fn();
   } catch (const YAML::Exception& e) {
-    throw common::SetupError(
-        common::Issue{name, e.mark.line + 1, e.mark.column + 1, "(document)", "?", e.msg});
+    throw input::SetupError(
+        input::Issue{name, e.mark.line + 1, e.mark.column + 1, "(document)", "?", e.msg});
   }
 }
 
@@ -305,13 +305,25 @@ RuntimeConfig parse_config_unguarded(const std::string& text, const std::string&
             {"controller", "gains", "platform", "loop", "motor", "safety", "sensors", "hardware",
              "local_reset", "link", "logging", "traction"});
 
-  // controller: type first, gains checked against that law
+  // controller: type first, gains checked against that law; the estimator by default the
+  // EKF for the slip laws (the chair runs on its own sensors), the chain otherwise
+  std::string estimator;
   if (const YAML::Node ctl = root["controller"]) {
-    r.mapping(ctl, "controller", {"type", "gains"});
+    r.mapping(ctl, "controller", {"type", "gains", "estimator"});
     r.string(ctl, "controller", "type", &c.law);
     if (!control::make_law(c.law)) r.fail(ctl["type"], "controller.type", "unknown law");
+    r.string(ctl, "controller", "estimator", &estimator);
+    if (!estimator.empty() && estimator != "chain" && estimator != "ekf") {
+      r.fail(ctl["estimator"], "controller.estimator", "must be one of chain, ekf");
+    }
     if (ctl["gains"]) read_controller_gains(r, ctl["gains"], &c);
   }
+  if (estimator.empty()) {
+    const auto law = control::make_law(c.law);
+    estimator = law && law->needs_friction_state() ? "ekf" : "chain";
+  }
+  c.loop.estimator =
+      estimator == "ekf" ? control::EstimatorKind::kEkf : control::EstimatorKind::kChain;
   if (root["gains"]) {
     read_gains(r, root["gains"], "gains", c.law, &c.gains);
     c.gains_source = r.name() + " gains";

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "wheeltwin/control/tracking_error.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 
 namespace wheeltwin::control {
 namespace {
@@ -20,6 +21,7 @@ constexpr TractionParameter kParameters[] = {
     {"max_delay_s", 0.05, 60.0, false, &C::max_delay_s, "s"},
     {"catch_up", 0.0, 1.0, false, &C::catch_up, "-"},
     {"rate_change_per_s", 0.0, 100.0, true, &C::rate_change_per_s, "1/s"},
+    {"mass_kg", 0.0, 1e4, false, &C::mass_kg, "kg"},
 };
 
 bool in_range(const TractionParameter& p, double v) noexcept {
@@ -58,22 +60,31 @@ Status TractionStage::configure(const PlatformParams& platform, const lugre::Par
       config.load_filter_hz >= 0.5 * rate_hz) {
     return Status::kInvalidParameter;
   }
-  if (make_load_geometry(platform, 0.0, &geom_) != Status::kOk) return Status::kInvalidParameter;
+  // the chair as loaded: a configured mass replaces the nominal one; the body's yaw inertia
+  // (the occupant's share of it) scales with the body mass, its centre of mass stays
+  PlatformParams loaded = platform;
+  if (config.mass_kg > 0.0) {
+    const double body_kg = platform.m_kg - 2.0 * platform.m_w_kg;
+    const double loaded_body_kg = config.mass_kg - 2.0 * platform.m_w_kg;
+    if (!(loaded_body_kg > 0.0) || !(body_kg > 0.0)) return Status::kInvalidParameter;
+    loaded.m_kg = config.mass_kg;
+    loaded.I_kgm2 = platform.I_kgm2 * loaded_body_kg / body_kg;
+  }
+  if (make_load_geometry(loaded, 0.0, &geom_) != Status::kOk) return Status::kInvalidParameter;
   mu_peak_ = config.mu_peak > 0.0 ? config.mu_peak : tyre.mu_s;
   if (!positive_finite(mu_peak_)) return Status::kInvalidParameter;
 
-  p_ = platform;
+  p_ = loaded;
   sources_ = sources;
   dt_s_ = 1.0 / rate_hz;
   filter_a_ = 1.0 - std::exp(-2.0 * M_PI * config.load_filter_hz * dt_s_);
   // no-slip inertias (the dissertation, eq. 3.13)
-  const double wheels = 2.0 * platform.I_w_kgm2 / (platform.r_m * platform.r_m);
-  mbar_v_kg_ = platform.m_kg + wheels;
-  mbar_w_kgm2_ = platform.I_kgm2 +
-                 (platform.m_kg - 4.0 * platform.m_w_kg) * platform.d_m * platform.d_m +
-                 wheels * platform.R_m * platform.R_m;
+  const double wheels = 2.0 * p_.I_w_kgm2 / (p_.r_m * p_.r_m);
+  mbar_v_kg_ = p_.m_kg + wheels;
+  mbar_w_kgm2_ =
+      p_.I_kgm2 + (p_.m_kg - 4.0 * p_.m_w_kg) * p_.d_m * p_.d_m + wheels * p_.R_m * p_.R_m;
   // static split of the weight between the drive wheels and the casters
-  const double weight = platform.m_kg * platform.g_mps2;
+  const double weight = p_.m_kg * p_.g_mps2;
   const double L = geom_.wheelbase_m;
   static_wheel_N_ = 0.5 * weight * (L - geom_.x_G_m) / L;
   static_caster_N_ = weight * geom_.x_G_m / L;
@@ -181,7 +192,7 @@ const Reference& TractionStage::govern(const Reference& clock_ref, const PlantSt
   const double md = (p_.m_kg - 2.0 * p_.m_w_kg) * p_.d_m;
   const double f_v = mbar_v_kg_ * at.eta_dot.x() - md * at.eta.y() * at.eta.y();
   const double f_w = mbar_w_kgm2_ * at.eta_dot.y() + md * at.eta.y() * at.eta.x();
-  const Eigen::Vector2d A(0.5 * p_.r_m * (f_v + f_w / p_.R_m), 0.5 * p_.r_m * (f_v - f_w / p_.R_m));
+  const Eigen::Vector2d A = wheel_torques_Nm(p_, f_v, f_w);
   const double G = 0.5 * p_.r_m * p_.m_kg * gravity_mps2_.x();
   for (int i = 0; i < 2; ++i) {
     const double cap = kReferenceShare * friction_torque_Nm(report_.normal_load_N[i], theta_[i]);
@@ -251,7 +262,7 @@ Eigen::Vector2d TractionStage::limit(const Eigen::Vector2d& law_Nm, const PlantS
 
   // traction: each wheel's cap, cut by slip in the torque's direction (TCS / ABS)
   Eigen::Vector2d cap;
-  const Eigen::Vector2d rim(v + R * w, v - R * w);
+  const Eigen::Vector2d rim = rim_speeds_mps(p_, {v, w});
   const bool guarded = sum != law_sum || diff != law_diff;
   const Eigen::Vector2d wanted =
       guarded ? Eigen::Vector2d(0.5 * (sum + diff), 0.5 * (sum - diff)) : law_Nm;
@@ -265,8 +276,17 @@ Eigen::Vector2d TractionStage::limit(const Eigen::Vector2d& law_Nm, const PlantS
   report_.wheel_cap_Nm = cap;
 
   // each wheel within its cap
-  const Eigen::Vector2d out(std::clamp(wanted.x(), -cap.x(), cap.x()),
-                            std::clamp(wanted.y(), -cap.y(), cap.y()));
+  Eigen::Vector2d out(std::clamp(wanted.x(), -cap.x(), cap.x()),
+                      std::clamp(wanted.y(), -cap.y(), cap.y()));
+  // a cut that pushes the chair along its travel harder than the law asked (the unloaded inner
+  // wheel's braking capped in a turn) is taken back off the other wheel, within its cap: the
+  // law's longitudinal force is kept before its yaw moment. A cut that only drives less (a
+  // wheel spinning on ice) leaves the other wheel alone.
+  for (int j = 0; j < 2; ++j) {
+    const int k = 1 - j;
+    const double cut = out[j] - wanted[j];
+    if (cut * v > 0.0 && out[k] == wanted[k]) out[k] = std::clamp(wanted[k] - cut, -cap[k], cap[k]);
+  }
   report_.limited = guarded || out != wanted;
   return out;
 }

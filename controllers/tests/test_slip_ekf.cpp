@@ -15,6 +15,7 @@
 #include "wheeltwin/control/models/plant_simulator.hpp"
 #include "wheeltwin/control/slip_ekf.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -74,6 +75,8 @@ wc::SlipEkfConfig ekf_config(const SensorErrors& e, double theta_prior) {
   c.gyro_noise_radps = e.gyro_sigma;
   c.accel_noise_mps2 = e.accel_sigma;
   c.yaw_noise_rad = e.yaw_sigma;
+  c.imu_latency_s = 0.0;              // the test plant's IMU samples are current
+  c.initial_gyro_scale_sigma = 1e-4;  // its gyro has no scale error
   c.theta_prior = theta_prior;
   return c;
 }
@@ -157,9 +160,8 @@ EkfRun run_ekf(const wc::PlatformParams& p, double theta, const Eigen::Vector3d&
 // a wheel-speed servo holding body speeds eta_ref on the plant (what a law would do)
 Eigen::Vector2d servo(const wc::PlatformParams& p, const wc::models::PlantSimulator& plant,
                       const Eigen::Vector2d& eta_ref) {
-  const Eigen::Vector2d wd((eta_ref.x() + p.R_m * eta_ref.y()) / p.r_m,
-                           (eta_ref.x() - p.R_m * eta_ref.y()) / p.r_m);
-  const Eigen::Vector2d tau = 20.0 * (wd - plant.wheel_speed_radps());
+  const Eigen::Vector2d tau =
+      20.0 * (wc::wheel_speeds_radps(p, eta_ref) - plant.wheel_speed_radps());
   return tau.cwiseMax(-40.0).cwiseMin(40.0);
 }
 
@@ -372,6 +374,9 @@ TEST(SlipEkf, ControlLoopStepWithTheEkfAllocatesNothing) {
       cfg.platform = p;
       cfg.state_source = source;
       cfg.estimator = wc::EstimatorKind::kEkf;
+      // the test plant's IMU samples are current (the default assumes the UM6's 7 ms: with
+      // that mismatch kanayama's start-up torque steps break the filter once, a safe stop)
+      cfg.ekf.imu_latency_s = 0.0;
       wc::ControlLoop loop;
       ASSERT_EQ(loop.configure(cfg, name, wc::GainSet{}), wc::Status::kOk) << name;
       ASSERT_NE(loop.ekf(), nullptr);
@@ -390,11 +395,21 @@ TEST(SlipEkf, ControlLoopStepWithTheEkfAllocatesNothing) {
       };
       for (int k = 0; k < 5; ++k) period();
       wheeltwin::testing::AllocationCounter counter;
+      // statuses are checked after the count: a failed expectation's message allocates
+      wc::Status worst = wc::Status::kOk;
+      int worst_k = -1;
       for (int k = 0; k < 300; ++k) {
         const wc::Command c = period();
-        EXPECT_TRUE(wc::is_usable(c.status)) << name << " " << wc::to_string(c.status);
+        if (!wc::is_usable(c.status) && worst_k < 0) {
+          worst = c.status;
+          worst_k = k;
+        }
       }
-      EXPECT_EQ(counter.count(), 0u) << name;
+      const std::size_t allocations = counter.count();
+      EXPECT_EQ(allocations, 0u) << name;
+      EXPECT_LT(worst_k, 0) << name << " "
+                            << (source == wc::StateSource::kOracle ? "oracle" : "estimated") << ": "
+                            << wc::to_string(worst) << " at period " << worst_k;
     }
   }
 }

@@ -16,7 +16,7 @@
 #include "exit_codes.hpp"
 #include "stop_signal.hpp"
 #include "video_options.hpp"
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/render/render_runs.hpp"
 

@@ -147,7 +147,7 @@ Action add_plan(CLI::App& app) {
     if (feasible.ok) {
       std::printf("runtime limits (%s): within them\n", config_file.string().c_str());
     } else {
-      common::Issue i;
+      input::Issue i;
       i.file = s.file.string();
       i.line = s.reference.line;
       i.key_path = "reference";

@@ -14,7 +14,7 @@
 #include "wheeltwin/deploy/reference_feasibility.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/tune/tune_spec.hpp"
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
 
 namespace wheeltwin::cli {

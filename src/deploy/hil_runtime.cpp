@@ -127,6 +127,13 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
     return nullptr;
   }
 
+  if (options.external_host && options.controller_config.empty() && config.key_file.empty()) {
+    *error =
+        "HIL: an external host needs the link key it holds: the configuration's "
+        "link.key_file is not set";
+    return nullptr;
+  }
+
   // a private folder for the controller's log and, unless the chair's own file is taken,
   // the generated link key (0600) and configuration
   std::string tmpl = (fs::temp_directory_path() / "wheeltwin-hil-XXXXXX").string();
@@ -163,8 +170,10 @@ std::unique_ptr<HilRuntime> HilRuntime::launch(const runtime::RuntimeConfig& con
 // a fresh key and a loopback configuration on free ports, the twin's endpoints opened
 bool HilRuntime::generate_config(const runtime::RuntimeConfig& config, fs::path* config_file,
                                  std::string* error) {
-  const fs::path key_file = dir_ / "link.key";
-  if (!write_key_file(key_file, error)) return false;
+  // an external host holds the configuration's key and talks to its link.host addresses
+  const bool external = options_.external_host;
+  const fs::path key_file = external ? fs::path(config.key_file) : dir_ / "link.key";
+  if (!external && !write_key_file(key_file, error)) return false;
   runtime::LinkKey key{};
   if (!runtime::load_key_file(key_file.string(), &key, error)) return false;
 
@@ -179,16 +188,18 @@ bool HilRuntime::generate_config(const runtime::RuntimeConfig& config, fs::path*
   twin_host.session = config.host_link.session;
   chair_ = runtime::LinkEndpoint::open(twin_chair, key, error);
   if (!chair_) return false;
-  host_ = runtime::LinkEndpoint::open(twin_host, key, error);
-  if (!host_) return false;
+  if (!external) host_ = runtime::LinkEndpoint::open(twin_host, key, error);
   sodium_memzero(key.data(), key.size());
+  if (!host_ && !external) return false;
 
   runtime::RuntimeConfig c = config;
   c.backend = runtime::Backend::kLink;
   c.key_file = key_file.string();
-  c.host_link.bind_host = c.host_link.peer_host = "127.0.0.1";
-  c.host_link.bind_port = ctl_host;
-  c.host_link.peer_port = host_->bound_port();
+  if (!external) {
+    c.host_link.bind_host = c.host_link.peer_host = "127.0.0.1";
+    c.host_link.bind_port = ctl_host;
+    c.host_link.peer_port = host_->bound_port();
+  }
   c.chair_link.bind_host = c.chair_link.peer_host = "127.0.0.1";
   c.chair_link.bind_port = ctl_chair;
   c.chair_link.peer_port = chair_->bound_port();
@@ -209,7 +220,7 @@ bool HilRuntime::take_config(const fs::path& file, std::string* error) {
   runtime::RuntimeConfig c;
   try {
     c = runtime::load_config(file.string());
-  } catch (const common::SetupError& e) {
+  } catch (const input::SetupError& e) {
     *error = std::string("HIL: ") + e.what();
     return false;
   }
@@ -239,9 +250,10 @@ bool HilRuntime::take_config(const fs::path& file, std::string* error) {
     return t;
   };
   chair_ = runtime::LinkEndpoint::open(twin_side(c.chair_link), key, error);
-  if (chair_) host_ = runtime::LinkEndpoint::open(twin_side(c.host_link), key, error);
+  if (chair_ && !options_.external_host)
+    host_ = runtime::LinkEndpoint::open(twin_side(c.host_link), key, error);
   sodium_memzero(key.data(), key.size());
-  if (!chair_ || !host_) {
+  if (!chair_ || (!host_ && !options_.external_host)) {
     *error = "HIL: " + file.string() + ": the twin's side of the link: " + *error;
     return false;
   }
@@ -282,7 +294,7 @@ void HilRuntime::drain() noexcept {
   runtime::Frame f;
   runtime::OpenResult r{};
   // host side: telemetry, and the handshakes of the command link
-  for (int i = 0; i < 64 && host_->receive(&f, &r); ++i) {
+  for (int i = 0; host_ && i < 64 && host_->receive(&f, &r); ++i) {
     runtime::TelemetryPayload p;
     if (r == runtime::OpenResult::kData && runtime::decode_payload(f, &p)) {
       telemetry_ = p;
@@ -296,6 +308,7 @@ void HilRuntime::drain() noexcept {
     runtime::ActuationPayload p;
     if (r != runtime::OpenResult::kData || !runtime::decode_payload(f, &p)) continue;
     ++stats_.actuation_frames;
+    drive_enabled_frames_ = p.drive_enable ? drive_enabled_frames_ + 1 : 0;
     if (queue_size_ == kQueue) {
       queue_head_ = (queue_head_ + 1) % kQueue;
       --queue_size_;
@@ -336,7 +349,10 @@ bool HilRuntime::start(const runtime::SensorSample& at_rest, std::string* error)
                     "wheeltwin-controller did not reach automatic running within %.1f s (chair "
                     "link bound: %s, host link bound: %s, telemetry %s, faults 0x%x)",
                     options_.connect_timeout_s, chair_->session().bound() ? "yes" : "no",
-                    host_->session().bound() ? "yes" : "no", have_telemetry_ ? "received" : "none",
+                    !host_                     ? "external"
+                    : host_->session().bound() ? "yes"
+                                               : "no",
+                    have_telemetry_ ? "received" : "none",
                     have_telemetry_ ? telemetry_.faults : 0u);
       *error = failure(buf);
       stop_controller();
@@ -345,7 +361,9 @@ bool HilRuntime::start(const runtime::SensorSample& at_rest, std::string* error)
     drain();
     const bool tick = queue_size_ > 0;
     queue_size_ = 0;
-    if (have_telemetry_) {
+    if (options_.external_host) {
+      ready = drive_enabled_frames_ >= HilOptions::kStartupFrames;
+    } else if (have_telemetry_) {
       runtime::SafetyOutput s;
       s.mode = telemetry_.mode == 1 ? runtime::Mode::kAutomatic : runtime::Mode::kManual;
       s.drive_enable = telemetry_.drive_enabled == 1;
@@ -356,7 +374,7 @@ bool HilRuntime::start(const runtime::SensorSample& at_rest, std::string* error)
     if (ready && tick) break;
     if (tick || monotonic_ns() - last_send > period_ns) {
       chair_->send(rest);
-      host_->send(stand_still);
+      if (host_) host_->send(stand_still);
       last_send = monotonic_ns();
     }
     nap_ns(100000);
@@ -384,7 +402,9 @@ control::Status HilRuntime::exchange(double, const runtime::SensorSample& sample
     if (now - last_sample_ns_ > 2 * period_ns_) stats_.realtime = false;
     last_sample_ns_ = now;
   }
-  if (command_sent && reference.empty()) {
+  if (!host_) {
+    // an external host commands the controller
+  } else if (command_sent && reference.empty()) {
     host_->send(runtime::CommandPayload{command.v_mps, command.w_radps});
   } else if (command_sent) {
     for (const runtime::ReferencePayload& p : reference) host_->send(p);

@@ -11,9 +11,8 @@
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/deploy/flight_log_hooks.hpp"
 #include "wheeltwin/deploy/runtime_log_merge.hpp"
-#ifdef WHEELTWIN_HAVE_FAULTS
+#include "ekf_sensor_settings.hpp"
 #include "wheeltwin/faults/fault_injector.hpp"
-#endif
 #include "wheeltwin/run/run_verdict.hpp"
 #include "wheeltwin/scenario/reference_builder.hpp"
 #include "wheeltwin/sim/simulation.hpp"
@@ -68,21 +67,18 @@ namespace {
 // the fault hook of the scenario's faults (null when none)
 std::unique_ptr<deploy::FaultHook> fault_hook(const scenario::Scenario& s) {
   if (s.faults.empty()) return nullptr;
-#ifdef WHEELTWIN_HAVE_FAULTS
   return faults::make_fault_hook(s.faults, s.seed);
-#else
-  throw std::runtime_error("faults: this build has no fault injection (layer faults)");
-#endif
 }
 
 // the runtime's log of a HIL run merged into the twin's: one line on what happened
 std::string merge_hil_log(const runtime::flightlog::LogWriter& w,
-                          const std::filesystem::path& runtime_log) {
+                          const std::filesystem::path& runtime_log, bool host_channels) {
   if (w.files().size() != 1) return "the twin's log rotated: the runtime's log is not merged";
   if (!std::filesystem::exists(runtime_log))
     return "the controller wrote no log " + runtime_log.string() + ": its estimate is missing";
   try {
-    const deploy::MergeReport m = deploy::merge_runtime_log(w.files().front(), runtime_log);
+    const deploy::MergeReport m =
+        deploy::merge_runtime_log(w.files().front(), runtime_log, host_channels);
     return "the runtime's estimate merged from " + runtime_log.string() + " (" +
            std::to_string(m.matched) + " of " + std::to_string(m.twin_periods) + " periods)";
   } catch (const std::exception& e) {
@@ -103,6 +99,11 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const model::ChairM
                                                           : control::StateSource::kEstimated;
   lc.slip_estimator.assumed_theta = s.controller.assumed_theta;
   lc.traction = s.controller.traction;
+  // the stage knows the configured occupant (on the chair: traction.mass_kg in its
+  // configuration); the plant's other changes (mass_scale) stay unknown to the controller
+  if (s.plant.occupant_kg && lc.traction.mass_kg == 0.0) {
+    lc.traction.mass_kg = nominal.m_kg + *s.plant.occupant_kg - plant.model_occupant_kg;
+  }
   // the EKF: the road's tyre, the assumed theta as its prior, the IMU where the model has it
   lc.estimator = s.controller.estimator == "ekf" ? control::EstimatorKind::kEkf
                                                  : control::EstimatorKind::kChain;
@@ -114,6 +115,7 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const model::ChairM
   if (imu >= 0) {
     lc.ekf.imu_position_m = {plant.model->site_pos[3 * imu], plant.model->site_pos[3 * imu + 1]};
   }
+  apply_sensor_settings(s.sensors, &lc.ekf);
   return lc;
 }
 
@@ -241,7 +243,8 @@ RunResult run_scenario(const scenario::Scenario& s, const model::ChairModel& pla
                             std::to_string(w.records_written()) + " records, " +
                             std::to_string(w.records_lost()) + " lost" +
                             (w.write_error().empty() ? "" : "; " + w.write_error());
-    if (!runtime_log.empty()) out.flight_log_report += "; " + merge_hil_log(w, runtime_log);
+    if (!runtime_log.empty())
+      out.flight_log_report += "; " + merge_hil_log(w, runtime_log, s.deploy.external_host);
   }
 
   out.t_end_s = tr.t_end_s;
@@ -266,6 +269,7 @@ RunResult run_scenario(const scenario::Scenario& s, const model::ChairModel& pla
   }
   out.metrics = out.recorder.metrics();
   out.traction = out.recorder.traction();
+  out.estimation = out.recorder.estimation();
   if (const auto limits = out.recorder.reference_limits()) {
     out.reference_limits = *limits;
     out.reference_limits_known = true;

@@ -7,7 +7,7 @@
 #include "wheeltwin/contact/road_map.hpp"
 #include "wheeltwin/scenario/road_loader.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 using wheeltwin::testing::absolute;
@@ -58,7 +58,7 @@ TEST(RoadMap, BadPatchThetaIsReportedWithItsKeyAndRule) {
   try {
     log.throw_if_any();
     FAIL() << "no issue recorded";
-  } catch (const common::SetupError& e) {
+  } catch (const input::SetupError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("road.patches[0].theta"), std::string::npos) << what;
     EXPECT_NE(what.find("must be in [0.001, 100]"), std::string::npos) << what;

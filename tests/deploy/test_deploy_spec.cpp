@@ -4,7 +4,7 @@
 
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "deploy_fixture.hpp"
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 
 namespace wheeltwin::deploy {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "malformed_case.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 
 namespace {
 
@@ -27,10 +27,10 @@ std::string scenario_with(const std::string& reference, const std::string& tail 
 }
 
 // the first issue of text, which must be rejected
-common::Issue first_issue(const std::string& text) {
+input::Issue first_issue(const std::string& text) {
   try {
     scenario::parse_scenario(text, "case.yaml", fs::current_path());
-  } catch (const common::SetupError& e) {
+  } catch (const input::SetupError& e) {
     return e.issues().front();
   }
   ADD_FAILURE() << "accepted:\n" << text;

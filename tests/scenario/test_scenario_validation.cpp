@@ -8,7 +8,7 @@
 
 #include "malformed_case.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 
 namespace {
 
@@ -161,7 +161,7 @@ TEST(ScenarioLoader, AllIssuesOfAFileAreReportedTogether) {
   try {
     scenario::parse_scenario(text, "two.yaml", fs::current_path());
     FAIL();
-  } catch (const common::SetupError& e) {
+  } catch (const input::SetupError& e) {
     EXPECT_EQ(e.issues().size(), 2u) << e.what();
   }
 }
@@ -207,7 +207,7 @@ TEST(ScenarioLoader, AGainsFileOfAnotherLawIsAnErrorAtItsLawLine) {
   try {
     scenario::parse_scenario(with_line(8, "  gains: out/tuned.yaml"), "g.yaml", dir);
     FAIL() << "gains of backstepping_slip loaded into kanayama";
-  } catch (const common::SetupError& e) {
+  } catch (const input::SetupError& e) {
     const std::string what = e.what();
     // located at the scenario's key and at the gains file's law
     EXPECT_EQ(what.rfind("g.yaml:8:10: controller.gains = out/tuned.yaml: ", 0), 0u) << what;
@@ -224,7 +224,7 @@ TEST(ScenarioLoader, AGainsFileOutOfRangeIsReportedAtItsOwnLine) {
   try {
     scenario::parse_scenario(with_line(8, "  gains: out/tuned.yaml"), "g.yaml", dir);
     FAIL() << "gain out of range accepted";
-  } catch (const common::SetupError& e) {
+  } catch (const input::SetupError& e) {
     EXPECT_NE(std::string(e.what()).find("tuned.yaml:3:8: gains.k_x = -4: must be in [0, 100]"),
               std::string::npos)
         << e.what();
@@ -232,3 +232,17 @@ TEST(ScenarioLoader, AGainsFileOutOfRangeIsReportedAtItsOwnLine) {
 }
 
 }  // namespace
+
+TEST(ScenarioLoader, EstimatorDefaultsToTheEkfForSlipLawsOnTheirSensorsAndToTheChainOtherwise) {
+  const auto estimator = [](const std::string& controller) {
+    const std::string text =
+        replaced(replaced(kValid, "  type: kanayama\n", controller), "  gains: {k_x: 1.0}\n", "");
+    return scenario::parse_scenario(text, "e.yaml", fs::current_path()).controller.estimator;
+  };
+  EXPECT_EQ(estimator("  type: backstepping_slip\n  state_source: estimated\n"), "ekf");
+  EXPECT_EQ(estimator("  type: sliding_mode_robust\n  state_source: estimated\n"), "ekf");
+  EXPECT_EQ(estimator("  type: backstepping_slip\n  state_source: oracle\n"), "chain");
+  EXPECT_EQ(estimator("  type: kanayama\n  state_source: estimated\n"), "chain");
+  EXPECT_EQ(estimator("  type: backstepping_slip\n  state_source: estimated\n  estimator: chain\n"),
+            "chain");
+}

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 
 namespace wheeltwin::gains {
 
@@ -43,18 +43,18 @@ inline constexpr std::uintmax_t kMaxGainsFileBytes = 1u << 20;
 /// not a gain of law, repeated keys, non-numbers, non-finite and out-of-range values are
 /// returned as issues (named key_path.name, their file left empty for the caller to name); an
 /// unknown law is one issue.
-std::vector<common::Issue> read_gain_mapping(const YAML::Node& node, const std::string& law,
+std::vector<input::Issue> read_gain_mapping(const YAML::Node& node, const std::string& law,
                                              const std::string& key_path,
                                              std::vector<GainValue>* out);
 
-/// Parses a gains document (file names it in messages). Throws common::SetupError.
+/// Parses a gains document (file names it in messages). Throws input::SetupError.
 GainsDocument parse_gains_document(const std::string& text, const std::string& file);
 
 /// Reads and parses the gains file at path (a regular file of at most kMaxGainsFileBytes).
-/// Throws common::SetupError.
+/// Throws input::SetupError.
 GainsDocument load_gains_file(const std::filesystem::path& path);
 
-/// Throws common::SetupError located at doc's law when it is not law; context says where law
+/// Throws input::SetupError located at doc's law when it is not law; context says where law
 /// comes from (e.g. "the scenario's controller.type").
 void require_law(const GainsDocument& doc, const std::string& law, const std::string& context);
 

@@ -21,7 +21,7 @@ inline constexpr std::uintmax_t kMaxMeshBytes = 256u << 20;
 std::string regular_file_problem(const std::filesystem::path& path, std::uintmax_t max_bytes);
 
 /// The whole content of path, a regular file of at most max_bytes. The file is opened without
-/// blocking and checked on the opened descriptor; throws common::SetupError otherwise, an
+/// blocking and checked on the opened descriptor; throws input::SetupError otherwise, an
 /// issue of the whole file: what() is "path: rule", rule() e.g. "is a FIFO: must be a regular
 /// file".
 std::string read_input_file(const std::filesystem::path& path, std::uintmax_t max_bytes);

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 
 namespace wheeltwin::input {
 
@@ -28,7 +28,7 @@ struct StrictDocument {
   YAML::Node root;
   /// Each violated rule, located in the text: the key path is "<document>" for the text as
   /// a whole, the rule e.g. "duplicate key (first given at line 3)".
-  std::vector<common::Issue> problems;
+  std::vector<input::Issue> problems;
 };
 
 /// Parses text as strict YAML: control characters, invalid UTF-8, syntax errors, a second

@@ -6,7 +6,7 @@
 #include <span>
 #include <string>
 
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/control/control_loop.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"
 #include "wheeltwin/runtime/local_reset.hpp"
@@ -68,14 +68,14 @@ struct ConfigSection {
 /// configuration writer writes, from one table.
 std::span<const ConfigSection> numeric_sections() noexcept;
 
-/// Parses text (named `name` in messages). Throws common::SetupError, located as
+/// Parses text (named `name` in messages). Throws input::SetupError, located as
 /// "file:line:column: key.path = value: rule". Set-up only.
 RuntimeConfig parse_config(const std::string& text, const std::string& name);
-/// Reads and parses the file at path. Throws common::SetupError.
+/// Reads and parses the file at path. Throws input::SetupError.
 RuntimeConfig load_config(const std::string& path);
 /// Applies a gains file (the gains format of wheeltwin/gains/gains_file.hpp, as `wheeltwin
 /// tune` writes best_gains.yaml) on top of config. The file's law must be config's law.
-/// Throws common::SetupError.
+/// Throws input::SetupError.
 void apply_gains_file(const std::string& path, RuntimeConfig* config);
 
 }  // namespace wheeltwin::runtime

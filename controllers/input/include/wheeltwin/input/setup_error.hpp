@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace wheeltwin::common {
+namespace wheeltwin::input {
 
 /// One violated rule, located in its file.
 struct Issue {
@@ -45,4 +45,4 @@ class SetupError : public std::runtime_error {
   std::vector<Issue> issues_;
 };
 
-}  // namespace wheeltwin::common
+}  // namespace wheeltwin::input

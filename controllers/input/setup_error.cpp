@@ -1,8 +1,8 @@
-#include "wheeltwin/common/setup_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 
 #include <sstream>
 
-namespace wheeltwin::common {
+namespace wheeltwin::input {
 namespace {
 
 std::string join(const std::vector<Issue>& issues) {
@@ -39,4 +39,4 @@ SetupError::SetupError(Issue issue) : SetupError(std::vector<Issue>{std::move(is
 SetupError::SetupError(const std::string& file, const std::string& rule)
     : SetupError(Issue{file, 0, 0, "", "", rule}) {}
 
-}  // namespace wheeltwin::common
+}  // namespace wheeltwin::input
