@@ -9,7 +9,7 @@
 #include "exit_codes.hpp"
 #include "video_options.hpp"
 #include "wheeltwin/run/log_replay.hpp"
-#include "wheeltwin/scenario/scenario_error.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/runtime/log_summary.hpp"
 
@@ -74,7 +74,7 @@ Action add_replay(CLI::App& app) {
     run::ReplayOutcome r;
     try {
       r = run::replay_log(log, o->logs.front(), opt, o->out);
-    } catch (const scenario::ValidationError& e) {
+    } catch (const input::SetupError& e) {
       std::cerr << e.what() << '\n';
       return kExitInvalidInput;
     } catch (const run::flightlog::LogError& e) {

@@ -12,9 +12,9 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "wheeltwin/deploy/reference_feasibility.hpp"
-#include "wheeltwin/scenario/scenario_error.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/tune/tune_spec.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
 
 namespace wheeltwin::cli {

@@ -10,6 +10,7 @@
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
 #include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/runtime/log_summary.hpp"
@@ -23,13 +24,13 @@ namespace {
 // the channel called name, or a located error
 int need(const flightlog::LogData& log, const std::string& log_name, const std::string& name) {
   const int c = log.channel(name);
-  if (c < 0) throw std::runtime_error(log_name + ": no channel '" + name + "' to replay from");
+  if (c < 0) throw input::SetupError(log_name, "no channel '" + name + "' to replay from");
   return c;
 }
 
 std::string text_of(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
-  if (!f) throw std::runtime_error(p.string() + ": cannot read");
+  if (!f) throw input::SetupError(p.string(), "cannot read");
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
@@ -93,7 +94,7 @@ LoggedRun logged_run(const flightlog::LogData& log, const std::string& log_name,
                            ": the controller and the model may differ from the logged run's");
   }
   out.rate_hz = std::atof(log.meta_value("rate_hz", "200").c_str());
-  if (!(out.rate_hz > 0.0)) throw std::runtime_error(log_name + ": rate_hz is not a rate");
+  if (!(out.rate_hz > 0.0)) throw input::SetupError(log_name, "rate_hz is not a rate");
   out.deployed = out.source != "twin";
 
   // the scenario: the header's text, resolved where its file was
@@ -108,24 +109,28 @@ LoggedRun logged_run(const flightlog::LogData& log, const std::string& log_name,
     text = log.meta_value("scenario");
     file = log.meta_value("scenario_file");
   } else {
-    throw std::runtime_error(log_name + ": source '" + out.source +
-                             "' carries no scenario: give --scenario FILE (the road, the "
-                             "model and the chair's start pose to replay it on)");
+    throw input::SetupError(log_name, "source '" + out.source +
+                                           "' carries no scenario: give --scenario FILE (the "
+                                           "road, the model and the chair's start pose to "
+                                           "replay it on)");
   }
   if (text.empty()) {
-    throw std::runtime_error(options.scenario.empty()
-                                 ? log_name + ": the header holds no scenario text"
-                                 : options.scenario + ": empty (no scenario to replay on)");
+    throw options.scenario.empty()
+        ? input::SetupError(log_name, "the header holds no scenario text")
+        : input::SetupError(options.scenario, "empty (no scenario to replay on)");
   }
   const fs::path base = fs::path(file).parent_path();
   out.scenario = scenario::parse_scenario(text, file + " (from " + log_name + ")", base);
   scenario::Scenario& s = out.scenario;
   if (!options.model.empty()) s.model = options.model;
   // the replay lasts as long as the log
-  if (log.records() < 2) throw std::runtime_error(log_name + ": fewer than 2 records to replay");
+  if (log.records() < 2) throw input::SetupError(log_name, "fewer than 2 records to replay");
   s.duration_s = static_cast<double>(log.records() - 1) / out.rate_hz;
   s.controller.rate_hz = out.rate_hz;
   s.expect = {};
+  // the log is what happened: its reference is replayed even where the runtime's limits
+  // shaped it (a host that started the trajectory from rest mid-log, say)
+  s.deploy.allow_limited = true;
   // HIL closed loop runs the same runtime build in process: no link, no real-time pacing
   if (s.deploy.mode == "hil") {
     s.deploy.mode = "sil";
@@ -285,9 +290,12 @@ ReplayOutcome replay_log(const flightlog::LogData& log, const std::string& log_n
   const Eigen::Vector3d start(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad);
   // closed loop: what the law or the runtime was given; open loop: the logged path (the
   // video's ghost and the run's errors)
+  // (a twin log whose host was another process: the reference the runtime's law tracked)
+  const bool external_host = log.meta_value("deploy_host") == "external";
   const LoggedReference::From from = !options.closed_loop ? LoggedReference::From::kPath
-                                     : out.run.deployed   ? LoggedReference::From::kCommand
-                                                          : LoggedReference::From::kReference;
+                                     : out.run.deployed && !external_host
+                                         ? LoggedReference::From::kCommand
+                                         : LoggedReference::From::kReference;
   for (const char* c : {"cmd_v_mps", "cmd_w_radps", "ref_x_m", "ref_y_m", "ref_th_rad", "ref_v_mps",
                         "ref_w_radps", "ref_v_dot_mps2", "ref_w_dot_radps2", "t_s"})
     need(log, log_name, c);

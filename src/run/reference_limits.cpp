@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "wheeltwin/contact/road_map.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 
 namespace wheeltwin::run {
 
@@ -27,7 +28,7 @@ ChairStatics measure_statics(const model::ChairModel& plant) {
   const mjModel* m = plant.model.get();
   const model::ChairIds& ids = plant.ids;
   if (ids.caster_geom[0] < 0 || ids.caster_geom[1] < 0)
-    throw std::runtime_error(plant.path.string() + ": no caster_right/left_collision geoms");
+    throw input::SetupError(plant.path.string(), "no caster_right/left_collision geoms");
   // settle on level ground: a copy of the model with vertical gravity
   std::unique_ptr<mjModel, model::ModelDeleter> level(mj_copyModel(nullptr, m));
   level->opt.gravity[0] = level->opt.gravity[1] = 0.0;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "wheeltwin/model/chair_geoms.hpp"
+
 namespace wheeltwin::sim {
 namespace {
 
@@ -32,7 +34,7 @@ void model::enable_obstacle_contacts(mjModel* m, const model::ChairIds& ids) noe
 CollisionMonitor::CollisionMonitor(const mjModel* m, const model::ChairIds& ids, std::size_t capacity)
     : chair_geom_(m->ngeom, 0), rolling_geom_(m->ngeom, 0), floor_geom_(ids.floor_geom) {
   for (int g = 0; g < m->ngeom; ++g) {
-    if (!in_chair(m, g, ids)) continue;
+    if (!model::in_chair(m, g, ids)) continue;
     chair_geom_[g] = 1;
     // the rolling spheres: the geoms that collide with the floor
     rolling_geom_[g] = (m->geom_contype[g] & m->geom_conaffinity[ids.floor_geom]) != 0 ||

@@ -6,11 +6,12 @@
 
 #include "wheeltwin/contact/road_map.hpp"
 #include "wheeltwin/scenario/road_loader.hpp"
-#include "wheeltwin/scenario/scenario_error.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 using wheeltwin::testing::absolute;
+namespace common = wheeltwin::common;
 namespace scenario = wheeltwin::scenario;
 
 namespace {
@@ -57,7 +58,7 @@ TEST(RoadMap, BadPatchThetaIsReportedWithItsKeyAndRule) {
   try {
     log.throw_if_any();
     FAIL() << "no issue recorded";
-  } catch (const scenario::ValidationError& e) {
+  } catch (const input::SetupError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("road.patches[0].theta"), std::string::npos) << what;
     EXPECT_NE(what.find("must be in [0.001, 100]"), std::string::npos) << what;

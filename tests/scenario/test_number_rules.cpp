@@ -8,12 +8,13 @@
 #include <string>
 
 #include "malformed_case.hpp"
-#include "wheeltwin/scenario/scenario_error.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+namespace common = wheeltwin::common;
 namespace scenario = wheeltwin::scenario;
 
 // a valid scenario with a replaceable reference (line 4) and tail (line 5 on)
@@ -26,10 +27,10 @@ std::string scenario_with(const std::string& reference, const std::string& tail 
 }
 
 // the first issue of text, which must be rejected
-scenario::Issue first_issue(const std::string& text) {
+input::Issue first_issue(const std::string& text) {
   try {
     scenario::parse_scenario(text, "case.yaml", fs::current_path());
-  } catch (const scenario::ValidationError& e) {
+  } catch (const input::SetupError& e) {
     return e.issues().front();
   }
   ADD_FAILURE() << "accepted:\n" << text;
