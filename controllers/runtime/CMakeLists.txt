@@ -50,7 +50,7 @@ target_include_directories(wheeltwin_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(wheeltwin_runtime PUBLIC wheeltwin::controllers
-  wheeltwin_flightlog PkgConfig::SODIUM PRIVATE wheeltwin_gains wheeltwin_input yaml-cpp)
+  wheeltwin_flightlog wheeltwin_input PkgConfig::SODIUM PRIVATE wheeltwin_gains yaml-cpp)
 set_source_files_properties(flight_recorder.cpp PROPERTIES
   COMPILE_DEFINITIONS "WHEELTWIN_BUILD_ID=\"${WHEELTWIN_BUILD_ID}\"")
 target_link_libraries(wheeltwin_runtime PUBLIC Threads::Threads)

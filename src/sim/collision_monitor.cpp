@@ -8,28 +8,12 @@
 namespace wheeltwin::sim {
 namespace {
 
-bool in_chair(const mjModel* m, int geom, const model::ChairIds& ids) {
-  return m->body_rootid[m->geom_bodyid[geom]] == m->body_rootid[ids.chassis_body];
-}
-
 std::string geom_label(const mjModel* m, int g) {
   const char* n = mj_id2name(m, mjOBJ_GEOM, g);
   return n != nullptr && *n != '\0' ? std::string(n) : "geom " + std::to_string(g);
 }
 
 }  // namespace
-
-void model::enable_obstacle_contacts(mjModel* m, const model::ChairIds& ids) noexcept {
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (!in_chair(m, g, ids) || m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0) continue;
-    if (m->geom_type[g] == mjGEOM_MESH) continue;
-    // wheels, casters and rollers touch through their spheres; their visual tyres do not
-    const char* n = mj_id2name(m, mjOBJ_GEOM, g);
-    const std::string_view name = n != nullptr ? n : "";
-    if (name.ends_with("_visual") || name.find("wheel") != std::string_view::npos) continue;
-    m->geom_contype[g] = kObstacleContactBit;
-  }
-}
 
 CollisionMonitor::CollisionMonitor(const mjModel* m, const model::ChairIds& ids, std::size_t capacity)
     : chair_geom_(m->ngeom, 0), rolling_geom_(m->ngeom, 0), floor_geom_(ids.floor_geom) {

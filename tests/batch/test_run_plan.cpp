@@ -4,7 +4,6 @@
 #include <set>
 
 #include "wheeltwin/batch/run_plan.hpp"
-#include "wheeltwin/scenario/scenario_error.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
 #include "test_support.hpp"
 #include "wheeltwin/input/setup_error.hpp"

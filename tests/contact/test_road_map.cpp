@@ -11,7 +11,7 @@
 #include "wheeltwin/testing/tolerance.hpp"
 
 using wheeltwin::testing::absolute;
-namespace common = wheeltwin::common;
+namespace input = wheeltwin::input;
 namespace scenario = wheeltwin::scenario;
 
 namespace {

@@ -402,10 +402,6 @@ int main(int argc, char** argv) {
       }
     } catch (const input::SetupError& e) {
       if (!all_issues_located(e)) violation = std::string("unlocated issue: ") + e.what();
-    } catch (const runtime::ConfigError& e) {
-      if (!located(e.what())) violation = std::string("unlocated config error: ") + e.what();
-    } catch (const gains::GainsFileError& e) {
-      if (!located(e.what())) violation = std::string("unlocated gains error: ") + e.what();
     } catch (const std::exception& e) {
       violation = std::string("unexpected exception: ") + e.what();
     }

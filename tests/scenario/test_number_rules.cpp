@@ -14,7 +14,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-namespace common = wheeltwin::common;
+namespace input = wheeltwin::input;
 namespace scenario = wheeltwin::scenario;
 
 // a valid scenario with a replaceable reference (line 4) and tail (line 5 on)

@@ -13,7 +13,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-namespace common = wheeltwin::common;
+namespace input = wheeltwin::input;
 namespace scenario = wheeltwin::scenario;
 
 // a valid scenario; each case below replaces one line of it

@@ -11,7 +11,7 @@
 
 namespace {
 
-namespace common = wheeltwin::common;
+namespace input = wheeltwin::input;
 
 TEST(SetupError, LocatedIssueReadsFileLineColumnKeyValueRule) {
   const input::Issue i{"s.yaml", 4, 9, "road.contact", "ice", "must be one of: mujoco, lugre"};

@@ -18,7 +18,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-namespace common = wheeltwin::common;
 namespace scenario = wheeltwin::scenario;
 namespace input = wheeltwin::input;
 

@@ -100,7 +100,7 @@ struct RunOptions {
   runtime::MotorParams open_loop_motor{};
   /// Set: the chair starts in this motion at the initial pose instead of at rest (segments of
   /// a log replayed from their logged state).
-  std::optional<sim::StartMotion> start_motion;
+  std::optional<sim::StartMotion> start_motion{};
   /// Non-empty: timeseries.csv and replay.csv are streamed into this folder as the run goes
   /// (write_run_outputs() then puts them in place) and no row is kept in memory; empty: the
   /// rows are kept in RunResult::recorder.

@@ -58,13 +58,4 @@ class CollisionMonitor {
 /// "chair_geom (chair body) against other_geom", with MuJoCo's names (geom ids if unnamed).
 std::string collision_bodies(const mjModel* m, const CollisionEvent& e);
 
-/// Lets the chair's body geoms (frame, seat, batteries, footplates, occupant; not the wheel
-/// spheres and the visual meshes and tyres) touch the road's obstacles and ramps, which
-/// carry kObstacleContactBit in their conaffinity. Nothing else changes: the floor and the
-/// wheels do not carry the bit. Used once at load.
-void model::enable_obstacle_contacts(mjModel* m, const model::ChairIds& ids) noexcept;
-
-/// Bit of contype (chair body geoms) and conaffinity (obstacles and ramps) for collisions.
-inline constexpr int kObstacleContactBit = 4;
-
 }  // namespace wheeltwin::sim
