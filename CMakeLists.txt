@@ -50,6 +50,16 @@ foreach(layer IN LISTS WHEELTWIN_ALL_LAYERS)
 endforeach()
 set(WHEELTWIN_LAYERS ${wheeltwin_ordered})
 message(STATUS "wheeltwin layers: ${WHEELTWIN_LAYERS}")
+# out: TRUE when every layer named after it is built
+function(wheeltwin_layers_built out)
+  set(built TRUE)
+  foreach(layer IN LISTS ARGN)
+    if(NOT layer IN_LIST WHEELTWIN_LAYERS)
+      set(built FALSE)
+    endif()
+  endforeach()
+  set(${out} ${built} PARENT_SCOPE)
+endfunction()
 
 # warnings for the twin's own targets
 set(WHEELTWIN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-sign-conversion)
