@@ -276,17 +276,8 @@ Eigen::Vector2d TractionStage::limit(const Eigen::Vector2d& law_Nm, const PlantS
   report_.wheel_cap_Nm = cap;
 
   // each wheel within its cap
-  Eigen::Vector2d out(std::clamp(wanted.x(), -cap.x(), cap.x()),
-                      std::clamp(wanted.y(), -cap.y(), cap.y()));
-  // a cut that pushes the chair along its travel harder than the law asked (the unloaded inner
-  // wheel's braking capped in a turn) is taken back off the other wheel, within its cap: the
-  // law's longitudinal force is kept before its yaw moment. A cut that only drives less (a
-  // wheel spinning on ice) leaves the other wheel alone.
-  for (int j = 0; j < 2; ++j) {
-    const int k = 1 - j;
-    const double cut = out[j] - wanted[j];
-    if (cut * v > 0.0 && out[k] == wanted[k]) out[k] = std::clamp(wanted[k] - cut, -cap[k], cap[k]);
-  }
+  const Eigen::Vector2d out(std::clamp(wanted.x(), -cap.x(), cap.x()),
+                            std::clamp(wanted.y(), -cap.y(), cap.y()));
   report_.limited = guarded || out != wanted;
   return out;
 }

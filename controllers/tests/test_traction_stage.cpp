@@ -167,32 +167,6 @@ TEST(TractionStage, SlipBeyondTheOnsetCutsTheTorqueInItsDirectionOnly) {
   EXPECT_WITHIN(s.limit({-cap, cap}, st, m).x(), -cap, relative(1e-12));
 }
 
-TEST(TractionStage, AnInnerWheelsCappedBrakingGoesToTheOuterWheelNotIntoAForwardPush) {
-  // turning at 1 m/s with the inner (left) wheel unloaded: the law brakes it beyond its cap
-  wc::TractionStage s = stage_at_full_friction();
-  wc::PlantState st;
-  st.normal_load_N = {1000.0, 300.0};
-  st.theta = {1.0, 1.0};
-  st.eta = {1.0, 0.0};
-  const double r = wc::models::example_platform().r_m;
-  st.wheel_speed_radps = {1.0 / r, 1.0 / r};
-  const wc::Measurements m = level_at_rest();
-  s.govern(wc::Reference{}, st, m);
-  const double cap_l = r * 0.9 * 300.0;  // r mu_s F_n
-  const Eigen::Vector2d law(30.0, -60.0);
-  const Eigen::Vector2d out = s.limit(law, st, m);
-  // the left within its cap, the sum the law asked for kept by the right wheel
-  EXPECT_WITHIN(out.y(), -cap_l, relative(1e-9));
-  EXPECT_WITHIN(out.sum(), law.sum(), absolute(1e-9));
-  // a drive cut on a wheel that spins less (ice under it) leaves the other wheel's torque
-  st.normal_load_N = {1000.0, 30.0};
-  s.govern(wc::Reference{}, st, m);
-  const Eigen::Vector2d drive(40.0, 40.0);
-  const Eigen::Vector2d out2 = s.limit(drive, st, m);
-  EXPECT_WITHIN(out2.x(), 40.0, absolute(1e-12));
-  EXPECT_WITHIN(out2.y(), r * 0.9 * 30.0, relative(1e-9));
-}
-
 TEST(TractionStage, GuardBoundsTheDriveTorqueThatWouldLiftTheCasters) {
   wc::TractionStage s = stage_at_full_friction(0.3);
   wc::PlantState st;
