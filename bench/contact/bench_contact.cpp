@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "wheeltwin/contact/contact_factory.hpp"
+#include "wheeltwin/control/wheel_kinematics.hpp"
 #include "wheeltwin/scenario/road_loader.hpp"
 #include "wheeltwin/sim/simulation.hpp"
-#include "wheeltwin/control/wheel_kinematics.hpp"
 
 namespace wt = wheeltwin;
 

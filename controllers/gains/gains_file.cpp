@@ -6,9 +6,9 @@
 #include <set>
 #include <sstream>
 
+#include "wheeltwin/control/tracking_law.hpp"
 #include "wheeltwin/input/input_file.hpp"
 #include "wheeltwin/input/strict_yaml.hpp"
-#include "wheeltwin/control/tracking_law.hpp"
 
 namespace wheeltwin::gains {
 namespace {
@@ -21,7 +21,7 @@ void append_joined(std::string& out, const char* sep, const std::string& item) {
 }
 
 input::Issue issue_at(const YAML::Mark& m, std::string key_path, std::string value,
-                       std::string rule) {
+                      std::string rule) {
   input::Issue i;
   i.line = m.line >= 0 ? m.line + 1 : 0;
   i.column = m.column >= 0 ? m.column + 1 : 0;
@@ -97,8 +97,8 @@ GainsDocument parse_unguarded(const std::string& text, const std::string& file) 
 }  // namespace
 
 std::vector<input::Issue> read_gain_mapping(const YAML::Node& node, const std::string& law,
-                                             const std::string& key_path,
-                                             std::vector<GainValue>* out) {
+                                            const std::string& key_path,
+                                            std::vector<GainValue>* out) {
   std::vector<input::Issue> issues;
   const auto made = control::make_law(law);
   if (!made) {
@@ -165,9 +165,9 @@ GainsDocument load_gains_file(const std::filesystem::path& path) {
 void require_law(const GainsDocument& doc, const std::string& law, const std::string& context) {
   if (doc.law == law) return;
   throw input::SetupError(input::Issue{doc.file, doc.law_line, doc.law_column, "law", doc.law,
-                                         "these gains belong to law " + doc.law + ", but " +
-                                             context + " is " + law +
-                                             ": gains of another law cannot be loaded"});
+                                       "these gains belong to law " + doc.law + ", but " + context +
+                                           " is " + law +
+                                           ": gains of another law cannot be loaded"});
 }
 
 std::string format_gains_document(const std::string& law, std::span<const GainValue> gains,

@@ -10,9 +10,9 @@
 #include <sstream>
 #include <vector>
 
+#include "wheeltwin/gains/gains_file.hpp"
 #include "wheeltwin/input/input_file.hpp"
 #include "wheeltwin/input/strict_yaml.hpp"
-#include "wheeltwin/gains/gains_file.hpp"
 
 namespace wheeltwin::runtime {
 namespace {
@@ -44,8 +44,7 @@ class Reader {
                          const std::string& rule) const {
     const YAML::Mark m = node.Mark();
     throw input::SetupError(input::Issue{name_, m.line >= 0 ? m.line + 1 : 0,
-                                           m.column >= 0 ? m.column + 1 : 0, path, text(node),
-                                           rule});
+                                         m.column >= 0 ? m.column + 1 : 0, path, text(node), rule});
   }
 
   // a mapping whose keys are all in allowed

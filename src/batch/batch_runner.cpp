@@ -4,8 +4,8 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "wheeltwin/batch/executor.hpp"
 #include "progress.hpp"
+#include "wheeltwin/batch/executor.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 
 namespace wheeltwin::batch {

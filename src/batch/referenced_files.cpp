@@ -3,9 +3,9 @@
 #include <map>
 #include <set>
 
-#include "wheeltwin/scenario/yaml_reader.hpp"
 #include "wheeltwin/model/chair_model.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
+#include "wheeltwin/scenario/yaml_reader.hpp"
 
 namespace wheeltwin::batch {
 namespace {

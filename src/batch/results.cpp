@@ -7,9 +7,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/common/lossless_number.hpp"
 #include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 
 namespace wheeltwin::batch {
 namespace {

@@ -9,10 +9,10 @@
 #include <numeric>
 #include <string>
 
+#include "wheeltwin/model/chair_model.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/run/timeseries_columns.hpp"
 #include "wheeltwin/scenario/run_bounds.hpp"
-#include "wheeltwin/model/chair_model.hpp"
 
 namespace wheeltwin::batch {
 namespace {

@@ -10,12 +10,12 @@
 #include <stdexcept>
 
 #include "wheeltwin/batch/key_path.hpp"
-#include "wheeltwin/input/input_file.hpp"
-#include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/scenario/yaml_reader.hpp"
 #include "wheeltwin/common/lossless_number.hpp"
 #include "wheeltwin/common/sampler.hpp"
+#include "wheeltwin/input/input_file.hpp"
 #include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
+#include "wheeltwin/scenario/yaml_reader.hpp"
 
 namespace wheeltwin::batch {
 namespace {

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "wheeltwin/common/lossless_number.hpp"
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
-#include "wheeltwin/common/lossless_number.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 
 namespace wheeltwin::batch {

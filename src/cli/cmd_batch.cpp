@@ -7,15 +7,15 @@
 #include <string>
 #include <thread>
 
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "stop_signal.hpp"
+#include "video_options.hpp"
 #include "wheeltwin/batch/batch_runner.hpp"
 #include "wheeltwin/batch/results.hpp"
 #include "wheeltwin/batch/run_cost.hpp"
 #include "wheeltwin/batch/run_plan.hpp"
 #include "wheeltwin/batch/shard.hpp"
-#include "commands.hpp"
-#include "exit_codes.hpp"
-#include "stop_signal.hpp"
-#include "video_options.hpp"
 #include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/render/render_runs.hpp"

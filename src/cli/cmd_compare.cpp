@@ -1,9 +1,9 @@
 #include <iostream>
 
-#include "wheeltwin/batch/compare.hpp"
-#include "wheeltwin/batch/merge.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "wheeltwin/batch/compare.hpp"
+#include "wheeltwin/batch/merge.hpp"
 
 namespace wheeltwin::cli {
 

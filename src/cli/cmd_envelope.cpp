@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "wheeltwin/batch/envelope_report.hpp"
-#include "wheeltwin/batch/results.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "wheeltwin/batch/envelope_report.hpp"
+#include "wheeltwin/batch/results.hpp"
 #include "wheeltwin/render/figures.hpp"
 
 namespace wheeltwin::cli {

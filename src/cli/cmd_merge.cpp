@@ -1,9 +1,9 @@
 #include <cstdio>
 #include <iostream>
 
-#include "wheeltwin/batch/merge.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "wheeltwin/batch/merge.hpp"
 
 namespace wheeltwin::cli {
 

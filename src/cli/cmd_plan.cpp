@@ -6,13 +6,13 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "wheeltwin/control/trajectory/plan_summary.hpp"
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/deploy/reference_feasibility.hpp"
+#include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/scenario/reference_builder.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/control/trajectory/plan_summary.hpp"
-#include "wheeltwin/render/figures.hpp"
 
 namespace wheeltwin::cli {
 namespace {
@@ -41,10 +41,11 @@ Action add_plan(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-figure", o->no_figure, "Skip plan.png");
-  cmd->add_option("--runtime-config", o->runtime_config,
-                  "Runtime configuration whose limits the reference must keep (exit 1 when "
-                  "beyond them; without it the scenario's deploy.config, else "
-                  "controllers/config/chair.yaml, is checked and only a deployed scenario must keep them)")
+  cmd->add_option(
+         "--runtime-config", o->runtime_config,
+         "Runtime configuration whose limits the reference must keep (exit 1 when "
+         "beyond them; without it the scenario's deploy.config, else "
+         "controllers/config/chair.yaml, is checked and only a deployed scenario must keep them)")
       ->check(CLI::ExistingFile);
   return [o] {
     scenario::Scenario s;

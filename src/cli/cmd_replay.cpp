@@ -8,9 +8,9 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "video_options.hpp"
-#include "wheeltwin/run/log_replay.hpp"
 #include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/render/figures.hpp"
+#include "wheeltwin/run/log_replay.hpp"
 #include "wheeltwin/runtime/log_summary.hpp"
 
 namespace wheeltwin::cli {

@@ -7,12 +7,12 @@
 #include "stop_signal.hpp"
 #include "video_options.hpp"
 #include "wheeltwin/deploy/reference_feasibility.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/run/metrics.hpp"
 #include "wheeltwin/run/output_lock.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/input/setup_error.hpp"
 
 namespace wheeltwin::cli {
 

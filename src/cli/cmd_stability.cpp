@@ -5,18 +5,18 @@
 #include <iostream>
 #include <map>
 
-#include "wheeltwin/batch/run_plan.hpp"
-#include "wheeltwin/batch/stability_suite.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "stop_signal.hpp"
 #include "video_options.hpp"
-#include "wheeltwin/deploy/reference_feasibility.hpp"
-#include "wheeltwin/run/output_lock.hpp"
-#include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
+#include "wheeltwin/batch/stability_suite.hpp"
 #include "wheeltwin/common/timeseries_column_names.hpp"
+#include "wheeltwin/deploy/reference_feasibility.hpp"
 #include "wheeltwin/render/figures.hpp"
 #include "wheeltwin/render/render_runs.hpp"
+#include "wheeltwin/run/output_lock.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 
 namespace wheeltwin::cli {
 

@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "commands.hpp"
+#include "exit_codes.hpp"
 #include "wheeltwin/batch/referenced_files.hpp"
 #include "wheeltwin/batch/run_cost.hpp"
 #include "wheeltwin/batch/run_plan.hpp"
-#include "commands.hpp"
-#include "exit_codes.hpp"
 #include "wheeltwin/deploy/reference_feasibility.hpp"
+#include "wheeltwin/gains/gains_file.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/tune/tune_spec.hpp"
-#include "wheeltwin/input/setup_error.hpp"
-#include "wheeltwin/gains/gains_file.hpp"
 
 namespace wheeltwin::cli {
 namespace {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "relaxation_tyre.hpp"
 #include "wheeltwin/contact/lugre_tyre.hpp"
 #include "wheeltwin/contact/native_friction.hpp"
-#include "relaxation_tyre.hpp"
 
 namespace wheeltwin::contact {
 namespace {

@@ -1,7 +1,7 @@
 #include "wheeltwin/contact/native_friction.hpp"
 
-#include "wheeltwin/model/chassis_state.hpp"
 #include "wheeltwin/control/wheel_kinematics.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
 
 namespace wheeltwin::contact {
 

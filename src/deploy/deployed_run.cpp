@@ -6,12 +6,12 @@
 #include <optional>
 #include <stdexcept>
 
+#include "wheeltwin/control/tracking_law.hpp"
 #include "wheeltwin/deploy/deployed_driver.hpp"
 #include "wheeltwin/deploy/flight_log_hooks.hpp"
 #include "wheeltwin/deploy/sil_runtime.hpp"
 #include "wheeltwin/host/scenario_plan.hpp"
 #include "wheeltwin/input/setup_error.hpp"
-#include "wheeltwin/control/tracking_law.hpp"
 
 namespace wheeltwin::deploy {
 
@@ -42,10 +42,10 @@ runtime::RuntimeConfig deployed_config(const scenario::Scenario& s) {
     // the chair's own file runs unchanged: the twin only has to keep its pace
     if (c.loop.rate_hz != s.controller.rate_hz) {
       throw input::SetupError(file.string(),
-                               "loop.rate_hz " + std::to_string(c.loop.rate_hz) +
-                                   " differs from the scenario's controller.rate_hz " +
-                                   std::to_string(s.controller.rate_hz) +
-                                   " (deploy.config_as_is runs the file unchanged)");
+                              "loop.rate_hz " + std::to_string(c.loop.rate_hz) +
+                                  " differs from the scenario's controller.rate_hz " +
+                                  std::to_string(s.controller.rate_hz) +
+                                  " (deploy.config_as_is runs the file unchanged)");
     }
     return c;
   }

@@ -16,9 +16,9 @@
 #include <cstring>
 #include <fstream>
 
+#include "wheeltwin/common/temp_file.hpp"
 #include "wheeltwin/deploy/config_writer.hpp"
 #include "wheeltwin/deploy/sil_runtime.hpp"
-#include "wheeltwin/common/temp_file.hpp"
 #include "wheeltwin/runtime/link_hardware.hpp"
 #include "wheeltwin/runtime/link_key.hpp"
 #include "wheeltwin/runtime/payloads.hpp"

@@ -4,8 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "wheeltwin/faults/sensor_faults.hpp"
 #include "wheeltwin/common/sampler.hpp"
+#include "wheeltwin/faults/sensor_faults.hpp"
 
 namespace wheeltwin::faults {
 namespace {

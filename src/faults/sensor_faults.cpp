@@ -4,8 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "wheeltwin/scenario/fault_loader.hpp"
 #include "wheeltwin/common/sampler.hpp"
+#include "wheeltwin/scenario/fault_loader.hpp"
 
 namespace wheeltwin::faults {
 namespace {

@@ -18,11 +18,11 @@
 #include "wheeltwin/host/host_log.hpp"
 #include "wheeltwin/host/scenario_plan.hpp"
 #include "wheeltwin/host/teleop.hpp"
-#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/runtime/link_key.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 #include "wheeltwin/runtime/strict_number.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace {
 
@@ -40,7 +40,8 @@ constexpr const char* kUsage =
     "usage: wheeltwin-host --config FILE (--scenario FILE | --teleop) [--key FILE]\n"
     "         [--chair HOST:PORT] [--bind HOST:PORT] [--log FILE|DIR] [--connect-timeout S]\n"
     "         [--link-timeout S] [--speed M/S] [--yaw-rate RAD/S] [--deadman S] [--quiet]\n"
-    "  --config FILE        the chair's runtime configuration (controllers/config/chair.yaml): its\n"
+    "  --config FILE        the chair's runtime configuration (controllers/config/chair.yaml): "
+    "its\n"
     "                       link.host addresses, link.key_file, key id, loop rate, limits\n"
     "  --scenario FILE      stream this scenario's reference (trajectory mode)\n"
     "  --teleop             drive from the keyboard (velocity mode): arrows or WASD, space\n"

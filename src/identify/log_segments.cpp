@@ -11,10 +11,10 @@
 #include <stdexcept>
 
 #include "wheeltwin/batch/executor.hpp"
+#include "wheeltwin/control/tracking_error.hpp"
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
 #include "wheeltwin/scenario/road_loader.hpp"
-#include "wheeltwin/control/tracking_error.hpp"
 
 namespace wheeltwin::identify {
 

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/model/chair_geoms.hpp"
 #include "wheeltwin/model/mujoco_handlers.hpp"
-#include "wheeltwin/input/setup_error.hpp"
 
 namespace wheeltwin::model {
 namespace {
@@ -22,7 +22,7 @@ int need(const mjModel* m, mjtObj type, const char* name, const std::string& fil
   const int id = mj_name2id(m, type, name);
   if (id < 0) {
     throw input::SetupError(file, std::string("model has no ") + mju_type2Str(type) + " named '" +
-                                       name + "' (required by the twin, see models/README.md)");
+                                      name + "' (required by the twin, see models/README.md)");
   }
   return id;
 }

@@ -4,8 +4,8 @@
 // tuning.
 #pragma once
 
-#include "wheeltwin/scenario/sensor_spec.hpp"
 #include "wheeltwin/control/slip_ekf.hpp"
+#include "wheeltwin/scenario/sensor_spec.hpp"
 
 namespace wheeltwin::run {
 

@@ -7,13 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "wheeltwin/deploy/deployed_run.hpp"
-#include "wheeltwin/run/run_outputs.hpp"
-#include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
+#include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/runtime/log_summary.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace wheeltwin::run {
 
@@ -110,9 +110,9 @@ LoggedRun logged_run(const flightlog::LogData& log, const std::string& log_name,
     file = log.meta_value("scenario_file");
   } else {
     throw input::SetupError(log_name, "source '" + out.source +
-                                           "' carries no scenario: give --scenario FILE (the "
-                                           "road, the model and the chair's start pose to "
-                                           "replay it on)");
+                                          "' carries no scenario: give --scenario FILE (the "
+                                          "road, the model and the chair's start pose to "
+                                          "replay it on)");
   }
   if (text.empty()) {
     throw options.scenario.empty()

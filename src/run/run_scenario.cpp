@@ -6,18 +6,18 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "ekf_sensor_settings.hpp"
 #include "wheeltwin/contact/contact_factory.hpp"
 #include "wheeltwin/contact/road_map.hpp"
+#include "wheeltwin/control/control_loop.hpp"
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/deploy/flight_log_hooks.hpp"
 #include "wheeltwin/deploy/runtime_log_merge.hpp"
-#include "ekf_sensor_settings.hpp"
 #include "wheeltwin/faults/fault_injector.hpp"
 #include "wheeltwin/run/run_verdict.hpp"
 #include "wheeltwin/scenario/reference_builder.hpp"
 #include "wheeltwin/sim/simulation.hpp"
 #include "wheeltwin/sim/twin_loop.hpp"
-#include "wheeltwin/control/control_loop.hpp"
 
 namespace wheeltwin::run {
 

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "wheeltwin/scenario/reference_spec.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
+#include "wheeltwin/scenario/reference_spec.hpp"
 
 namespace wheeltwin::scenario {
 

@@ -1,7 +1,7 @@
 #include "reference_loader.hpp"
 
-#include "wheeltwin/scenario/reference_builder.hpp"
 #include "reference_checks.hpp"
+#include "wheeltwin/scenario/reference_builder.hpp"
 
 namespace wheeltwin::scenario {
 namespace {

@@ -4,15 +4,15 @@
 
 #include <cstdlib>
 
-#include "wheeltwin/input/input_file.hpp"
-#include "wheeltwin/scenario/fault_loader.hpp"
 #include "reference_loader.hpp"
-#include "wheeltwin/scenario/road_loader.hpp"
-#include "wheeltwin/scenario/run_bounds.hpp"
 #include "sensors_loader.hpp"
-#include "wheeltwin/scenario/yaml_reader.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
+#include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/scenario/fault_loader.hpp"
+#include "wheeltwin/scenario/road_loader.hpp"
+#include "wheeltwin/scenario/run_bounds.hpp"
+#include "wheeltwin/scenario/yaml_reader.hpp"
 
 namespace wheeltwin::scenario {
 namespace {

@@ -15,7 +15,8 @@ std::string geom_label(const mjModel* m, int g) {
 
 }  // namespace
 
-CollisionMonitor::CollisionMonitor(const mjModel* m, const model::ChairIds& ids, std::size_t capacity)
+CollisionMonitor::CollisionMonitor(const mjModel* m, const model::ChairIds& ids,
+                                   std::size_t capacity)
     : chair_geom_(m->ngeom, 0), rolling_geom_(m->ngeom, 0), floor_geom_(ids.floor_geom) {
   for (int g = 0; g < m->ngeom; ++g) {
     if (!model::in_chair(m, g, ids)) continue;

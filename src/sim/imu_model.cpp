@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "wheeltwin/model/chassis_state.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
 
 namespace wheeltwin::sim {
 namespace {

@@ -11,8 +11,8 @@ void wheel_angles(const mjData* d, const model::ChairIds& ids, double out[2]) no
 
 }  // namespace
 
-void SensorChain::configure(const scenario::SensorSpec& spec, const mjModel* m, const model::ChairIds& ids,
-                            std::uint64_t seed) {
+void SensorChain::configure(const scenario::SensorSpec& spec, const mjModel* m,
+                            const model::ChairIds& ids, std::uint64_t seed) {
   ideal_ = spec.ideal();
   dt_s_ = m->opt.timestep;
   if (ideal_) return;
@@ -56,8 +56,9 @@ void SensorChain::after_step(const mjModel* m, const mjData* d, const model::Cha
   }
 }
 
-control::Measurements SensorChain::read(const mjModel* m, const mjData* d, const model::ChairIds& ids,
-                                        double t_s, double start_yaw_rad) const noexcept {
+control::Measurements SensorChain::read(const mjModel* m, const mjData* d,
+                                        const model::ChairIds& ids, double t_s,
+                                        double start_yaw_rad) const noexcept {
   if (ideal_) return read_measurements(m, d, ids, t_s, start_yaw_rad);
   control::Measurements out;
   out.t_s = t_s;

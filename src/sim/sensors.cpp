@@ -2,13 +2,14 @@
 
 #include <algorithm>
 
-#include "wheeltwin/model/chassis_state.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
 
 namespace wheeltwin::sim {
 
-control::Measurements read_measurements(const mjModel* m, const mjData* d, const model::ChairIds& ids,
-                                        double t_s, double start_yaw_rad) noexcept {
+control::Measurements read_measurements(const mjModel* m, const mjData* d,
+                                        const model::ChairIds& ids, double t_s,
+                                        double start_yaw_rad) noexcept {
   (void)m;
   control::Measurements out;
   const mjtNum* s = d->sensordata;

@@ -36,7 +36,8 @@ const char* warning_name(int w) noexcept {
 
 }  // namespace
 
-Simulation::Simulation(const model::ChairModel& chair, std::unique_ptr<contact::ContactModel> contact,
+Simulation::Simulation(const model::ChairModel& chair,
+                       std::unique_ptr<contact::ContactModel> contact,
                        const PhysicsSettings& settings)
     : chair_(chair),
       m_(chair.model.get()),

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "wheeltwin/model/chassis_state.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
+#include "wheeltwin/model/chassis_state.hpp"
 
 namespace wheeltwin::sim {
 namespace {

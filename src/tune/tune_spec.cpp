@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
+#include "wheeltwin/control/tracking_law.hpp"
 #include "wheeltwin/input/input_file.hpp"
 #include "wheeltwin/scenario/yaml_reader.hpp"
-#include "wheeltwin/control/tracking_law.hpp"
 
 namespace wheeltwin::tune {
 namespace {

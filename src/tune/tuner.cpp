@@ -8,9 +8,9 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
-#include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/control/tracking_law.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
+#include "wheeltwin/run/run_outputs.hpp"
 
 namespace wheeltwin::tune {
 namespace {

@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "test_support.hpp"
 #include "wheeltwin/batch/batch_runner.hpp"
 #include "wheeltwin/batch/executor.hpp"
 #include "wheeltwin/batch/merge.hpp"
-#include "test_support.hpp"
 
 namespace wheeltwin::batch {
 namespace {

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <string>
 
+#include "test_support.hpp"
 #include "wheeltwin/batch/batch_runner.hpp"
 #include "wheeltwin/batch/run_cost.hpp"
-#include "test_support.hpp"
 
 namespace wheeltwin::batch {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "wheeltwin/run/metrics.hpp"
 #include "synthetic_log.hpp"
+#include "wheeltwin/run/metrics.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::run {

@@ -3,10 +3,10 @@
 
 #include <set>
 
-#include "wheeltwin/batch/run_plan.hpp"
-#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "test_support.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
 #include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::batch {

@@ -6,8 +6,8 @@
 
 #include "wheeltwin/contact/contact_factory.hpp"
 #include "wheeltwin/contact/road_map.hpp"
-#include "wheeltwin/scenario/road_loader.hpp"
 #include "wheeltwin/model/chassis_state.hpp"
+#include "wheeltwin/scenario/road_loader.hpp"
 #include "wheeltwin/sim/simulation.hpp"
 
 namespace wheeltwin::contact::testing {

@@ -5,9 +5,9 @@
 #include <filesystem>
 
 #include "wheeltwin/contact/road_map.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/scenario/road_loader.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 using wheeltwin::testing::absolute;

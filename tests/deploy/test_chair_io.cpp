@@ -2,9 +2,9 @@
 // DC motor model, motors heating through the runtime's thermal model.
 #include <gtest/gtest.h>
 
+#include "deploy_fixture.hpp"
 #include "wheeltwin/contact/contact_factory.hpp"
 #include "wheeltwin/deploy/chair_io.hpp"
-#include "deploy_fixture.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::deploy {

@@ -2,8 +2,8 @@
 // located errors.
 #include <gtest/gtest.h>
 
-#include "wheeltwin/deploy/deployed_run.hpp"
 #include "deploy_fixture.hpp"
+#include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/input/setup_error.hpp"
 
 namespace wheeltwin::deploy {
@@ -64,7 +64,8 @@ TEST(DeploySpec, TheScenariosControllerReplacesTheConfigurationsOne) {
   s.controller.torque_limit_Nm = 40.0;
   const runtime::RuntimeConfig c = deployed_config(s);
   EXPECT_EQ(c.law, "backstepping");
-  EXPECT_EQ(c.gains.size(), 0u);  // controllers/config/chair.yaml's kanayama gains are not carried over
+  EXPECT_EQ(c.gains.size(),
+            0u);  // controllers/config/chair.yaml's kanayama gains are not carried over
   EXPECT_DOUBLE_EQ(c.loop.rate_hz, 100.0);
   EXPECT_DOUBLE_EQ(c.loop.torque_limit_Nm, 40.0);
   // the rest is the configuration file's
@@ -96,8 +97,10 @@ TEST(DeploySpec, ConfigAsIsRunsTheFileUnchangedAndNeedsHilAndAFile) {
   EXPECT_NE(sil.find("needs deploy.mode hil and deploy.config"), std::string::npos) << sil;
   EXPECT_NE(error_of("deploy: {mode: hil, config_as_is: true}\n").find("deploy.config_as_is"),
             std::string::npos);
-  EXPECT_EQ(error_of("deploy: {mode: hil, config: ../controllers/config/chair.yaml, config_as_is: true}\n"),
-            "");
+  EXPECT_EQ(
+      error_of(
+          "deploy: {mode: hil, config: ../controllers/config/chair.yaml, config_as_is: true}\n"),
+      "");
 }
 
 }  // namespace

@@ -7,14 +7,14 @@
 #include <filesystem>
 #include <string>
 
+#include "deploy_fixture.hpp"
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/deploy/reference_feasibility.hpp"
-#include "deploy_fixture.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
 #include "wheeltwin/scenario/reference_builder.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::deploy {

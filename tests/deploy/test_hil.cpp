@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "wheeltwin/deploy/hil_runtime.hpp"
 #include "deploy_fixture.hpp"
+#include "wheeltwin/deploy/hil_runtime.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::deploy {

@@ -13,9 +13,9 @@
 #include <fstream>
 #include <thread>
 
-#include "wheeltwin/deploy/hil_runtime.hpp"
 #include "wheeltwin/common/child_process.hpp"
 #include "wheeltwin/common/temp_file.hpp"
+#include "wheeltwin/deploy/hil_runtime.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"
 #include "wheeltwin/runtime/payloads.hpp"
 #include "wheeltwin/runtime/safety_supervisor.hpp"

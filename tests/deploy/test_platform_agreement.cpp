@@ -11,8 +11,8 @@ namespace {
 using wheeltwin::testing::absolute;
 using wheeltwin::testing::Tolerance;
 
-// controllers/config/chair.yaml rounds to 3-4 significant digits: 0.3 % of each value, and 0.5 mm on
-// the lengths (r and d are sub-millimetre quantities of the loaded model)
+// controllers/config/chair.yaml rounds to 3-4 significant digits: 0.3 % of each value, and 0.5 mm
+// on the lengths (r and d are sub-millimetre quantities of the loaded model)
 const Tolerance kRounding{0.0, 3e-3};
 
 TEST(PlatformAgreement, ChairYamlMatchesThePlatformDerivedFromTheModel) {
@@ -20,7 +20,8 @@ TEST(PlatformAgreement, ChairYamlMatchesThePlatformDerivedFromTheModel) {
       wheeltwin::model::load_chair_model(WHEELTWIN_SOURCE_DIR "/models/wheelchair.xml");
   const wheeltwin::control::PlatformParams& model = chair.platform;
   const wheeltwin::control::PlatformParams file =
-      wheeltwin::runtime::load_config(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml").loop.platform;
+      wheeltwin::runtime::load_config(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml")
+          .loop.platform;
   EXPECT_WITHIN(file.m_kg, model.m_kg, kRounding);
   EXPECT_WITHIN(file.m_w_kg, model.m_w_kg, kRounding);
   EXPECT_WITHIN(file.I_kgm2, model.I_kgm2, kRounding);
@@ -34,7 +35,8 @@ TEST(PlatformAgreement, ChairYamlMatchesThePlatformDerivedFromTheModel) {
 TEST(PlatformAgreement, RuntimeDefaultsAreTheNumbersOfChairYaml) {
   const auto d = wheeltwin::runtime::parse_config("", "(defaults)").loop.platform;
   const auto f =
-      wheeltwin::runtime::load_config(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml").loop.platform;
+      wheeltwin::runtime::load_config(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml")
+          .loop.platform;
   EXPECT_WITHIN(d.m_kg, f.m_kg, absolute(0.0));
   EXPECT_WITHIN(d.m_w_kg, f.m_w_kg, absolute(0.0));
   EXPECT_WITHIN(d.I_kgm2, f.I_kgm2, absolute(0.0));

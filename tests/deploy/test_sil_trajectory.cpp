@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "deploy_fixture.hpp"
 #include "wheeltwin/contact/contact_factory.hpp"
 #include "wheeltwin/deploy/deployed_driver.hpp"
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/deploy/sil_runtime.hpp"
-#include "deploy_fixture.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"

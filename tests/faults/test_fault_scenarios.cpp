@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "wheeltwin/batch/run_plan.hpp"
 #include "sil_harness.hpp"
+#include "wheeltwin/batch/run_plan.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace wheeltwin::faults::test {

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "wheeltwin/tune/tune_spec.hpp"
 #include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/tune/tune_spec.hpp"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "hud.hpp"
-#include "scene_decor.hpp"
 #include "render_test_support.hpp"
+#include "scene_decor.hpp"
 #include "wheeltwin/render/frame_renderer.hpp"
 #include "wheeltwin/render/nice_axis.hpp"
 #include "wheeltwin/render/synthetic_run.hpp"

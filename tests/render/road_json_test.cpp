@@ -4,9 +4,9 @@
 
 #include <fstream>
 
-#include "wheeltwin/contact/road_map.hpp"
-#include "scene_decor.hpp"
 #include "render_test_support.hpp"
+#include "scene_decor.hpp"
+#include "wheeltwin/contact/road_map.hpp"
 #include "wheeltwin/render/run_record.hpp"
 #include "wheeltwin/render/synthetic_run.hpp"
 #include "wheeltwin/testing/tolerance.hpp"

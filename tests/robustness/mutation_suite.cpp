@@ -1,8 +1,8 @@
 // The mutation suite: mutants of every bundled scenario, tuning file, tyre file and
-// controllers/config/chair.yaml (deleted keys, swapped types, non-finite and extreme numbers, long strings,
-// anchors and aliases, duplicate keys, extra documents, invalid UTF-8, NUL bytes, truncation,
-// byte flips), each loaded as `validate` loads it; a share of the accepted scenarios is run.
-// It checks invariants, not outputs:
+// controllers/config/chair.yaml (deleted keys, swapped types, non-finite and extreme numbers, long
+// strings, anchors and aliases, duplicate keys, extra documents, invalid UTF-8, NUL bytes,
+// truncation, byte flips), each loaded as `validate` loads it; a share of the accepted scenarios is
+// run. It checks invariants, not outputs:
 //  * loading ends within its budget, accepted or rejected, and every message is located
 //    (file:line with line >= 1); no other exception escapes;
 //  * an accepted scenario runs within its budget to a documented status;
@@ -29,14 +29,14 @@
 
 #include "wheeltwin/batch/referenced_files.hpp"
 #include "wheeltwin/batch/run_plan.hpp"
+#include "wheeltwin/gains/gains_file.hpp"
 #include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/runtime/runtime_config.hpp"
 #include "wheeltwin/scenario/road_loader.hpp"
 #include "wheeltwin/tune/tune_spec.hpp"
-#include "wheeltwin/gains/gains_file.hpp"
-#include "wheeltwin/input/setup_error.hpp"
-#include "wheeltwin/runtime/runtime_config.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace wheeltwin::testing {
 

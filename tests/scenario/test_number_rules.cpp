@@ -8,8 +8,8 @@
 #include <string>
 
 #include "malformed_case.hpp"
-#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "malformed_case.hpp"
-#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace {
 

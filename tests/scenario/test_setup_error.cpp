@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "wheeltwin/input/input_file.hpp"
-#include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/gains/gains_file.hpp"
+#include "wheeltwin/input/input_file.hpp"
+#include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 
 namespace {
 
@@ -31,7 +31,7 @@ TEST(SetupError, IssueOfTheWholeFileReadsFileRule) {
 
 TEST(SetupError, WhatListsEveryIssueOneALine) {
   const input::SetupError e({input::Issue{"a.yaml", 2, 3, "x", "1", "must be > 1"},
-                              input::Issue{"a.yaml", 5, 1, "y", "", "unknown key"}});
+                             input::Issue{"a.yaml", 5, 1, "y", "", "unknown key"}});
   EXPECT_STREQ(e.what(), "a.yaml:2:3: x = 1: must be > 1\na.yaml:5:1: y: unknown key");
   EXPECT_EQ(e.issues().size(), 2u);
 }

@@ -11,9 +11,9 @@
 
 #include "wheeltwin/input/input_file.hpp"
 #include "wheeltwin/input/json_text.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/input/strict_yaml.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
-#include "wheeltwin/input/setup_error.hpp"
 
 namespace {
 

@@ -6,10 +6,10 @@
 #include <cstdio>
 
 #include "wheeltwin/contact/native_friction.hpp"
+#include "wheeltwin/control/models/no_slip_model.hpp"
 #include "wheeltwin/model/chair_model.hpp"
 #include "wheeltwin/model/chassis_state.hpp"
 #include "wheeltwin/sim/simulation.hpp"
-#include "wheeltwin/control/models/no_slip_model.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
 namespace {

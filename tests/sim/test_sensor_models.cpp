@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "wheeltwin/contact/native_friction.hpp"
+#include "wheeltwin/control/velocity_estimator.hpp"
 #include "wheeltwin/run/recorder.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/sim/sensors.hpp"
 #include "wheeltwin/sim/simulation.hpp"
 #include "wheeltwin/sim/twin_loop.hpp"
-#include "wheeltwin/control/velocity_estimator.hpp"
 #include "wheeltwin/testing/alloc_counter.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
 
@@ -360,7 +360,8 @@ TEST(SensorModels, TwinStepWithTheChairSensorsAllocatesNothingAfterSetUp) {
   scenario::Scenario s = scenario::load_scenario(
       WHEELTWIN_SOURCE_DIR "/scenarios/dissertation/T4.1_circle_no_slip.yaml");
   s.sensors.model = "chair";
-  const model::ChairModel chair = model::load_chair_model(s.model, wheeltwin::run::plant_changes(s));
+  const model::ChairModel chair =
+      model::load_chair_model(s.model, wheeltwin::run::plant_changes(s));
   sim::Simulation twin(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair), {});
   twin.configure_sensors(s.sensors, s.seed);
   wheeltwin::control::ControlLoop ctl;

@@ -5,11 +5,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "test_support.hpp"
-#include "wheeltwin/tune/tuner.hpp"
 #include "wheeltwin/input/setup_error.hpp"
+#include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/testing/tolerance.hpp"
+#include "wheeltwin/tune/tuner.hpp"
 
 namespace wheeltwin::tune {
 namespace {

@@ -44,8 +44,8 @@ inline constexpr std::uintmax_t kMaxGainsFileBytes = 1u << 20;
 /// returned as issues (named key_path.name, their file left empty for the caller to name); an
 /// unknown law is one issue.
 std::vector<input::Issue> read_gain_mapping(const YAML::Node& node, const std::string& law,
-                                             const std::string& key_path,
-                                             std::vector<GainValue>* out);
+                                            const std::string& key_path,
+                                            std::vector<GainValue>* out);
 
 /// Parses a gains document (file names it in messages). Throws input::SetupError.
 GainsDocument parse_gains_document(const std::string& text, const std::string& file);

@@ -6,8 +6,8 @@
 #include <span>
 #include <string>
 
-#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/control/control_loop.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"
 #include "wheeltwin/runtime/local_reset.hpp"
 #include "wheeltwin/runtime/log_writer.hpp"

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "wheeltwin/model/chair_model.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
 #include "wheeltwin/scenario/scenario.hpp"
-#include "wheeltwin/model/chair_model.hpp"
 
 namespace wheeltwin::batch {
 

@@ -4,10 +4,10 @@
 // speed, current limit), with the motors heating through the runtime's thermal model.
 #pragma once
 
-#include "wheeltwin/sim/simulation.hpp"
 #include "wheeltwin/runtime/hardware.hpp"
 #include "wheeltwin/runtime/motor_model.hpp"
 #include "wheeltwin/runtime/motor_thermal.hpp"
+#include "wheeltwin/sim/simulation.hpp"
 
 namespace wheeltwin::deploy {
 

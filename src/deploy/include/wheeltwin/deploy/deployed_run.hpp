@@ -10,10 +10,10 @@
 #include "wheeltwin/deploy/hil_runtime.hpp"
 #include "wheeltwin/deploy/intervention_log.hpp"
 #include "wheeltwin/deploy/reference_feasibility.hpp"
-#include "wheeltwin/scenario/scenario.hpp"
-#include "wheeltwin/sim/twin_loop.hpp"
 #include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
+#include "wheeltwin/scenario/scenario.hpp"
+#include "wheeltwin/sim/twin_loop.hpp"
 
 namespace wheeltwin::deploy {
 
@@ -39,8 +39,8 @@ struct DeployedRun {
   Feasibility feasibility{};  ///< The reference against the runtime's limits, before the run.
 };
 
-/// The runtime configuration file used when a scenario names none: controllers/config/chair.yaml of the
-/// source tree ($WHEELTWIN_CONFIG_DIR/chair.yaml when that is set).
+/// The runtime configuration file used when a scenario names none: controllers/config/chair.yaml of
+/// the source tree ($WHEELTWIN_CONFIG_DIR/chair.yaml when that is set).
 std::filesystem::path default_config_path();
 
 /// The configuration a deployed scenario runs: deploy.config (default_config_path() when

@@ -10,10 +10,10 @@
 #include "wheeltwin/deploy/deployed_driver.hpp"
 #include "wheeltwin/deploy/logged_actuation_driver.hpp"
 #include "wheeltwin/deploy/sil_runtime.hpp"
+#include "wheeltwin/runtime/flight_recorder.hpp"
 #include "wheeltwin/scenario/scenario.hpp"
 #include "wheeltwin/sim/simulation.hpp"
 #include "wheeltwin/sim/twin_loop.hpp"
-#include "wheeltwin/runtime/flight_recorder.hpp"
 
 namespace wheeltwin::deploy {
 

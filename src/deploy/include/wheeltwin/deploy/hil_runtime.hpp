@@ -20,8 +20,8 @@
 #include <memory>
 #include <string>
 
-#include "wheeltwin/deploy/runtime_port.hpp"
 #include "wheeltwin/common/child_process.hpp"
+#include "wheeltwin/deploy/runtime_port.hpp"
 #include "wheeltwin/runtime/link_endpoint.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
 

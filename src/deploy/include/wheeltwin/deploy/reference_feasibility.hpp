@@ -9,10 +9,10 @@
 
 #include <string>
 
-#include "wheeltwin/scenario/scenario.hpp"
-#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
+#include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/runtime/runtime_config.hpp"
+#include "wheeltwin/scenario/scenario.hpp"
 
 namespace wheeltwin::deploy {
 

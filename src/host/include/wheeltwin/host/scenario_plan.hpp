@@ -7,12 +7,12 @@
 #include <memory>
 #include <string>
 
+#include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 #include "wheeltwin/host/host_link.hpp"
 #include "wheeltwin/host/reference_stream.hpp"
+#include "wheeltwin/runtime/safety_supervisor.hpp"
 #include "wheeltwin/scenario/reference_spec.hpp"
 #include "wheeltwin/scenario/scenario.hpp"
-#include "wheeltwin/control/trajectory/reference_trajectory.hpp"
-#include "wheeltwin/runtime/safety_supervisor.hpp"
 
 namespace wheeltwin::host {
 

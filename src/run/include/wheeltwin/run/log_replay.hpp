@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 #include "wheeltwin/deploy/logged_actuation_driver.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
-#include "wheeltwin/scenario/scenario.hpp"
-#include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 #include "wheeltwin/runtime/log_reader.hpp"
+#include "wheeltwin/scenario/scenario.hpp"
 
 namespace wheeltwin::run {
 

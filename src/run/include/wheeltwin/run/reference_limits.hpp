@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "wheeltwin/contact/road_map.hpp"
+#include "wheeltwin/model/chair_model.hpp"
 #include "wheeltwin/run/timeseries_columns.hpp"
 #include "wheeltwin/scenario/road_spec.hpp"
-#include "wheeltwin/model/chair_model.hpp"
 
 namespace wheeltwin::run {
 

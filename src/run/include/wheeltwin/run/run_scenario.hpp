@@ -10,19 +10,19 @@
 #include <string>
 #include <vector>
 
+#include "wheeltwin/control/control_loop.hpp"
+#include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 #include "wheeltwin/deploy/hil_runtime.hpp"
 #include "wheeltwin/deploy/logged_actuation_driver.hpp"
 #include "wheeltwin/deploy/reference_feasibility.hpp"
+#include "wheeltwin/model/chair_model.hpp"
 #include "wheeltwin/run/metrics.hpp"
 #include "wheeltwin/run/recorder.hpp"
 #include "wheeltwin/run/reference_limits.hpp"
 #include "wheeltwin/run/run_events.hpp"
 #include "wheeltwin/run/traction_metrics.hpp"
 #include "wheeltwin/scenario/scenario.hpp"
-#include "wheeltwin/model/chair_model.hpp"
 #include "wheeltwin/sim/simulation.hpp"
-#include "wheeltwin/control/control_loop.hpp"
-#include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 
 namespace wheeltwin::run {
 

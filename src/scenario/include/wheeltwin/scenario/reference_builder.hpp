@@ -3,9 +3,9 @@
 
 #include <memory>
 
-#include "wheeltwin/scenario/reference_spec.hpp"
 #include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 #include "wheeltwin/control/trajectory/trajectory_error.hpp"
+#include "wheeltwin/scenario/reference_spec.hpp"
 
 namespace wheeltwin::scenario {
 

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "wheeltwin/control/traction_stage.hpp"
 #include "wheeltwin/scenario/deploy_spec.hpp"
 #include "wheeltwin/scenario/fault_spec.hpp"
 #include "wheeltwin/scenario/reference_spec.hpp"
 #include "wheeltwin/scenario/road_spec.hpp"
 #include "wheeltwin/scenario/sensor_spec.hpp"
-#include "wheeltwin/control/traction_stage.hpp"
 
 namespace wheeltwin::scenario {
 

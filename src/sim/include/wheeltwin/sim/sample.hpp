@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "wheeltwin/sim/wheel_loads.hpp"
 #include "wheeltwin/control/types.hpp"
+#include "wheeltwin/sim/wheel_loads.hpp"
 
 namespace wheeltwin::sim {
 

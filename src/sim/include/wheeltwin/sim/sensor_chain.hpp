@@ -10,13 +10,13 @@
 
 #include <cstdint>
 
-#include "wheeltwin/scenario/sensor_spec.hpp"
+#include "wheeltwin/control/types.hpp"
 #include "wheeltwin/model/chair_model.hpp"
+#include "wheeltwin/scenario/sensor_spec.hpp"
 #include "wheeltwin/sim/encoder_model.hpp"
 #include "wheeltwin/sim/imu_model.hpp"
 #include "wheeltwin/sim/temperature_model.hpp"
 #include "wheeltwin/sim/ultrasound_model.hpp"
-#include "wheeltwin/control/types.hpp"
 
 namespace wheeltwin::sim {
 
@@ -41,11 +41,12 @@ class SensorChain {
   bool needs_sensor_stage(long step) const noexcept;
   /// After physics step `step`: samples what is due (d's sensordata and kinematics are those
   /// of the step's start, its qpos that of its end).
-  void after_step(const mjModel* m, const mjData* d, const model::ChairIds& ids, long step) noexcept;
+  void after_step(const mjModel* m, const mjData* d, const model::ChairIds& ids,
+                  long step) noexcept;
 
   /// The controller's sample at t_s [s]; start_yaw_rad is the ideal chain's yaw reference.
-  control::Measurements read(const mjModel* m, const mjData* d, const model::ChairIds& ids, double t_s,
-                             double start_yaw_rad) const noexcept;
+  control::Measurements read(const mjModel* m, const mjData* d, const model::ChairIds& ids,
+                             double t_s, double start_yaw_rad) const noexcept;
   /// Motor temperature sensor i [deg C] at t_s [s] of a motor at true_C [deg C].
   double motor_temperature_C(int i, double true_C, double t_s) const noexcept;
 

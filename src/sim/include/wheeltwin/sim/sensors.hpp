@@ -4,8 +4,8 @@
 
 #include <mujoco/mujoco.h>
 
-#include "wheeltwin/model/chair_model.hpp"
 #include "wheeltwin/control/types.hpp"
+#include "wheeltwin/model/chair_model.hpp"
 
 namespace wheeltwin::sim {
 
@@ -15,7 +15,8 @@ inline constexpr double kRangeMax_m = 6.0;
 
 /// Reads the measurements at time t_s. Yaw is reported relative to start_yaw_rad, as the
 /// chair's AHRS does; ranges are clamped to [0.2, 6] m (no echo reads as 6 m).
-control::Measurements read_measurements(const mjModel* m, const mjData* d, const model::ChairIds& ids,
-                                        double t_s, double start_yaw_rad) noexcept;
+control::Measurements read_measurements(const mjModel* m, const mjData* d,
+                                        const model::ChairIds& ids, double t_s,
+                                        double start_yaw_rad) noexcept;
 
 }  // namespace wheeltwin::sim

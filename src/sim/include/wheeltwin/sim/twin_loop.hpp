@@ -5,11 +5,11 @@
 
 #include <atomic>
 
+#include "wheeltwin/control/control_loop.hpp"
+#include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 #include "wheeltwin/sim/collision_monitor.hpp"
 #include "wheeltwin/sim/sample.hpp"
 #include "wheeltwin/sim/simulation.hpp"
-#include "wheeltwin/control/control_loop.hpp"
-#include "wheeltwin/control/trajectory/reference_trajectory.hpp"
 
 namespace wheeltwin::sim {
 

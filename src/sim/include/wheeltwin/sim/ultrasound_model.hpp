@@ -11,8 +11,8 @@
 #include <array>
 #include <cstdint>
 
-#include "wheeltwin/scenario/sensor_spec.hpp"
 #include "wheeltwin/model/chair_model.hpp"
+#include "wheeltwin/scenario/sensor_spec.hpp"
 #include "wheeltwin/sim/sensor_rng.hpp"
 
 namespace wheeltwin::sim {
