@@ -73,7 +73,7 @@ Action add_stability(CLI::App& app) {
                   "Test scenarios or folders of them (default: scenarios/stability)");
   cmd->add_option("--config", o->config,
                   "Runtime configuration whose controller and limits the tests run (default: "
-                  "controllers/config/chair.yaml)");
+                  "chair/config/chair.yaml)");
   cmd->add_option("--gains", o->gains, "Gains file layered on the configuration's gains");
   cmd->add_option("--out", o->out, "Output folder: runs/, stability.csv/.json/.md, figures, videos")
       ->required();
@@ -124,17 +124,21 @@ Action add_stability(CLI::App& app) {
     try {
       const run::OutputLock lock(out);
       std::map<std::string, std::vector<render::FigureSeries>> per_test;
+      // the controller's nominal platform of each model file, loaded once for all its runs
+      std::map<fs::path, control::PlatformParams> nominal_of;
       for (const batch::RunSpec& spec : plan.runs) {
         const scenario::Scenario& s = spec.scenario;
         const double slope_deg = s.road.slope_rad * 180.0 / 3.14159265358979323846;
         const std::string variant = variant_of(spec, n_overrides);
         const std::string name = run_name(spec, slope_deg, !variant.empty());
         const fs::path dir = out / "runs" / name;
-        const model::ChairModel nominal = model::load_chair_model(s.model);
+        auto nominal = nominal_of.find(s.model);
+        if (nominal == nominal_of.end())
+          nominal = nominal_of.emplace(s.model, model::load_chair_model(s.model).platform).first;
         const model::ChairModel plant = run::load_plant(s);
         run::RunOptions options;
         options.stop = &catch_stop_signals();
-        const run::RunResult r = run::run_scenario(s, plant, nominal.platform, options);
+        const run::RunResult r = run::run_scenario(s, plant, nominal->second, options);
         run::write_run_outputs(dir, s, r);
         batch::StabilityRow row;
         row.test = s.name;
