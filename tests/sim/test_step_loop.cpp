@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 
+#include "scratch_files.hpp"
 #include "wheeltwin/contact/native_friction.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
@@ -26,20 +27,8 @@ using wheeltwin::testing::absolute;
 
 const fs::path kRoot = WHEELTWIN_SOURCE_DIR;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("wheeltwin_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using wheeltwin::sim_testing::slurp;
+using wheeltwin::sim_testing::temp_dir;
 
 scenario::Scenario short_t41(double duration_s) {
   scenario::Scenario s =

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "scratch_files.hpp"
 #include "wheeltwin/run/csv_stream.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
@@ -25,20 +26,8 @@ namespace scenario = wheeltwin::scenario;
 
 const fs::path kRoot = WHEELTWIN_SOURCE_DIR;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("wheeltwin_stream_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using wheeltwin::sim_testing::slurp;
+using wheeltwin::sim_testing::temp_dir;
 
 // the summary without the wall-clock fields
 nlohmann::json summary_of(const fs::path& dir) {
