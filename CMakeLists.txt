@@ -93,10 +93,10 @@ set(WHEELTWIN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # the rest of the chair's software (controllers/): the input readers and the gains file format
 # it shares with the twin, and the runtime wheeltwin-controller
-add_subdirectory(controllers/input)
-add_subdirectory(controllers/gains)
+add_subdirectory(chair/input)
+add_subdirectory(chair/gains)
 if(runtime IN_LIST WHEELTWIN_LAYERS)
-  add_subdirectory(controllers/runtime)
+  add_subdirectory(chair/runtime)
 endif()
 add_subdirectory(src)
 if(WHEELTWIN_BUILD_TESTS)

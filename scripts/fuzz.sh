@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets in controllers/fuzz/ (the chair's parsers) and tests/fuzz/ (the
+# Builds the libFuzzer targets in chair/fuzz/ (the chair's parsers) and tests/fuzz/ (the
 # twin's loaders) with clang under ASan and UBSan and runs each for a
 # bounded time (a hang: one input over 5 s; leaks: LeakSanitizer). Every source is compiled once
 # into an object, nproc at a time, then the five targets are linked from the objects. Installs
@@ -24,29 +24,29 @@ fi
 
 mkdir -p "$out/obj"
 jobs="$(nproc)"
-include=(-I"$root/controllers/runtime/include" -I"$root/controllers/runtime" -I"$root/controllers/gains/include"
-  -I"$root/src/common/include" -I"$root/controllers/include" -I"$root/controllers/input/include"
+include=(-I"$root/chair/runtime/include" -I"$root/chair/runtime" -I"$root/chair/gains/include"
+  -I"$root/src/common/include" -I"$root/controllers/include" -I"$root/chair/input/include"
   -I"$root/src/scenario/include" -I"$root/src/batch/include" -I"$root/src/tune/include"
   -I/usr/include/eigen3)
 defines=(-DWHEELTWIN_MODEL_DIR="\"$root/models\"" -DWHEELTWIN_SOURCE_DIR="\"$root\"")
 common=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-runtime_src="$root/controllers/runtime"
+runtime_src="$root/chair/runtime"
 mapfile -t control_src < <(find "$root/controllers/src" -name '*.cpp' | sort)
-mapfile -t input_src < <(find "$root/controllers/input" -name '*.cpp' | sort)
+mapfile -t input_src < <(find "$root/chair/input" -name '*.cpp' | sort)
 mapfile -t scenario_src < <(find "$root/src/scenario" -name '*.cpp' | sort)
 
 # each target's sources (libraries after the --)
-frame_src=("$root/controllers/fuzz/fuzz_frame.cpp" "$runtime_src/frame.cpp" "$runtime_src/payloads.cpp"
+frame_src=("$root/chair/fuzz/fuzz_frame.cpp" "$runtime_src/frame.cpp" "$runtime_src/payloads.cpp"
   "$runtime_src/link_session.cpp" -- -lsodium)
-config_src=("$root/controllers/fuzz/fuzz_config.cpp" "$runtime_src/runtime_config.cpp"
+config_src=("$root/chair/fuzz/fuzz_config.cpp" "$runtime_src/runtime_config.cpp"
   "$runtime_src/safety_supervisor.cpp" "$runtime_src/sensor_monitor.cpp"
-  "$root/controllers/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" -- -lyaml-cpp)
+  "$root/chair/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" -- -lyaml-cpp)
 scenario_target_src=("$root/tests/fuzz/fuzz_scenario.cpp" "${scenario_src[@]}"
-  "$root/controllers/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" -- -lyaml-cpp -lsodium)
+  "$root/chair/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" -- -lyaml-cpp -lsodium)
 tuning_src=("$root/tests/fuzz/fuzz_tuning.cpp" "$root/src/tune/tune_spec.cpp"
   "$root/src/batch/run_plan.cpp" "$root/src/batch/key_path.cpp" "${scenario_src[@]}"
-  "$root/controllers/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" -- -lyaml-cpp -lsodium)
-log_src=("$root/controllers/fuzz/fuzz_log.cpp" "$runtime_src/log_reader.cpp" "$runtime_src/log_format.cpp"
+  "$root/chair/gains/gains_file.cpp" "${control_src[@]}" "${input_src[@]}" -- -lyaml-cpp -lsodium)
+log_src=("$root/chair/fuzz/fuzz_log.cpp" "$runtime_src/log_reader.cpp" "$runtime_src/log_format.cpp"
   "$runtime_src/log_writer.cpp" "$runtime_src/log_summary.cpp" -- -lpthread)
 
 # the object of a source: its repository path with / as _
@@ -117,7 +117,7 @@ status=0
 for target in fuzz_frame fuzz_config fuzz_scenario fuzz_tuning fuzz_log; do
   corpus="$out/corpus_${target#fuzz_}"
   mkdir -p "$corpus"
-  cp -n "$root/controllers/fuzz/corpus/${target#fuzz_}/"* "$corpus/" 2>/dev/null || true
+  cp -n "$root/chair/fuzz/corpus/${target#fuzz_}/"* "$corpus/" 2>/dev/null || true
   echo "fuzz: $target for ${seconds} s" >&2
   if ! "$out/$target" -max_total_time="$seconds" -max_len=4096 -timeout=5 -print_final_stats=1 \
       -artifact_prefix="$out/$target-" "$corpus" 2>"$out/$target.log"; then

@@ -67,7 +67,7 @@ target_compile_definitions(wheeltwin-controller PRIVATE
 
 # install and .deb packaging (amd64 here; arm64 with scripts/package_debs.sh)
 install(TARGETS wheeltwin-controller RUNTIME DESTINATION bin COMPONENT runtime)
-install(FILES ${WHEELTWIN_SOURCE_DIR}/controllers/config/chair.yaml DESTINATION share/wheeltwin
+install(FILES ${WHEELTWIN_SOURCE_DIR}/chair/config/chair.yaml DESTINATION share/wheeltwin
   COMPONENT runtime)
 # the systemd unit (/usr/lib/systemd/system) and the deployment guide and link specification
 install(FILES ${WHEELTWIN_SOURCE_DIR}/packaging/wheeltwin-controller.service

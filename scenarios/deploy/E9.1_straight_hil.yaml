@@ -12,7 +12,7 @@ controller:
   type: kanayama
   state_source: estimated
 road: {contact: lugre, theta: 1.0}
-deploy: {mode: hil, config: ../../controllers/config/chair.yaml}
+deploy: {mode: hil, config: ../../chair/config/chair.yaml}
 expect:
   from_s: 4
   speed_error_below_mps: 0.04

@@ -11,7 +11,7 @@ controller:
   type: kanayama
   state_source: estimated
 road: {contact: lugre, theta: 1.0}
-deploy: {mode: sil, config: ../../controllers/config/chair.yaml}
+deploy: {mode: sil, config: ../../chair/config/chair.yaml}
 expect:
   from_s: 4
   speed_error_below_mps: 0.04

@@ -1,5 +1,5 @@
 # Dynamic stability test after ISO 7176-2 (docs/stability.md): forward stability: travelling downhill at full speed, the emergency stop pressed at 2.5 s and held.
-# Run the set with `wheeltwin stability --out DIR` (SIL, controllers/config/chair.yaml's controller and
+# Run the set with `wheeltwin stability --out DIR` (SIL, chair/config/chair.yaml's controller and
 # limits); scored on the wheel-lift scale from the contact solve, logged at 1 kHz.
 name: forward-estop-downhill
 description: >

@@ -1,5 +1,5 @@
 # Dynamic stability test after ISO 7176-2 (docs/stability.md): kerb: up a 3 deg ramp onto two 50 mm platforms side by side at full speed; the right one ends 1.5 m on, so the right drive wheel and caster drop 50 mm while the left stay up.
-# Run the set with `wheeltwin stability --out DIR` (SIL, controllers/config/chair.yaml's controller and
+# Run the set with `wheeltwin stability --out DIR` (SIL, chair/config/chair.yaml's controller and
 # limits); scored on the wheel-lift scale from the contact solve, logged at 1 kHz.
 name: kerb-drop-one-side-50mm
 description: >

@@ -1,5 +1,5 @@
 # Dynamic stability test after ISO 7176-2 (docs/stability.md): lateral stability: a full-speed circle on the flat (1 m/s at the 1 rad/s yaw-rate limit, radius 1 m).
-# Run the set with `wheeltwin stability --out DIR` (SIL, controllers/config/chair.yaml's controller and
+# Run the set with `wheeltwin stability --out DIR` (SIL, chair/config/chair.yaml's controller and
 # limits); scored on the wheel-lift scale from the contact solve, logged at 1 kHz.
 name: lateral-circle-flat
 description: >

@@ -1,5 +1,5 @@
 # Dynamic stability test after ISO 7176-2 (docs/stability.md): lateral stability: straight across the slope at full speed, then a sudden full turn (the 1 rad/s yaw limit) towards uphill, the downhill side outside.
-# Run the set with `wheeltwin stability --out DIR` (SIL, controllers/config/chair.yaml's controller and
+# Run the set with `wheeltwin stability --out DIR` (SIL, chair/config/chair.yaml's controller and
 # limits); scored on the wheel-lift scale from the contact solve, logged at 1 kHz.
 name: lateral-j-turn
 description: >

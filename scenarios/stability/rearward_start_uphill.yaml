@@ -1,5 +1,5 @@
 # Dynamic stability test after ISO 7176-2 (docs/stability.md): rearward stability: starting forward uphill at full command (the speed limit, 1 m/s) from rest.
-# Run the set with `wheeltwin stability --out DIR` (SIL, controllers/config/chair.yaml's controller and
+# Run the set with `wheeltwin stability --out DIR` (SIL, chair/config/chair.yaml's controller and
 # limits); scored on the wheel-lift scale from the contact solve, logged at 1 kHz.
 name: rearward-start-uphill
 description: >

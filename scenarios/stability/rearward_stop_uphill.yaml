@@ -1,5 +1,5 @@
 # Dynamic stability test after ISO 7176-2 (docs/stability.md): rearward stability: travelling uphill at full speed, the command released to stop at 2.5 s.
-# Run the set with `wheeltwin stability --out DIR` (SIL, controllers/config/chair.yaml's controller and
+# Run the set with `wheeltwin stability --out DIR` (SIL, chair/config/chair.yaml's controller and
 # limits); scored on the wheel-lift scale from the contact solve, logged at 1 kHz.
 name: rearward-stop-uphill
 description: >

@@ -45,7 +45,7 @@ Action add_plan(CLI::App& app) {
          "--runtime-config", o->runtime_config,
          "Runtime configuration whose limits the reference must keep (exit 1 when "
          "beyond them; without it the scenario's deploy.config, else "
-         "controllers/config/chair.yaml, is checked and only a deployed scenario must keep them)")
+         "chair/config/chair.yaml, is checked and only a deployed scenario must keep them)")
       ->check(CLI::ExistingFile);
   return [o] {
     scenario::Scenario s;

@@ -40,7 +40,7 @@ constexpr const char* kUsage =
     "usage: wheeltwin-host --config FILE (--scenario FILE | --teleop) [--key FILE]\n"
     "         [--chair HOST:PORT] [--bind HOST:PORT] [--log FILE|DIR] [--connect-timeout S]\n"
     "         [--link-timeout S] [--speed M/S] [--yaw-rate RAD/S] [--deadman S] [--quiet]\n"
-    "  --config FILE        the chair's runtime configuration (controllers/config/chair.yaml): "
+    "  --config FILE        the chair's runtime configuration (chair/config/chair.yaml): "
     "its\n"
     "                       link.host addresses, link.key_file, key id, loop rate, limits\n"
     "  --scenario FILE      stream this scenario's reference (trajectory mode)\n"

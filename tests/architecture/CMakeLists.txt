@@ -4,11 +4,11 @@
 set(WHEELTWIN_LAYER_TABLE
   "wheeltwin_controllers=controllers"
   "wheeltwin_common=src/common"
-  "wheeltwin_input=controllers/input"
-  "wheeltwin_gains=controllers/gains"
-  "wheeltwin_flightlog=controllers/runtime"
-  "wheeltwin_runtime=controllers/runtime"
-  "wheeltwin-controller=controllers/runtime"
+  "wheeltwin_input=chair/input"
+  "wheeltwin_gains=chair/gains"
+  "wheeltwin_flightlog=chair/runtime"
+  "wheeltwin_runtime=chair/runtime"
+  "wheeltwin-controller=chair/runtime"
   "wheeltwin_scenario=src/scenario"
   "wheeltwin_host=src/host"
   "wheeltwin-host=src/host"
@@ -90,7 +90,8 @@ foreach(entry IN LISTS WHEELTWIN_LAYER_TABLE)
   string(APPEND graph "set(FOLDERS_${target} \"${folders}\")\nset(CLOSURE_${target} \"${closure}\")\n"
                       "set(SOURCES_${target} \"${absolute}\")\n")
 endforeach()
-string(APPEND graph "set(LAYERS \"${layers}\")\nset(CHAIR_LAYERS \"${WHEELTWIN_CHAIR_LAYERS}\")\n")
+string(APPEND graph "set(LAYERS \"${layers}\")\nset(CHAIR_LAYERS \"${WHEELTWIN_CHAIR_LAYERS}\")\n"
+                    "set(EIGEN_ONLY_LAYERS \"wheeltwin_controllers\")\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/layer_graph.cmake "${graph}")
 
 add_test(NAME Architecture.EveryLayerIncludesOnlyWhatItLinks
@@ -112,13 +113,16 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fixture_graph.cmake
   "set(SOURCES_pingpong \"${fixture}/src/ping/ping.cpp;${fixture}/src/pong/pong.cpp\")\n"
   "set(FOLDERS_loose \"src/loose\")\nset(CLOSURE_loose \"loose;lower\")\n"
   "set(SOURCES_loose \"${fixture}/src/loose/loose.cpp\")\n"
-  "set(LAYERS \"lower;upper;chair;pingpong;loose\")\nset(CHAIR_LAYERS \"chair\")\n")
+  "set(FOLDERS_lib \"src/lib\")\nset(CLOSURE_lib \"lib\")\n"
+  "set(SOURCES_lib \"${fixture}/src/lib/lib.cpp\")\n"
+  "set(LAYERS \"lower;upper;chair;pingpong;loose;lib\")\nset(CHAIR_LAYERS \"chair\")\n"
+  "set(EIGEN_ONLY_LAYERS \"lib\")\n")
 add_test(NAME Architecture.TheCheckFailsOnEachBrokenRule
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${fixture}
           -DGRAPH=${CMAKE_CURRENT_BINARY_DIR}/fixture_graph.cmake
           -P ${CMAKE_CURRENT_SOURCE_DIR}/include_graph.cmake)
 set_tests_properties(Architecture.TheCheckFailsOnEachBrokenRule PROPERTIES LABELS architecture
-  PASS_REGULAR_EXPRESSION "6 violation.*src/stray: a folder of src/ that no layer owns.*src/upper/upper.cpp \\(upper\\) includes src/lower/include/fixture/lower/lower.hpp of lower, which it does not link.*src/chair/chair.cpp: the chair's software includes MuJoCo.*src/loose/loose.cpp includes src/lower/internal.hpp by a path that no layer's include/ folder exports.*src/ping: in a cycle of folders: it includes src/pong, which leads back to it.*src/pong: in a cycle of folders: it includes src/ping")
+  PASS_REGULAR_EXPRESSION "8 violation.*src/stray: a folder of src/ that no layer owns.*src/upper/upper.cpp \\(upper\\) includes src/lower/include/fixture/lower/lower.hpp of lower, which it does not link.*src/chair/chair.cpp: the chair's software includes MuJoCo.*src/loose/loose.cpp includes src/lower/internal.hpp by a path that no layer's include/ folder exports.*src/lib/lib.cpp: the controller library includes more than Eigen and the standard library: #include <fstream>.*src/lib/lib.cpp: the controller library includes more than Eigen and the standard library: #include <yaml-cpp/yaml.h>.*src/ping: in a cycle of folders: it includes src/pong, which leads back to it.*src/pong: in a cycle of folders: it includes src/ping")
 
 # every layer alone configures (WHEELTWIN_LAYERS=<layer> brings what it links); the aarch64
 # cross build (ctest -L aarch64) builds one such subset, the runtime alone

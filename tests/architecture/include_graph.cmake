@@ -2,6 +2,7 @@
 # -DSOURCE_DIR=<repository> -DGRAPH=<build>/tests/architecture/layer_graph.cmake):
 # * a quoted include resolves to a header of the file's own layer or of a layer it links;
 # * the chair's software (controllers, runtime, and the layers it links) never includes MuJoCo;
+# * the controller library includes only Eigen and the C++ standard library, and no I/O header;
 # * a quoted include of a header of src/ resolves through an include/ folder a layer exports
 #   (or the including file's own folder), never through src/ itself;
 # * no cycle of folders: no folder includes, through others, a header of itself;
@@ -76,7 +77,7 @@ endfunction()
 # include roots: controllers/include and every layer's include/ (what the layers export)
 set(roots "${SOURCE_DIR}/controllers/include")
 file(GLOB layer_includes LIST_DIRECTORIES true "${SOURCE_DIR}/src/*/include"
-     "${SOURCE_DIR}/controllers/*/include")
+     "${SOURCE_DIR}/chair/*/include")
 list(APPEND roots ${layer_includes})
 
 # every folder of src/ belongs to a layer
@@ -115,8 +116,22 @@ foreach(folder IN LISTS all_folders)
     endforeach()
     get_filename_component(dir "${f}" DIRECTORY)
     file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+    set(eigen_only FALSE)
+    foreach(o IN LISTS owners)
+      if(o IN_LIST EIGEN_ONLY_LAYERS)
+        set(eigen_only TRUE)
+      endif()
+    endforeach()
     foreach(line IN LISTS lines)
       math(EXPR checked "${checked} + 1")
+      # the controller library: Eigen and the C++ standard library, no I/O
+      if(eigen_only AND line MATCHES "<([^>]+)>")
+        set(h "${CMAKE_MATCH_1}")
+        if(NOT h MATCHES "^Eigen/" AND (h MATCHES "[/.]" OR h MATCHES
+           "^(fstream|iostream|istream|ostream|sstream|filesystem|thread|mutex|chrono)$"))
+          list(APPEND violations "${rel}: the controller library includes more than Eigen and the standard library: ${line}")
+        endif()
+      endif()
       if(line MATCHES "<mujoco/")
         if(chair)
           list(APPEND violations "${rel}: the chair's software includes MuJoCo: ${line}")

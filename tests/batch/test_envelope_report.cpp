@@ -70,7 +70,7 @@ TEST(EnvelopeReport, AStratumWhoseRunsAllMeetTheBoundsIsMet) {
 }
 
 TEST(StabilityOverrides, RunTheConfigurationsControllerAndLimitsThroughSil) {
-  const Values v = stability_overrides(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml", {});
+  const Values v = stability_overrides(WHEELTWIN_SOURCE_DIR "/chair/config/chair.yaml", {});
   auto value = [&](const std::string& key) {
     for (const auto& [k, x] : v) {
       if (k == key) return x;
@@ -90,7 +90,7 @@ TEST(StabilityOverrides, AGainsFileOfAnotherLawIsRefused) {
                             ("stability_other_law_gains_" + std::to_string(::getpid()) + ".yaml"))
                                .string();
   std::ofstream(file) << "law: backstepping_slip\ngains: {k_x: 2}\n";
-  EXPECT_THROW(stability_overrides(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml", file),
+  EXPECT_THROW(stability_overrides(WHEELTWIN_SOURCE_DIR "/chair/config/chair.yaml", file),
                std::exception);
   std::filesystem::remove(file);
 }

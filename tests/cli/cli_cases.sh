@@ -185,7 +185,7 @@ YAML
       expect_in err.txt "^mm.yaml:3:8: model = .*$m: cannot be loaded: "
     done
     expect_in err.txt "model has no body named 'chassis'"
-    sed 's/^  speed_limit_mps: 1.0 /  speed_limit_mps: 3.0 /' "$src/controllers/config/chair.yaml" >unsafe.yaml
+    sed 's/^  speed_limit_mps: 1.0 /  speed_limit_mps: 3.0 /' "$src/chair/config/chair.yaml" >unsafe.yaml
     sed -e 's/state_source: oracle/state_source: estimated/' -e 's/^expect: .*$/deploy: {mode: sil, config: unsafe.yaml}/' s.yaml >dep.yaml
     run "$wt" validate dep.yaml
     expect_rc 2 "a deploy.config over a safety rule"
@@ -292,7 +292,7 @@ initial_pose: {x_m: 0.0, y_m: 0.0, heading_deg: 0}
 reference: {type: constant, v_mps: 0.2, w_radps: 0.0, start: {x_m: 0, y_m: 0, heading_deg: 0}}
 controller: {type: kanayama, state_source: estimated, gains: t/best_gains.yaml}
 road: {friction: 0.8}
-deploy: {config: $src/controllers/config/chair.yaml}
+deploy: {config: $src/chair/config/chair.yaml}
 YAML
     run "$wt" run sil.yaml --deploy sil --out s -q
     expect_rc 0 "SIL run with the tuned gains"
@@ -302,7 +302,7 @@ YAML
     awk -v a="$k_y" -v b="$sil_k_y" 'BEGIN { exit !(a + 0 == b + 0 && b != "") }' ||
       fail "SIL ran k_y = '$sil_k_y', the tuner wrote $k_y"
     expect_in s/summary.json "best_gains.yaml"
-    run "$ctl" --config "$src/controllers/config/chair.yaml" --gains t/best_gains.yaml --duration 0.3 \
+    run "$ctl" --config "$src/chair/config/chair.yaml" --gains t/best_gains.yaml --duration 0.3 \
       --fifo-priority 1
     expect_rc 0 "the runtime with the tuned gains"
     expect_in err.txt "gains from t/best_gains.yaml (--gains)"
@@ -313,7 +313,7 @@ YAML
     run "$wt" validate other.yaml
     expect_rc 2 "a scenario naming gains of another law"
     expect_in err.txt "other.yaml:[0-9]*:6: law = backstepping_slip: these gains belong to law"
-    run "$ctl" --config "$src/controllers/config/chair.yaml" --gains t/other.yaml --duration 0.3
+    run "$ctl" --config "$src/chair/config/chair.yaml" --gains t/other.yaml --duration 0.3
     expect_rc 2 "the runtime given gains of another law"
     expect_in err.txt "t/other.yaml:[0-9]*:6: law = backstepping_slip: "
     ;;

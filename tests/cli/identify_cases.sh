@@ -23,7 +23,7 @@ reference:
 controller: {type: kanayama, rate_hz: 200, state_source: estimated}
 road: {contact: lugre, theta: 1.0}
 plant: $1
-deploy: {mode: sil, config: $src/controllers/config/chair.yaml}
+deploy: {mode: sil, config: $src/chair/config/chair.yaml}
 YAML
   "$wt" run hidden.yaml --out orig -q --log orig/flight.wtlog >/dev/null 2>run_err.txt ||
     { cat run_err.txt >&2; fail "the SIL run that makes the log"; }

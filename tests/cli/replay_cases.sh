@@ -86,7 +86,7 @@ case "$case_name" in
       run "$wt" validate "$f"
       expect_rc 0 "validate $f"
       run "$wt" plan "$f" --out "p_$(basename "$f" .yaml)" --no-figure \
-        --runtime-config "$src/controllers/config/chair.yaml"
+        --runtime-config "$src/chair/config/chair.yaml"
       expect_rc 0 "plan $f"
       expect_in out.txt "runtime limits (.*): within them"
     done
@@ -96,7 +96,7 @@ case "$case_name" in
     run "$wt" plan fast.yaml --out fast --no-figure
     expect_rc 0 "a twin scenario beyond the runtime's limits: a note"
     expect_in err.txt "a note: the scenario does not deploy"
-    run "$wt" plan fast.yaml --out fast --no-figure --runtime-config "$src/controllers/config/chair.yaml"
+    run "$wt" plan fast.yaml --out fast --no-figure --runtime-config "$src/chair/config/chair.yaml"
     expect_rc 1 "a chirp beyond the runtime's limits"
     expect_in err.txt "fast.yaml:.*reference = sequence: beyond the runtime's limits"
     expect_in err.txt "safety.accel_limit_mps2"

@@ -31,11 +31,11 @@ TEST(DeploySpec, ModeAndConfigPathRelativeToTheScenario) {
   const std::string text =
       "name: d\nduration_s: 1\ninitial_pose: {x_m: 0, y_m: 0, heading_deg: "
       "0}\nreference: {type: constant, v_mps: 0.1, w_radps: 0}\n"
-      "deploy: {mode: sil, config: ../controllers/config/chair.yaml}\n";
+      "deploy: {mode: sil, config: ../chair/config/chair.yaml}\n";
   const scenario::Scenario t =
       scenario::parse_scenario(text, "d.yaml", fs::path(WHEELTWIN_SOURCE_DIR) / "scenarios");
   EXPECT_EQ(fs::weakly_canonical(t.deploy.config),
-            fs::weakly_canonical(fs::path(WHEELTWIN_SOURCE_DIR) / "controllers/config/chair.yaml"));
+            fs::weakly_canonical(fs::path(WHEELTWIN_SOURCE_DIR) / "chair/config/chair.yaml"));
   // absent: the library alone
   EXPECT_EQ(error_of(""), "");
 }
@@ -65,7 +65,7 @@ TEST(DeploySpec, TheScenariosControllerReplacesTheConfigurationsOne) {
   const runtime::RuntimeConfig c = deployed_config(s);
   EXPECT_EQ(c.law, "backstepping");
   EXPECT_EQ(c.gains.size(),
-            0u);  // controllers/config/chair.yaml's kanayama gains are not carried over
+            0u);  // chair/config/chair.yaml's kanayama gains are not carried over
   EXPECT_DOUBLE_EQ(c.loop.rate_hz, 100.0);
   EXPECT_DOUBLE_EQ(c.loop.torque_limit_Nm, 40.0);
   // the rest is the configuration file's
@@ -76,7 +76,7 @@ TEST(DeploySpec, TheScenariosControllerReplacesTheConfigurationsOne) {
 TEST(DeploySpec, ConfigAsIsRunsTheFileUnchangedAndNeedsHilAndAFile) {
   scenario::Scenario s = testing::straight_scenario("hil", 1.0);
   s.controller.type = "backstepping";
-  s.deploy.config = fs::path(WHEELTWIN_SOURCE_DIR) / "controllers/config/chair.yaml";
+  s.deploy.config = fs::path(WHEELTWIN_SOURCE_DIR) / "chair/config/chair.yaml";
   s.deploy.config_as_is = true;
   const runtime::RuntimeConfig c = deployed_config(s);
   EXPECT_EQ(c.law, "kanayama");  // the file's controller, not the scenario's
@@ -90,7 +90,7 @@ TEST(DeploySpec, ConfigAsIsRunsTheFileUnchangedAndNeedsHilAndAFile) {
   }
 
   const std::string sil = error_of(
-      "deploy: {mode: sil, config: ../controllers/config/chair.yaml, "
+      "deploy: {mode: sil, config: ../chair/config/chair.yaml, "
       "config_as_is: true}\n");
   EXPECT_NE(sil.find("d.yaml:5:"), std::string::npos) << sil;
   EXPECT_NE(sil.find("deploy.config_as_is"), std::string::npos) << sil;
@@ -99,7 +99,7 @@ TEST(DeploySpec, ConfigAsIsRunsTheFileUnchangedAndNeedsHilAndAFile) {
             std::string::npos);
   EXPECT_EQ(
       error_of(
-          "deploy: {mode: hil, config: ../controllers/config/chair.yaml, config_as_is: true}\n"),
+          "deploy: {mode: hil, config: ../chair/config/chair.yaml, config_as_is: true}\n"),
       "");
 }
 

@@ -1,4 +1,4 @@
-// The chair runtime's platform numbers (controllers/config/chair.yaml and the runtime's built-in
+// The chair runtime's platform numbers (chair/config/chair.yaml and the runtime's built-in
 // defaults) against the platform the twin derives from models/wheelchair.xml.
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@ namespace {
 using wheeltwin::testing::absolute;
 using wheeltwin::testing::Tolerance;
 
-// controllers/config/chair.yaml rounds to 3-4 significant digits: 0.3 % of each value, and 0.5 mm
+// chair/config/chair.yaml rounds to 3-4 significant digits: 0.3 % of each value, and 0.5 mm
 // on the lengths (r and d are sub-millimetre quantities of the loaded model)
 const Tolerance kRounding{0.0, 3e-3};
 
@@ -20,7 +20,7 @@ TEST(PlatformAgreement, ChairYamlMatchesThePlatformDerivedFromTheModel) {
       wheeltwin::model::load_chair_model(WHEELTWIN_SOURCE_DIR "/models/wheelchair.xml");
   const wheeltwin::control::PlatformParams& model = chair.platform;
   const wheeltwin::control::PlatformParams file =
-      wheeltwin::runtime::load_config(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml")
+      wheeltwin::runtime::load_config(WHEELTWIN_SOURCE_DIR "/chair/config/chair.yaml")
           .loop.platform;
   EXPECT_WITHIN(file.m_kg, model.m_kg, kRounding);
   EXPECT_WITHIN(file.m_w_kg, model.m_w_kg, kRounding);
@@ -35,7 +35,7 @@ TEST(PlatformAgreement, ChairYamlMatchesThePlatformDerivedFromTheModel) {
 TEST(PlatformAgreement, RuntimeDefaultsAreTheNumbersOfChairYaml) {
   const auto d = wheeltwin::runtime::parse_config("", "(defaults)").loop.platform;
   const auto f =
-      wheeltwin::runtime::load_config(WHEELTWIN_SOURCE_DIR "/controllers/config/chair.yaml")
+      wheeltwin::runtime::load_config(WHEELTWIN_SOURCE_DIR "/chair/config/chair.yaml")
           .loop.platform;
   EXPECT_WITHIN(d.m_kg, f.m_kg, absolute(0.0));
   EXPECT_WITHIN(d.m_w_kg, f.m_w_kg, absolute(0.0));

@@ -84,7 +84,7 @@ TEST(Sil, SummaryRecordsTheDeployModeAndTheRuntimePlatform) {
   ASSERT_EQ(r.status, run::RunStatus::kOk) << r.cause;
   const nlohmann::json j = run::summary_json(s, r);
   EXPECT_EQ(j["deploy"], "sil");
-  // the runtime ran on controllers/config/chair.yaml's platform (r 0.1697 m), not the model's own
+  // the runtime ran on chair/config/chair.yaml's platform (r 0.1697 m), not the model's own
   EXPECT_WITHIN(j["platform"]["r_m"].get<double>(), 0.1697, absolute(0.0));
 }
 

@@ -69,7 +69,7 @@ Distribution study(const char* file, std::size_t count) {
 }
 
 // flat: the bound from the speed limit v, v (command_timeout + one period) + v^2 / (2 a_em)
-// (controllers/config/chair.yaml's limits), plus 0.1 m of tracking lag behind the ramped reference
+// (chair/config/chair.yaml's limits), plus 0.1 m of tracking lag behind the ramped reference
 // for the heaviest occupant; downhill on 6 deg: no runaway, every run at rest within 1 m (the
 // heavy, slippery samples overrun the emergency ramp: docs/faults.md)
 constexpr double kFlatBound_m = 1.0 * (0.1 + 0.005) + 1.0 / (2.0 * 2.0) + 0.1;

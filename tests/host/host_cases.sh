@@ -16,7 +16,7 @@ new_key link.key
 base=$((20000 + ($$ % 20000) * 2))
 sed -e "s|^  # key_file: .*|  key_file: $dir/link.key|" \
   -e "s/bind_port: 47810/bind_port: $base/" -e "s/peer_port: 47811/peer_port: $((base + 1))/" \
-  "$src/controllers/config/chair.yaml" >chair.yaml
+  "$src/chair/config/chair.yaml" >chair.yaml
 grep -q "key_file: $dir/link.key" chair.yaml || fail "the test configuration"
 
 case "$case_name" in

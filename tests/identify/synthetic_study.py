@@ -55,7 +55,7 @@ def write_case(src, work, seed, h):
         s["plant"] = {"occupant_kg": h["occupant_kg"], "inertia_scale": h["inertia_scale"],
                       "motor_constant_scale": h["motor_constant_scale"]}
         s["road"]["tyre"] = tyre_file
-        s["deploy"] = {"mode": "sil", "config": os.path.join(src, "controllers/config/chair.yaml")}
+        s["deploy"] = {"mode": "sil", "config": os.path.join(src, "chair/config/chair.yaml")}
         s["seed"] = seed
         f = os.path.join(work, name + ".yaml")
         yaml.safe_dump(s, open(f, "w"))

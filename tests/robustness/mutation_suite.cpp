@@ -1,5 +1,5 @@
 // The mutation suite: mutants of every bundled scenario, tuning file, tyre file and
-// controllers/config/chair.yaml (deleted keys, swapped types, non-finite and extreme numbers, long
+// chair/config/chair.yaml (deleted keys, swapped types, non-finite and extreme numbers, long
 // strings, anchors and aliases, duplicate keys, extra documents, invalid UTF-8, NUL bytes,
 // truncation, byte flips), each loaded as `validate` loads it; a share of the accepted scenarios is
 // run. It checks invariants, not outputs:
@@ -301,8 +301,8 @@ fs::path make_workspace(const fs::path& root, std::vector<Source>& sources) {
   fs::remove_all(ws);
   fs::create_directories(ws);
   fs::create_directory_symlink(root / "models", ws / "models");
-  fs::create_directories(ws / "controllers");
-  fs::create_directory_symlink(root / "controllers" / "config", ws / "controllers" / "config");
+  fs::create_directories(ws / "chair");
+  fs::create_directory_symlink(root / "chair" / "config", ws / "chair" / "config");
   for (const auto& sub : fs::directory_iterator(root / "scenarios")) {
     if (!sub.is_directory()) continue;
     const fs::path mirror = ws / "scenarios" / sub.path().filename();
@@ -329,7 +329,7 @@ fs::path make_workspace(const fs::path& root, std::vector<Source>& sources) {
   for (const auto& e : fs::directory_iterator(root / "models" / "tyres")) {
     if (e.path().extension() == ".yaml") add(e.path(), ws / "tyres", Kind::kTyre);
   }
-  add(root / "controllers" / "config" / "chair.yaml", ws / "configs", Kind::kConfig);
+  add(root / "chair" / "config" / "chair.yaml", ws / "configs", Kind::kConfig);
   std::sort(sources.begin(), sources.end(),
             [](const Source& a, const Source& b) { return a.file < b.file; });
   return ws;

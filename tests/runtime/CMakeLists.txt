@@ -8,7 +8,7 @@ target_link_libraries(test_runtime PRIVATE wheeltwin_runtime wheeltwin_gains whe
   GTest::gtest_main)
 target_compile_options(test_runtime PRIVATE ${WHEELTWIN_WARNINGS})
 target_compile_definitions(test_runtime PRIVATE
-  WHEELTWIN_CONFIG_DIR="${WHEELTWIN_SOURCE_DIR}/controllers/config"
+  WHEELTWIN_CONFIG_DIR="${WHEELTWIN_SOURCE_DIR}/chair/config"
   WHEELTWIN_DOCS_DIR="${WHEELTWIN_SOURCE_DIR}/docs")
 gtest_discover_tests(test_runtime DISCOVERY_MODE PRE_TEST PROPERTIES LABELS runtime TIMEOUT 120)
 
@@ -61,7 +61,7 @@ foreach(case help_goes_to_stdout_and_exits_0 version_names_the_build_and_the_lib
     start_up_names_configuration_gains_backend_and_key)
   add_test(NAME controller_${case}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/controller_cli.sh ${case}
-            $<TARGET_FILE:wheeltwin-controller> ${WHEELTWIN_SOURCE_DIR}/controllers/config
+            $<TARGET_FILE:wheeltwin-controller> ${WHEELTWIN_SOURCE_DIR}/chair/config
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(controller_${case} PROPERTIES LABELS runtime TIMEOUT 120)
 endforeach()

@@ -14,7 +14,7 @@
 namespace wheeltwin::runtime {
 
 /// Physical bounds of plausible readings; the defaults fit the chair of
-/// controllers/config/chair.yaml.
+/// chair/config/chair.yaml.
 struct SensorLimits {
   double max_wheel_speed_radps = 18.0;    ///< Above the motors' 15 rad/s no-load speed [rad/s].
   double max_wheel_accel_radps2 = 600.0;  ///< 1.5 x torque limit / wheel inertia [rad/s^2].

@@ -39,7 +39,7 @@ struct DeployedRun {
   Feasibility feasibility{};  ///< The reference against the runtime's limits, before the run.
 };
 
-/// The runtime configuration file used when a scenario names none: controllers/config/chair.yaml of
+/// The runtime configuration file used when a scenario names none: chair/config/chair.yaml of
 /// the source tree ($WHEELTWIN_CONFIG_DIR/chair.yaml when that is set).
 std::filesystem::path default_config_path();
 

@@ -11,7 +11,7 @@ namespace wheeltwin::scenario {
 /// The deployment path of the controller.
 struct DeploySpec {
   std::string mode = "none";     ///< "none" (library only), "sil" or "hil".
-  std::filesystem::path config;  ///< Runtime configuration (empty: controllers/config/chair.yaml).
+  std::filesystem::path config;  ///< Runtime configuration (empty: chair/config/chair.yaml).
   /// HIL only: start the controller on `config` unchanged (its key file, its link
   /// addresses, its controller and gains) instead of a generated copy with the scenario's
   /// controller; the twin plays the sub-controller and the host at the file's peer addresses.
