@@ -279,6 +279,8 @@ Eigen::Vector2d TractionStage::limit(const Eigen::Vector2d& law_Nm, const PlantS
   const Eigen::Vector2d out(std::clamp(wanted.x(), -cap.x(), cap.x()),
                             std::clamp(wanted.y(), -cap.y(), cap.y()));
   report_.limited = guarded || out != wanted;
+  report_.law_Nm = law_Nm;
+  report_.out_Nm = out;
   return out;
 }
 

@@ -53,6 +53,12 @@ constexpr TimeseriesColumn kColumns[] = {
 constexpr TimeseriesColumn kTractionColumns[] = {
     {column::reference_delay_s, [](const Row& r) { return r.reference_delay_s; }},
     {column::governor_active, [](const Row& r) { return r.path_rate < 1.0 ? 1.0 : 0.0; }, true},
+    {column::law_tau_r_Nm, [](const Row& r) { return r.law_torque_Nm.x(); }},
+    {column::law_tau_l_Nm, [](const Row& r) { return r.law_torque_Nm.y(); }},
+    {column::stage_tau_r_Nm, [](const Row& r) { return r.stage_torque_Nm.x(); }},
+    {column::stage_tau_l_Nm, [](const Row& r) { return r.stage_torque_Nm.y(); }},
+    {column::cap_r_Nm, [](const Row& r) { return r.wheel_cap_Nm.x(); }},
+    {column::cap_l_Nm, [](const Row& r) { return r.wheel_cap_Nm.y(); }},
 };
 
 constexpr TimeseriesColumn kEstimateColumns[] = {

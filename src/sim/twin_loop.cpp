@@ -150,6 +150,9 @@ TwinResult run_twin(Simulation& sim, TwinDriver& driver,
         s.traction = true;
         s.reference_delay_s = ts->report().reference_delay_s;
         s.path_rate = ts->report().path_rate;
+        s.law_torque_Nm = ts->report().law_Nm;
+        s.stage_torque_Nm = ts->report().out_Nm;
+        s.wheel_cap_Nm = ts->report().wheel_cap_Nm;
       }
       s.qpos = sim.data()->qpos;
       s.nq = m->nq;

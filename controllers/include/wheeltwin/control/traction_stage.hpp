@@ -56,6 +56,8 @@ std::span<const TractionParameter> traction_parameters() noexcept;
 
 /// What the stage did at the last step.
 struct TractionReport {
+  Eigen::Vector2d law_Nm = Eigen::Vector2d::Zero();  ///< The law's torque it was given [N m].
+  Eigen::Vector2d out_Nm = Eigen::Vector2d::Zero();  ///< The torque it passed on [N m].
   Eigen::Vector2d normal_load_N = Eigen::Vector2d::Zero();  ///< Loads it used [right, left] [N].
   Eigen::Vector2d wheel_cap_Nm = Eigen::Vector2d::Zero();   ///< Torque caps [right, left] [N m].
   Eigen::Vector2d slip_mps = Eigen::Vector2d::Zero();       ///< Slip speeds it saw [m/s].

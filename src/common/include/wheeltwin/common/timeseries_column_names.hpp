@@ -51,5 +51,12 @@ inline constexpr char ctrl_status[] = "ctrl_status";
 // with the traction stage: the reference's delay and whether the path-rate governor acts
 inline constexpr char reference_delay_s[] = "reference_delay_s";
 inline constexpr char governor_active[] = "governor_active";
+// with the traction stage: the law's torque, the stage's output and its per-wheel caps
+inline constexpr char law_tau_r_Nm[] = "law_tau_r_Nm";
+inline constexpr char law_tau_l_Nm[] = "law_tau_l_Nm";
+inline constexpr char stage_tau_r_Nm[] = "stage_tau_r_Nm";
+inline constexpr char stage_tau_l_Nm[] = "stage_tau_l_Nm";
+inline constexpr char cap_r_Nm[] = "cap_r_Nm";
+inline constexpr char cap_l_Nm[] = "cap_l_Nm";
 
 }  // namespace wheeltwin::common::column

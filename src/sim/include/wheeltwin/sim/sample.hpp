@@ -44,8 +44,11 @@ struct Sample {
   bool traction = false;           ///< The controller's traction stage ran (the fields below).
   double reference_delay_s = 0.0;  ///< Governor: reference delay behind the clock [s].
   double path_rate = 1.0;          ///< Governor: path rate ds/dt of the reference [-].
-  EstimateSample estimate;         ///< The estimator's view.
-  const mjtNum* qpos = nullptr;    ///< Full state for replay (nq values).
+  Eigen::Vector2d law_torque_Nm = Eigen::Vector2d::Zero();    ///< The law's torque [N m].
+  Eigen::Vector2d stage_torque_Nm = Eigen::Vector2d::Zero();  ///< After the stage [N m].
+  Eigen::Vector2d wheel_cap_Nm = Eigen::Vector2d::Zero();     ///< The stage's caps [N m].
+  EstimateSample estimate;                                    ///< The estimator's view.
+  const mjtNum* qpos = nullptr;  ///< Full state for replay (nq values).
   int nq = 0;
 };
 
