@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <cmath>
 
 #include "wheeltwin/control/wheel_kinematics.hpp"
 
@@ -39,12 +40,53 @@ void SlipBodyStep::reset() noexcept {
   have_prev_ = false;
   xi1_.setZero();
   xi2_.setZero();
+  d_hat_Nm_.setZero();
+  w_prev_radps_.setZero();
+  rest_prev_Nm_.setZero();
+  applied_prev_Nm_.setZero();
+  have_applied_ = false;
 }
 
-void SlipBodyStep::on_applied(const Eigen::Vector2d& shortfall_radps2,
+void SlipBodyStep::on_applied(const Eigen::Vector2d& applied_Nm, const Eigen::Vector2d& law_Nm,
                               const Eigen::Vector2d& k_wheel) noexcept {
   if (!compensate_) return;
-  xi2_ += dt_s_ * (shortfall_radps2 - k_wheel.cwiseProduct(xi2_));
+  const double I_w = model_.platform().I_w_kgm2;
+  xi2_ += dt_s_ * ((applied_Nm - law_Nm) / I_w - k_wheel.cwiseProduct(xi2_));
+  applied_prev_Nm_ = applied_Nm;
+  have_applied_ = true;
+}
+
+// lexicographic: braking, row v of M w is matched as far as the box allows and row w then
+// along that line; otherwise row w first, then row v
+Eigen::Vector2d SlipBodyStep::allocate(const Eigen::Matrix2d& M, const Eigen::Vector2d& b,
+                                       const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                                       bool braking) noexcept {
+  const int p = braking ? 0 : 1, q = 1 - p;
+  // the primary row's reach over the box, and its target within it
+  double a_min = 0.0, a_max = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    a_min += M(p, i) * (M(p, i) > 0.0 ? lo[i] : hi[i]);
+    a_max += M(p, i) * (M(p, i) > 0.0 ? hi[i] : lo[i]);
+  }
+  const double t = std::clamp(b[p], a_min, a_max);
+  if (!(std::abs(M(p, 1)) > 1e-12)) return b.cwiseMax(lo).cwiseMin(hi);  // degenerate row
+  // on the line M(p,0) w0 + M(p,1) w1 = t: w1 = (t - M(p,0) w0) / M(p,1), w0 where w1 fits
+  const double k = -M(p, 0) / M(p, 1), c = t / M(p, 1);
+  double w0_lo = lo[0], w0_hi = hi[0];
+  if (std::abs(k) > 1e-12) {
+    double e0 = (lo[1] - c) / k, e1 = (hi[1] - c) / k;
+    if (e0 > e1) std::swap(e0, e1);
+    w0_lo = std::max(w0_lo, e0);
+    w0_hi = std::min(w0_hi, e1);
+  }
+  if (w0_lo > w0_hi) w0_lo = w0_hi = 0.5 * (w0_lo + w0_hi);  // rounding at a corner
+  // the secondary row along the line: M(q,0) w0 + M(q,1) (c + k w0) = b_q
+  const double slope = M(q, 0) + M(q, 1) * k;
+  const double w0 = std::abs(slope) > 1e-12 ? (b[q] - M(q, 1) * c) / slope : 0.5 * (w0_lo + w0_hi);
+  Eigen::Vector2d w;
+  w[0] = std::clamp(w0, w0_lo, w0_hi);
+  w[1] = std::clamp(c + k * w[0], lo[1], hi[1]);
+  return w;
 }
 
 Status SlipBodyStep::update(const PlantState& state, const Reference& ref, double dt_s,
@@ -61,6 +103,19 @@ Status SlipBodyStep::update(const PlantState& state, const Reference& ref, doubl
   x_[S::kSpeed] = state.eta.x();
   x_[S::kBristleR] = state.bristle_m.x();
   x_[S::kBristleL] = state.bristle_m.y();
+
+  // wheel observer: the torque the model missed over the last period, low-passed
+  if (compensate_) {
+    const double I_w = model_.platform().I_w_kgm2;
+    const Eigen::Vector2d w = x_.head<2>();
+    if (have_applied_ && dt_s > 0.0) {
+      const Eigen::Vector2d raw =
+          I_w * (w - w_prev_radps_) / dt_s - rest_prev_Nm_ - applied_prev_Nm_;
+      d_hat_Nm_ += (1.0 - std::exp(-2.0 * M_PI * kWheelObserverHz * dt_s)) * (raw - d_hat_Nm_);
+    }
+    w_prev_radps_ = w;
+    rest_prev_Nm_ = I_w * model_.wheel_rest(x_, theta_);
+  }
 
   // step 1: kinematics
   kin_step_ = kinematic_step(kin_, state.pose_P, state.eta, ref);
@@ -83,10 +138,17 @@ Status SlipBodyStep::update(const PlantState& state, const Reference& ref, doubl
   const PlatformParams& p = model_.platform();
   const Eigen::Vector2d rim = rim_speeds_mps(p, state.eta);
   traction_limited_ = false;
+  Eigen::Vector2d lo, hi;
   for (int i = 0; i < 2; ++i) {
-    const double lo = (rim[i] - slip_limit_mps_) / p.r_m, hi = (rim[i] + slip_limit_mps_) / p.r_m;
-    if (w_d_[i] < lo || w_d_[i] > hi) traction_limited_ = true;
-    w_d_[i] = std::clamp(w_d_[i], lo, hi);
+    lo[i] = (rim[i] - slip_limit_mps_) / p.r_m;
+    hi[i] = (rim[i] + slip_limit_mps_) / p.r_m;
+    if (w_d_[i] < lo[i] || w_d_[i] > hi[i]) traction_limited_ = true;
+  }
+  if (traction_limited_ && compensate_) {
+    const bool braking = a_d.x() * state.eta.x() < 0.0;
+    w_d_ = allocate(M3, a_d - model_.body_rest(x_, theta_), lo, hi, braking);
+  } else {
+    w_d_ = w_d_.cwiseMax(lo).cwiseMin(hi);
   }
   z2_ = x_.head<2>() - w_d_;
   coupling_ = M3.transpose() * kin_step_.z;
@@ -129,13 +191,13 @@ Status BacksteppingSlipLaw::compute(const PlantState& state, const Reference& re
   const models::SlipModel& m = body_.model();
   const Eigen::Vector2d wheel_acc =
       -m.wheel_rest(body_.x(), body_.theta()) + body_.w_d_dot() + gamma;
-  *torque_Nm = m.platform().I_w_kgm2 * wheel_acc;
+  *torque_Nm = m.platform().I_w_kgm2 * wheel_acc - body_.wheel_disturbance_Nm();
   torque_Nm_ = *torque_Nm;
   return Status::kOk;
 }
 
 void BacksteppingSlipLaw::on_applied(const Eigen::Vector2d& applied_Nm) noexcept {
-  body_.on_applied((applied_Nm - torque_Nm_) / body_.model().platform().I_w_kgm2, k_wheel_);
+  body_.on_applied(applied_Nm, torque_Nm_, k_wheel_);
 }
 
 }  // namespace wheeltwin::control

@@ -43,13 +43,13 @@ Status SlidingModeLaw::compute_with(const RobustBoundGains* robust, const PlantS
   const models::SlipModel& m = body_.model();
   const Eigen::Vector2d wheel_acc = -m.wheel_rest(body_.x(), body_.theta()) + body_.w_d_dot() -
                                     switching - k_wheel_.cwiseProduct(s);
-  *torque_Nm = m.platform().I_w_kgm2 * wheel_acc;
+  *torque_Nm = m.platform().I_w_kgm2 * wheel_acc - body_.wheel_disturbance_Nm();
   torque_Nm_ = *torque_Nm;
   return Status::kOk;
 }
 
 void SlidingModeLaw::on_applied(const Eigen::Vector2d& applied_Nm) noexcept {
-  body_.on_applied((applied_Nm - torque_Nm_) / body_.model().platform().I_w_kgm2, k_wheel_);
+  body_.on_applied(applied_Nm, torque_Nm_, k_wheel_);
 }
 
 Status SlidingModeLaw::compute(const PlantState& state, const Reference& ref, double dt_s,

@@ -1,6 +1,7 @@
 // Backstepping through body and wheel dynamics with LuGre slip (4.4) on T5.1.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cstdio>
 
 #include "test_backstepping_cases.hpp"
@@ -50,6 +51,66 @@ TEST(BacksteppingSlip, DesiredWheelSpeedsGiveTheDesignAcceleration) {
   EXPECT_WITHIN(got.x(), a_d.x(), absolute(1e-9));
   EXPECT_WITHIN(got.y(), a_d.y(), absolute(1e-9));
   EXPECT_FALSE(step.traction_limited());
+}
+
+TEST(BacksteppingSlip, SaturationAwareAllocationMeetsTheBrakingDemandFirst) {
+  // M3 of a loaded turn (both wheels drive v, they drive w in opposite senses), a box of
+  // reachable wheel speeds, a demand to brake (row v) and to turn hard left (row w)
+  Eigen::Matrix2d M;
+  M << 2.0, 1.0, 3.0, -1.5;
+  const Eigen::Vector2d lo(4.0, 4.0), hi(6.0, 6.0);
+  // feasible braking, infeasible turn: row v met exactly, the turn as far as that leaves
+  const Eigen::Vector2d b(15.0, 40.0);
+  const Eigen::Vector2d w = ctl::SlipBodyStep::allocate(M, b, lo, hi, true);
+  EXPECT_WITHIN(M.row(0).dot(w), 15.0, absolute(1e-12));
+  // along 2 w0 + w1 = 15 the turn 3 w0 - 1.5 w1 grows with w0 up to w1 = lo: w0 = 5.5
+  EXPECT_WITHIN(w.x(), 5.5, absolute(1e-12));
+  EXPECT_WITHIN(w.y(), 4.0, absolute(1e-12));
+  // the per-wheel clamp of the unclamped solution pushes harder along the travel
+  const Eigen::Vector2d clamped = (M.inverse() * b).cwiseMax(lo).cwiseMin(hi);
+  EXPECT_GT(M.row(0).dot(clamped), 15.0 + 0.5);
+  // braking beyond the box: both wheels at their lowest speeds
+  const Eigen::Vector2d w_min = ctl::SlipBodyStep::allocate(M, {5.0, 40.0}, lo, hi, true);
+  EXPECT_WITHIN(w_min.x(), 4.0, absolute(1e-12));
+  EXPECT_WITHIN(w_min.y(), 4.0, absolute(1e-12));
+  // not braking: the turn first (3 w0 - 1.5 w1 = 9 reachable), then row v along it
+  const Eigen::Vector2d w_turn = ctl::SlipBodyStep::allocate(M, {15.0, 9.0}, lo, hi, false);
+  EXPECT_WITHIN(M.row(1).dot(w_turn), 9.0, absolute(1e-12));
+  EXPECT_GE(w_turn.minCoeff(), 4.0);
+  EXPECT_LE(w_turn.maxCoeff(), 6.0);
+}
+
+TEST(BacksteppingSlip, WheelObserverRecoversATorqueTheModelMissesOnlyWhenCompensating) {
+  // a wheel that needs d more torque than the model says: w' = wheel_rest + (tau - d)/I_w;
+  // the observer's estimate converges to d (the law then adds it) and stays 0 when off
+  const ctl::PlatformParams p = ctl::models::example_platform();
+  const double dt = 0.005, d_Nm = 7.5, tau_Nm = 20.0;
+  for (const bool on : {true, false}) {
+    // a soft tyre keeps this explicit wheel integration stable
+    ctl::lugre::Params tyre;
+    tyre.sigma1_s_per_m = 0.01;
+    tyre.sigma2_s_per_m = 0.0;
+    ctl::SlipBodyStep step;
+    step.configure(p, tyre, {2.0, 4.0, 3.0}, {5.0, 5.0}, 0.01, 100.0);
+    step.set_compensation(on);
+    ctl::PlantState s;
+    s.eta = {1.0, 0.0};
+    s.wheel_speed_radps = Eigen::Vector2d::Constant(1.0 / p.r_m);
+    s.bristle_m = {0.001, 0.001};
+    s.normal_load_N = {600.0, 600.0};
+    s.theta = {1.0, 1.0};
+    const auto ref = t51_reference();
+    for (int k = 0; k < 400; ++k) {
+      ASSERT_EQ(step.update(s, ref.at(k * dt), dt, nullptr), ctl::Status::kOk);
+      const Eigen::Vector2d rest = step.model().wheel_rest(step.x(), s.theta);
+      const Eigen::Vector2d applied = Eigen::Vector2d::Constant(tau_Nm);
+      step.on_applied(applied, applied, Eigen::Vector2d::Constant(40.0));
+      s.wheel_speed_radps += dt * (rest + (applied.array() - d_Nm).matrix() / p.I_w_kgm2);
+    }
+    const double want = on ? -d_Nm : 0.0;
+    EXPECT_WITHIN(step.wheel_disturbance_Nm().x(), want, absolute(1e-6));
+    EXPECT_WITHIN(step.wheel_disturbance_Nm().y(), want, absolute(1e-6));
+  }
 }
 
 // the slip-state estimator run beside the oracle loop on T5.1: after the transient (t >= 8 s,

@@ -43,9 +43,30 @@ class SlipBodyStep {
   /// limit made. Off (the default) the law is the dissertation's.
   void set_compensation(bool on) noexcept { compensate_ = on; }
   bool compensating() const noexcept { return compensate_; }
-  /// After the loop's limits: the wheel-acceleration shortfall (tau_applied - tau)/I_w
-  /// [rad/s^2] of the last torque, with K2 [1/s] of the wheel step.
-  void on_applied(const Eigen::Vector2d& shortfall_radps2, const Eigen::Vector2d& k_wheel) noexcept;
+  /// After the loop's limits: the torque applied [N m] and the law's torque it replaced
+  /// [N m], with K2 [1/s] of the wheel step (the shortfall drives xi2, the applied torque the
+  /// wheel observer).
+  void on_applied(const Eigen::Vector2d& applied_Nm, const Eigen::Vector2d& law_Nm,
+                  const Eigen::Vector2d& k_wheel) noexcept;
+  /// With the compensation on, the wheel-torque disturbance observer: the torque each wheel
+  /// needs beyond the model's, d = I_w w' - I_w wheel_rest - tau_applied, from the measured
+  /// wheel acceleration and the torque actually applied, low-passed at kWheelObserverHz. The
+  /// wheel step subtracts it from its torque. It carries what the law's one-dimensional LuGre
+  /// wheel misses on a real tyre (the friction a sideways-slipping patch does not transmit,
+  /// a rolling resistance), so a wheel the model would hold at its desired speed is held
+  /// there; on the model's own plant it stays near zero. Zero with the compensation off.
+  const Eigen::Vector2d& wheel_disturbance_Nm() const noexcept { return d_hat_Nm_; }
+  /// The desired wheel speeds within [lo, hi] [rad/s] whose model body acceleration M3 w
+  /// comes closest to b = a_d - body_rest, the braking demand first (used by update() while
+  /// the traction clamp binds and the compensation is on): braking (a_d against the chair's
+  /// speed), its longitudinal part is met as far as the clamp allows and the yaw part along
+  /// what remains; otherwise the yaw part first. The per-wheel clamp it replaces lets
+  /// a turn that the inner wheel cannot brake push the chair forward on the outer wheel.
+  static Eigen::Vector2d allocate(const Eigen::Matrix2d& M, const Eigen::Vector2d& b,
+                                  const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                                  bool braking) noexcept;
+  /// Bandwidth of the wheel-torque disturbance observer [Hz].
+  static constexpr double kWheelObserverHz = 5.0;
   /// The compensation states xi1 [m/s, rad/s] and xi2 [rad/s].
   const Eigen::Vector2d& xi1() const noexcept { return xi1_; }
   const Eigen::Vector2d& xi2() const noexcept { return xi2_; }
@@ -90,6 +111,13 @@ class SlipBodyStep {
   bool compensate_ = false;
   double dt_s_ = 0.0;
   Eigen::Vector2d xi1_ = Eigen::Vector2d::Zero(), xi2_ = Eigen::Vector2d::Zero();
+  // wheel observer: the estimate, and the last step's wheel speeds, model rest torque and
+  // applied torque
+  Eigen::Vector2d d_hat_Nm_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d w_prev_radps_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d rest_prev_Nm_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d applied_prev_Nm_ = Eigen::Vector2d::Zero();
+  bool have_applied_ = false;
 };
 
 /// Reads the tyre gains sigma0, sigma1, sigma2, mu_c, mu_s, v_s from values[first..first+5].
