@@ -26,7 +26,7 @@ class DrivenRun {
  public:
   DrivenRun(const std::string& contact, double timestep_s) : timestep_s_(timestep_s) {
     wt::scenario::RoadSpec road;
-    road.contact = contact;
+    road.contact = *wt::input::parse<wt::scenario::ContactKind>(contact);
     road.tyre = wt::scenario::load_tyre(wt::scenario::tyre_file("wheelchair_pneumatic_indoor"));
     wt::model::PlantChanges c;
     c.nuserdata = wt::contact::contact_state_size(road);

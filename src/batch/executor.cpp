@@ -12,8 +12,9 @@ std::string plant_key(const scenario::Scenario& s) {
   std::snprintf(buf, sizeof(buf), "|%.17g|%.17g|%.17g|%.17g|%.17g|%d|%.17g|%d|", c.occupant_kg,
                 c.mass_scale, c.inertia_scale, c.wheel_damping_Nms, c.floor_friction, c.nuserdata,
                 c.timestep_s, c.integrator);
-  return s.model.string() + buf + s.road.contact + "|" + std::to_string(s.road.slope_rad) + "|" +
-         std::to_string(s.road.slope_heading_rad) + "|" + c.extra_world_xml;
+  return s.model.string() + buf + input::to_string(s.road.contact) + "|" +
+         std::to_string(s.road.slope_rad) + "|" + std::to_string(s.road.slope_heading_rad) + "|" +
+         c.extra_world_xml;
 }
 
 void ModelCache::prepare(const std::vector<const scenario::Scenario*>& scenarios) {

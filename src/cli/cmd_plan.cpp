@@ -106,7 +106,7 @@ Action add_plan(CLI::App& app) {
       feasible = deploy::check_feasibility(
           traj, s.duration_s, s.controller.rate_hz, runtime::load_config(config_file.string()),
           {s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad},
-          deploy::command_mode(s) == "trajectory");
+          deploy::command_mode(s) == scenario::DeployCommand::kTrajectory);
     } catch (const std::exception& e) {
       std::cerr << config_file.string() << ": " << e.what() << '\n';
       return kExitInvalidInput;
@@ -143,8 +143,7 @@ Action add_plan(CLI::App& app) {
         s.name.c_str(), s.reference.type.c_str(), p.length_m, p.duration_s, p.peak_speed_mps,
         p.peak_yaw_rate_radps, p.peak_a_long_mps2, p.peak_a_lat_mps2, p.peak_jerk_mps3);
     // the limits bind a scenario that deploys, or when asked for
-    const bool binding =
-        !o->runtime_config.empty() || s.deploy.mode == "sil" || s.deploy.mode == "hil";
+    const bool binding = !o->runtime_config.empty() || s.deploy.deployed();
     if (feasible.ok) {
       std::printf("runtime limits (%s): within them\n", config_file.string().c_str());
     } else {

@@ -42,7 +42,8 @@ Action add_run(CLI::App& app) {
   cmd->add_option("--deploy", o->deploy,
                   "Run through the chair runtime: sil (in process) or hil (a wheeltwin-controller "
                   "process over the link); overrides the scenario's deploy.mode")
-      ->check(CLI::IsMember({"sil", "hil"}));
+      ->check(CLI::IsMember({input::to_string(scenario::DeployMode::kSil),
+                             input::to_string(scenario::DeployMode::kHil)}));
   cmd->add_option("--deploy-config", o->deploy_config,
                   "The runtime configuration of a deployed run (the scenario's controller on "
                   "top); overrides deploy.config")
@@ -76,16 +77,16 @@ Action add_run(CLI::App& app) {
     }
     if (!o->traction.empty()) s.controller.traction.enabled = o->traction == "on";
     if (!o->deploy.empty()) {
-      if (s.controller.state_source == "oracle") {
+      if (s.controller.state_source == control::StateSource::kOracle) {
         std::cerr << o->scenario << ": --deploy " << o->deploy
                   << ": controller.state_source oracle cannot be deployed; use estimated\n";
         return kExitInvalidInput;
       }
-      s.deploy.mode = o->deploy;
+      s.deploy.mode = *input::parse<scenario::DeployMode>(o->deploy);
     }
     if (!o->deploy_config.empty()) s.deploy.config = std::filesystem::absolute(o->deploy_config);
     if (o->external_host_s >= 0.0) {
-      if (s.deploy.mode != "hil") {
+      if (s.deploy.mode != scenario::DeployMode::kHil) {
         std::cerr << o->scenario << ": --external-host needs --deploy hil (or deploy.mode hil)\n";
         return kExitInvalidInput;
       }

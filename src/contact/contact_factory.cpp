@@ -12,7 +12,8 @@ namespace wheeltwin::contact {
 namespace {
 
 bool is_tyre_model(const scenario::RoadSpec& road) {
-  return road.contact == "lugre" || road.contact == "relaxation";
+  return road.contact == scenario::ContactKind::kLugre ||
+         road.contact == scenario::ContactKind::kRelaxation;
 }
 
 }  // namespace
@@ -47,12 +48,16 @@ model::ChairModel prepare_chair(const model::ChairModel& chair, const scenario::
 
 std::unique_ptr<ContactModel> make_contact_model(const scenario::RoadSpec& road,
                                                  const model::ChairModel& chair) {
-  if (road.contact == "mujoco") return std::make_unique<NativeFriction>(chair);
   const TyreWheels wheels = TyreWheels::of_chair(chair.ids);
-  if (road.contact == "lugre") return std::make_unique<LugreTyre>(wheels, RoadMap(road), road.tyre);
-  if (road.contact == "relaxation")
-    return std::make_unique<RelaxationTyre>(wheels, RoadMap(road), road.tyre);
-  throw std::runtime_error("unknown contact model '" + road.contact + "'");
+  switch (road.contact) {
+    case scenario::ContactKind::kMujoco:
+      return std::make_unique<NativeFriction>(chair);
+    case scenario::ContactKind::kLugre:
+      return std::make_unique<LugreTyre>(wheels, RoadMap(road), road.tyre);
+    case scenario::ContactKind::kRelaxation:
+      return std::make_unique<RelaxationTyre>(wheels, RoadMap(road), road.tyre);
+  }
+  throw std::runtime_error("unknown contact model");
 }
 
 }  // namespace wheeltwin::contact

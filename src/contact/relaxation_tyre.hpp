@@ -18,7 +18,9 @@ namespace wheeltwin::contact {
 class RelaxationTyre final : public PatchContact {
  public:
   RelaxationTyre(const TyreWheels& wheels, const RoadMap& road, const scenario::TyreSpec& tyre);
-  const char* name() const noexcept override { return "relaxation"; }
+  const char* name() const noexcept override {
+    return input::to_string(scenario::ContactKind::kRelaxation);
+  }
 
  protected:
   bool needs_ground_speed() const noexcept override { return true; }

@@ -139,7 +139,7 @@ std::string rectangle_json(double x_m, double y_m, double heading_rad, double fr
 
 std::string road_json(const scenario::RoadSpec& road) {
   std::ostringstream j;
-  j << "{\n  \"contact\": " << json_quoted(road.contact)
+  j << "{\n  \"contact\": " << json_quoted(input::to_string(road.contact))
     << ",\n  \"tyre\": " << json_quoted(road.tyre.name)
     << ",\n  \"theta\": " << json_number(road.theta)
     << ",\n  \"transition_m\": " << json_number(road.transition_m)

@@ -31,8 +31,8 @@ runtime::MotorParams plant_motor(const scenario::Scenario& s,
 }
 
 runtime::RuntimeConfig deployed_config(const scenario::Scenario& s) {
-  if (s.controller.state_source == "oracle") {
-    throw std::runtime_error("deploy." + s.deploy.mode +
+  if (s.controller.state_source == control::StateSource::kOracle) {
+    throw std::runtime_error(std::string("deploy.") + input::to_string(s.deploy.mode) +
                              ": controller.state_source oracle cannot be deployed (the chair "
                              "has no ground truth); use estimated");
   }
@@ -69,16 +69,16 @@ runtime::RuntimeConfig deployed_config(const scenario::Scenario& s) {
   return c;
 }
 
-std::string command_mode(const scenario::Scenario& s) {
-  if (!s.deploy.command.empty()) return s.deploy.command;
+scenario::DeployCommand command_mode(const scenario::Scenario& s) {
+  if (s.deploy.command) return *s.deploy.command;
   for (const scenario::FaultSpec& f : s.faults) {
-    if (f.target == "command" && f.kind != "off") return "velocity";
+    if (f.target == "command" && f.kind != "off") return scenario::DeployCommand::kVelocity;
   }
-  return "trajectory";
+  return scenario::DeployCommand::kTrajectory;
 }
 
 scenario::ReferenceSpec deployed_reference(const scenario::Scenario& s) {
-  if (s.deploy.mode != "sil" && s.deploy.mode != "hil") return s.reference;
+  if (!s.deploy.deployed()) return s.reference;
   const fs::path file = s.deploy.config.empty() ? default_config_path() : s.deploy.config;
   return host::runtime_capped(s.reference, runtime::load_config(file.string()).safety);
 }
@@ -97,7 +97,7 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   out.platform = config.loop.platform;
   out.safety = config.safety;
   const Eigen::Vector3d start_P{s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad};
-  const bool trajectory = command_mode(s) == "trajectory";
+  const bool trajectory = command_mode(s) == scenario::DeployCommand::kTrajectory;
   out.feasibility =
       check_feasibility(reference, s.duration_s, s.controller.rate_hz, config, start_P, trajectory);
   if (!out.feasibility.ok && !s.deploy.allow_limited) {
@@ -109,10 +109,10 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   SilRuntime sil;
   std::unique_ptr<HilRuntime> hil;
   RuntimePort* port = nullptr;
-  if (s.deploy.mode == "sil") {
+  if (s.deploy.mode == scenario::DeployMode::kSil) {
     if (!sil.configure(config, &out.error)) return out;
     port = &sil;
-  } else if (s.deploy.mode == "hil") {
+  } else if (s.deploy.mode == scenario::DeployMode::kHil) {
     HilOptions ho = options.hil;
     if (s.deploy.config_as_is) ho.controller_config = s.deploy.config;
     ho.external_host = s.deploy.external_host;
@@ -120,7 +120,8 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
     if (!hil) return out;
     port = hil.get();
   } else {
-    out.error = "deploy.mode '" + s.deploy.mode + "' does not run the chair runtime";
+    out.error = std::string("deploy.mode '") + input::to_string(s.deploy.mode) +
+                "' does not run the chair runtime";
     return out;
   }
 
@@ -143,7 +144,7 @@ DeployedRun run_deployed(const scenario::Scenario& s, sim::Simulation& sim,
   std::snprintf(
       line, sizeof line,
       "%s (%s mode): %ld control periods, %llu samples and %llu host messages withheld by faults",
-      port->name(), trajectory ? "trajectory" : "velocity", out.twin.control_steps,
+      port->name(), input::to_string(command_mode(s)), out.twin.control_steps,
       static_cast<unsigned long long>(driver.samples_withheld()),
       static_cast<unsigned long long>(driver.commands_withheld()));
   out.report = line;

@@ -112,9 +112,9 @@ void OpenLoopLogHook::on_period(double t_s, const control::Oracle& truth,
 runtime::LogIdentity twin_log_identity(const scenario::Scenario& s) {
   runtime::LogIdentity id;
   const std::string scenario_text = s.file.empty() ? std::string() : file_text(s.file);
-  if (s.deploy.mode == "sil" || s.deploy.mode == "hil") {
+  if (s.deploy.deployed()) {
     id = runtime::runtime_identity(deployed_config(s));
-    id.source = "twin-" + s.deploy.mode;
+    id.source = std::string("twin-") + input::to_string(s.deploy.mode);
     id.extra.push_back({"scenario_file", s.file.string()});
     // another process was the host: its reference is in the runtime's ref_* channels
     if (s.deploy.external_host) id.extra.push_back({"deploy_host", "external"});

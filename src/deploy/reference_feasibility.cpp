@@ -107,7 +107,7 @@ Feasibility check_feasibility(const scenario::Scenario& s,
                               const control::ReferenceTrajectory& reference) {
   return check_feasibility(reference, s.duration_s, s.controller.rate_hz, deployed_config(s),
                            {s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad},
-                           command_mode(s) == "trajectory");
+                           command_mode(s) == scenario::DeployCommand::kTrajectory);
 }
 
 input::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility& f) {
@@ -119,14 +119,15 @@ input::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility& f
   i.line = s.reference.line;
   i.key_path = "reference";
   i.value = s.reference.type;
-  i.rule = "the chair runtime cannot follow it (deploy.mode " + s.deploy.mode + ", " +
-           command_mode(s) + " mode): at t = " + at + " s " + f.what + " (" + config.string() +
+  i.rule = std::string("the chair runtime cannot follow it (deploy.mode ") +
+           input::to_string(s.deploy.mode) + ", " + input::to_string(command_mode(s)) +
+           " mode): at t = " + at + " s " + f.what + " (" + config.string() +
            "); set deploy.allow_limited: true to run it anyway (its status will be limited)";
   return i;
 }
 
 void require_feasible(const scenario::Scenario& s) {
-  if (s.deploy.mode != "sil" && s.deploy.mode != "hil") return;
+  if (!s.deploy.deployed()) return;
   if (s.deploy.allow_limited) return;
   auto built = scenario::build_reference(deployed_reference(s), s.initial_pose);
   if (!built.ok()) throw std::runtime_error("reference: " + built.error().message());

@@ -131,7 +131,7 @@ bool rollout(const FitLog& log, const Segment& seg, const std::vector<ParamDef>&
   const std::size_t k0 = seg.k0;
   s.initial_pose = {d.at(k0, log.ch[0]), d.at(k0, log.ch[1]), d.at(k0, log.ch[2])};
   s.duration_s = static_cast<double>(seg.k1 - k0 - 1) / log.run.rate_hz;
-  s.sensors.model = "ideal";
+  s.sensors.model = scenario::SensorModel::kIdeal;
   s.faults.clear();
   const double v0 = d.at(k0, log.ch[3]), w0 = d.at(k0, log.ch[4]);
   sim::StartMotion motion;

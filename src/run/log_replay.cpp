@@ -132,8 +132,8 @@ LoggedRun logged_run(const flightlog::LogData& log, const std::string& log_name,
   // shaped it (a host that started the trajectory from rest mid-log, say)
   s.deploy.allow_limited = true;
   // HIL closed loop runs the same runtime build in process: no link, no real-time pacing
-  if (s.deploy.mode == "hil") {
-    s.deploy.mode = "sil";
+  if (s.deploy.mode == scenario::DeployMode::kHil) {
+    s.deploy.mode = scenario::DeployMode::kSil;
     if (options.closed_loop)
       out.warnings.push_back(
           "a HIL log replays closed loop through the in-process runtime (SIL): the same "

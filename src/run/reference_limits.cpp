@@ -102,7 +102,7 @@ ReferenceClassifier::ReferenceClassifier(const ChairStatics& c, const scenario::
     : c_(c),
       road_(road),
       map_(road_),
-      tyre_(road.contact != "mujoco"),
+      tyre_(road.contact != scenario::ContactKind::kMujoco),
       level_(wheel_demand(c, scenario::RoadSpec{}, 0, 0, 0, 0, 0)) {
   out_.load_fraction_min = std::numeric_limits<double>::infinity();
 }

@@ -68,9 +68,9 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
   j["controller"] = s.controller.type;
   j["gains"] = s.controller.gains;  // the scenario's (others: the law's defaults)
   j["gains_file"] = s.controller.gains_file;
-  j["state_source"] = s.controller.state_source;
-  j["sensors"] = s.sensors.model;
-  j["deploy"] = s.deploy.mode;
+  j["state_source"] = input::to_string(s.controller.state_source);
+  j["sensors"] = input::to_string(s.sensors.model);
+  j["deploy"] = input::to_string(s.deploy.mode);
   j["contact_model"] = r.contact_model;
   j["status"] = to_string(r.status);
   j["cause"] = r.cause;
@@ -155,7 +155,7 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
     events.push_back(std::move(x));
   }
   j["events"] = events;
-  if (s.deploy.mode == "sil" || s.deploy.mode == "hil") {
+  if (s.deploy.deployed()) {
     j["feasibility"] = {{"ok", r.feasibility.ok},
                         {"start_ramp_end_s", r.feasibility.start_ramp_end_s},
                         {"start_ramp_lag_m", r.feasibility.start_ramp_lag_m}};

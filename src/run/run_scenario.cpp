@@ -53,7 +53,8 @@ model::PlantChanges plant_changes(const scenario::Scenario& s) {
   c.nuserdata = contact::contact_state_size(s.road);
   c.extra_world_xml = contact::road_world_xml(s.road);
   c.timestep_s = s.physics.timestep_s;
-  c.integrator = s.physics.integrator == "implicit" ? mjINT_IMPLICIT : mjINT_EULER;
+  c.integrator =
+      s.physics.integrator == scenario::Integrator::kImplicit ? mjINT_IMPLICIT : mjINT_EULER;
   return c;
 }
 
@@ -97,8 +98,7 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const model::ChairM
   lc.rate_hz = s.controller.rate_hz;
   lc.torque_limit_Nm = s.controller.torque_limit_Nm;
   lc.torque_rate_limit_Nmps = s.controller.torque_rate_limit_Nmps;
-  lc.state_source = s.controller.state_source == "oracle" ? control::StateSource::kOracle
-                                                          : control::StateSource::kEstimated;
+  lc.state_source = s.controller.state_source;
   lc.slip_estimator.assumed_theta = s.controller.assumed_theta;
   lc.traction = s.controller.traction;
   // the stage knows the configured occupant (on the chair: traction.mass_kg in its
@@ -107,8 +107,7 @@ control::LoopConfig loop_config(const scenario::Scenario& s, const model::ChairM
     lc.traction.mass_kg = nominal.m_kg + *s.plant.occupant_kg - plant.model_occupant_kg;
   }
   // the EKF: the road's tyre, the assumed theta as its prior, the IMU where the model has it
-  lc.estimator = s.controller.estimator == "ekf" ? control::EstimatorKind::kEkf
-                                                 : control::EstimatorKind::kChain;
+  lc.estimator = s.controller.estimator;
   lc.ekf.tyre = s.road.tyre.lugre.longitudinal;
   lc.ekf.theta_prior = s.controller.assumed_theta;
   lc.ekf.theta_min = std::min(lc.ekf.theta_min, lc.ekf.theta_prior);
@@ -128,8 +127,7 @@ RunResult run_scenario(const scenario::Scenario& s, const model::ChairModel& pla
   out.model_path = plant.path.string();
   out.nominal = nominal;
   out.plant_platform = plant.platform;
-  const bool deployed =
-      (s.deploy.mode == "sil" || s.deploy.mode == "hil") && options.open_loop == nullptr;
+  const bool deployed = s.deploy.deployed() && options.open_loop == nullptr;
 
   // controller: the chair's ControlLoop configured from the scenario
   const control::LoopConfig lc = loop_config(s, plant, nominal);
@@ -211,7 +209,7 @@ RunResult run_scenario(const scenario::Scenario& s, const model::ChairModel& pla
     deploy_options.stop = options.stop;
     deploy_options.collisions = &collisions;
     // HIL: the controller logs its internals beside the twin's log, merged in after the run
-    if (recorder.is_open() && s.deploy.mode == "hil") {
+    if (recorder.is_open() && s.deploy.mode == scenario::DeployMode::kHil) {
       const std::filesystem::path twin_file = recorder.writer().files().front();
       runtime_log = twin_file.parent_path() / (twin_file.stem().string() + "-runtime.wtlog");
       deploy_options.hil.runtime_log = runtime_log;

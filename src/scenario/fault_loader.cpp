@@ -156,11 +156,11 @@ std::vector<FaultSpec> read_faults(MapReader& scenario_root, const DeploySpec& d
   }
   for (std::size_t i = 0; i < n.size(); ++i)
     out.push_back(read_fault(n[i], "faults[" + std::to_string(i) + "]", log, duration_s));
-  if (!out.empty() && deploy.mode != "sil" && deploy.mode != "hil") {
+  if (!out.empty() && !deploy.deployed()) {
     log.add_at(n.Mark(), "faults", "<sequence>",
-               "faults act between the twin and the chair runtime: they need deploy.mode sil "
-               "or hil (deploy.mode is " +
-                   deploy.mode + ")");
+               std::string("faults act between the twin and the chair runtime: they need "
+                           "deploy.mode sil or hil (deploy.mode is ") +
+                   input::to_string(deploy.mode) + ")");
   }
   return out;
 }

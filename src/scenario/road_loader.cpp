@@ -154,7 +154,7 @@ TyreSpec load_tyre(const fs::path& file) {
 RoadSpec read_road(MapReader& scenario_root) {
   RoadSpec road;
   MapReader r(scenario_root.node("road"), "road", scenario_root.log());
-  road.contact = r.string("contact", road.contact, {"mujoco", "lugre", "relaxation"});
+  road.contact = r.enumeration("contact", road.contact);
   road.friction = r.number("friction", road.friction, in_range(0.0, 10.0));
   road.theta = r.number("theta", road.theta, in_range(1e-3, 100.0));
   road.transition_m = r.number("transition_m", road.transition_m, in_range(0.0, 100.0));
@@ -175,7 +175,7 @@ RoadSpec read_road(MapReader& scenario_root) {
   const bool tyre_given = r.has("tyre");
   const YAML::Node tyre_node = r.node("tyre");
   r.done();
-  if (road.contact == "mujoco" && !tyre_given) return road;
+  if (road.contact == ContactKind::kMujoco && !tyre_given) return road;
   // the tyre file: a missing or unreadable one is an error at road.tyre, its rules in itself
   const fs::path tf = tyre_file(tyre);
   if (const std::string bad = input::regular_file_problem(tf, input::kMaxYamlBytes); !bad.empty()) {

@@ -62,13 +62,14 @@ ControllerSpec read_controller(MapReader& parent, const fs::path& base_dir) {
   c.torque_limit_Nm = r.number("torque_limit_Nm", c.torque_limit_Nm, in_range(1e-3, 5000.0));
   c.torque_rate_limit_Nmps =
       r.number("torque_rate_limit_Nmps", c.torque_rate_limit_Nmps, greater_than(0.0));
-  c.state_source = r.string("state_source", c.state_source, {"estimated", "oracle"});
+  c.state_source = r.enumeration("state_source", c.state_source);
   c.assumed_theta = r.number("assumed_theta", c.assumed_theta, in_range(0.1, 100.0));
   // the EKF by default for the slip laws on the chair's own sensors, the chain otherwise
   const auto law = control::make_law(c.type);
-  const bool slip_on_sensors =
-      c.state_source == "estimated" && law != nullptr && law->needs_friction_state();
-  c.estimator = r.string("estimator", slip_on_sensors ? "ekf" : "chain", {"chain", "ekf"});
+  const bool slip_on_sensors = c.state_source == control::StateSource::kEstimated &&
+                               law != nullptr && law->needs_friction_state();
+  c.estimator = r.enumeration(
+      "estimator", slip_on_sensors ? control::EstimatorKind::kEkf : control::EstimatorKind::kChain);
   c.traction = read_traction(r, c.rate_hz);
 
   // gains: a mapping, or a gains file (relative to the scenario) of the same law, both read
@@ -106,10 +107,10 @@ ControllerSpec read_controller(MapReader& parent, const fs::path& base_dir) {
 DeploySpec read_deploy(MapReader& parent, const fs::path& base_dir, const ControllerSpec& ctl) {
   DeploySpec d;
   MapReader r(parent.node("deploy"), "deploy", parent.log());
-  d.mode = r.string("mode", d.mode, {"none", "sil", "hil"});
+  d.mode = r.enumeration("mode", d.mode);
   d.allow_limited = r.boolean("allow_limited", false);
   if (r.node("command").IsDefined()) {
-    d.command = r.string("command", "", {"trajectory", "velocity"});
+    d.command = r.optional_enumeration<DeployCommand>("command");
     d.command_line = r.node("command").Mark().line + 1;
   }
   if (const YAML::Node n = parent.self()["deploy"]; n.IsDefined()) d.line = n.Mark().line + 1;
@@ -121,17 +122,18 @@ DeploySpec read_deploy(MapReader& parent, const fs::path& base_dir, const Contro
       parent.log().add(r.node("config"), "deploy.config", bad + " (" + d.config.string() + ")");
   }
   d.config_as_is = r.boolean("config_as_is", false);
-  if (d.config_as_is && (d.mode != "hil" || d.config.empty())) {
+  if (d.config_as_is && (d.mode != DeployMode::kHil || d.config.empty())) {
     parent.log().add(r.node("config_as_is"), "deploy.config_as_is",
                      "needs deploy.mode hil and deploy.config (the chair's configuration file)");
   }
   r.done();
   // the chair has no ground truth: a deployed controller runs on its estimates
-  if (d.mode != "none" && ctl.state_source == "oracle") {
+  if (d.deployed() && ctl.state_source == control::StateSource::kOracle) {
     const YAML::Node c = parent.self()["controller"];
     parent.log().add(c.IsMap() && c["state_source"] ? c["state_source"] : r.node("mode"),
                      "controller.state_source",
-                     "oracle cannot be deployed (deploy.mode " + d.mode +
+                     "oracle cannot be deployed (deploy.mode " +
+                         std::string(input::to_string(d.mode)) +
                          "): the chair runtime estimates its state; use estimated");
   }
   return d;
@@ -192,7 +194,7 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
   {
     MapReader p(r.node("physics"), "physics", log);
     s.physics.timestep_s = p.number("timestep_s", s.physics.timestep_s, in_range(1e-5, 0.05));
-    s.physics.integrator = p.string("integrator", s.physics.integrator, {"Euler", "implicit"});
+    s.physics.integrator = p.enumeration("integrator", s.physics.integrator);
     p.done();
   }
   if (r.has("initial_pose")) {
@@ -233,11 +235,12 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& file_lab
   s.deploy = read_deploy(r, base_dir, s.controller);
   s.faults = read_faults(r, s.deploy, s.duration_s);
   // trajectory mode streams reference frames: only dropping them is a command fault of it
-  if (s.deploy.command == "trajectory") {
+  if (s.deploy.command == DeployCommand::kTrajectory) {
     for (const FaultSpec& f : s.faults) {
       if (f.target == "command" && f.kind != "off") {
         const YAML::Node d = root["deploy"];
-        log.add_at(d["command"].Mark(), "deploy.command", "trajectory",
+        log.add_at(d["command"].Mark(), "deploy.command",
+                   input::to_string(DeployCommand::kTrajectory),
                    "command fault kind '" + f.kind +
                        "' acts on velocity commands; use deploy.command: velocity (only the "
                        "command fault 'off' applies to reference frames)");

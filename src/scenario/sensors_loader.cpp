@@ -5,10 +5,6 @@
 
 namespace wheeltwin::scenario {
 
-const char* default_sensor_model() noexcept {
-  return "chair";
-}
-
 namespace {
 
 // one table entry per field: the key is the field's name
@@ -97,7 +93,7 @@ SensorSpec read_sensors(MapReader& root, double timestep_s) {
     return s;
   }
   MapReader r(root.node("sensors"), "sensors", root.log());
-  s.model = r.string("model", s.model, {"chair", "ideal"});
+  s.model = r.enumeration("model", s.model);
   const std::vector<SensorParamSpec>& table = sensor_parameters();
   for (const char* group : {"encoder", "gyro", "accel", "ahrs", "ultrasound", "temperature"}) {
     MapReader g(r.node(group), r.child_path(group), root.log());

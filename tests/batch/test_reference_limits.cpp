@@ -28,7 +28,7 @@ ChairStatics round_chair() {
 
 scenario::RoadSpec lugre_road(double theta) {
   scenario::RoadSpec r;
-  r.contact = "lugre";
+  r.contact = scenario::ContactKind::kLugre;
   r.theta = theta;
   return r;
 }

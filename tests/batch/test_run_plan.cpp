@@ -138,7 +138,7 @@ TEST(RunPlan, MonteCarloSamplesAreReproducibleFromTheSeedAndFollowTheirDistribut
     sum_m += m;
     sum_x += x;
     sum_x2 += (x - 1.0) * (x - 1.0);
-    oracle += a[i].scenario.controller.state_source == "oracle";
+    oracle += a[i].scenario.controller.state_source == control::StateSource::kOracle;
   }
   EXPECT_EQ(differs, 400);
   // sample statistics: 400 samples give standard errors of 0.6 kg, 0.025 m and 10 draws

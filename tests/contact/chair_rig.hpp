@@ -15,7 +15,7 @@ namespace wheeltwin::contact::testing {
 /// A road with the given contact model and the twin's default tyre file.
 inline scenario::RoadSpec road_with(const std::string& contact, double theta = 1.0) {
   scenario::RoadSpec road;
-  road.contact = contact;
+  road.contact = *input::parse<scenario::ContactKind>(contact);
   road.theta = theta;
   road.tyre = scenario::load_tyre(scenario::tyre_file("wheelchair_pneumatic_indoor"));
   return road;

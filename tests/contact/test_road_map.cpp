@@ -85,7 +85,7 @@ TEST(RoadMap, TyreScenariosAndParameterSetsLoad) {
       ++files;
       EXPECT_NO_THROW({
         const auto s = scenario::load_scenario(e.path());
-        EXPECT_EQ(s.road.contact, "lugre") << e.path();
+        EXPECT_EQ(s.road.contact, scenario::ContactKind::kLugre) << e.path();
       }) << e.path();
     }
   }

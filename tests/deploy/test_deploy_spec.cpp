@@ -26,7 +26,7 @@ std::string error_of(const std::string& deploy_block, const std::string& control
 
 TEST(DeploySpec, ModeAndConfigPathRelativeToTheScenario) {
   const scenario::Scenario s = testing::straight_scenario("hil", 1.0, "");
-  EXPECT_EQ(s.deploy.mode, "hil");
+  EXPECT_EQ(s.deploy.mode, scenario::DeployMode::kHil);
   EXPECT_TRUE(s.deploy.config.empty());
   const std::string text =
       "name: d\nduration_s: 1\ninitial_pose: {x_m: 0, y_m: 0, heading_deg: "
@@ -98,8 +98,7 @@ TEST(DeploySpec, ConfigAsIsRunsTheFileUnchangedAndNeedsHilAndAFile) {
   EXPECT_NE(error_of("deploy: {mode: hil, config_as_is: true}\n").find("deploy.config_as_is"),
             std::string::npos);
   EXPECT_EQ(
-      error_of(
-          "deploy: {mode: hil, config: ../chair/config/chair.yaml, config_as_is: true}\n"),
+      error_of("deploy: {mode: hil, config: ../chair/config/chair.yaml, config_as_is: true}\n"),
       "");
 }
 

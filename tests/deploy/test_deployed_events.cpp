@@ -142,9 +142,10 @@ scenario::Scenario garbage_commands(const std::string& command) {
 }
 
 TEST(DeployedCommandMode, ScenariosStreamTheTrajectoryUnlessACommandFaultAltersVelocityCommands) {
-  EXPECT_EQ(command_mode(far_hold("")), "trajectory");
-  EXPECT_EQ(command_mode(far_hold(", command: velocity")), "velocity");
-  EXPECT_EQ(command_mode(garbage_commands("")), "velocity");
+  using scenario::DeployCommand;
+  EXPECT_EQ(command_mode(far_hold("")), DeployCommand::kTrajectory);
+  EXPECT_EQ(command_mode(far_hold(", command: velocity")), DeployCommand::kVelocity);
+  EXPECT_EQ(command_mode(garbage_commands("")), DeployCommand::kVelocity);
   try {
     garbage_commands(", command: trajectory");
     ADD_FAILURE() << "a garbage command fault accepted in trajectory mode";

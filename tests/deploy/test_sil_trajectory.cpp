@@ -32,8 +32,8 @@ TEST(SilTrajectory, AShowcasePathDeployedTracksWithinTenPercentOrOneCentimetreOf
                                                  "scenarios/showcase/go_stop_turn_go.yaml");
   const run::RunResult plain = run::run_scenario(s);
   ASSERT_EQ(plain.status, run::RunStatus::kOk) << plain.cause;
-  s.deploy.mode = "sil";
-  ASSERT_EQ(command_mode(s), "trajectory");
+  s.deploy.mode = scenario::DeployMode::kSil;
+  ASSERT_EQ(command_mode(s), scenario::DeployCommand::kTrajectory);
   ASSERT_NO_THROW(require_feasible(s));
   const run::RunResult sil = run::run_scenario(s);
   ASSERT_EQ(sil.status, run::RunStatus::kOk) << sil.cause;
@@ -53,8 +53,8 @@ TEST(SilTrajectory, TheSameShowcasePathInVelocityModeEndsFarOff) {
   // the yaw the split friction causes is never corrected (0.50 m before this change)
   scenario::Scenario s = scenario::load_scenario(fs::path(WHEELTWIN_SOURCE_DIR) /
                                                  "scenarios/showcase/split_mu_straight.yaml");
-  s.deploy.mode = "sil";
-  s.deploy.command = "velocity";
+  s.deploy.mode = scenario::DeployMode::kSil;
+  s.deploy.command = scenario::DeployCommand::kVelocity;
   const run::RunResult sil = run::run_scenario(s);
   ASSERT_EQ(sil.status, run::RunStatus::kOk) << sil.cause;
   EXPECT_GT(sil.metrics.final_position_error_m, 0.1);
@@ -94,7 +94,7 @@ TEST(SilTrajectory, ASilentHostTripsTheWatchdogAfterTheCommandTimeoutWhateverThe
   // after safety.command_timeout_s = 0.1 s, as in velocity mode
   const scenario::Scenario s = testing::straight_scenario(
       "sil", 3.0, "faults:\n  - {target: command, kind: \"off\", start_s: 1.0}\n");
-  ASSERT_EQ(command_mode(s), "trajectory");
+  ASSERT_EQ(command_mode(s), scenario::DeployCommand::kTrajectory);
   const run::RunResult r = run::run_scenario(s);
   const run::RunEvent* stop = nullptr;
   for (const run::RunEvent& e : r.events) {

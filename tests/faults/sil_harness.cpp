@@ -68,7 +68,8 @@ class ContactSink final : public sim::SampleSink {
 }  // namespace
 
 ObservedRun run_observed(const scenario::Scenario& s) {
-  if (s.deploy.mode != "sil") throw std::runtime_error("run_observed: needs deploy.mode sil");
+  if (s.deploy.mode != scenario::DeployMode::kSil)
+    throw std::runtime_error("run_observed: needs deploy.mode sil");
   ObservedRun out;
   const model::ChairModel plant = run::load_plant(s);
   const runtime::RuntimeConfig config = deploy::deployed_config(s);

@@ -16,7 +16,7 @@ std::vector<FaultSpec> read(const std::string& text, const std::string& mode = "
   const YAML::Node root = YAML::Load(text);
   MapReader r(root, "", log);
   DeploySpec deploy;
-  deploy.mode = mode;
+  deploy.mode = *input::parse<DeployMode>(mode);
   auto out = read_faults(r, deploy, 10.0);
   log.throw_if_any();
   return out;

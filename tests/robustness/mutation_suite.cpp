@@ -384,7 +384,8 @@ int main(int argc, char** argv) {
           if (!located(e)) violation = "unlocated message: " + e;
         }
         accepted = errors.empty();
-        if (accepted && !plan.runs.empty() && plan.runs.front().scenario.deploy.mode != "hil") {
+        if (accepted && !plan.runs.empty() &&
+            plan.runs.front().scenario.deploy.mode != scenario::DeployMode::kHil) {
           to_run = &plan.runs.front().scenario;
         }
       } else if (src.kind == Kind::kTuning) {

@@ -239,10 +239,14 @@ TEST(ScenarioLoader, EstimatorDefaultsToTheEkfForSlipLawsOnTheirSensorsAndToTheC
         replaced(replaced(kValid, "  type: kanayama\n", controller), "  gains: {k_x: 1.0}\n", "");
     return scenario::parse_scenario(text, "e.yaml", fs::current_path()).controller.estimator;
   };
-  EXPECT_EQ(estimator("  type: backstepping_slip\n  state_source: estimated\n"), "ekf");
-  EXPECT_EQ(estimator("  type: sliding_mode_robust\n  state_source: estimated\n"), "ekf");
-  EXPECT_EQ(estimator("  type: backstepping_slip\n  state_source: oracle\n"), "chain");
-  EXPECT_EQ(estimator("  type: kanayama\n  state_source: estimated\n"), "chain");
+  using wheeltwin::control::EstimatorKind;
+  EXPECT_EQ(estimator("  type: backstepping_slip\n  state_source: estimated\n"),
+            EstimatorKind::kEkf);
+  EXPECT_EQ(estimator("  type: sliding_mode_robust\n  state_source: estimated\n"),
+            EstimatorKind::kEkf);
+  EXPECT_EQ(estimator("  type: backstepping_slip\n  state_source: oracle\n"),
+            EstimatorKind::kChain);
+  EXPECT_EQ(estimator("  type: kanayama\n  state_source: estimated\n"), EstimatorKind::kChain);
   EXPECT_EQ(estimator("  type: backstepping_slip\n  state_source: estimated\n  estimator: chain\n"),
-            "chain");
+            EstimatorKind::kChain);
 }

@@ -92,9 +92,9 @@ namespace {
 void t51_estimates_within_bounds(bool chair) {
   scenario::Scenario s =
       scenario::load_scenario(kRoot / "scenarios/lugre/T5.1_slip_circle_theta2.yaml");
-  s.controller.estimator = "ekf";
+  s.controller.estimator = control::EstimatorKind::kEkf;
   // the filter's sensor settings come from the sensor block: they match the readings below
-  s.sensors.model = chair ? "chair" : "ideal";
+  s.sensors.model = chair ? scenario::SensorModel::kChair : scenario::SensorModel::kIdeal;
   const model::ChairModel nominal = model::load_chair_model(s.model);
   const model::ChairModel plant = run::load_plant(s);
   ASSERT_GT(nominal.platform.h_cg_m, 0.3);

@@ -30,7 +30,7 @@ using wheeltwin::testing::relative;
 
 scenario::SensorSpec chair_sensors() {
   scenario::SensorSpec s;
-  s.model = "chair";
+  s.model = scenario::SensorModel::kChair;
   return s;
 }
 
@@ -175,7 +175,7 @@ TEST(SensorModels, SameSeedGivesBitIdenticalReadingsOnAnyThreadAndAnotherSeedDif
 TEST(SensorModels, IdealModelReadsMuJoCosSensordataAsItIs) {
   const model::ChairModel chair = chair_model();
   scenario::SensorSpec ideal;
-  ideal.model = "ideal";
+  ideal.model = scenario::SensorModel::kIdeal;
   auto s = parked(chair, ideal, 5);
   for (int j = 0; j < 50; ++j) s->step(5.0, 3.0);
   const auto a = s->measurements(s->time_s());
@@ -195,7 +195,7 @@ TEST(SensorModels, AccelerometerAtRestOnASlopeReadsMinusGSinPitchAndTheChainRemo
   const model::ChairModel chair = chair_model();
   const mjModel* m = chair.model.get();
   scenario::SensorSpec ideal;
-  ideal.model = "ideal";
+  ideal.model = scenario::SensorModel::kIdeal;
   auto s = parked(chair, ideal, 3);
   mjData* d = s->data();
   const double g = -m->opt.gravity[2];
@@ -289,7 +289,7 @@ TEST(SensorModels, RangerSeesAPostInsideItsConeThatItsAxisMisses) {
       "contype=\"0\" conaffinity=\"0\"/>";
   const model::ChairModel chair = chair_model(post);
   scenario::SensorSpec ideal;
-  ideal.model = "ideal";
+  ideal.model = scenario::SensorModel::kIdeal;
   scenario::SensorSpec spec = chair_sensors();
   spec.ultrasound.dropout_probability = 0.0;
   auto a = parked(chair, ideal, 1);
@@ -359,7 +359,7 @@ TEST(SensorModels, TemperatureReadingsAreWholeAdcStepsAroundTheTruthPlusTheSenso
 TEST(SensorModels, TwinStepWithTheChairSensorsAllocatesNothingAfterSetUp) {
   scenario::Scenario s = scenario::load_scenario(
       WHEELTWIN_SOURCE_DIR "/scenarios/dissertation/T4.1_circle_no_slip.yaml");
-  s.sensors.model = "chair";
+  s.sensors.model = scenario::SensorModel::kChair;
   const model::ChairModel chair =
       model::load_chair_model(s.model, wheeltwin::run::plant_changes(s));
   sim::Simulation twin(chair, std::make_unique<wheeltwin::contact::NativeFriction>(chair), {});

@@ -16,7 +16,9 @@ class LugreTyre final : public PatchContact {
   /// wheels: the wheels it drives; road: road conditions; tyre: parameters (the LuGre patch
   /// and the bore radius).
   LugreTyre(const TyreWheels& wheels, const RoadMap& road, const scenario::TyreSpec& tyre);
-  const char* name() const noexcept override { return "lugre"; }
+  const char* name() const noexcept override {
+    return input::to_string(scenario::ContactKind::kLugre);
+  }
   const control::lugre::PatchParams& params() const noexcept { return params_; }
 
  protected:

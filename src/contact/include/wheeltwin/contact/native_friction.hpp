@@ -2,6 +2,7 @@
 #pragma once
 
 #include "wheeltwin/contact/contact_model.hpp"
+#include "wheeltwin/scenario/road_spec.hpp"
 
 namespace wheeltwin::contact {
 
@@ -10,7 +11,9 @@ class NativeFriction final : public ContactModel {
  public:
   explicit NativeFriction(const model::ChairModel& chair)
       : ids_(chair.ids), platform_(chair.platform) {}
-  const char* name() const noexcept override { return "mujoco"; }
+  const char* name() const noexcept override {
+    return input::to_string(scenario::ContactKind::kMujoco);
+  }
   WheelContact wheels(const mjModel* m, const mjData* d) const noexcept override;
 
  private:

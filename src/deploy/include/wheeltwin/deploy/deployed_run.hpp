@@ -58,8 +58,8 @@ runtime::MotorParams plant_motor(const scenario::Scenario& s,
                                  const runtime::MotorParams& configured);
 
 /// What the host sends the runtime in s's deployed run: s.deploy.command when given, else
-/// "trajectory", or "velocity" when a command fault other than `off` is scripted.
-std::string command_mode(const scenario::Scenario& s);
+/// trajectory, or velocity when a command fault other than `off` is scripted.
+scenario::DeployCommand command_mode(const scenario::Scenario& s);
 
 /// The reference of a deployed scenario: s.reference with the planner's yaw caps
 /// (limits.w_max_radps, limits.w_dot_max_radps2) the scenario leaves open set to the runtime

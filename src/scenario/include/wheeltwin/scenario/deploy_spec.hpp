@@ -4,14 +4,29 @@
 #pragma once
 
 #include <filesystem>
-#include <string>
+#include <optional>
+
+#include "wheeltwin/input/enum_names.hpp"
 
 namespace wheeltwin::scenario {
 
+/// The deployment path: `deploy.mode`.
+enum class DeployMode {
+  kNone,  ///< "none": the controller library alone, in the twin's process.
+  kSil,   ///< "sil": the chair runtime's per-period code in the twin's process.
+  kHil,   ///< "hil": a wheeltwin-controller process over the link on loopback.
+};
+
+/// What the host sends the runtime: `deploy.command`.
+enum class DeployCommand {
+  kTrajectory,  ///< "trajectory": reference frames; the runtime's law follows the path.
+  kVelocity,    ///< "velocity": (v, w) commands, as a joystick or teleoperation host.
+};
+
 /// The deployment path of the controller.
 struct DeploySpec {
-  std::string mode = "none";     ///< "none" (library only), "sil" or "hil".
-  std::filesystem::path config;  ///< Runtime configuration (empty: chair/config/chair.yaml).
+  DeployMode mode = DeployMode::kNone;  ///< Library only, SIL or HIL.
+  std::filesystem::path config;         ///< Runtime configuration (empty: chair/config/chair.yaml).
   /// HIL only: start the controller on `config` unchanged (its key file, its link
   /// addresses, its controller and gains) instead of a generated copy with the scenario's
   /// controller; the twin plays the sub-controller and the host at the file's peer addresses.
@@ -23,13 +38,35 @@ struct DeploySpec {
   /// Run a reference the runtime's limits cannot follow (its status will say `limited`)
   /// instead of refusing it before the run.
   bool allow_limited = false;
-  /// What the host sends the runtime: "trajectory" (reference frames; the runtime's law
-  /// follows the path), "velocity" (v, w commands, as a joystick or teleoperation host), or
-  /// empty: trajectory, unless a command fault other than `off` is scripted (those act on
-  /// velocity commands).
-  std::string command;
+  /// What the host sends the runtime; not given: trajectory, unless a command fault other
+  /// than `off` is scripted (those act on velocity commands).
+  std::optional<DeployCommand> command;
   int command_line = 0;  ///< Line of deploy.command (0: not given).
   int line = 0;          ///< Line of the `deploy` key in the file (0: not given), for errors.
+
+  /// True when the controller runs through the chair runtime (sil or hil).
+  bool deployed() const noexcept { return mode != DeployMode::kNone; }
 };
 
 }  // namespace wheeltwin::scenario
+
+namespace wheeltwin::input {
+
+template <>
+struct EnumNames<scenario::DeployMode> {
+  static constexpr std::array<EnumName<scenario::DeployMode>, 3> table{{
+      {scenario::DeployMode::kNone, "none"},
+      {scenario::DeployMode::kSil, "sil"},
+      {scenario::DeployMode::kHil, "hil"},
+  }};
+};
+
+template <>
+struct EnumNames<scenario::DeployCommand> {
+  static constexpr std::array<EnumName<scenario::DeployCommand>, 2> table{{
+      {scenario::DeployCommand::kTrajectory, "trajectory"},
+      {scenario::DeployCommand::kVelocity, "velocity"},
+  }};
+};
+
+}  // namespace wheeltwin::input

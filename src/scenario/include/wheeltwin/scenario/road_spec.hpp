@@ -7,8 +7,16 @@
 #include <vector>
 
 #include "wheeltwin/control/lugre_patch.hpp"
+#include "wheeltwin/input/enum_names.hpp"
 
 namespace wheeltwin::scenario {
+
+/// The drive wheels' contact model: `road.contact`.
+enum class ContactKind {
+  kMujoco,      ///< "mujoco": MuJoCo's own friction cone.
+  kLugre,       ///< "lugre": the coupled LuGre patch tyre.
+  kRelaxation,  ///< "relaxation": the relaxation-length tyre.
+};
 
 /// Tyre parameters of the drive wheels, loaded from a models/tyres/*.yaml file.
 struct TyreSpec {
@@ -53,7 +61,7 @@ struct ObstacleSpec {
 
 /// The ground and its contact with the drive wheels.
 struct RoadSpec {
-  std::string contact = "mujoco";  ///< Drive-wheel contact: "mujoco", "lugre", "relaxation".
+  ContactKind contact = ContactKind::kMujoco;  ///< Drive-wheel contact model.
   double friction = 1.0;           ///< MuJoCo sliding friction coefficient of the floor [-].
   double theta = 1.0;              ///< Default road condition (1 dry, larger slippery) [-].
   double transition_m = 0.0;       ///< Default width of the blend at patch borders [m].
@@ -66,3 +74,16 @@ struct RoadSpec {
 };
 
 }  // namespace wheeltwin::scenario
+
+namespace wheeltwin::input {
+
+template <>
+struct EnumNames<scenario::ContactKind> {
+  static constexpr std::array<EnumName<scenario::ContactKind>, 3> table{{
+      {scenario::ContactKind::kMujoco, "mujoco"},
+      {scenario::ContactKind::kLugre, "lugre"},
+      {scenario::ContactKind::kRelaxation, "relaxation"},
+  }};
+};
+
+}  // namespace wheeltwin::input

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "wheeltwin/control/control_loop.hpp"
 #include "wheeltwin/control/traction_stage.hpp"
+#include "wheeltwin/input/enum_names.hpp"
 #include "wheeltwin/scenario/deploy_spec.hpp"
 #include "wheeltwin/scenario/fault_spec.hpp"
 #include "wheeltwin/scenario/reference_spec.hpp"
@@ -18,10 +20,16 @@
 
 namespace wheeltwin::scenario {
 
+/// MuJoCo's integrator: `physics.integrator` (RK4 is not usable with mj_step1/2).
+enum class Integrator {
+  kEuler,     ///< "Euler": semi-implicit Euler.
+  kImplicit,  ///< "implicit": implicit in the velocity-dependent forces.
+};
+
 /// Physics settings.
 struct PhysicsSpec {
-  double timestep_s = 0.001;         ///< MuJoCo timestep [s].
-  std::string integrator = "Euler";  ///< "Euler" or "implicit" (RK4 is not usable with mj_step1/2).
+  double timestep_s = 0.001;                   ///< MuJoCo timestep [s].
+  Integrator integrator = Integrator::kEuler;  ///< MuJoCo's integrator.
 };
 
 /// The controller and its limits.
@@ -32,11 +40,12 @@ struct ControllerSpec {
   std::string gains_file;               ///< Absolute path when controller.gains names a gains file.
   double torque_limit_Nm = 60.0;        ///< Per-wheel torque limit [N m].
   double torque_rate_limit_Nmps = 4000.0;  ///< Per-wheel torque slew limit [N m/s].
-  std::string state_source = "estimated";  ///< "estimated" (encoders + AHRS) or "oracle".
+  /// Estimated (encoders + AHRS) or oracle (the twin's ground truth) states.
+  control::StateSource state_source = control::StateSource::kEstimated;
   double assumed_theta = 1.0;  ///< Road condition slip laws assume on estimated states [-].
-  /// "chain" (the dissertation's) or "ekf" (slip-model EKF); absent: "ekf" for the slip laws
-  /// on state_source estimated, "chain" otherwise.
-  std::string estimator = "chain";
+  /// The dissertation's chain or the slip-model EKF; absent from the file: the EKF for the
+  /// slip laws on state_source estimated, the chain otherwise.
+  control::EstimatorKind estimator = control::EstimatorKind::kChain;
   control::TractionConfig traction;  ///< controller.traction: the traction and stability stage.
 };
 
@@ -95,3 +104,33 @@ struct Scenario {
 };
 
 }  // namespace wheeltwin::scenario
+
+namespace wheeltwin::input {
+
+template <>
+struct EnumNames<scenario::Integrator> {
+  static constexpr std::array<EnumName<scenario::Integrator>, 2> table{{
+      {scenario::Integrator::kEuler, "Euler"},
+      {scenario::Integrator::kImplicit, "implicit"},
+  }};
+};
+
+/// `controller.state_source`.
+template <>
+struct EnumNames<control::StateSource> {
+  static constexpr std::array<EnumName<control::StateSource>, 2> table{{
+      {control::StateSource::kEstimated, "estimated"},
+      {control::StateSource::kOracle, "oracle"},
+  }};
+};
+
+/// `controller.estimator`.
+template <>
+struct EnumNames<control::EstimatorKind> {
+  static constexpr std::array<EnumName<control::EstimatorKind>, 2> table{{
+      {control::EstimatorKind::kChain, "chain"},
+      {control::EstimatorKind::kEkf, "ekf"},
+  }};
+};
+
+}  // namespace wheeltwin::input

@@ -5,13 +5,19 @@
 // docs/sensors.md describes the models.
 #pragma once
 
-#include <string>
+#include "wheeltwin/input/enum_names.hpp"
 
 namespace wheeltwin::scenario {
 
-/// The sensor model a scenario gets when it names none: "chair". The same file gives the
+/// The sensor model: `sensors.model`.
+enum class SensorModel {
+  kChair,  ///< "chair": the chair's parts with their noise, bias, quantisation and latency.
+  kIdeal,  ///< "ideal": MuJoCo's sensordata as it is.
+};
+
+/// The sensor model a scenario gets when it names none: chair. The same file gives the
 /// same run whatever the build, so the default is not a build option.
-const char* default_sensor_model() noexcept;
+inline constexpr SensorModel kDefaultSensorModel = SensorModel::kChair;
 
 /// The two Omron E6C2-CWZ6C incremental encoders on the motor shafts, read by quadrature
 /// counting; the speed is the count difference over one sample period.
@@ -79,7 +85,7 @@ struct TemperatureSpec {
 
 /// A scenario's `sensors` block.
 struct SensorSpec {
-  std::string model = default_sensor_model();  ///< "chair" or "ideal".
+  SensorModel model = kDefaultSensorModel;  ///< Chair or ideal sensors.
   EncoderSpec encoder;
   GyroSpec gyro;
   AccelSpec accel;
@@ -87,7 +93,19 @@ struct SensorSpec {
   UltrasoundSpec ultrasound;
   TemperatureSpec temperature;
 
-  bool ideal() const noexcept { return model == "ideal"; }
+  bool ideal() const noexcept { return model == SensorModel::kIdeal; }
 };
 
 }  // namespace wheeltwin::scenario
+
+namespace wheeltwin::input {
+
+template <>
+struct EnumNames<scenario::SensorModel> {
+  static constexpr std::array<EnumName<scenario::SensorModel>, 2> table{{
+      {scenario::SensorModel::kChair, "chair"},
+      {scenario::SensorModel::kIdeal, "ideal"},
+  }};
+};
+
+}  // namespace wheeltwin::input

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "wheeltwin/input/enum_names.hpp"
 #include "wheeltwin/input/setup_error.hpp"
 
 namespace wheeltwin::scenario {
@@ -78,6 +79,22 @@ class MapReader {
   std::string string(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed = {});
   std::string required_string(const std::string& key, const std::vector<std::string>& allowed = {});
+  /// An enumerated value, one of the names of its input::EnumNames table (an issue lists
+  /// them); fallback when absent or not one of them.
+  template <input::NamedEnum E>
+  E enumeration(const std::string& key, E fallback) {
+    return input::parse<E>(string(key, input::to_string(fallback), input::names<E>()))
+        .value_or(fallback);
+  }
+  /// As enumeration(), nullopt when absent or not one of the names.
+  template <input::NamedEnum E>
+  std::optional<E> optional_enumeration(const std::string& key) {
+    if (!has(key)) {
+      node(key);
+      return std::nullopt;
+    }
+    return input::parse<E>(string(key, "", input::names<E>()));
+  }
   bool boolean(const std::string& key, bool fallback);
   std::uint64_t unsigned_integer(const std::string& key, std::uint64_t fallback);
   /// An angle given as key_deg or key_rad (exactly one); returns radians.
