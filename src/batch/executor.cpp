@@ -2,17 +2,25 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 namespace wheeltwin::batch {
 
 std::string plant_key(const scenario::Scenario& s) {
   const model::PlantChanges c = run::plant_changes(s);
-  char buf[256];
-  std::snprintf(buf, sizeof(buf), "|%.17g|%.17g|%.17g|%.17g|%.17g|%d|%.17g|%d|", c.occupant_kg,
-                c.mass_scale, c.inertia_scale, c.wheel_damping_Nms, c.floor_friction, c.nuserdata,
-                c.timestep_s, c.integrator);
-  return s.model.string() + buf + input::to_string(s.road.contact) + "|" +
+  // every change the plant differs by; an absent one (the model's value) keys as "-"
+  const auto text = [](std::optional<double> v) {
+    char b[32];
+    std::snprintf(b, sizeof(b), "%.17g", v.value_or(0.0));
+    return v ? std::string(b) : std::string("-");
+  };
+  const std::string changes =
+      "|" + text(c.occupant_kg) + "|" + text(c.mass_scale) + "|" + text(c.inertia_scale) + "|" +
+      text(c.wheel_damping_Nms) + "|" + text(c.floor_friction) + "|" + std::to_string(c.nuserdata) +
+      "|" + text(c.timestep_s) + "|" +
+      (c.integrator ? std::to_string(static_cast<int>(*c.integrator)) : "-") + "|";
+  return s.model.string() + changes + input::to_string(s.road.contact) + "|" +
          std::to_string(s.road.slope_rad) + "|" + std::to_string(s.road.slope_heading_rad) + "|" +
          c.extra_world_xml;
 }

@@ -229,9 +229,9 @@ ChairModel load_chair_model(const std::filesystem::path& path, const PlantChange
 
   // plant changes: masses first, then constants that depend on them
   out.model_occupant_kg = m->body_mass[out.ids.occupant_body];
-  if (changes.occupant_kg >= 0.0) {
+  if (changes.occupant_kg) {
     const int b = out.ids.occupant_body;
-    const double k = changes.occupant_kg / m->body_mass[b];
+    const double k = *changes.occupant_kg / m->body_mass[b];
     m->body_mass[b] *= k;
     for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] *= k;
   }
@@ -250,15 +250,15 @@ ChairModel load_chair_model(const std::filesystem::path& path, const PlantChange
       for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] *= changes.inertia_scale;
     }
   }
-  if (changes.wheel_damping_Nms >= 0.0) {
-    for (int dof : out.ids.wheel_dof) m->dof_damping[dof] = changes.wheel_damping_Nms;
+  if (changes.wheel_damping_Nms) {
+    for (int dof : out.ids.wheel_dof) m->dof_damping[dof] = *changes.wheel_damping_Nms;
   }
-  if (changes.floor_friction >= 0.0) {
-    m->geom_friction[3 * out.ids.floor_geom] = changes.floor_friction;
-    for (int g : out.ids.wheel_geom) m->geom_friction[3 * g] = changes.floor_friction;
+  if (changes.floor_friction) {
+    m->geom_friction[3 * out.ids.floor_geom] = *changes.floor_friction;
+    for (int g : out.ids.wheel_geom) m->geom_friction[3 * g] = *changes.floor_friction;
   }
-  if (changes.timestep_s > 0.0) m->opt.timestep = changes.timestep_s;
-  if (changes.integrator >= 0) m->opt.integrator = changes.integrator;
+  if (changes.timestep_s) m->opt.timestep = *changes.timestep_s;
+  if (changes.integrator) m->opt.integrator = *changes.integrator;
   if (changes.nuserdata > m->nuserdata) m->nuserdata = changes.nuserdata;
   out.userdata_size = m->nuserdata;
   {

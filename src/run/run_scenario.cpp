@@ -45,10 +45,10 @@ const char* to_string(RunStatus s) noexcept {
 
 model::PlantChanges plant_changes(const scenario::Scenario& s) {
   model::PlantChanges c;
-  c.occupant_kg = s.plant.occupant_kg.value_or(-1.0);
+  c.occupant_kg = s.plant.occupant_kg;
   c.mass_scale = s.plant.mass_scale;
   c.inertia_scale = s.plant.inertia_scale;
-  c.wheel_damping_Nms = s.plant.wheel_damping_Nms.value_or(-1.0);
+  c.wheel_damping_Nms = s.plant.wheel_damping_Nms;
   c.floor_friction = s.road.friction;
   c.nuserdata = contact::contact_state_size(s.road);
   c.extra_world_xml = contact::road_world_xml(s.road);

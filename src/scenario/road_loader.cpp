@@ -37,12 +37,13 @@ void read_vertices(const YAML::Node& n, const std::string& path, IssueLog& log, 
   }
 }
 
-RoadPatch read_patch(const YAML::Node& n, const std::string& path, IssueLog& log) {
+RoadPatch read_patch(const YAML::Node& n, const std::string& path, IssueLog& log,
+                     double road_transition_m) {
   RoadPatch p;
   MapReader r(n, path, log);
   p.name = r.string("name", path);
   p.theta = r.required_number("theta", in_range(1e-3, 100.0));
-  p.transition_m = r.number("transition_m", -1.0, in_range(0.0, 100.0));
+  p.transition_m = r.number("transition_m", road_transition_m, in_range(0.0, 100.0));
   const bool rect = r.has("rect"), poly = r.has("polygon");
   if (rect == poly) {
     r.missing("rect", "give exactly one of rect {x_min_m, x_max_m, y_min_m, y_max_m} or polygon");
@@ -159,7 +160,10 @@ RoadSpec read_road(MapReader& scenario_root) {
   road.theta = r.number("theta", road.theta, in_range(1e-3, 100.0));
   road.transition_m = r.number("transition_m", road.transition_m, in_range(0.0, 100.0));
   const std::string tyre = r.string("tyre", road.tyre.name);
-  road.patches = read_list<RoadPatch>(r, "patches", read_patch);
+  road.patches = read_list<RoadPatch>(
+      r, "patches", [&road](const YAML::Node& n, const std::string& path, IssueLog& log) {
+        return read_patch(n, path, log, road.transition_m);
+      });
   if (r.has("slope")) {
     MapReader s(r.node("slope"), r.child_path("slope"), r.log());
     road.slope_rad = s.angle("angle", true).value_or(0.0);
@@ -169,9 +173,6 @@ RoadSpec read_road(MapReader& scenario_root) {
   }
   road.ramps = read_list<RampSpec>(r, "ramps", read_ramp);
   road.obstacles = read_list<ObstacleSpec>(r, "obstacles", read_obstacle);
-  for (std::size_t i = 0; i < road.patches.size(); ++i) {
-    if (road.patches[i].transition_m < 0.0) road.patches[i].transition_m = road.transition_m;
-  }
   const bool tyre_given = r.has("tyre");
   const YAML::Node tyre_node = r.node("tyre");
   r.done();

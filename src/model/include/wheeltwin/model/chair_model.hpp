@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "wheeltwin/control/types.hpp"
@@ -55,17 +56,18 @@ struct ChairModel {
   double model_occupant_kg = 0.0;
 };
 
-/// Changes applied to the plant (not to the controller's nominal model).
+/// Changes applied to the plant (not to the controller's nominal model); an absent value
+/// keeps the model's.
 struct PlantChanges {
-  double occupant_kg = -1.0;        ///< New occupant mass [kg]; negative keeps the model's.
-  double mass_scale = 1.0;          ///< Factor on all body masses and inertias [-].
-  double inertia_scale = 1.0;       ///< Factor on the rigid chassis bodies' rotational inertia [-].
-  double wheel_damping_Nms = -1.0;  ///< Drive-wheel hinge damping; negative keeps [N m s/rad].
-  double floor_friction = -1;       ///< Sliding friction of floor and drive wheels; negative keeps.
-  int nuserdata = 0;                ///< userdata slots for contact state.
-  double timestep_s = -1.0;         ///< Physics timestep [s]; negative keeps the model's.
-  int integrator = -1;              ///< mjtIntegrator; negative keeps the model's.
-  std::string extra_world_xml;      ///< MJCF elements added to <worldbody> (ramps, obstacles).
+  std::optional<double> occupant_kg;  ///< New occupant mass [kg].
+  double mass_scale = 1.0;            ///< Factor on all body masses and inertias [-].
+  double inertia_scale = 1.0;  ///< Factor on the rigid chassis bodies' rotational inertia [-].
+  std::optional<double> wheel_damping_Nms;  ///< Drive-wheel hinge damping [N m s/rad].
+  std::optional<double> floor_friction;     ///< Sliding friction of floor and drive wheels [-].
+  int nuserdata = 0;                        ///< userdata slots for contact state.
+  std::optional<double> timestep_s;         ///< Physics timestep [s].
+  std::optional<mjtIntegrator> integrator;  ///< MuJoCo's integrator.
+  std::string extra_world_xml;  ///< MJCF elements added to <worldbody> (ramps, obstacles).
 };
 
 /// Loads an MJCF file and resolves every required name. Throws std::runtime_error naming

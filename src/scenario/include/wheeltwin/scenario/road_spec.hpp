@@ -37,7 +37,8 @@ struct RoadPatch {
   std::string name;                               ///< For outputs.
   std::vector<std::array<double, 2>> vertices_m;  ///< Polygon corners, either orientation [m].
   double theta = 1.0;                             ///< Road condition inside [-] (> 0).
-  double transition_m = -1.0;  ///< Width of the blend at the border [m]; negative: the road's.
+  /// Width of the blend at the border [m]; a patch that gives none gets the road's.
+  double transition_m = 0.0;
 };
 
 /// A straight ramp: a tilted slab rising from floor level at its foot (x_m, y_m) along
