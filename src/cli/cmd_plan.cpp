@@ -112,7 +112,7 @@ Action add_plan(CLI::App& app) {
       return kExitInvalidInput;
     }
     nlohmann::json j = {{"scenario", s.name},
-                        {"reference_type", s.reference.type},
+                        {"reference_type", scenario::type_name(s.reference)},
                         {"length_m", p.length_m},
                         {"duration_s", p.duration_s},
                         {"peak_speed_mps", p.peak_speed_mps},
@@ -140,8 +140,9 @@ Action add_plan(CLI::App& app) {
     std::printf(
         "%s: %s, %.2f m in %.2f s, peak v %.2f m/s, w %.2f rad/s, a_long %.2f, a_lat %.2f m/s^2, "
         "jerk %.2f m/s^3\n",
-        s.name.c_str(), s.reference.type.c_str(), p.length_m, p.duration_s, p.peak_speed_mps,
-        p.peak_yaw_rate_radps, p.peak_a_long_mps2, p.peak_a_lat_mps2, p.peak_jerk_mps3);
+        s.name.c_str(), scenario::type_name(s.reference), p.length_m, p.duration_s,
+        p.peak_speed_mps, p.peak_yaw_rate_radps, p.peak_a_long_mps2, p.peak_a_lat_mps2,
+        p.peak_jerk_mps3);
     // the limits bind a scenario that deploys, or when asked for
     const bool binding = !o->runtime_config.empty() || s.deploy.deployed();
     if (feasible.ok) {
@@ -151,7 +152,7 @@ Action add_plan(CLI::App& app) {
       i.file = s.file.string();
       i.line = s.reference.line;
       i.key_path = "reference";
-      i.value = s.reference.type;
+      i.value = scenario::type_name(s.reference);
       char at[64];
       std::snprintf(at, sizeof at, "%.3f", feasible.t_s);
       i.rule =

@@ -118,7 +118,7 @@ input::Issue feasibility_issue(const scenario::Scenario& s, const Feasibility& f
   i.file = s.file.string();
   i.line = s.reference.line;
   i.key_path = "reference";
-  i.value = s.reference.type;
+  i.value = scenario::type_name(s.reference);
   i.rule = std::string("the chair runtime cannot follow it (deploy.mode ") +
            input::to_string(s.deploy.mode) + ", " + input::to_string(command_mode(s)) +
            " mode): at t = " + at + " s " + f.what + " (" + config.string() +

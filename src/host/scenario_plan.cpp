@@ -10,9 +10,16 @@ namespace wheeltwin::host {
 scenario::ReferenceSpec runtime_capped(const scenario::ReferenceSpec& spec,
                                        const runtime::SafetyLimits& safety) {
   scenario::ReferenceSpec r = spec;
-  if (std::isinf(r.limits.w_max_radps)) r.limits.w_max_radps = safety.yaw_rate_limit_radps;
-  if (std::isinf(r.limits.w_dot_max_radps2))
-    r.limits.w_dot_max_radps2 = safety.yaw_accel_limit_radps2;
+  // the planned types carry speed limits; the others have no yaw caps to fill
+  std::visit(
+      [&safety](auto& k) {
+        if constexpr (requires { k.limits; }) {
+          if (std::isinf(k.limits.w_max_radps)) k.limits.w_max_radps = safety.yaw_rate_limit_radps;
+          if (std::isinf(k.limits.w_dot_max_radps2))
+            k.limits.w_dot_max_radps2 = safety.yaw_accel_limit_radps2;
+        }
+      },
+      r.kind);
   return r;
 }
 

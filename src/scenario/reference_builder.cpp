@@ -1,5 +1,7 @@
 #include "wheeltwin/scenario/reference_builder.hpp"
 
+#include <optional>
+
 #include "wheeltwin/control/trajectory/sequence_trajectory.hpp"
 #include "wheeltwin/control/trajectory/turn_on_spot_trajectory.hpp"
 
@@ -26,64 +28,88 @@ Built from_path(control::TrajectoryResult<control::BezierPath> path,
   return own(control::PathTrajectory::plan(std::move(path).value(), l));
 }
 
+// one build per reference type
+Built build(const ConstantReference& r, const Pose2& initial) {
+  return std::unique_ptr<control::ReferenceTrajectory>(
+      std::make_unique<control::ConstantSpeedTrajectory>(vec(r.start.value_or(initial)), r.v_mps,
+                                                         r.w_radps));
+}
+
+Built build(const CircleReference& r, const Pose2&) {
+  return std::unique_ptr<control::ReferenceTrajectory>(
+      std::make_unique<control::LissajousTrajectory>(control::LissajousTrajectory::circle(
+          r.center_x_m, r.center_y_m, r.radius_m, r.v_mps, r.phase_rad, r.ccw)));
+}
+
+Built build(const LissajousReference& r, const Pose2&) {
+  const control::LissajousTrajectory::Params p{r.x0_m,  r.y0_m, r.A_m,     r.a_radps,
+                                               r.p_rad, r.B_m,  r.b_radps, r.q_rad};
+  return std::unique_ptr<control::ReferenceTrajectory>(
+      std::make_unique<control::LissajousTrajectory>(p));
+}
+
+Built build(const HoldReference& r, const Pose2&) {
+  return std::unique_ptr<control::ReferenceTrajectory>(
+      std::make_unique<control::HoldPoseTrajectory>(vec(r.pose)));
+}
+
+Built build(const StraightReference& r, const Pose2& initial) {
+  return own(
+      control::PathTrajectory::straight(vec(r.start.value_or(initial)), r.distance_m, r.limits));
+}
+
+Built build(const TurnReference& r, const Pose2& initial) {
+  return own(control::TurnOnSpotTrajectory::plan(vec(r.start.value_or(initial)), r.angle_rad,
+                                                 r.turn_limits));
+}
+
+Built build(const PathReference& r, const Pose2&) {
+  return from_path(control::BezierPath::from_waypoints(r.waypoints), r.limits);
+}
+
+Built build(const BezierReference& r, const Pose2&) {
+  return from_path(control::BezierPath::from_control_points(r.control_points, r.continuity),
+                   r.limits);
+}
+
+// one append per sequence step kind; r holds the limits the steps plan with
+using Appended = std::optional<control::TrajectoryError>;
+using Seq = control::SequenceTrajectory;
+Appended append(Seq& q, const SequenceReference& r, const StraightStep& st) {
+  return q.go_straight(st.distance_m, r.limits);
+}
+Appended append(Seq& q, const SequenceReference& r, const TurnStep& st) {
+  return q.turn(st.angle_rad, r.turn_limits);
+}
+Appended append(Seq& q, const SequenceReference&, const HoldStep& st) {
+  return q.hold(st.duration_s);
+}
+Appended append(Seq& q, const SequenceReference&, const ConstantStep& st) {
+  return q.constant_speed(st.v_mps, st.w_radps, st.duration_s);
+}
+Appended append(Seq& q, const SequenceReference& r, const SpeedStep& st) {
+  return q.speed_step(st.v_mps, st.w_radps, st.duration_s, r.limits, r.turn_limits);
+}
+Appended append(Seq& q, const SequenceReference&, const ChirpStep& st) {
+  return q.chirp(st.amplitude_mps, st.amplitude_radps, st.f0_hz, st.f1_hz, st.duration_s);
+}
+Appended append(Seq& q, const SequenceReference& r, const PathStep& st) {
+  return q.follow(st.waypoints, r.limits);
+}
+
+Built build(const SequenceReference& r, const Pose2& initial) {
+  auto seq = std::make_unique<Seq>(vec(r.start.value_or(initial)));
+  for (const SequenceStep& st : r.steps) {
+    const Appended e = std::visit([&](const auto& k) { return append(*seq, r, k); }, st.kind);
+    if (e) return *e;
+  }
+  return std::unique_ptr<control::ReferenceTrajectory>(std::move(seq));
+}
+
 }  // namespace
 
 Built build_reference(const ReferenceSpec& r, const Pose2& initial) {
-  const Pose2 start = r.start.value_or(initial);
-  if (r.type == "constant") {
-    return std::unique_ptr<control::ReferenceTrajectory>(
-        std::make_unique<control::ConstantSpeedTrajectory>(vec(start), r.v_mps, r.w_radps));
-  }
-  if (r.type == "circle") {
-    return std::unique_ptr<control::ReferenceTrajectory>(
-        std::make_unique<control::LissajousTrajectory>(control::LissajousTrajectory::circle(
-            r.center_x_m, r.center_y_m, r.radius_m, r.v_mps, r.phase_rad, r.ccw)));
-  }
-  if (r.type == "lissajous") {
-    control::LissajousTrajectory::Params p;
-    p.x0_m = r.x0_m;
-    p.y0_m = r.y0_m;
-    p.A_m = r.A_m;
-    p.a_radps = r.a_radps;
-    p.p_rad = r.p_rad;
-    p.B_m = r.B_m;
-    p.b_radps = r.b_radps;
-    p.q_rad = r.q_rad;
-    return std::unique_ptr<control::ReferenceTrajectory>(
-        std::make_unique<control::LissajousTrajectory>(p));
-  }
-  if (r.type == "hold") {
-    return std::unique_ptr<control::ReferenceTrajectory>(
-        std::make_unique<control::HoldPoseTrajectory>(vec(r.pose)));
-  }
-  if (r.type == "straight")
-    return own(control::PathTrajectory::straight(vec(start), r.distance_m, r.limits));
-  if (r.type == "turn")
-    return own(control::TurnOnSpotTrajectory::plan(vec(start), r.angle_rad, r.turn_limits));
-  if (r.type == "path")
-    return from_path(control::BezierPath::from_waypoints(r.waypoints), r.limits);
-  if (r.type == "bezier") {
-    return from_path(control::BezierPath::from_control_points(r.control_points, r.continuity),
-                     r.limits);
-  }
-  if (r.type == "sequence") {
-    auto seq = std::make_unique<control::SequenceTrajectory>(vec(start));
-    for (const SequenceStep& st : r.steps) {
-      std::optional<control::TrajectoryError> e;
-      if (st.kind == "straight") e = seq->go_straight(st.distance_m, r.limits);
-      if (st.kind == "turn") e = seq->turn(st.angle_rad, r.turn_limits);
-      if (st.kind == "hold") e = seq->hold(st.duration_s);
-      if (st.kind == "constant") e = seq->constant_speed(st.v_mps, st.w_radps, st.duration_s);
-      if (st.kind == "speed")
-        e = seq->speed_step(st.v_mps, st.w_radps, st.duration_s, r.limits, r.turn_limits);
-      if (st.kind == "chirp")
-        e = seq->chirp(st.amplitude_mps, st.amplitude_radps, st.f0_hz, st.f1_hz, st.duration_s);
-      if (st.kind == "path") e = seq->follow(st.waypoints, r.limits);
-      if (e) return *e;
-    }
-    return std::unique_ptr<control::ReferenceTrajectory>(std::move(seq));
-  }
-  return control::TrajectoryError{-1, "unknown reference type '" + r.type + "'"};
+  return std::visit([&initial](const auto& k) { return build(k, initial); }, r.kind);
 }
 
 }  // namespace wheeltwin::scenario

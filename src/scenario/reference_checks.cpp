@@ -26,21 +26,21 @@ std::string at_time(const char* what, double v, double t) {
 }  // namespace
 
 double reference_length_bound_m(const ReferenceSpec& spec, const Pose2& initial) {
-  const Pose2 start = spec.start.value_or(initial);
-  if (spec.type == "straight") return spec.distance_m;
-  if (spec.type == "path") return polyline_m(spec.waypoints, start.x_m, start.y_m);
-  if (spec.type == "bezier") {
+  if (const auto* k = std::get_if<StraightReference>(&spec.kind)) return k->distance_m;
+  if (const auto* k = std::get_if<PathReference>(&spec.kind))
+    return polyline_m(k->waypoints, initial.x_m, initial.y_m);
+  if (const auto* k = std::get_if<BezierReference>(&spec.kind)) {
     double len = 0.0;
-    for (std::size_t i = 1; i < spec.control_points.size(); ++i)
-      len += (spec.control_points[i] - spec.control_points[i - 1]).norm();
+    for (std::size_t i = 1; i < k->control_points.size(); ++i)
+      len += (k->control_points[i] - k->control_points[i - 1]).norm();
     return len;
   }
-  if (spec.type == "sequence") {
+  if (const auto* k = std::get_if<SequenceReference>(&spec.kind)) {
     double len = 0.0;
-    for (const SequenceStep& st : spec.steps) {
-      len +=
-          st.distance_m + polyline_m(st.waypoints, st.waypoints.empty() ? 0.0 : st.waypoints[0].x_m,
-                                     st.waypoints.empty() ? 0.0 : st.waypoints[0].y_m);
+    for (const SequenceStep& st : k->steps) {
+      if (const auto* s = std::get_if<StraightStep>(&st.kind)) len += s->distance_m;
+      if (const auto* p = std::get_if<PathStep>(&st.kind); p && !p->waypoints.empty())
+        len += polyline_m(p->waypoints, p->waypoints[0].x_m, p->waypoints[0].y_m);
     }
     return len;
   }

@@ -74,59 +74,146 @@ std::vector<control::Waypoint> read_waypoints(MapReader& parent, const std::stri
   return out;
 }
 
-void read_sequence(MapReader& r, ReferenceSpec& ref) {
+// the names of a variant's kinds as messages list them: "a, b, c"
+template <class Variant>
+std::string kind_list() {
+  std::string list;
+  for (const std::string& n : kind_names<Variant>()) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+// each step kind's own keys
+void read_step(MapReader& s, StraightStep& st) {
+  st.distance_m = s.required_number("distance_m", length_rule());
+}
+void read_step(MapReader& s, TurnStep& st) {
+  st.angle_rad = s.angle("angle", true).value_or(0.0);
+}
+void read_step(MapReader& s, HoldStep& st) {
+  st.duration_s = s.required_number("duration_s", in_range(1e-6, 3600.0));
+}
+void read_step(MapReader& s, ConstantStep& st) {
+  st.v_mps = s.number("v_mps", 0.0, in_range(-3.0, 3.0));
+  st.w_radps = s.number("w_radps", 0.0, in_range(-6.0, 6.0));
+  st.duration_s = s.required_number("duration_s", in_range(1e-6, 3600.0));
+}
+void read_step(MapReader& s, SpeedStep& st) {
+  st.v_mps = s.number("v_mps", 0.0, in_range(-3.0, 3.0));
+  st.w_radps = s.number("w_radps", 0.0, in_range(-6.0, 6.0));
+  st.duration_s = s.number("duration_s", 0.0, in_range(0.0, 3600.0));
+}
+void read_step(MapReader& s, ChirpStep& st) {
+  st.amplitude_mps = s.number("amplitude_mps", 0.0, in_range(-3.0, 3.0));
+  st.amplitude_radps = s.number("amplitude_radps", 0.0, in_range(-6.0, 6.0));
+  st.f0_hz = s.required_number("f0_hz", in_range(1e-3, 50.0));
+  st.f1_hz = s.required_number("f1_hz", in_range(1e-3, 50.0));
+  st.duration_s = s.required_number("duration_s", in_range(1e-3, 3600.0));
+}
+void read_step(MapReader& s, PathStep& st) {
+  st.waypoints = read_waypoints(s, "waypoints", 1);
+}
+
+std::vector<SequenceStep> read_sequence(MapReader& r) {
+  std::vector<SequenceStep> steps;
   const YAML::Node list = r.node("steps");
   const std::string path = r.child_path("steps");
   if (!list.IsDefined() || !list.IsSequence() || list.size() == 0) {
     r.log().add_at(list.IsDefined() ? list.Mark() : r.self().Mark(), path, "",
-                   "must be a non-empty list of steps, each one of straight, turn, hold, "
-                   "constant, speed, chirp, path");
-    return;
+                   "must be a non-empty list of steps, each one of " + kind_list<StepKind>());
+    return steps;
   }
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string sp = path + "[" + std::to_string(i) + "]";
     const YAML::Node item = list[i];
     if (!item.IsMap() || item.size() != 1) {
-      r.log().add(
-          item, sp,
-          "must be a mapping with exactly one of: straight, turn, hold, constant, speed, chirp, "
-          "path");
+      r.log().add(item, sp, "must be a mapping with exactly one of: " + kind_list<StepKind>());
       continue;
     }
-    SequenceStep st;
-    st.kind = item.begin()->first.Scalar();
-    st.line = item.Mark().line + 1;
-    MapReader s(item.begin()->second, sp + "." + st.kind, r.log());
-    if (st.kind == "straight") {
-      st.distance_m = s.required_number("distance_m", length_rule());
-    } else if (st.kind == "turn") {
-      st.angle_rad = s.angle("angle", true).value_or(0.0);
-    } else if (st.kind == "hold") {
-      st.duration_s = s.required_number("duration_s", in_range(1e-6, 3600.0));
-    } else if (st.kind == "constant") {
-      st.v_mps = s.number("v_mps", 0.0, in_range(-3.0, 3.0));
-      st.w_radps = s.number("w_radps", 0.0, in_range(-6.0, 6.0));
-      st.duration_s = s.required_number("duration_s", in_range(1e-6, 3600.0));
-    } else if (st.kind == "speed") {
-      st.v_mps = s.number("v_mps", 0.0, in_range(-3.0, 3.0));
-      st.w_radps = s.number("w_radps", 0.0, in_range(-6.0, 6.0));
-      st.duration_s = s.number("duration_s", 0.0, in_range(0.0, 3600.0));
-    } else if (st.kind == "chirp") {
-      st.amplitude_mps = s.number("amplitude_mps", 0.0, in_range(-3.0, 3.0));
-      st.amplitude_radps = s.number("amplitude_radps", 0.0, in_range(-6.0, 6.0));
-      st.f0_hz = s.required_number("f0_hz", in_range(1e-3, 50.0));
-      st.f1_hz = s.required_number("f1_hz", in_range(1e-3, 50.0));
-      st.duration_s = s.required_number("duration_s", in_range(1e-3, 3600.0));
-    } else if (st.kind == "path") {
-      st.waypoints = read_waypoints(s, "waypoints", 1);
-    } else {
-      r.log().add_at(item.begin()->first.Mark(), sp, st.kind,
-                     "must be one of: straight, turn, hold, constant, speed, chirp, path");
+    const std::string name = item.begin()->first.Scalar();
+    MapReader s(item.begin()->second, sp + "." + name, r.log());
+    std::optional<StepKind> kind = make_kind<StepKind>(name);
+    if (!kind) {
+      r.log().add_at(item.begin()->first.Mark(), sp, name,
+                     "must be one of: " + kind_list<StepKind>());
       continue;
     }
+    std::visit([&s](auto& st) { read_step(s, st); }, *kind);
     s.done();
-    ref.steps.push_back(std::move(st));
+    steps.push_back(SequenceStep{std::move(*kind), item.Mark().line + 1});
   }
+  return steps;
+}
+
+// each reference type's own keys
+void read_kind(MapReader& r, ConstantReference& k) {
+  k.v_mps = r.number("v_mps", 0.0, in_range(-3.0, 3.0));
+  k.w_radps = r.number("w_radps", 0.0, in_range(-6.0, 6.0));
+}
+void read_kind(MapReader& r, CircleReference& k) {
+  k.center_x_m = r.number("center_x_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
+  k.center_y_m = r.number("center_y_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
+  k.radius_m = r.required_number("radius_m", in_range(1e-3, kMaxCoordinate_m));
+  k.v_mps = r.required_number("v_mps", in_range(0.0, 3.0));
+  k.phase_rad = r.angle("phase", false).value_or(0.0);
+  k.ccw = r.boolean("ccw", true);
+}
+void read_kind(MapReader& r, LissajousReference& k) {
+  k.x0_m = r.number("x0_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
+  k.y0_m = r.number("y0_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
+  k.A_m = r.required_number("A_m", magnitude_at_most(kMaxCoordinate_m));
+  k.a_radps = r.required_number("a_radps", magnitude_at_most(kMaxReferenceYawRate_radps));
+  k.p_rad = r.number("p_rad", 0.0, magnitude_at_most(kMaxAngle_rad));
+  k.B_m = r.required_number("B_m", magnitude_at_most(kMaxCoordinate_m));
+  k.b_radps = r.required_number("b_radps", magnitude_at_most(kMaxReferenceYawRate_radps));
+  k.q_rad = r.number("q_rad", 0.0, magnitude_at_most(kMaxAngle_rad));
+}
+void read_kind(MapReader& r, HoldReference& k) {
+  k.pose = read_pose_node(r, "pose");
+}
+void read_kind(MapReader& r, StraightReference& k) {
+  k.distance_m = r.required_number("distance_m", length_rule());
+}
+void read_kind(MapReader& r, TurnReference& k) {
+  k.angle_rad = r.angle("angle", true).value_or(0.0);
+}
+void read_kind(MapReader& r, PathReference& k) {
+  k.waypoints = read_waypoints(r, "waypoints", 2);
+}
+void read_kind(MapReader& r, BezierReference& k) {
+  const YAML::Node pts = r.node("control_points");
+  const std::string cont = r.string("continuity", "G1", {"G1", "G2"});
+  k.continuity = cont == "G2" ? control::Continuity::kG2 : control::Continuity::kG1;
+  if (!pts.IsSequence() || pts.size() < 4 || (pts.size() - 1) % 3 != 0) {
+    r.log().add_at(pts.IsDefined() ? pts.Mark() : r.self().Mark(), "reference.control_points", "",
+                   "must be a list of 3n+1 points [x_m, y_m] (n >= 1 cubic segments)");
+    return;
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const YAML::Node p = pts[i];
+    double x = 0, y = 0;
+    if (!p.IsSequence() || p.size() != 2 || !YAML::convert<double>::decode(p[0], x) ||
+        !YAML::convert<double>::decode(p[1], y) || !(std::abs(x) <= kMaxCoordinate_m) ||
+        !(std::abs(y) <= kMaxCoordinate_m)) {
+      r.log().add(p, "reference.control_points[" + std::to_string(i) + "]",
+                  "must be a point [x_m, y_m] of two numbers in [-1e5, 1e5]");
+      continue;
+    }
+    k.control_points.emplace_back(x, y);
+  }
+}
+void read_kind(MapReader& r, SequenceReference& k) {
+  k.steps = read_sequence(r);
+}
+
+// a type's own keys, then the keys types share: start, limits, turn_limits
+template <class Kind>
+void read_type(MapReader& r, Kind& k) {
+  read_kind(r, k);
+  if constexpr (requires { k.start; }) {
+    if (r.has("start")) k.start = read_pose_node(r, "start");
+  }
+  if constexpr (requires { k.limits; }) k.limits = read_limits(r);
+  if constexpr (requires { k.turn_limits; }) k.turn_limits = read_turn_limits(r);
 }
 
 }  // namespace
@@ -147,68 +234,12 @@ ReferenceSpec read_reference(MapReader& parent, const Pose2& initial, double dur
   }
   const YAML::Node node = parent.node("reference");
   MapReader r(node, "reference", parent.log());
-  ref.type = r.required_string("type", {"constant", "circle", "lissajous", "hold", "straight",
-                                        "turn", "path", "bezier", "sequence"});
-  if (ref.type == "constant") {
-    ref.v_mps = r.number("v_mps", 0.0, in_range(-3.0, 3.0));
-    ref.w_radps = r.number("w_radps", 0.0, in_range(-6.0, 6.0));
-  } else if (ref.type == "circle") {
-    ref.center_x_m = r.number("center_x_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
-    ref.center_y_m = r.number("center_y_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
-    ref.radius_m = r.required_number("radius_m", in_range(1e-3, kMaxCoordinate_m));
-    ref.v_mps = r.required_number("v_mps", in_range(0.0, 3.0));
-    ref.phase_rad = r.angle("phase", false).value_or(0.0);
-    ref.ccw = r.boolean("ccw", true);
-  } else if (ref.type == "lissajous") {
-    ref.x0_m = r.number("x0_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
-    ref.y0_m = r.number("y0_m", 0.0, magnitude_at_most(kMaxCoordinate_m));
-    ref.A_m = r.required_number("A_m", magnitude_at_most(kMaxCoordinate_m));
-    ref.a_radps = r.required_number("a_radps", magnitude_at_most(kMaxReferenceYawRate_radps));
-    ref.p_rad = r.number("p_rad", 0.0, magnitude_at_most(kMaxAngle_rad));
-    ref.B_m = r.required_number("B_m", magnitude_at_most(kMaxCoordinate_m));
-    ref.b_radps = r.required_number("b_radps", magnitude_at_most(kMaxReferenceYawRate_radps));
-    ref.q_rad = r.number("q_rad", 0.0, magnitude_at_most(kMaxAngle_rad));
-  } else if (ref.type == "hold") {
-    ref.pose = read_pose_node(r, "pose");
-  } else if (ref.type == "straight") {
-    ref.distance_m = r.required_number("distance_m", length_rule());
-  } else if (ref.type == "turn") {
-    ref.angle_rad = r.angle("angle", true).value_or(0.0);
-  } else if (ref.type == "path") {
-    ref.waypoints = read_waypoints(r, "waypoints", 2);
-  } else if (ref.type == "bezier") {
-    const YAML::Node pts = r.node("control_points");
-    const std::string cont = r.string("continuity", "G1", {"G1", "G2"});
-    ref.continuity = cont == "G2" ? control::Continuity::kG2 : control::Continuity::kG1;
-    if (!pts.IsSequence() || pts.size() < 4 || (pts.size() - 1) % 3 != 0) {
-      r.log().add_at(pts.IsDefined() ? pts.Mark() : node.Mark(), "reference.control_points", "",
-                     "must be a list of 3n+1 points [x_m, y_m] (n >= 1 cubic segments)");
-    } else {
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        const YAML::Node p = pts[i];
-        double x = 0, y = 0;
-        if (!p.IsSequence() || p.size() != 2 || !YAML::convert<double>::decode(p[0], x) ||
-            !YAML::convert<double>::decode(p[1], y) || !(std::abs(x) <= kMaxCoordinate_m) ||
-            !(std::abs(y) <= kMaxCoordinate_m)) {
-          r.log().add(p, "reference.control_points[" + std::to_string(i) + "]",
-                      "must be a point [x_m, y_m] of two numbers in [-1e5, 1e5]");
-          continue;
-        }
-        ref.control_points.emplace_back(x, y);
-      }
-    }
-  } else if (ref.type == "sequence") {
-    read_sequence(r, ref);
+  // an unknown or missing type reads nothing more: its other keys are reported unknown
+  const std::string type = r.required_string("type", kind_names<ReferenceKind>());
+  if (std::optional<ReferenceKind> kind = make_kind<ReferenceKind>(type)) {
+    ref.kind = std::move(*kind);
+    std::visit([&r](auto& k) { read_type(r, k); }, ref.kind);
   }
-  if (ref.type == "constant" || ref.type == "straight" || ref.type == "turn" ||
-      ref.type == "sequence") {
-    if (r.has("start")) ref.start = read_pose_node(r, "start");
-  }
-  if (ref.type == "straight" || ref.type == "path" || ref.type == "bezier" ||
-      ref.type == "sequence") {
-    ref.limits = read_limits(r);
-  }
-  if (ref.type == "turn" || ref.type == "sequence") ref.turn_limits = read_turn_limits(r);
   r.done();
 
   // geometry and limits: build the trajectory once, report what its generator rejects
@@ -225,11 +256,12 @@ ReferenceSpec read_reference(MapReader& parent, const Pose2& initial, double dur
       const control::TrajectoryError& e = built.error();
       std::string where = "reference";
       YAML::Mark mark = node.Mark();
-      if (ref.type == "sequence" && e.segment >= 0 &&
-          static_cast<std::size_t>(e.segment) < ref.steps.size()) {
+      const auto* seq = std::get_if<SequenceReference>(&ref.kind);
+      if (seq != nullptr && e.segment >= 0 &&
+          static_cast<std::size_t>(e.segment) < seq->steps.size()) {
         where = "reference.steps[" + std::to_string(e.segment) + "]";
         mark = node["steps"][static_cast<std::size_t>(e.segment)].Mark();
-      } else if (ref.type == "path" && e.segment >= 0) {
+      } else if (std::holds_alternative<PathReference>(ref.kind) && e.segment >= 0) {
         where = "reference.waypoints[" + std::to_string(e.segment) + "]";
         mark = node["waypoints"][static_cast<std::size_t>(e.segment)].Mark();
       }

@@ -30,7 +30,8 @@ TEST(RunPlan, SweepIsTheCartesianProductFirstKeyOutermost) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     EXPECT_EQ(runs[i].point, static_cast<int>(i));
     EXPECT_EQ(runs[i].sample, -1);
-    EXPECT_DOUBLE_EQ(runs[i].scenario.reference.v_mps, v[i]);
+    EXPECT_DOUBLE_EQ(std::get<scenario::ConstantReference>(runs[i].scenario.reference.kind).v_mps,
+                     v[i]);
     EXPECT_DOUBLE_EQ(runs[i].scenario.controller.gains.at("k_x"), kx[i]);
     ASSERT_EQ(runs[i].sweep_values.size(), 2u);
     EXPECT_EQ(runs[i].sweep_values[0].first, "reference.v_mps");

@@ -125,8 +125,7 @@ TEST(DissertationCases, E91ReachesPointTwoMetresPerSecondWithinFourSecondsAndSta
 
 TEST(StepLoop, ChairAtRestStaysAtRestUnderTheController) {
   scenario::Scenario s = short_t41(10.0);
-  s.reference.type = "hold";
-  s.reference.pose = s.initial_pose;
+  s.reference.kind = scenario::HoldReference{s.initial_pose};
   const run::RunResult r = run::run_scenario(s);
   ASSERT_EQ(r.status, run::RunStatus::kOk);
   EXPECT_WITHIN(r.recorder.rows().back().pos_err_m, 0.0, absolute(1e-3));
