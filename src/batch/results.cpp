@@ -10,6 +10,7 @@
 #include "wheeltwin/common/lossless_number.hpp"
 #include "wheeltwin/input/setup_error.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
+#include "wheeltwin/run/summary_metrics.hpp"
 
 namespace wheeltwin::batch {
 namespace {
@@ -21,7 +22,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // wall-clock metrics differ between identical runs: not part of the results
 bool deterministic_metric(const std::string& name) {
-  return name != "wall_time_s" && name != "real_time_factor";
+  const run::SummaryMetric* m = run::find_summary_metric(name.c_str());
+  return m == nullptr || !m->wall_clock;
 }
 
 // a csv cell: the lossless text, empty for NaN and infinities

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "wheeltwin/contact/road_map.hpp"
+#include "wheeltwin/run/summary_metrics.hpp"
 #include "wheeltwin/run/timeseries_columns.hpp"
 
 namespace wheeltwin::run {
@@ -74,40 +75,12 @@ nlohmann::json summary_json(const scenario::Scenario& s, const RunResult& r) {
   j["contact_model"] = r.contact_model;
   j["status"] = to_string(r.status);
   j["cause"] = r.cause;
-  const Metrics& m = r.metrics;
-  j["metrics"] = {{"rms_position_error_m", num(m.rms_position_error_m)},
-                  {"max_position_error_m", num(m.max_position_error_m)},
-                  {"final_position_error_m", num(m.final_position_error_m)},
-                  {"rms_heading_error_rad", num(m.rms_heading_error_rad)},
-                  {"max_heading_error_rad", num(m.max_heading_error_rad)},
-                  {"settle_time_0p1m_s", num(m.settle_time_0p1m_s)},
-                  {"control_energy_J", num(m.control_energy_J)},
-                  {"peak_torque_Nm", num(m.peak_torque_Nm)},
-                  {"sim_time_s", num(r.t_end_s)},
-                  {"wall_time_s", num(r.wall_time_s)},
-                  {"real_time_factor", num(r.wall_time_s > 0 ? r.t_end_s / r.wall_time_s : NAN)},
-                  {"control_errors", r.control_errors},
-                  {"peak_slip_ratio_r", num(m.peak_slip_ratio_r)},
-                  {"peak_slip_ratio_l", num(m.peak_slip_ratio_l)},
-                  {"slip_time_above_r_s", num(m.slip_time_above_r_s)},
-                  {"slip_time_above_l_s", num(m.slip_time_above_l_s)},
-                  {"torque_sign_changes_per_s", num(m.torque_sign_changes_per_s)},
-                  {"peak_longitudinal_accel_mps2", num(m.peak_longitudinal_accel_mps2)},
-                  {"peak_lateral_accel_mps2", num(m.peak_lateral_accel_mps2)},
-                  {"peak_jerk_mps3", num(m.peak_jerk_mps3)},
-                  {"stopping_distance_m", num(m.stopping_distance_m)},
-                  {"torque_saturation_time_s", num(m.torque_saturation_time_s)},
-                  {"slip_over_0p3_s", num(m.slip_over_0p3_s)},
-                  {"min_wheel_load_N", num(m.min_wheel_load_N)},
-                  {"peak_anti_tip_load_N", num(m.peak_anti_tip_load_N)},
-                  {"max_position_error_from_3s_m", num(m.max_position_error_from_3s_m)},
-                  {"cross_track_max_m", num(m.cross_track_max_m)},
-                  {"cross_track_rms_m", num(m.cross_track_rms_m)},
-                  {"reference_friction_use_max", num(r.reference_limits.friction_use_max)},
-                  {"reference_load_fraction_min", num(r.reference_limits.load_fraction_min)},
-                  {"reference_feasible", r.reference_limits_known
-                                             ? nlohmann::json(r.reference_limits.feasible ? 1 : 0)
-                                             : nlohmann::json()}};
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const SummaryMetric& m : summary_metrics()) {
+    const double v = m.value(r);
+    metrics[m.name] = m.integer && std::isfinite(v) ? nlohmann::json(std::llround(v)) : num(v);
+  }
+  j["metrics"] = metrics;
   nlohmann::json checks = nlohmann::json::array();
   bool all = true;
   for (const Check& c : r.checks) {

@@ -4,21 +4,15 @@
 #include <cstdio>
 #include <string>
 
+#include "wheeltwin/run/summary_metrics.hpp"
+
 namespace wheeltwin::run {
 namespace {
 
 // the first metric every ok run defines that is not finite; nullptr when all are
-const char* non_finite_metric(const Metrics& m) {
-  const std::pair<const char*, double> all[] = {
-      {"rms_position_error_m", m.rms_position_error_m},
-      {"max_position_error_m", m.max_position_error_m},
-      {"final_position_error_m", m.final_position_error_m},
-      {"rms_heading_error_rad", m.rms_heading_error_rad},
-      {"max_heading_error_rad", m.max_heading_error_rad},
-      {"control_energy_J", m.control_energy_J},
-      {"peak_torque_Nm", m.peak_torque_Nm}};
-  for (const auto& [name, v] : all) {
-    if (!std::isfinite(v)) return name;
+const char* non_finite_metric(const RunResult& r) {
+  for (const SummaryMetric& m : summary_metrics()) {
+    if (m.every_ok_run && !std::isfinite(m.value(r))) return m.name;
   }
   return nullptr;
 }
@@ -48,7 +42,7 @@ void apply_verdict(RunResult& r, double rate_hz, double first_error_t_s, double 
               " logged at t = " + g(r.recorder.non_finite_t_s()) + " s";
     return;
   }
-  if (const char* metric = non_finite_metric(r.metrics)) {
+  if (const char* metric = non_finite_metric(r)) {
     r.status = RunStatus::kError;
     r.cause = std::string("non-finite metric ") + metric;
   }

@@ -5,13 +5,16 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "scratch_files.hpp"
 #include "wheeltwin/contact/native_friction.hpp"
 #include "wheeltwin/run/run_outputs.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/run/summary_metrics.hpp"
 #include "wheeltwin/scenario/scenario_loader.hpp"
 #include "wheeltwin/sim/simulation.hpp"
 #include "wheeltwin/sim/twin_loop.hpp"
@@ -70,6 +73,28 @@ TEST(StepLoop, ExplodingJointSpringIsReportedDivergedWithItsCause) {
   // what was computed before the divergence is kept and written
   run::write_run_outputs(dir / "out", s, r);
   EXPECT_NE(slurp(dir / "out/summary.json").find("\"diverged\""), std::string::npos);
+}
+
+TEST(StepLoop, SummaryHoldsEveryTableMetricOnceUnderItsNameWithTheRunsValues) {
+  const scenario::Scenario s = short_t41(0.5);
+  const run::RunResult r = run::run_scenario(s);
+  ASSERT_EQ(r.status, run::RunStatus::kOk) << r.cause;
+  const fs::path dir = temp_dir("summary-metrics");
+  run::write_run_outputs(dir / "out", s, r);
+  const nlohmann::json metrics = nlohmann::json::parse(slurp(dir / "out/summary.json"))["metrics"];
+  std::set<std::string> names;
+  for (const run::SummaryMetric& m : run::summary_metrics()) {
+    EXPECT_TRUE(names.insert(m.name).second) << m.name << " twice in the table";
+    EXPECT_NE(std::string(m.unit), "") << m.name;
+    ASSERT_TRUE(metrics.contains(m.name)) << m.name;
+    EXPECT_EQ(run::find_summary_metric(m.name), &m);
+  }
+  EXPECT_EQ(metrics.size(), names.size());
+  // values as the run holds them, counts as integers
+  EXPECT_EQ(metrics["rms_position_error_m"].get<double>(), r.metrics.rms_position_error_m);
+  EXPECT_EQ(metrics["sim_time_s"].get<double>(), r.t_end_s);
+  EXPECT_TRUE(metrics["control_errors"].is_number_integer());
+  EXPECT_EQ(metrics["control_errors"].get<long>(), r.control_errors);
 }
 
 TEST(StepLoop, PhysicsAndControlStepsAllocateNothingAfterSetUp) {
