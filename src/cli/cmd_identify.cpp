@@ -35,6 +35,11 @@ Action add_identify(CLI::App& app) {
   cmd->add_option("--segment", o->fit.segment_s, "Length of the shooting segments [s]")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 600.0));
+  cmd->add_option("--warmup", o->fit.warmup_s,
+                  "Warm-up of a segment that starts in motion, along the logged motion before "
+                  "it [s]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--stride", o->fit.stride, "Compare every N-th record")
       ->capture_default_str()
       ->check(CLI::Range(1, 200));
@@ -89,7 +94,8 @@ Action add_identify(CLI::App& app) {
       c.options = o->fit;
       c.holdout_segment_s = o->holdout_segment_s;
       if (!held.empty())
-        c.holdout = identify::holdout(held, defs, f, o->holdout_segment_s, o->fit.threads);
+        c.holdout =
+            identify::holdout(held, defs, f, o->holdout_segment_s, o->fit.threads, o->fit.warmup_s);
       for (const identify::ParamDef& d : defs) {
         if (d.name == "inertia_scale" || d.name == "occupant_mass") {
           c.derived.push_back(identify::yaw_inertia(logs.front(), f, o->fit.confidence));

@@ -40,6 +40,7 @@ struct Problem {
   std::vector<double> unit;  // physical value = x * unit
   std::size_t stride = 4;
   std::array<double, kResidualChannels> scales{};
+  double warmup_s = kDefaultWarmup_s;
 
   std::size_t residuals_of(std::size_t j) const {
     return compared_records(segs[j], stride) * kResidualChannels;
@@ -53,7 +54,8 @@ struct Problem {
   bool residuals(std::size_t j, const double* x, double* r, Rollout* keep = nullptr) const {
     Rollout ro;
     const std::vector<double> v = physical(x);
-    if (!rollout(logs[segs[j].log], segs[j], defs, v.data(), stride, ro, nullptr)) return false;
+    if (!rollout(logs[segs[j].log], segs[j], defs, v.data(), stride, ro, nullptr, warmup_s))
+      return false;
     for (std::size_t i = 0; i < ro.sim.size(); ++i) {
       for (int c = 0; c < kResidualChannels; ++c) {
         const double e = (ro.sim[i][c] - ro.logged[i][c]) / scales[c];
@@ -221,7 +223,13 @@ FitResult fit(const std::vector<FitLog>& logs, const std::vector<ParamDef>& defs
               const FitOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   FitResult out;
-  Problem p{logs, defs, make_segments(logs, options.segment_s), {}, options.stride, options.scales};
+  Problem p{logs,
+            defs,
+            make_segments(logs, options.segment_s),
+            {},
+            options.stride,
+            options.scales,
+            options.warmup_s};
   if (p.segs.empty()) throw std::runtime_error("identify: the logs hold no segment to fit");
   const std::size_t np = defs.size();
   std::vector<double> x(np, 1.0);
@@ -360,7 +368,7 @@ FitResult fit(const std::vector<FitLog>& logs, const std::vector<ParamDef>& defs
 
 std::vector<HoldoutSegment> holdout(const std::vector<FitLog>& logs,
                                     const std::vector<ParamDef>& defs, const FitResult& fitted,
-                                    double segment_s, int threads) {
+                                    double segment_s, int threads, double warmup_s) {
   const std::vector<Segment> segs = make_segments(logs, segment_s);
   std::vector<HoldoutSegment> out(segs.size());
   std::vector<double> nominal, value;
@@ -380,7 +388,7 @@ std::vector<HoldoutSegment> holdout(const std::vector<FitLog>& logs,
       h.t0_s = l.data.at(s.k0, t);
       h.t1_s = l.data.at(s.k1 - 1, t);
     }
-    if (rollout(l, s, defs, calibrated ? value.data() : nominal.data(), 1, ro, nullptr))
+    if (rollout(l, s, defs, calibrated ? value.data() : nominal.data(), 1, ro, nullptr, warmup_s))
       (calibrated ? h.pos_rms_fitted_m : h.pos_rms_nominal_m) = pos_rms(ro);
   });
   return out;

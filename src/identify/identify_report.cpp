@@ -183,6 +183,7 @@ void write_identify_outputs(const fs::path& dir, const FitResult& f,
   json rep = params;
   rep["options"] = {{"segment_s", c.options.segment_s},
                     {"stride", c.options.stride},
+                    {"warmup_s", c.options.warmup_s},
                     {"threads", c.options.threads},
                     {"confidence", conf},
                     {"rank_tolerance", c.options.rank_tolerance}};

@@ -14,6 +14,7 @@
 #include "wheeltwin/control/tracking_error.hpp"
 #include "wheeltwin/deploy/deployed_run.hpp"
 #include "wheeltwin/run/run_scenario.hpp"
+#include "wheeltwin/runtime/motor_model.hpp"
 #include "wheeltwin/scenario/road_loader.hpp"
 
 namespace wheeltwin::identify {
@@ -122,7 +123,8 @@ std::shared_ptr<const model::ChairModel> cached_plant(const scenario::Scenario& 
 }  // namespace
 
 bool rollout(const FitLog& log, const Segment& seg, const std::vector<ParamDef>& defs,
-             const double* values, std::size_t stride, Rollout& out, std::string* cause) {
+             const double* values, std::size_t stride, Rollout& out, std::string* cause,
+             double warmup_s) {
   const run::flightlog::LogData& d = log.data;
   scenario::Scenario s = log.run.scenario;
   for (std::size_t i = 0; i < defs.size(); ++i) apply(defs[i], values[i], s, log.nominal);
@@ -150,6 +152,39 @@ bool rollout(const FitLog& log, const Segment& seg, const std::vector<ParamDef>&
   slice(log.actuation.drive_enable, act.drive_enable);
   slice(log.actuation.torque_r_Nm, act.torque_r_Nm);
   slice(log.actuation.torque_l_Nm, act.torque_l_Nm);
+  const runtime::MotorParams motor = act.pwm ? deploy::plant_motor(s, log.motor) : log.motor;
+
+  // in motion: warmed up along the logged motion of the warmup_s before k0, under the logged
+  // actuation through the twin's motor model (at the logged motion's wheel speeds)
+  const auto before = static_cast<std::size_t>(std::lround(warmup_s * log.run.rate_hz));
+  if (k0 > 0 && before > 0 && (std::abs(v0) > 1e-3 || std::abs(w0) > 1e-3)) {
+    const std::size_t w0k = k0 > before ? k0 - before : 0;
+    const deploy::LoggedActuation& a = log.actuation;
+    motion.warmup_period_s = 1.0 / log.run.rate_hz;
+    motion.warmup_pose[0] = d.at(w0k, log.ch[0]);
+    motion.warmup_pose[1] = d.at(w0k, log.ch[1]);
+    motion.warmup_pose[2] = d.at(w0k, log.ch[2]);
+    for (std::size_t k = w0k; k < k0; ++k) {
+      const double v = d.at(k, log.ch[3]), w = d.at(k, log.ch[4]);
+      if (!std::isfinite(v) || !std::isfinite(w)) continue;
+      motion.warmup_v_mps.push_back(v);
+      motion.warmup_w_radps.push_back(w);
+      double tau[2] = {0.0, 0.0};
+      for (int i = 0; i < 2; ++i) {
+        const std::vector<double>& pwm = i == 0 ? a.pwm_r : a.pwm_l;
+        const std::vector<double>& torque = i == 0 ? a.torque_r_Nm : a.torque_l_Nm;
+        const double wheel = (v + (i == 0 ? 1 : -1) * log.platform.R_m * w) / log.platform.r_m;
+        if (a.pwm && k < pwm.size() && (k >= a.drive_enable.size() || a.drive_enable[k])) {
+          tau[i] = runtime::torque_for_pwm(motor, pwm[k], wheel);
+        } else if (!a.pwm && k < torque.size()) {
+          tau[i] = torque[k];
+        }
+        if (!std::isfinite(tau[i])) tau[i] = 0.0;
+      }
+      motion.warmup_torque_r_Nm.push_back(tau[0]);
+      motion.warmup_torque_l_Nm.push_back(tau[1]);
+    }
+  }
 
   // the replay's own flight log, in a file of this process
   static std::atomic<long> counter{0};
@@ -160,7 +195,7 @@ bool rollout(const FitLog& log, const Segment& seg, const std::vector<ParamDef>&
   ro.flight_log = tmp.string();
   ro.open_loop = &act;
   ro.start_motion = motion;
-  if (act.pwm) ro.open_loop_motor = deploy::plant_motor(s, log.motor);
+  if (act.pwm) ro.open_loop_motor = motor;
   const run::LoggedReference reference(
       d, log.run.rate_hz, run::LoggedReference::From::kPath,
       Eigen::Vector3d(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad));

@@ -197,9 +197,9 @@ RunResult run_scenario(const scenario::Scenario& s, const model::ChairModel& pla
   }
 
   const auto wall0 = std::chrono::steady_clock::now();
-  const sim::StepCheck settled =
+  sim::StepCheck settled =
       sim.reset(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad);
-  if (settled.ok && options.start_motion) sim.set_motion(*options.start_motion);
+  if (settled.ok && options.start_motion) settled = sim.set_motion(*options.start_motion);
   sim::TwinResult tr;
   std::filesystem::path runtime_log;
   sim::CollisionMonitor collisions(plant.model.get(), plant.ids);

@@ -1,5 +1,6 @@
 #include "wheeltwin/sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -99,17 +100,117 @@ StepCheck Simulation::reset(double x_m, double y_m, double heading_rad) noexcept
   return {};
 }
 
-void Simulation::set_motion(const StartMotion& motion) noexcept {
+StepCheck Simulation::set_motion(const StartMotion& motion) noexcept {
   // the free joint: linear velocity of P in the world, angular velocity in the chassis frame
   mjtNum* v = d_->qvel + chair_.ids.root_qvel;
-  const double* R = d_->xmat + 9 * chair_.ids.chassis_body;
-  for (int i = 0; i < 3; ++i) v[i] = motion.v_mps * R[3 * i];
+  auto hold = [&](double v_mps, double w_radps) {
+    // P's forward speed and yaw rate; its lateral and vertical drift and the pitch and roll
+    // rates stay
+    const double* R = d_->xmat + 9 * chair_.ids.chassis_body;
+    double along = 0.0;
+    for (int k = 0; k < 3; ++k) along += v[k] * R[3 * k];
+    for (int k = 0; k < 3; ++k) v[k] += (v_mps - along) * R[3 * k];
+    v[5] = w_radps;
+  };
+  const std::size_t periods =
+      std::min({motion.warmup_v_mps.size(), motion.warmup_w_radps.size(),
+                motion.warmup_torque_r_Nm.size(), motion.warmup_torque_l_Nm.size()});
+  const mjtNum* q = d_->qpos + chair_.ids.root_qpos;
+  const double x0 = q[0], y0 = q[1], h0 = heading_rad();
+  if (periods) place(motion.warmup_pose[0], motion.warmup_pose[1], motion.warmup_pose[2]);
+  const double v_first = periods ? motion.warmup_v_mps[0] : motion.v_mps;
+  const double w_first = periods ? motion.warmup_w_radps[0] : motion.w_radps;
   v[3] = 0.0;
   v[4] = 0.0;
-  v[5] = motion.w_radps;
-  for (int i = 0; i < 2; ++i) d_->qvel[chair_.ids.wheel_dof[i]] = motion.wheel_radps[i];
+  hold(v_first, w_first);
+  const double r_m = chair_.platform.r_m, half_track_m = chair_.platform.R_m;
+  for (int i = 0; i < 2; ++i) {
+    d_->qvel[chair_.ids.wheel_dof[i]] =
+        periods ? (v_first + (i == 0 ? 1 : -1) * half_track_m * w_first) / r_m
+                : motion.wheel_radps[i];
+  }
+  align_casters(v_first, w_first);
   mj_forward(m_, d_);
+
+  // warm-up: the logged motion held on the chassis, the wheels, casters and bristles free
+  if (periods > 0) {
+    const long steps = std::max(1L, std::lround(motion.warmup_period_s / m_->opt.timestep));
+    settling_ = true;
+    for (std::size_t k = 0; k < periods; ++k) {
+      const double v1 = k + 1 < periods ? motion.warmup_v_mps[k + 1] : motion.v_mps;
+      const double w1 = k + 1 < periods ? motion.warmup_w_radps[k + 1] : motion.w_radps;
+      for (long i = 0; i < steps; ++i) {
+        const StepCheck c = step(motion.warmup_torque_r_Nm[k], motion.warmup_torque_l_Nm[k], false);
+        if (!c.ok) {
+          settling_ = false;
+          return c;
+        }
+        const double f = static_cast<double>(i + 1) / static_cast<double>(steps);
+        hold(motion.warmup_v_mps[k] + f * (v1 - motion.warmup_v_mps[k]),
+             motion.warmup_w_radps[k] + f * (w1 - motion.warmup_w_radps[k]));
+      }
+    }
+    settling_ = false;
+    hold(motion.v_mps, motion.w_radps);
+    place(x0, y0, h0);
+    t_s_ = 0.0;
+    step_count_ = 0;
+    place_appearing();
+  }
   sensors_.reset(m_, d_, chair_.ids);
+  return {};
+}
+
+double Simulation::heading_rad() const noexcept {
+  const double* R = d_->xmat + 9 * chair_.ids.chassis_body;
+  return std::atan2(R[3], R[0]);
+}
+
+void Simulation::place(double x_m, double y_m, double heading_to_rad) noexcept {
+  mjtNum* q = d_->qpos + chair_.ids.root_qpos;
+  mjtNum* v = d_->qvel + chair_.ids.root_qvel;
+  const double dh = heading_to_rad - heading_rad();
+  const mjtNum turn[4] = {std::cos(0.5 * dh), 0.0, 0.0, std::sin(0.5 * dh)};
+  mjtNum turned[4];
+  mju_mulQuat(turned, turn, q + 3);
+  mju_normalize4(turned);
+  mju_copy4(q + 3, turned);
+  q[0] = x_m;
+  q[1] = y_m;
+  const double c = std::cos(dh), s = std::sin(dh), vx = v[0], vy = v[1];
+  v[0] = c * vx - s * vy;
+  v[1] = s * vx + c * vy;
+  mj_forward(m_, d_);
+}
+
+void Simulation::align_casters(double v_mps, double w_radps) noexcept {
+  // each swivel caster trailing its pivot's velocity and rolling with it, as in a steady
+  // motion: the wheel's contact moves along the wheel's heading, so the fork angle phi from
+  // the pivot's velocity direction alpha is phi = alpha - asin(w trail / |v_pivot|) and the
+  // wheel spins at |v_pivot| cos(alpha - phi) / radius
+  static constexpr const char* kJoints[2][2] = {{"caster_right_swivel", "caster_right_spin"},
+                                                {"caster_left_swivel", "caster_left_spin"}};
+  for (int c = 0; c < 2; ++c) {
+    const int swivel = mj_name2id(m_, mjOBJ_JOINT, kJoints[c][0]);
+    const int spin = mj_name2id(m_, mjOBJ_JOINT, kJoints[c][1]);
+    const int geom = chair_.ids.caster_geom[c];
+    if (swivel < 0 || spin < 0 || geom < 0) continue;
+    const int fork = m_->jnt_bodyid[swivel];
+    const int wheel = m_->jnt_bodyid[spin];
+    if (m_->body_parentid[fork] != chair_.ids.chassis_body || m_->body_parentid[wheel] != fork)
+      continue;
+    const double* pivot = m_->body_pos + 3 * fork;  // in the chassis frame
+    const double trail_m = -m_->body_pos[3 * wheel];
+    const double radius_m = m_->geom_size[3 * geom];
+    const double vx = v_mps - w_radps * pivot[1], vy = w_radps * pivot[0];
+    const double speed = std::hypot(vx, vy);
+    if (speed < 1e-3 || std::abs(w_radps * trail_m) >= speed || radius_m <= 0.0) continue;
+    const double alpha = std::atan2(vy, vx);
+    const double phi = alpha - std::asin(w_radps * trail_m / speed);
+    d_->qpos[m_->jnt_qposadr[swivel]] = phi;
+    d_->qvel[m_->jnt_dofadr[swivel]] = 0.0;
+    d_->qvel[m_->jnt_dofadr[spin]] = speed * std::cos(alpha - phi) / radius_m;
+  }
 }
 
 void Simulation::configure_sensors(const scenario::SensorSpec& spec, std::uint64_t seed) {

@@ -16,8 +16,10 @@ namespace wheeltwin::identify {
 
 /// How to fit.
 struct FitOptions {
-  double segment_s = 5.0;    ///< Length of the shooting segments [s].
-  std::size_t stride = 4;    ///< Every stride-th record of a segment is compared.
+  double segment_s = 5.0;  ///< Length of the shooting segments [s].
+  std::size_t stride = 4;  ///< Every stride-th record of a segment is compared.
+  /// Warm-up of a segment that starts in motion (see rollout()) [s].
+  double warmup_s = kDefaultWarmup_s;
   int threads = 2;           ///< Rollouts run in parallel (results do not depend on it).
   int max_iterations = 25;   ///< Ceres iterations per pass.
   double confidence = 0.90;  ///< Level of the intervals.
@@ -80,7 +82,8 @@ struct HoldoutSegment {
 };
 std::vector<HoldoutSegment> holdout(const std::vector<FitLog>& logs,
                                     const std::vector<ParamDef>& defs, const FitResult& fitted,
-                                    double segment_s, int threads);
+                                    double segment_s, int threads,
+                                    double warmup_s = kDefaultWarmup_s);
 
 /// A value derived from the fitted ones.
 struct Derived {

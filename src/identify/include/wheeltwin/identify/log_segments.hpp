@@ -43,6 +43,9 @@ struct FitLog {
 FitLog prepare_log(const std::vector<std::string>& files, const std::string& against,
                    const std::string& tyre = "", const std::string& scenario_file = "");
 
+/// The warm-up of a segment's rollout that starts in motion [s].
+inline constexpr double kDefaultWarmup_s = 1.0;
+
 /// A segment: records [k0, k1) of logs[log].
 struct Segment {
   std::size_t log = 0, k0 = 0, k1 = 0;
@@ -62,9 +65,13 @@ struct Rollout {
   std::vector<double> t_s;  ///< Log time of each compared record [s].
 };
 
-/// Replays seg of log with the parameters defs set to values. Returns false and sets *cause
-/// when the run fails (diverged, tipped, set-up).
+/// Replays seg of log with the parameters defs set to values, from the logged state at its
+/// first record; a segment that starts in motion is warmed up for warmup_s [s] first (see
+/// sim::StartMotion: the tyre bristles, wheel slip and casters take up the logged motion under
+/// the actuation of the record before it). Returns false and sets *cause when the run fails
+/// (diverged, tipped, set-up).
 bool rollout(const FitLog& log, const Segment& seg, const std::vector<ParamDef>& defs,
-             const double* values, std::size_t stride, Rollout& out, std::string* cause);
+             const double* values, std::size_t stride, Rollout& out, std::string* cause,
+             double warmup_s = kDefaultWarmup_s);
 
 }  // namespace wheeltwin::identify

@@ -5,6 +5,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,18 @@ struct StartMotion {
   double v_mps = 0.0;              ///< Speed of P along the heading [m/s].
   double w_radps = 0.0;            ///< Yaw rate [rad/s].
   double wheel_radps[2] = {0, 0};  ///< Drive-wheel speeds [right, left] [rad/s].
+  /// Warm-up before t = 0, one entry per period of warmup_period_s (empty: none): the logged
+  /// motion before the start (P's speed [m/s] and yaw rate [rad/s] at the start of each
+  /// period, linear in between and reaching v_mps, w_radps at t = 0) is held on the chassis
+  /// after every step while the wheels take the period's torques [N m], so that what the
+  /// start motion does not give (tyre bristles, wheel slip, lateral drift, casters, pitch)
+  /// has taken up the motion's history at t = 0; the chair is then put back at the start pose
+  /// and keeps its warmed-up wheel speeds.
+  std::vector<double> warmup_v_mps, warmup_w_radps, warmup_torque_r_Nm, warmup_torque_l_Nm;
+  double warmup_period_s = 0.005;
+  /// Where the warm-up starts: the pose of P [x m, y m, heading rad] warmup_v_mps.size()
+  /// periods before the start.
+  double warmup_pose[3] = {0, 0, 0};
 };
 
 /// An mjData and a contact model on a shared model::ChairModel.
@@ -47,9 +60,12 @@ class Simulation {
   /// the time to 0. Returns a failed check when settling already diverges.
   StepCheck reset(double x_m, double y_m, double heading_rad) noexcept;
   /// Sets the settled chair in motion (call right after reset()): P at motion.v_mps along the
-  /// heading, turning at motion.w_radps, the drive wheels at motion.wheel_radps; the casters and
-  /// the contacts' internal states start at rest and take up the motion in the first steps.
-  void set_motion(const StartMotion& motion) noexcept;
+  /// heading, turning at motion.w_radps, the drive wheels at motion.wheel_radps, the swivel
+  /// casters trailing and rolling as in a steady motion at that speed and yaw rate. Without a
+  /// warm-up the contacts' internal states start at rest and take up the motion in the first
+  /// steps; with one (motion.warmup_s) they have taken it up at t = 0. Returns a failed check
+  /// when the warm-up diverges.
+  StepCheck set_motion(const StartMotion& motion) noexcept;
   /// One physics step holding torque [right, left] [N m] on the motors. Never allocates.
   /// With sensors false, MuJoCo's sensor stage is skipped for this step (sensordata keeps
   /// its previous values); the state evolves identically.
@@ -82,6 +98,13 @@ class Simulation {
   static constexpr double kHiddenLift_m = 50.0;
 
  private:
+  // set_motion's casters: trailing and rolling at speed v_mps and yaw rate w_radps of P
+  void align_casters(double v_mps, double w_radps) noexcept;
+  // the chair moved rigidly so that P is at (x_m, y_m) heading heading_to_rad, its velocities
+  // turned with it
+  void place(double x_m, double y_m, double heading_to_rad) noexcept;
+  // the heading of the chassis (its forward axis in the world)
+  double heading_rad() const noexcept;
   // an appearing obstacle: a mocap body named obstacle_<k> whose body user value is appear_s
   struct Appearing {
     int body = 0, mocap = 0;
