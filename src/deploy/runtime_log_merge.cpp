@@ -102,18 +102,36 @@ MergeReport merge_runtime_log(const fs::path& twin_log, const fs::path& runtime_
 
   // in order: the runtime record that read the twin's sample of this period
   const std::size_t nc = twin.channels.size();
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> match(twin.records(), kNone);
+  auto same = [&](std::size_t k, std::size_t i) {
+    return rt.at(i, rok) != 0.0 && rt.at(i, ra) == twin.at(k, ta) && rt.at(i, rb) == twin.at(k, tb);
+  };
   std::size_t j = 0;
-  std::size_t last = 0;  // the runtime record of the last matched period
   for (std::size_t k = 0; k < twin.records(); ++k) {
-    const double a = twin.at(k, ta), b = twin.at(k, tb);
     for (std::size_t i = j; i < std::min(rt.records(), j + kMatchWindow); ++i) {
-      if (rt.at(i, rok) != 0.0 && rt.at(i, ra) == a && rt.at(i, rb) == b) {
-        for (const auto& [tc, rc] : cols) twin.values[k * nc + tc] = rt.at(i, rc);
-        ++rep.matched;
+      if (same(k, i)) {
+        match[k] = i;
         j = i + 1;
-        last = i;
         break;
       }
+    }
+  }
+  // at rest the angles repeat, and the first runtime record that shows them need not be the
+  // one that read the sample: a period takes the runtime record before the next period's
+  // when that one shows its angles (moving, the angles are unique and nothing changes; at
+  // rest before a start, the periods line up with the first moving one, which is unambiguous)
+  for (std::size_t k = twin.records(); k-- > 1;) {
+    const std::size_t next = match[k];
+    if (next == kNone || next == 0 || !same(k - 1, next - 1)) continue;
+    match[k - 1] = next - 1;
+  }
+  std::size_t last = 0;  // the runtime record of the last matched period
+  for (std::size_t k = 0; k < twin.records(); ++k) {
+    if (match[k] != kNone) {
+      for (const auto& [tc, rc] : cols) twin.values[k * nc + tc] = rt.at(match[k], rc);
+      ++rep.matched;
+      last = match[k];
     }
     // the host's channels: an unmatched period holds the last matched period's
     for (const auto& [tc, rc] : host_cols) {

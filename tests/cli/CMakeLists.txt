@@ -86,10 +86,6 @@ foreach(case recovers_a_hidden_occupant_mass_within_2_percent_from_an_8s_log
   set_tests_properties(cli_identify_${case} PROPERTIES LABELS cli TIMEOUT 300
     PASS_REGULAR_EXPRESSION "case ${case}: ok")
 endforeach()
-# the mass case does not hold yet (97.7 kg fitted for a hidden 90 kg at b8e139a, 8.5 % against
-# 2 %; docs/identification.md): on demand with the long label until the fit meets it
-set_tests_properties(cli_identify_recovers_a_hidden_occupant_mass_within_2_percent_from_an_8s_log
-  PROPERTIES LABELS "cli;long")
 # wheeltwin envelope: a batch with a --set override classified per stratum (docs/batch-and-tuning.md)
 add_test(NAME cli_envelope_classifies_a_batch_per_stratum
   COMMAND sh -c "rm -rf env_batch env_report && $<TARGET_FILE:wheeltwin> batch ${WHEELTWIN_SOURCE_DIR}/scenarios/sweeps/straight_speed_gain.yaml --set plant.occupant_kg=100 --out env_batch -q -j 2 && head -1 env_batch/results.csv | grep -q plant.occupant_kg && $<TARGET_FILE:wheeltwin> envelope env_batch --label off --by controller.gains.k_x --out env_report && grep -q '^off,straight_sweep controller.gains.k_x=1,2,' env_report/envelope.csv && grep -q '^off,all,6,6,0,0,0,0,' env_report/envelope.csv && test -s env_report/envelope.png && grep -q '| off | all | 6 |' env_report/envelope.md"
