@@ -78,3 +78,32 @@ TEST(RuntimeLogMerge, RuntimeEstimateLandsOnThePeriodWhoseSampleItRead) {
   }
   fs::remove_all(dir);
 }
+
+TEST(RuntimeLogMerge, PeriodsAtRestLineUpWithTheFirstMovingPeriod) {
+  const fs::path dir = fs::temp_directory_path() / "wheeltwin_merge_rest_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // the twin: 10 periods at rest (angles 0), then moving
+  std::vector<std::vector<double>> twin;
+  for (int k = 0; k < 30; ++k) {
+    const double a = k < 10 ? 0.0 : 0.01 * (k - 9);
+    twin.push_back({a, -a, NAN});
+  }
+  write_log(dir / "twin.wtlog", {"enc_angle_r_rad", "enc_angle_l_rad", "est_x_m"}, twin);
+  // the runtime: 4 periods at rest before the twin's first logged period (the same angles),
+  // then each of the twin's samples once; its estimate is 100 + the twin period it read
+  std::vector<std::vector<double>> rt;
+  for (int k = 0; k < 4; ++k) rt.push_back({1.0, 0.0, 0.0, -1.0});
+  for (int k = 0; k < 30; ++k) rt.push_back({1.0, twin[k][0], twin[k][1], 100.0 + k});
+  write_log(dir / "rt.wtlog", {"sample_ok", "enc_angle_r_rad", "enc_angle_l_rad", "est_x_m"}, rt);
+
+  const wheeltwin::deploy::MergeReport m =
+      wheeltwin::deploy::merge_runtime_log(dir / "twin.wtlog", dir / "rt.wtlog");
+  EXPECT_EQ(m.matched, 30u);
+  const fl::LogData d = fl::read_log((dir / "twin.wtlog").string());
+  ASSERT_EQ(d.records(), 30u);
+  const int est = d.channel("est_x_m");
+  for (std::size_t k = 0; k < 30; ++k)
+    EXPECT_WITHIN(d.at(k, est), 100.0 + static_cast<double>(k), wt::absolute(0.0)) << k;
+  fs::remove_all(dir);
+}
