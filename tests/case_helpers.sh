@@ -8,9 +8,10 @@ fail() {
   echo "FAIL ($case_name): $*" >&2
   exit 1
 }
-# runs "$@" (at most 120 s, no stdin) with stdout in out.txt, stderr in err.txt; sets rc
+# runs "$@" (at most run_timeout s, default 120: a hang guard, no stdin) with stdout in
+# out.txt, stderr in err.txt; sets rc
 run() {
-  timeout 120 "$@" </dev/null >out.txt 2>err.txt
+  timeout "${run_timeout:-120}" "$@" </dev/null >out.txt 2>err.txt
   rc=$?
 }
 expect_rc() {

@@ -4,6 +4,9 @@
 set -u
 case_name="$1" wt="$2" src="$3"
 case_prefix=identify_case
+# a fit takes 30-45 s on a quiet 2-core machine, several times that beside other builds; the
+# guard stays under CTest's 300 s
+run_timeout=280
 # shellcheck source=../case_helpers.sh
 . "$(dirname "$0")/../case_helpers.sh"
 
@@ -37,7 +40,7 @@ case "$case_name" in
   recovers_a_hidden_occupant_mass_within_2_percent_from_an_8s_log)
     # hidden: occupant 90 kg (the model's 75 kg); the fit starts from 75 kg
     short_log "{occupant_kg: 90}"
-    run "$wt" identify orig/flight.wtlog --params occupant_mass --out fit --segment 2
+    run "$wt" identify orig/flight.wtlog --params occupant_mass --out fit --segment 4
     expect_rc 0 "identify"
     expect_in err.txt "plant section is not used"
     m=$(value_of occupant_mass fit)
@@ -51,7 +54,7 @@ case "$case_name" in
     ;;
   recovers_a_hidden_motor_constant_within_2_percent_from_an_8s_log)
     short_log "{motor_constant_scale: 1.08}"
-    run "$wt" identify orig/flight.wtlog --params motor_constant,occupant_mass --out fit --segment 2
+    run "$wt" identify orig/flight.wtlog --params motor_constant,occupant_mass --out fit --segment 4
     expect_rc 0 "identify"
     k=$(value_of motor_constant fit)
     python3 -c "import sys; k=$k; print('motor_constant', k); sys.exit(0 if abs(k - 1.728) < 0.02 * 1.728 else 1)" ||
