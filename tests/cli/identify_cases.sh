@@ -64,7 +64,7 @@ case "$case_name" in
     # a plain twin log holds wheel torque: nothing in it depends on the motor constant
     "$wt" run "$src/scenarios/dissertation/E9.1_straight_0p2.yaml" --out orig -q \
       --log orig/flight.wtlog >/dev/null || fail "the run that makes the log"
-    run "$wt" identify orig/flight.wtlog --params occupant_mass,motor_constant --out fit --segment 2
+    run "$wt" identify orig/flight.wtlog --params occupant_mass,motor_constant --out fit --segment 4
     expect_rc 0 "identify with an unexcited parameter"
     expect_in err.txt "motor_constant is not identifiable from these logs"
     expect_in err.txt "says nothing about motor_constant"
