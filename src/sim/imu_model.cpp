@@ -18,8 +18,9 @@ double saturate(double x, double limit) noexcept {
 }  // namespace
 
 void ImuModel::configure(const scenario::GyroSpec& gyro, const scenario::AccelSpec& accel,
-                         const scenario::AhrsSpec& ahrs, double dt_s,
+                         const scenario::AhrsSpec& ahrs, double dt_s, const mjtNum gravity[3],
                          const CounterRng& rng) noexcept {
+  for (int k = 0; k < 3; ++k) gravity_[k] = gravity[k];
   g_ = gyro;
   a_ = accel;
   h_ = ahrs;
@@ -101,6 +102,8 @@ void ImuModel::take(double t_s, const mjtNum* gyro, const mjtNum* accel,
   const mjtNum qa[4] = {q.w(), q.x(), q.y(), q.z()};
   double rpy[3];
   model::quat_to_rpy(qa, rpy);
+  // roll and pitch against gravity, which a uniform slope tilts; yaw as the magnetometer sees it
+  model::quat_to_gravity_roll_pitch(qa, gravity_, rpy);
   if (index_ > 0) {
     yaw_err_rad_ += yaw_drift_radps_ * period_s_ + yaw_walk_ * rng_.normal(kStreamYawWalk, index_);
     const double residual = h_.mag_heading_error_rad * std::sin(rpy[2] + mag_phase_rad_);

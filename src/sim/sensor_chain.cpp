@@ -18,7 +18,7 @@ void SensorChain::configure(const scenario::SensorSpec& spec, const mjModel* m,
   if (ideal_) return;
   const CounterRng rng(sensor_stream_seed(seed));
   encoders_.configure(spec.encoder, dt_s_, rng);
-  imu_.configure(spec.gyro, spec.accel, spec.ahrs, dt_s_, rng);
+  imu_.configure(spec.gyro, spec.accel, spec.ahrs, dt_s_, m->opt.gravity, rng);
   ultrasound_.configure(spec.ultrasound, m, ids, dt_s_, rng);
   temperature_.configure(spec.temperature, rng);
 }

@@ -10,7 +10,6 @@ namespace wheeltwin::sim {
 control::Measurements read_measurements(const mjModel* m, const mjData* d,
                                         const model::ChairIds& ids, double t_s,
                                         double start_yaw_rad) noexcept {
-  (void)m;
   control::Measurements out;
   const mjtNum* s = d->sensordata;
   out.t_s = t_s;
@@ -24,6 +23,8 @@ control::Measurements read_measurements(const mjModel* m, const mjData* d,
   }
   double rpy[3];
   model::quat_to_rpy(s + ids.imu_quat, rpy);
+  // roll and pitch against gravity, which a uniform slope tilts
+  model::quat_to_gravity_roll_pitch(s + ids.imu_quat, m->opt.gravity, rpy);
   out.rpy_rad = {rpy[0], rpy[1], control::wrap_angle(rpy[2] - start_yaw_rad)};
   for (int i = 0; i < 4; ++i) {
     const double r = s[ids.range[i]];

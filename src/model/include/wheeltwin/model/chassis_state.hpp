@@ -23,4 +23,11 @@ ChassisState chassis_state(const mjModel* m, const mjData* d, const ChairIds& id
 /// Roll, pitch, yaw (ZYX convention) of a unit quaternion (w, x, y, z) [rad].
 void quat_to_rpy(const mjtNum q[4], double rpy[3]) noexcept;
 
+/// Roll and pitch [rad] (ZYX convention, pitch positive nose down) of the frame a unit
+/// quaternion (w, x, y, z) rotates into the world, measured against gravity (the world
+/// vector gravity, any length > 0) rather than the world's z axis: what an attitude
+/// reference reads on a road tilted by tilting gravity. Equal to quat_to_rpy's roll and pitch
+/// when gravity points along -z.
+void quat_to_gravity_roll_pitch(const mjtNum q[4], const mjtNum gravity[3], double rp[2]) noexcept;
+
 }  // namespace wheeltwin::model

@@ -32,9 +32,12 @@ inline constexpr int kImuHistory = 128;
 /// The AHRS. Never allocates.
 class ImuModel {
  public:
-  /// Set-up: parameters, the physics timestep [s] and the run's random key.
+  /// Set-up: parameters, the physics timestep [s], the world's gravity vector [m/s^2] (the
+  /// AHRS's roll and pitch are measured against it: a uniform road slope tilts gravity) and
+  /// the run's random key.
   void configure(const scenario::GyroSpec& gyro, const scenario::AccelSpec& accel,
-                 const scenario::AhrsSpec& ahrs, double dt_s, const CounterRng& rng) noexcept;
+                 const scenario::AhrsSpec& ahrs, double dt_s, const mjtNum gravity[3],
+                 const CounterRng& rng) noexcept;
   /// Draws the run's constants and takes the first sample at t = 0 from the site's ideal
   /// gyro [rad/s], accelerometer [m/s^2] and world-from-site quaternion (w, x, y, z).
   void reset(const mjtNum* gyro, const mjtNum* accel, const mjtNum* quat) noexcept;
@@ -56,6 +59,7 @@ class ImuModel {
  private:
   void take(double t_s, const mjtNum* gyro, const mjtNum* accel, const mjtNum* quat) noexcept;
 
+  mjtNum gravity_[3] = {0.0, 0.0, -9.81};
   scenario::GyroSpec g_{};
   scenario::AccelSpec a_{};
   scenario::AhrsSpec h_{};
