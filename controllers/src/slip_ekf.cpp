@@ -67,7 +67,10 @@ Status SlipEkf::configure(const PlatformParams& platform, const lugre::Params& t
   const bool theta_ok = positive_finite(c.theta_min) && std::isfinite(c.theta_max) &&
                         c.theta_max > c.theta_min && c.theta_prior >= c.theta_min &&
                         c.theta_prior <= c.theta_max && positive_finite(c.theta_prior_sigma) &&
-                        std::isfinite(c.theta_gate) && c.theta_gate >= 0.0 && c.theta_gate <= 1.0;
+                        std::isfinite(c.theta_gate) && c.theta_gate >= 0.0 && c.theta_gate <= 1.0 &&
+                        positive_finite(c.slide_time_s) && std::isfinite(c.slide_slip_mps) &&
+                        c.slide_slip_mps >= 0.0 && positive_finite(c.slide_theta_rel_sigma) &&
+                        positive_finite(c.slide_force_time_s);
   const bool tyre_ok = positive_finite(tyre.sigma0_per_m) && std::isfinite(tyre.sigma1_s_per_m) &&
                        std::isfinite(tyre.sigma2_s_per_m) && positive_finite(tyre.mu_c) &&
                        positive_finite(tyre.mu_s) && positive_finite(tyre.v_s_mps);
@@ -209,7 +212,71 @@ void SlipEkf::initialise(const Measurements& meas) noexcept {
   loads_N_ = loads_from(x, f_, meas.rpy_rad.x(), meas.rpy_rad.y());
   dynamics(x, Eigen::Vector2d::Zero(), loads_N_, &f_, &A_);
   imu_model_last_ = imu_model(x, f_);
+  slide_slip_mps_ = 0.0;
+  slide_accel_bias_mps2_ = 0.0;
+  slide_time_s_ = 0.0;
+  rim_speed_last_mps_ = 0.5 * p_.r_m * (w.x() + w.y());
+  wheel_speed_last_radps_ = w;
+  force_lp_N_.setZero();
   initialised_ = true;
+}
+
+bool SlipEkf::detect_slide(const Measurements& meas, const Eigen::Vector2d& applied_torque_Nm,
+                           double dt_s) noexcept {
+  // the measured slip speed: the rims' mean speed against the body speed the accelerometer
+  // integrates (its bias, gravity and the lever arm taken out), high-passed
+  StateVector& x = kf_.x();
+  const double lx = cfg_.imu_position_m.x(), ly = cfg_.imu_position_m.y();
+  const double w = x[kYawRate];
+  // the high-pass leaks only between slides, so that it cannot eat a long slide's slip, and
+  // the accelerometer's bias is the one of the last period without a slide
+  const bool was_sliding =
+      cfg_.slide_slip_mps > 0.0 && std::abs(slide_slip_mps_) > cfg_.slide_slip_mps;
+  const double leak = was_sliding ? 1.0 : std::exp(-dt_s / cfg_.slide_time_s);
+  if (!was_sliding) slide_accel_bias_mps2_ = x[kAccelBiasX];
+  slide_time_s_ = was_sliding ? slide_time_s_ + dt_s : 0.0;
+  // a slide ends when, a detector time constant after theta began to be measured, the
+  // filter's own model (with that theta) sees the tyres grip again: what is left of the
+  // measured slip is then the integration's error, not a slide
+  const double model_slip = 0.5 * (p_.r_m * (x[kWheelR] + x[kWheelL])) - x[kSpeed];
+  if (was_sliding && slide_time_s_ > cfg_.slide_time_s &&
+      std::abs(model_slip) < 0.5 * cfg_.slide_slip_mps) {
+    slide_slip_mps_ = 0.0;
+    slide_time_s_ = 0.0;
+  }
+  const double body_accel = meas.accel_body_mps2.x() - slide_accel_bias_mps2_ +
+                            p_.g_mps2 * std::sin(meas.rpy_rad.y()) + ly * f_[kYawRate] + lx * w * w;
+  const double rim = 0.5 * p_.r_m * (meas.wheel_speed_radps.x() + meas.wheel_speed_radps.y());
+  slide_slip_mps_ = leak * slide_slip_mps_ + (rim - rim_speed_last_mps_) - body_accel * dt_s;
+  rim_speed_last_mps_ = rim;
+  const Eigen::Vector2d wheel_force =
+      (applied_torque_Nm -
+       p_.I_w_kgm2 * (meas.wheel_speed_radps - wheel_speed_last_radps_) / dt_s) /
+      p_.r_m;
+  wheel_speed_last_radps_ = meas.wheel_speed_radps;
+  const double keep = std::exp(-dt_s / cfg_.slide_force_time_s);
+  force_lp_N_ = keep * force_lp_N_ + (1.0 - keep) * wheel_force;
+  if (cfg_.slide_slip_mps <= 0.0 || std::abs(slide_slip_mps_) <= cfg_.slide_slip_mps) return false;
+
+  // sliding: the tyres give all the road has, |F| = F_n h(v_s) / theta, with the force from
+  // the wheels' own equation I_w w' = tau - r F (encoders and the applied torque, low-passed),
+  // again without the tyre model; the force must lean the way of the slide
+  const double force = force_lp_N_.sum(), load = loads_N_.sum();
+  if (force * slide_slip_mps_ <= 0.0 || !(load > 0.0)) return false;
+  const double theta_meas = lugre::g(cfg_.tyre, slide_slip_mps_) * load / std::abs(force);
+  if (!(theta_meas >= cfg_.theta_min && theta_meas <= cfg_.theta_max)) return false;
+
+  // a scalar update of theta alone (a Joseph update with the other gains zeroed keeps the
+  // covariance consistent): its row and column scale by (1 - k)
+  StateMatrix& P = kf_.P();
+  const double r = sq(cfg_.slide_theta_rel_sigma * theta_meas);
+  const double k = P(kTheta, kTheta) / (P(kTheta, kTheta) + r);
+  x[kTheta] += k * (theta_meas - x[kTheta]);
+  const double p_tt = P(kTheta, kTheta);
+  P.row(kTheta) *= 1.0 - k;
+  P.col(kTheta) *= 1.0 - k;
+  P(kTheta, kTheta) = sq(1.0 - k) * p_tt + sq(k) * r;
+  return true;
 }
 
 Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_torque_Nm,
@@ -297,21 +364,27 @@ Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_
   MeasVector nu = y - h;
   nu[5] = wrap_angle(nu[5]);
 
-  // theta moves only while a tyre is asked for a good part of the friction the road may
-  // have: the available friction h / theta taken at the slippery end of the belief,
-  // theta + 2 sigma, so that a wrong prior cannot keep the gate shut
+  // theta moves only while a tyre is asked for a good part of the friction the estimate says
+  // the road has (below it a LuGre tyre sticks and theta leaves no trace); a wrong prior
+  // that keeps this gate shut is corrected by the slide detector below
   const Eigen::Vector2d vs = model_.slip_speed(x.head<6>());
-  const double theta_high = x[kTheta] + 2.0 * std::sqrt(kf_.P()(kTheta, kTheta));
   double use = 0.0;
   for (int i = 0; i < 2; ++i) {
     const double z = x[i == 0 ? kBristleR : kBristleL];
     use = std::max(use,
-                   cfg_.tyre.sigma0_per_m * std::abs(z) * theta_high / lugre::g(cfg_.tyre, vs[i]));
+                   cfg_.tyre.sigma0_per_m * std::abs(z) * x[kTheta] / lugre::g(cfg_.tyre, vs[i]));
   }
   const bool excited = use > cfg_.theta_gate;
   StateVector mask = StateVector::Ones();
-  if (!excited) mask[kTheta] = 0.0;
+  // while the slide detector sees a slide, theta is its to measure
+  const bool slide_seen =
+      cfg_.slide_slip_mps > 0.0 && std::abs(slide_slip_mps_) > cfg_.slide_slip_mps;
+  if (!excited || slide_seen) mask[kTheta] = 0.0;
+  // and the slide, not an accelerometer bias or a body disturbance, explains the mismatch
+  // between the wheels and the accelerometer: those hold while it lasts
+  if (slide_seen) mask[kAccelBiasX] = mask[kDistV] = 0.0;
   const bool ok = kf_.update(nu, H, R_, mask);
+  const bool sliding = ok && detect_slide(meas, applied_torque_Nm, dt_s);
   kf_.x()[kTheta] = std::clamp(kf_.x()[kTheta], cfg_.theta_min, cfg_.theta_max);
   // breakdown: a failed update, a non-finite or non-positive covariance, or speeds no chair has
   const bool plausible = kf_.x().head<4>().cwiseAbs().maxCoeff() < kMaxSpeed;
@@ -325,7 +398,9 @@ Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_
   loads_N_ = loads_from(kf_.x(), f_, roll, pitch);
   imu_model_last_ = imu_model(kf_.x(), f_);
   est_.friction_use = use;
-  est_.theta_updated = excited;
+  est_.theta_updated = excited || sliding;
+  est_.sliding = sliding;
+  est_.slide_slip_mps = slide_slip_mps_;
   est_.nis = kf_.nis();
   est_.ahrs_heading_rad = wrap_angle(meas.rpy_rad.z() + cfg_.imu_latency_s * kf_.x()[kYawRate]);
   publish(state);

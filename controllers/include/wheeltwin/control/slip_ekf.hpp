@@ -63,6 +63,21 @@ struct SlipEkfConfig {
   /// may have, sigma0 |z| (theta + 2 sigma_theta) / h(v_s) (1 = sliding at the slippery end
   /// of the belief) [-]; otherwise its gain is zeroed (a consider update) and it holds.
   double theta_gate = 0.5;
+  /// Slide detection: the wheels' mean slip speed measured without the tyre model, r times the
+  /// encoders' mean speed minus the body speed the accelerometer integrates (bias, gravity and
+  /// lever arm removed), high-passed with this time constant [s] so that a residual bias
+  /// cannot build up.
+  double slide_time_s = 0.2;
+  /// Above this measured slip speed [m/s] the tyres slide: they give all the friction the road
+  /// has, so theta is measured as h(v_s) (F_n,r + F_n,l) / |F_r + F_l| (a pseudo-measurement,
+  /// the forces from the wheels' equation below); 0 switches the detector off.
+  double slide_slip_mps = 0.1;
+  /// Low-pass time constant of the tyre forces the slide detector takes from the wheels' own
+  /// equation, I_w w' = tau - r F (encoder differences and the applied torque) [s].
+  double slide_force_time_s = 0.05;
+  /// Relative standard deviation of that theta measurement (h over the Stribeck range, the
+  /// bristle estimate's error) [-].
+  double slide_theta_rel_sigma = 0.15;
   /// Share of the roll moment on the drive axle (load_transfer.hpp); 0: its static share.
   double roll_share = 0.0;
   /// Accelerometer position relative to P in the chassis frame (x ahead, y left) [m].
@@ -101,7 +116,11 @@ struct SlipEkfEstimate {
   Eigen::Vector2d accel_bias_var = Eigen::Vector2d::Zero();   ///< [(m/s^2)^2].
   double friction_use = 0.0;   ///< Largest share of available friction in use [-].
   bool theta_updated = false;  ///< True when the last update moved theta (excited).
-  double nis = 0.0;            ///< Normalised innovation squared of the last update [-].
+  /// The wheels' mean slip speed measured by the slide detector (encoders against the
+  /// accelerometer, high-passed) [m/s].
+  double slide_slip_mps = 0.0;
+  bool sliding = false;  ///< True when the slide detector measured theta in the last update.
+  double nis = 0.0;      ///< Normalised innovation squared of the last update [-].
 };
 
 /// The slip-model EKF. configure() validates; reset() and update() never allocate or throw.
@@ -119,7 +138,10 @@ struct SlipEkfEstimate {
 /// Measurements (6): encoder speeds (the mean over their count window), gyro yaw rate
 /// (w_y sin(roll) + w_z cos(roll)) / cos(pitch) = (1 + s_g) w + b_g and accelerometer x and y at
 /// the IMU position with gravity from the AHRS roll and pitch (both as of imu_latency_s ago), and
-/// the AHRS yaw = th + e_y.
+/// the AHRS yaw = th + e_y. theta is updated only while a tyre uses more than theta_gate of the
+/// friction the estimate says the road has, or, through a pseudo-measurement, while the slide
+/// detector (encoders against the accelerometer, independent of the tyre model) sees the
+/// tyres slide.
 class SlipEkf {
  public:
   static constexpr int kN = 15, kM = 6;
@@ -162,6 +184,9 @@ class SlipEkf {
   void publish(PlantState* state) noexcept;
   Eigen::Vector2d loads_from(const StateVector& x, const StateVector& f, double roll_rad,
                              double pitch_rad) const noexcept;
+  // the slide detector's step; returns true when it measured theta
+  bool detect_slide(const Measurements& meas, const Eigen::Vector2d& applied_torque_Nm,
+                    double dt_s) noexcept;
 
   PlatformParams p_{};
   SlipEkfConfig cfg_{};
@@ -177,6 +202,13 @@ class SlipEkf {
   StateVector f_ = StateVector::Zero();  // model rates at the estimate
   StateMatrix A_ = StateMatrix::Zero();  // Jacobian at the estimate
   SlipEkfEstimate est_{};
+  // slide detector: its measured slip speed and the encoders' mean rim speed of the last sample
+  double slide_slip_mps_ = 0.0;
+  double rim_speed_last_mps_ = 0.0;
+  double slide_accel_bias_mps2_ = 0.0;  // the accelerometer x bias before the slide
+  double slide_time_s_ = 0.0;           // how long the slide has lasted [s]
+  Eigen::Vector2d wheel_speed_last_radps_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d force_lp_N_ = Eigen::Vector2d::Zero();  // tyre forces, the wheels' equation
   bool initialised_ = false;
 };
 
