@@ -358,29 +358,43 @@ Result render_figures(const std::filesystem::path& run_dir, const std::string& g
         << cols("t_s", est) << " w l lw 1.5 dt 2 t 'estimated " << label << "'";
       return p.str();
     };
+    // each panel's y range from the truth (a quarter of its span on either side), so that a
+    // breakdown's spike of the estimate leaves the true curve readable
+    const auto truth_range = [&](const char* a, const char* b) {
+      std::ostringstream r;
+      r << "  set autoscale y\n  stats " << data << " using (column(\"" << a << "\")) nooutput\n"
+        << "  lo = STATS_min\n  hi = STATS_max\n"
+        << "  stats " << data << " using (column(\"" << b << "\")) nooutput\n"
+        << "  lo = STATS_min < lo ? STATS_min : lo\n  hi = STATS_max > hi ? STATS_max : hi\n"
+        << "  pad = 0.25 * (hi - lo) + 1e-3 * (abs(hi) + abs(lo)) + 1e-6\n"
+        << "  set yrange [lo - pad : hi + pad]\n";
+      return r.str();
+    };
     std::ostringstream est;
     est << "  set multiplot layout 5,1 title " << quoted("Estimated and true states: " + title)
         << " noenhanced\n  set key outside right top\n  set rmargin at screen 0.78\n"
         << "  unset xlabel\n  set ylabel 'v [m/s]'\n"
-        << "  plot " << pair("v_mps", "est_v_mps", "v") << "\n"
+        << truth_range("v_mps", "v_mps") << "  plot " << pair("v_mps", "est_v_mps", "v") << "\n"
         << "  set ylabel '{/Symbol w} [rad/s]'\n"
-        << "  plot " << pair("w_radps", "est_w_radps", "{/Symbol w}") << "\n"
+        << truth_range("w_radps", "w_radps") << "  plot "
+        << pair("w_radps", "est_w_radps", "{/Symbol w}") << "\n"
         << "  set ylabel 'normal load [N]'\n"
-        << "  plot " << pair("fn_r_N", "est_fn_r_N", "right") << ", '' " << cols("t_s", "fn_l_N")
-        << " w l lw 2 t 'true left', '' " << cols("t_s", "est_fn_l_N")
-        << " w l lw 1.5 dt 2 t 'estimated left'\n"
+        << truth_range("fn_r_N", "fn_l_N") << "  plot " << pair("fn_r_N", "est_fn_r_N", "right")
+        << ", '' " << cols("t_s", "fn_l_N") << " w l lw 2 t 'true left', '' "
+        << cols("t_s", "est_fn_l_N") << " w l lw 1.5 dt 2 t 'estimated left'\n"
         << "  set ylabel 'slip speed [m/s]'\n"
-        << "  plot " << pair("slip_r_mps", "est_slip_r_mps", "right") << ", '' "
-        << cols("t_s", "slip_l_mps") << " w l lw 2 t 'true left', '' "
-        << cols("t_s", "est_slip_l_mps") << " w l lw 1.5 dt 2 t 'estimated left'\n"
-        << "  set xlabel 'time [s]'\n  set ylabel '{/Symbol q} [-]'\n"
+        << truth_range("slip_r_mps", "slip_l_mps") << "  plot "
+        << pair("slip_r_mps", "est_slip_r_mps", "right") << ", '' " << cols("t_s", "slip_l_mps")
+        << " w l lw 2 t 'true left', '' " << cols("t_s", "est_slip_l_mps")
+        << " w l lw 1.5 dt 2 t 'estimated left'\n"
+        << "  set xlabel 'time [s]'\n  set ylabel '{/Symbol q} [-]'\n  set yrange [0:*]\n"
         << "  plot " << data
         << " using (column(\"t_s\")):(column(\"est_theta\")-2*column(\"est_theta_sigma\")):"
            "(column(\"est_theta\")+2*column(\"est_theta_sigma\")) w filledcurves fs "
            "transparent solid 0.2 t 'estimate +- 2{/Symbol s}', '' "
         << cols("t_s", "theta_r") << " w l lw 2 t 'true (right tyre)', '' "
         << cols("t_s", "est_theta") << " w l lw 1.5 dt 2 t 'estimated'\n"
-        << "  unset multiplot\n  set rmargin -1\n";
+        << "  unset multiplot\n  set rmargin -1\n  set autoscale y\n";
     s << figure("fig_estimation", est.str());
     names.push_back("fig_estimation");
   }
