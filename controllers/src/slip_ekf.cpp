@@ -364,15 +364,17 @@ Status SlipEkf::update(const Measurements& meas, const Eigen::Vector2d& applied_
   MeasVector nu = y - h;
   nu[5] = wrap_angle(nu[5]);
 
-  // theta moves only while a tyre is asked for a good part of the friction the estimate says
-  // the road has (below it a LuGre tyre sticks and theta leaves no trace); a wrong prior
-  // that keeps this gate shut is corrected by the slide detector below
+  // theta moves only while a tyre is asked for a good part of the friction the road may
+  // have: the available friction h / theta taken at the slippery end of the belief,
+  // theta + 2 sigma, so that a wrong prior cannot keep the gate shut (the slide detector below
+  // measures theta when the tyres slide)
   const Eigen::Vector2d vs = model_.slip_speed(x.head<6>());
+  const double theta_high = x[kTheta] + 2.0 * std::sqrt(kf_.P()(kTheta, kTheta));
   double use = 0.0;
   for (int i = 0; i < 2; ++i) {
     const double z = x[i == 0 ? kBristleR : kBristleL];
     use = std::max(use,
-                   cfg_.tyre.sigma0_per_m * std::abs(z) * x[kTheta] / lugre::g(cfg_.tyre, vs[i]));
+                   cfg_.tyre.sigma0_per_m * std::abs(z) * theta_high / lugre::g(cfg_.tyre, vs[i]));
   }
   const bool excited = use > cfg_.theta_gate;
   StateVector mask = StateVector::Ones();
