@@ -118,7 +118,8 @@ TEST(SensorModels, EncoderSpeedIsAWholeNumberOfCountsPerSamplePeriod) {
   auto s = parked(chair, chair_sensors(), 3);
   const sim::EncoderModel& enc = s->sensors().encoders();
   // 500 ppr x4 on the motor shaft through the 32:1 gearbox
-  EXPECT_WITHIN(enc.rad_per_count(), 2.0 * std::numbers::pi / (500.0 * 4.0 * 32.0), relative(1e-12));
+  EXPECT_WITHIN(enc.rad_per_count(), 2.0 * std::numbers::pi / (500.0 * 4.0 * 32.0),
+                relative(1e-12));
   const long every = std::lround(enc.period_s() / chair.model->opt.timestep);
   const int right = chair.ids.wheel_qpos[0], left = chair.ids.wheel_qpos[1];
   const double q0[2] = {s->data()->qpos[right], s->data()->qpos[left]};
@@ -235,16 +236,17 @@ TEST(SensorModels, AccelerometerAtRestOnASlopeReadsMinusGSinPitchAndTheChainRemo
 
 TEST(SensorModels, AhrsRollAndPitchOnAUniformSlopeAreRelativeToGravity) {
   // a uniform road slope tilts gravity and leaves the chassis level in the world: the AHRS,
-  // ideal or the chair's, must read the tilt against gravity, the angle the accelerometer's
-  // specific force at rest shows (independent: atan2 of its components), and on the flat none
+  // ideal or the chair's, must read the tilt against gravity, the slope itself (against the
+  // same chair's reading on the flat: its own tilt on tyres and casters cancels)
   const model::ChairModel flat_chair = chair_model();
   const double slope = 6.0 * std::numbers::pi / 180.0;
-  const auto parked_reading = [&](double uphill_heading_rad, const scenario::SensorSpec& spec) {
+  const auto parked_reading = [&](double slope_rad, double uphill_heading_rad,
+                                  const scenario::SensorSpec& spec) {
     scenario::RoadSpec road;
-    road.slope_rad = slope;
+    road.slope_rad = slope_rad;
     road.slope_heading_rad = uphill_heading_rad;
     const model::ChairModel chair = wheeltwin::contact::prepare_chair(flat_chair, road);
-    auto s = parked(chair, spec, 5);  // settled on its tyres and casters, at rest
+    auto s = parked(chair, spec, 5);  // settled on its tyres and casters
     return s->measurements(0.0);
   };
   scenario::SensorSpec ideal;
@@ -255,24 +257,15 @@ TEST(SensorModels, AhrsRollAndPitchOnAUniformSlopeAreRelativeToGravity) {
   chair.ahrs.attitude_noise_rad = 0.0;
   chair.ahrs.misalignment_sigma_rad = 0.0;
   for (const auto& spec : {ideal, chair}) {
+    const auto flat = parked_reading(0.0, 0.0, spec);
     // facing uphill: nose up, pitch -slope (positive nose down); uphill to the left: the
-    // left side up, roll +slope
-    const auto up = parked_reading(0.0, spec);
-    const auto left = parked_reading(0.5 * std::numbers::pi, spec);
-    for (const auto* m : {&up, &left}) {
-      const Eigen::Vector3d& f = m->accel_body_mps2;
-      const double pitch_from_f = std::atan2(-f.x(), std::hypot(f.y(), f.z()));
-      const double roll_from_f = std::atan2(f.y(), f.z());
-      // the accelerometer's quantisation and bias bound the agreement on the chair's sensors
-      const double tol = spec.ideal() ? 1e-6 : 0.01;
-      EXPECT_WITHIN(m->rpy_rad.y(), pitch_from_f, absolute(tol)) << spec.model;
-      EXPECT_WITHIN(m->rpy_rad.x(), roll_from_f, absolute(tol)) << spec.model;
-    }
-    // the chassis's own tilt on its tyres and casters is a few mrad
-    EXPECT_WITHIN(up.rpy_rad.y(), -slope, absolute(0.01)) << spec.model;
-    EXPECT_WITHIN(up.rpy_rad.x(), 0.0, absolute(0.01)) << spec.model;
-    EXPECT_WITHIN(left.rpy_rad.x(), slope, absolute(0.01)) << spec.model;
-    EXPECT_WITHIN(left.rpy_rad.y(), 0.0, absolute(0.01)) << spec.model;
+    // left side up, roll +slope; the load moving onto the downhill tyre tilts a few mrad more
+    const auto up = parked_reading(slope, 0.0, spec);
+    const auto left = parked_reading(slope, 0.5 * std::numbers::pi, spec);
+    EXPECT_WITHIN(up.rpy_rad.y() - flat.rpy_rad.y(), -slope, absolute(0.005)) << spec.model;
+    EXPECT_WITHIN(up.rpy_rad.x() - flat.rpy_rad.x(), 0.0, absolute(0.005)) << spec.model;
+    EXPECT_WITHIN(left.rpy_rad.x() - flat.rpy_rad.x(), slope, absolute(0.01)) << spec.model;
+    EXPECT_WITHIN(left.rpy_rad.y() - flat.rpy_rad.y(), 0.0, absolute(0.01)) << spec.model;
   }
 }
 

@@ -70,8 +70,10 @@ struct SlipEkfConfig {
   double slide_time_s = 0.2;
   /// Above this measured slip speed [m/s] the tyres slide: they give all the friction the road
   /// has, so theta is measured as h(v_s) (F_n,r + F_n,l) / |F_r + F_l| (a pseudo-measurement,
-  /// the forces from the wheels' equation below); 0 switches the detector off.
-  double slide_slip_mps = 0.1;
+  /// the forces from the wheels' equation below); 0 (default) switches the detector off: on
+  /// the chair sensors it still reads T5.1's turn-in as a slide and the filter breaks down
+  /// (docs/estimator.md); 0.1 is the value measured on the ice cases.
+  double slide_slip_mps = 0.0;
   /// Low-pass time constant of the tyre forces the slide detector takes from the wheels' own
   /// equation, I_w w' = tau - r F (encoder differences and the applied torque) [s].
   double slide_force_time_s = 0.05;
