@@ -69,7 +69,8 @@ safety:
 
 sensors:                    # plausibility of finite readings; any breach latches a sensor
   max_wheel_speed_radps: 18.0       # fault (PWM stop, drive off) until the local reset
-  max_wheel_accel_radps2: 600.0     # 1.5 x torque limit / wheel inertia
+  max_wheel_accel_radps2: 600.0     # 1.5 x torque limit / wheel inertia; a larger encoder speed
+  impact_mps2: 3.0                  # step needs an accelerometer axis changing by this much (a kerb)
   angle_tolerance_rad: 0.01         # encoder angle step vs the mean encoder speed
   max_tilt_rad: 0.5                 # roll and pitch
   max_body_rate_radps: 6.0          # each gyro axis

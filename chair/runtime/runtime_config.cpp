@@ -276,6 +276,7 @@ constexpr ConfigNumber kSensors[] = {
     {"max_tilt_rad", 0.01, 1.49, at<&R::sensors, &Q::max_tilt_rad>},
     {"max_body_rate_radps", 0.1, 100.0, at<&R::sensors, &Q::max_body_rate_radps>},
     {"max_specific_force_mps2", 10.0, 500.0, at<&R::sensors, &Q::max_specific_force_mps2>},
+    {"impact_mps2", 0.1, 500.0, at<&R::sensors, &Q::impact_mps2>},
     {"window_s", 1e-3, 10.0, at<&R::sensors, &Q::window_s>},
     {"yaw_tolerance_rad", 1e-4, 3.0, at<&R::sensors, &Q::yaw_tolerance_rad>},
     {"max_sample_gap_s", 1e-4, 1.0, at<&R::sensors, &Q::max_sample_gap_s>},

@@ -22,7 +22,8 @@ const char* validate(const SensorLimits& l) noexcept {
       !control::positive_finite(l.max_tilt_rad) ||
       !control::positive_finite(l.max_body_rate_radps) ||
       !control::positive_finite(l.max_specific_force_mps2) ||
-      !control::positive_finite(l.window_s) || !control::positive_finite(l.yaw_tolerance_rad) ||
+      !control::positive_finite(l.impact_mps2) || !control::positive_finite(l.window_s) ||
+      !control::positive_finite(l.yaw_tolerance_rad) ||
       !control::positive_finite(l.max_sample_gap_s) ||
       !(std::isfinite(l.timestamp_jitter_s) && l.timestamp_jitter_s >= 0.0)) {
     return "every sensor limit must be > 0 (timestamp_jitter_s >= 0)";
@@ -67,14 +68,22 @@ std::uint32_t SensorMonitor::check(const control::Measurements& m) noexcept {
   const bool repeat = have_prev_ && same_readings(m, prev_);
   if (repeat && dt <= l.max_sample_gap_s) return bits;
   const bool consecutive = have_prev_ && dt > 0.0 && (dt <= l.max_sample_gap_s || repeat);
+  // an impact: an accelerometer axis changing by more than impact_mps2 since the last sample
+  const bool impact =
+      consecutive &&
+      (m.accel_body_mps2 - prev_.accel_body_mps2).cwiseAbs().maxCoeff() > l.impact_mps2;
+  // the last sample's step beyond the drive's reach, with no impact around it
+  if (step_pending_ && !impact) bits |= kSensorWheelAccel;
+  step_pending_ = false;
   if (consecutive) {
-    // encoders: speed steps bounded by the acceleration, angle steps by the mean speed
+    // encoders: speed steps beyond the drive's reach need an impact (in this sample, the one
+    // before, or judged at the next), angle steps are bounded by the mean speed
     // (trapezoid rule, exact for constant acceleration; its error is within a dt^2 / 4;
     // the time stamp is known to timestamp_jitter_s)
     const double a_dt = l.max_wheel_accel_radps2 * dt;
     for (int i = 0; i < 2; ++i) {
       const double w0 = prev_.wheel_speed_radps[i], w1 = m.wheel_speed_radps[i];
-      if (std::abs(w1 - w0) > a_dt) bits |= kSensorWheelAccel;
+      if (std::abs(w1 - w0) > a_dt && !impact && !impact_prev_) step_pending_ = true;
       const double dq = m.wheel_angle_rad[i] - prev_.wheel_angle_rad[i];
       const double angle_tol = l.angle_tolerance_rad + 0.25 * a_dt * dt +
                                l.timestamp_jitter_s * std::fmax(std::abs(w0), std::abs(w1));
@@ -102,6 +111,7 @@ std::uint32_t SensorMonitor::check(const control::Measurements& m) noexcept {
   } else {
     open_window(m);
   }
+  impact_prev_ = impact;
   prev_ = m;
   have_prev_ = true;
   return bits;

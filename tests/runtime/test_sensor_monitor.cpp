@@ -3,10 +3,12 @@
 // caught at once, and the supervisor latches the fault until the local reset.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "runtime_rig.hpp"
 #include "wheeltwin/control/tracking_error.hpp"
@@ -54,9 +56,9 @@ TEST(SensorMonitor, EachImpossibleReadingBreaksItsOwnRule) {
     std::uint32_t expect;
   };
   const Case cases[] = {
+      // (its step, with no impact, breaks the acceleration rule one sample later)
       {"wheel speed beyond the motors' reach",
-       [](control::Measurements& m) { m.wheel_speed_radps.x() = 19.0; },
-       kSensorWheelSpeed | kSensorWheelAccel},
+       [](control::Measurements& m) { m.wheel_speed_radps.x() = 19.0; }, kSensorWheelSpeed},
       {"encoder angle jump", [](control::Measurements& m) { m.wheel_angle_rad.y() += 0.1; },
        kSensorWheelAngle},
       {"roll beyond the tilt bound", [](control::Measurements& m) { m.rpy_rad.x() = 0.6; },
@@ -75,7 +77,8 @@ TEST(SensorMonitor, EachImpossibleReadingBreaksItsOwnRule) {
     c.corrupt(m);
     EXPECT_EQ(mon.check(m), c.expect) << c.what;
   }
-  // a wheel speed step beyond the acceleration bound, angle consistent with it
+  // a wheel speed step beyond the acceleration bound, angle consistent with it, no impact on
+  // the accelerometer: caught in the sample after the step (which could have shown the impact)
   {
     SensorMonitor mon;
     for (int k = 0; k < 300; ++k) mon.check(chair.at(k * kPeriod));
@@ -83,7 +86,11 @@ TEST(SensorMonitor, EachImpossibleReadingBreaksItsOwnRule) {
     const double step = 4.0;  // 800 rad/s^2 over one period, bound 600
     m.wheel_speed_radps.x() += step;
     m.wheel_angle_rad.x() += 0.5 * step * kPeriod;
-    EXPECT_EQ(mon.check(m), kSensorWheelAccel);
+    EXPECT_EQ(mon.check(m), kSensorOk);
+    control::Measurements next = chair.at(301 * kPeriod);
+    next.wheel_speed_radps.x() += step;
+    next.wheel_angle_rad.x() += 1.5 * step * kPeriod;
+    EXPECT_EQ(mon.check(next), kSensorWheelAccel);
   }
   // an AHRS yaw step the gyro does not show: caught when the window closes (0.1 s)
   {
@@ -120,6 +127,68 @@ TEST(SensorMonitor, AnAccelerometerDrivenToItsFullScaleByAKerbDropIsPlausible) {
     m.accel_body_mps2 = impact[i];
     EXPECT_EQ(mon.check(m), kSensorOk) << i;
   }
+}
+
+// the drive wheels of the twin's kerb_climb_50mm at 1 m/s landing on the floor after the
+// casters struck the kerb's face (SIL flight log, 0.950-0.965 s): spinning at 7.4 rad/s in
+// the air, they are stopped by the tyres in two periods (608 and 818 rad/s^2, beyond the
+// drive's 600) while the accelerometer reads the landing (z 6.5 -> 39.2 m/s^2)
+struct KerbLanding {
+  static constexpr int kSteady = 40;
+  Eigen::Vector2d speed[4] = {{7.44, 7.38}, {4.40, 4.50}, {0.31, 0.31}, {-0.10, -0.10}};
+  Eigen::Vector3d accel[4] = {
+      {-1.3, 0.1, 6.5}, {-1.1, 0.1, 6.5}, {8.1, -0.1, 39.2}, {-8.7, 0.2, 35.5}};
+  // the readings of sample k: steady before the landing, angles integrated from the speeds
+  std::vector<control::Measurements> samples(bool with_impact) const {
+    std::vector<control::Measurements> out;
+    control::Measurements m;
+    m.accel_body_mps2 = accel[0];
+    m.wheel_speed_radps = speed[0];
+    for (int k = 0; k < kSteady + 4; ++k) {
+      const int j = std::clamp(k - kSteady + 1, 0, 3);
+      const Eigen::Vector2d w0 = m.wheel_speed_radps;
+      m.t_s = k * kPeriod;
+      m.wheel_speed_radps = speed[j];
+      if (k > 0) m.wheel_angle_rad += 0.5 * (w0 + m.wheel_speed_radps) * kPeriod;
+      m.accel_body_mps2 = with_impact ? accel[j] : accel[0];
+      out.push_back(m);
+    }
+    return out;
+  }
+};
+
+TEST(SensorMonitor, AWheelStoppedByAKerbWithTheImpactFeltIsPlausibleAndWithoutItIsNot) {
+  const KerbLanding kerb;
+  {
+    SensorMonitor mon;
+    for (const control::Measurements& m : kerb.samples(true)) {
+      EXPECT_EQ(mon.check(m), kSensorOk) << m.t_s;
+    }
+  }
+  // the same encoder readings while the accelerometer feels nothing: an encoder fault, caught
+  // one sample after the first step
+  SensorMonitor mon;
+  const std::vector<control::Measurements> quiet = kerb.samples(false);
+  int k_seen = -1;
+  for (int k = 0; k < static_cast<int>(quiet.size()) && k_seen < 0; ++k) {
+    if (mon.check(quiet[k]) & kSensorWheelAccel) k_seen = k;
+  }
+  EXPECT_EQ(k_seen, KerbLanding::kSteady + 1);  // the first step is sample kSteady
+  // an encoder that goes dead at 7.4 rad/s (speed 0, angle frozen) on a chair rolling on:
+  // caught one sample after the drop
+  SensorMonitor dead;
+  const CleanChair chair;
+  for (int k = 0; k < 300; ++k) ASSERT_EQ(dead.check(chair.at(k * kPeriod)), kSensorOk) << k;
+  const control::Measurements last = chair.at(299 * kPeriod);
+  std::uint32_t bits[2] = {};
+  for (int i = 0; i < 2; ++i) {
+    control::Measurements m = chair.at((300 + i) * kPeriod);
+    m.wheel_speed_radps.setZero();
+    m.wheel_angle_rad = last.wheel_angle_rad + 0.5 * last.wheel_speed_radps * kPeriod;
+    bits[i] = dead.check(m);
+  }
+  EXPECT_EQ(bits[0], kSensorOk);
+  EXPECT_EQ(bits[1] & kSensorWheelAccel, kSensorWheelAccel);
 }
 
 TEST(SensorMonitor, NonFiniteReadingsAndGapsRestartTheComparisons) {
@@ -202,6 +271,9 @@ TEST(SensorMonitor, InvalidLimitsAreRejectedWithTheRule) {
   EXPECT_EQ(validate(l), nullptr);
   l.window_s = 0.01;
   EXPECT_STREQ(validate(l), "window_s must be >= max_sample_gap_s");
+  l = SensorLimits{};
+  l.impact_mps2 = 0.0;
+  EXPECT_STREQ(validate(l), "every sensor limit must be > 0 (timestamp_jitter_s >= 0)");
   l = SensorLimits{};
   l.max_tilt_rad = -1.0;
   EXPECT_STREQ(validate(l), "every sensor limit must be > 0 (timestamp_jitter_s >= 0)");

@@ -16,12 +16,22 @@ namespace wheeltwin::runtime {
 /// Physical bounds of plausible readings; the defaults fit the chair of
 /// chair/config/chair.yaml.
 struct SensorLimits {
-  double max_wheel_speed_radps = 18.0;    ///< Above the motors' 15 rad/s no-load speed [rad/s].
-  double max_wheel_accel_radps2 = 600.0;  ///< 1.5 x torque limit / wheel inertia [rad/s^2].
-  double angle_tolerance_rad = 0.01;      ///< Encoder angle vs integrated speed, per sample and
-                                          ///< per window [rad].
-  double max_tilt_rad = 0.5;              ///< |roll| and |pitch| bound [rad].
-  double max_body_rate_radps = 6.0;       ///< Each gyro axis [rad/s].
+  double max_wheel_speed_radps = 18.0;  ///< Above the motors' 15 rad/s no-load speed [rad/s].
+  /// Encoder speed step the drive alone can give: 1.5 x torque limit / wheel inertia
+  /// [rad/s^2]. A larger step is plausible only with an impact (impact_mps2).
+  double max_wheel_accel_radps2 = 600.0;
+  /// Change of an accelerometer axis between consecutive samples that marks an impact on the
+  /// chair [m/s^2]. Beyond its drive's reach a wheel changes speed only under an outside force
+  /// (a kerb's face, a wheel landing or regaining grip), which the body feels: a wheel-speed
+  /// step beyond max_wheel_accel_radps2 passes when the accelerometer shows an impact in the
+  /// step's sample, the one before or the one after (so it is judged one sample late). The
+  /// drive itself changes the specific force by at most 2 x torque rate limit x period /
+  /// (r m) = 1.2 m/s^2 per 5 ms on the chair of chair/config/chair.yaml.
+  double impact_mps2 = 3.0;
+  double angle_tolerance_rad = 0.01;  ///< Encoder angle vs integrated speed, per sample and
+                                      ///< per window [rad].
+  double max_tilt_rad = 0.5;          ///< |roll| and |pitch| bound [rad].
+  double max_body_rate_radps = 6.0;   ///< Each gyro axis [rad/s].
   /// Each accelerometer axis [m/s^2]: the sensor's full scale (the UM6's +-4 g,
   /// models/README.md). A kerb strike or a 50 mm drop drives a real accelerometer to its full
   /// scale (0.99 m/s landing speed stopped within a tyre's few millimetres is 5-10 g), so
@@ -41,7 +51,8 @@ const char* validate(const SensorLimits& limits) noexcept;
 enum SensorCheck : std::uint32_t {
   kSensorOk = 0,
   kSensorWheelSpeed = 1u << 0,   ///< An encoder speed beyond max_wheel_speed_radps.
-  kSensorWheelAccel = 1u << 1,   ///< An encoder speed step beyond max_wheel_accel_radps2.
+  kSensorWheelAccel = 1u << 1,   ///< An encoder speed step beyond max_wheel_accel_radps2
+                                 ///< with no impact (impact_mps2); reported a sample late.
   kSensorWheelAngle = 1u << 2,   ///< Encoder angle steps not explained by the speeds.
   kSensorTilt = 1u << 3,         ///< Roll or pitch beyond max_tilt_rad.
   kSensorBodyRate = 1u << 4,     ///< A gyro axis beyond max_body_rate_radps.
@@ -61,7 +72,11 @@ class SensorMonitor {
   std::uint32_t check(const control::Measurements& meas) noexcept;
 
   /// Forgets the previous sample (the next check() compares against nothing).
-  void restart() noexcept { have_prev_ = false; }
+  void restart() noexcept {
+    have_prev_ = false;
+    step_pending_ = false;
+    impact_prev_ = false;
+  }
 
   const SensorLimits& limits() const noexcept { return limits_; }
 
@@ -69,6 +84,10 @@ class SensorMonitor {
   SensorLimits limits_{};
   bool have_prev_ = false;
   control::Measurements prev_{};
+  // a wheel-speed step beyond the drive's reach waiting for the next sample's impact, and
+  // whether the last comparison showed one
+  bool step_pending_ = false;
+  bool impact_prev_ = false;
   void open_window(const control::Measurements& m) noexcept;
 
   // comparison window: readings when it opened, integrals of the rates since
