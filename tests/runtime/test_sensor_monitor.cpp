@@ -185,6 +185,7 @@ TEST(SensorMonitor, AWheelStoppedByAKerbWithTheImpactFeltIsPlausibleAndWithoutIt
     control::Measurements m = chair.at((300 + i) * kPeriod);
     m.wheel_speed_radps.setZero();
     m.wheel_angle_rad = last.wheel_angle_rad + 0.5 * last.wheel_speed_radps * kPeriod;
+    m.accel_body_mps2.x() += 0.01 * i;  // the accelerometer's noise: not a repeated frame
     bits[i] = dead.check(m);
   }
   EXPECT_EQ(bits[0], kSensorOk);
