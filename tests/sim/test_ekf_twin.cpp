@@ -122,8 +122,8 @@ struct ProbeRun {
 ProbeRun run_probe(scenario::Scenario s, bool chair, double loads_from_s,
                    double slide_slip_mps = 0.0) {
   ProbeRun out;
-  s.controller.estimator = "ekf";
-  s.sensors.model = chair ? "chair" : "ideal";
+  s.controller.estimator = control::EstimatorKind::kEkf;
+  s.sensors.model = chair ? scenario::SensorModel::kChair : scenario::SensorModel::kIdeal;
   const model::ChairModel nominal = model::load_chair_model(s.model);
   const model::ChairModel plant = run::load_plant(s);
   control::ControlLoop loop;

@@ -250,7 +250,7 @@ TEST(SensorModels, AhrsRollAndPitchOnAUniformSlopeAreRelativeToGravity) {
     return s->measurements(0.0);
   };
   scenario::SensorSpec ideal;
-  ideal.model = "ideal";
+  ideal.model = scenario::SensorModel::kIdeal;
   // the chair's AHRS without its attitude offset and noise, so that the angle shows alone
   scenario::SensorSpec chair = chair_sensors();
   chair.ahrs.attitude_bias_sigma_rad = 0.0;
@@ -262,10 +262,14 @@ TEST(SensorModels, AhrsRollAndPitchOnAUniformSlopeAreRelativeToGravity) {
     // left side up, roll +slope; the load moving onto the downhill tyre tilts a few mrad more
     const auto up = parked_reading(slope, 0.0, spec);
     const auto left = parked_reading(slope, 0.5 * std::numbers::pi, spec);
-    EXPECT_WITHIN(up.rpy_rad.y() - flat.rpy_rad.y(), -slope, absolute(0.005)) << spec.model;
-    EXPECT_WITHIN(up.rpy_rad.x() - flat.rpy_rad.x(), 0.0, absolute(0.005)) << spec.model;
-    EXPECT_WITHIN(left.rpy_rad.x() - flat.rpy_rad.x(), slope, absolute(0.01)) << spec.model;
-    EXPECT_WITHIN(left.rpy_rad.y() - flat.rpy_rad.y(), 0.0, absolute(0.01)) << spec.model;
+    EXPECT_WITHIN(up.rpy_rad.y() - flat.rpy_rad.y(), -slope, absolute(0.005))
+        << wheeltwin::input::to_string(spec.model);
+    EXPECT_WITHIN(up.rpy_rad.x() - flat.rpy_rad.x(), 0.0, absolute(0.005))
+        << wheeltwin::input::to_string(spec.model);
+    EXPECT_WITHIN(left.rpy_rad.x() - flat.rpy_rad.x(), slope, absolute(0.01))
+        << wheeltwin::input::to_string(spec.model);
+    EXPECT_WITHIN(left.rpy_rad.y() - flat.rpy_rad.y(), 0.0, absolute(0.01))
+        << wheeltwin::input::to_string(spec.model);
   }
 }
 
