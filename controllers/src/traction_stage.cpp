@@ -32,11 +32,6 @@ bool in_range(const TractionParameter& p, double v) noexcept {
 constexpr double kReferenceShare = 0.8;
 // deceleration the guard asks for while it holds the yaw rate back [m/s^2]
 constexpr double kTurnBrake_mps2 = 1.0;
-// slowest path rate the governor sets: a reference gravity alone makes infeasible is passed
-// slowly, not stopped on [-]
-constexpr double kMinPathRate = 0.2;
-// low-pass of the law's torque the governor compares with the caps: what persists [Hz]
-constexpr double kDemandHz = 2.0;
 
 double sign(double x) noexcept {
   return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
@@ -83,7 +78,6 @@ Status TractionStage::configure(const PlatformParams& platform, const lugre::Par
   sources_ = sources;
   dt_s_ = 1.0 / rate_hz;
   filter_a_ = 1.0 - std::exp(-2.0 * M_PI * config.load_filter_hz * dt_s_);
-  demand_a_ = 1.0 - std::exp(-2.0 * M_PI * kDemandHz * dt_s_);
   // no-slip inertias (the dissertation, eq. 3.13)
   const double wheels = 2.0 * p_.I_w_kgm2 / (p_.r_m * p_.r_m);
   mbar_v_kg_ = p_.m_kg + wheels;
@@ -109,7 +103,6 @@ void TractionStage::reset() noexcept {
   delay_s_ = 0.0;
   have_force_ = false;
   force_mps2_.setZero();
-  demand_Nm_.setZero();
   report_ = TractionReport{};
 }
 
@@ -194,39 +187,19 @@ const Reference& TractionStage::govern(const Reference& clock_ref, const PlantSt
       std::max(0.05, std::min(lateral_force_bound(), mu * f_z) - side * gravity_mps2_.y());
   double target = 1.0;
   if (std::abs(lateral_mps2) > lat_allow) target = std::sqrt(lat_allow / std::abs(lateral_mps2));
-  // the wheel torques the reference needs at path rate s', s'^2 A + G: the no-slip inverse
-  // dynamics, and gravity at the measured attitude, which does not scale: its pull along the
-  // slope and the yaw moment of its lateral pull on the centre of mass d ahead of the axle
-  // (what the wheels hold when the chair turns across a slope), within kReferenceShare of each
-  // wheel's friction cap. Where gravity alone takes more than that share, the whole cap is
-  // allowed; where it takes more than the whole cap, no rate holds the wheel and the reference
-  // goes on at kMinPathRate rather than stop there.
+  // the wheel torques the reference needs at path rate s', s'^2 A + G (no-slip inverse dynamics
+  // and the slope's pull), within kReferenceShare of each wheel's friction cap
   const double md = (p_.m_kg - 2.0 * p_.m_w_kg) * p_.d_m;
   const double f_v = mbar_v_kg_ * at.eta_dot.x() - md * at.eta.y() * at.eta.y();
   const double f_w = mbar_w_kgm2_ * at.eta_dot.y() + md * at.eta.y() * at.eta.x();
   const Eigen::Vector2d A = wheel_torques_Nm(p_, f_v, f_w);
-  const Eigen::Vector2d G =
-      wheel_torques_Nm(p_, p_.m_kg * gravity_mps2_.x(), md * gravity_mps2_.y());
+  const double G = 0.5 * p_.r_m * p_.m_kg * gravity_mps2_.x();
   for (int i = 0; i < 2; ++i) {
-    const double full = friction_torque_Nm(report_.normal_load_N[i], theta_[i]);
-    const double cap = kReferenceShare * full;
-    if (std::abs(A[i]) * target * target + std::abs(G[i]) <= cap) continue;
-    const double a = std::max(std::abs(A[i]), 1e-9), g = sign(A[i]) * G[i];
-    const double allow = (cap - g) > 0.0 ? (cap - g) / a : (full - g) / a;
-    target = std::min(target, allow > 0.0 ? std::sqrt(allow) : kMinPathRate);
+    const double cap = kReferenceShare * friction_torque_Nm(report_.normal_load_N[i], theta_[i]);
+    if (std::abs(A[i]) * target * target + std::abs(G) <= cap) continue;
+    const double allow = (cap - sign(A[i]) * G) / std::abs(A[i]);
+    target = std::min(target, std::sqrt(std::max(allow, 0.0)));
   }
-  // the caps binding persistently: the law's torque, low-passed, beyond a wheel's cap. Its
-  // part beyond gravity's scales with s'^2 (the law's feedback, caster drag and the tyres'
-  // lateral share included, which the model above does not know): the rate at which it would
-  // fit the cap, from the rate it was measured at
-  for (int i = 0; i < 2; ++i) {
-    const double full = friction_torque_Nm(report_.normal_load_N[i], theta_[i]);
-    const double n = demand_Nm_[i], dyn = n - G[i];
-    if (std::abs(n) <= full || sign(dyn) != sign(n)) continue;
-    const double k = (full - sign(n) * G[i]) / std::abs(dyn);
-    target = std::min(target, k > 0.0 ? path_rate_ * std::sqrt(k) : kMinPathRate);
-  }
-  target = std::max(target, kMinPathRate);
   // behind the clock and feasible: catch up, arriving on time with the rate back at 1
   if (target >= 1.0 && delay_s_ > 0.0) {
     const double excess = std::sqrt(2.0 * config_.rate_change_per_s * delay_s_);
@@ -308,7 +281,6 @@ Eigen::Vector2d TractionStage::limit(const Eigen::Vector2d& law_Nm, const PlantS
   report_.limited = guarded || out != wanted;
   report_.law_Nm = law_Nm;
   report_.out_Nm = out;
-  demand_Nm_ += demand_a_ * (law_Nm - demand_Nm_);
   return out;
 }
 

@@ -255,51 +255,6 @@ TEST(TractionStage, GovernorKeepsAnInfeasibleCircleOnItsPathAndFallsBehindTheClo
   EXPECT_TRUE(loop.traction().report().governing);
 }
 
-TEST(TractionStage, GovernorSlowsAReferenceItsModelFindsFeasibleWhileTheCapsBindPersistently) {
-  // a slow straight reference the no-slip model finds feasible, and a law that asks more of the
-  // right wheel than its cap for 1 s (what the model misses: caster drag, the law's feedback,
-  // the tyre's lateral share): the governor slows the reference; a law within the caps, or
-  // beyond them for less than the filter's persistence, leaves it on time
-  const wc::PlatformParams p = wc::models::example_platform();
-  wc::TractionConfig c;
-  c.friction_use = 1.0;
-  c.load_margin = 0.0;
-  wc::TractionSources src;
-  src.loads_from_state = true;
-  src.theta_from_state = true;
-  src.eta_sees_slip = true;
-  wc::PlantState st;
-  st.normal_load_N = {500.0, 500.0};
-  st.theta = {2.0, 2.0};
-  st.eta = {0.3, 0.0};
-  st.wheel_speed_radps = Eigen::Vector2d::Constant(0.3 / p.r_m);
-  const wc::Measurements m = level_at_rest();
-  wc::Reference ref;
-  ref.eta = {0.3, 0.0};
-  auto run = [&](double law_right_Nm, int steps) {
-    wc::TractionStage s;
-    EXPECT_EQ(s.configure(p, sharp_tyre(), c, src, kRate), wc::Status::kOk);
-    for (int k = 0; k < steps; ++k) {
-      ref.pose.x() = 0.3 * k / kRate;
-      s.govern(ref, st, m);
-      s.limit({law_right_Nm, 0.0}, st, m);
-    }
-    return s.report();
-  };
-  const double cap = p.r_m * 0.9 / 2.0 * 500.0;
-  // the model alone: feasible, on time
-  EXPECT_EQ(run(0.9 * cap, 200).path_rate, 1.0);
-  EXPECT_EQ(run(0.9 * cap, 200).reference_delay_s, 0.0);
-  // 1.5 x the cap for 20 ms: filtered out
-  EXPECT_EQ(run(1.5 * cap, 4).path_rate, 1.0);
-  // 1.5 x the cap for 1 s: slowed at the configured 0.3/s towards 1 / sqrt(1.5) and beyond
-  // (the law keeps asking), behind the clock
-  const wc::TractionReport r = run(1.5 * cap, 200);
-  EXPECT_TRUE(r.governing);
-  EXPECT_LT(r.path_rate, 1.0 - 0.5 * 0.3);
-  EXPECT_GT(r.reference_delay_s, 0.0);
-}
-
 TEST(TractionStage, SwitchedOffTheLoopGivesTheLawsTorqueThroughTheLimitsOnly) {
   // the same law alone, then the slew and magnitude limits by hand: identical to the bit
   const wc::PlatformParams p = wc::models::example_platform();

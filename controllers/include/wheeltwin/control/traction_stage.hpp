@@ -139,9 +139,6 @@ class TractionStage {
   std::vector<Reference> history_;
   std::size_t head_ = 0, count_ = 0;
   double path_rate_ = 1.0, path_accel_ = 0.0, delay_s_ = 0.0;
-  // the law's torque low-passed (what persists), and the filter's gain per step
-  Eigen::Vector2d demand_Nm_ = Eigen::Vector2d::Zero();
-  double demand_a_ = 0.0;
   Reference governed_{};
   TractionReport report_{};
 };
