@@ -116,6 +116,8 @@ foreach(folder IN LISTS all_folders)
     endforeach()
     get_filename_component(dir "${f}" DIRECTORY)
     file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+    # a file's violations in sorted include order, whatever order its includes are formatted in
+    list(SORT lines)
     set(eigen_only FALSE)
     foreach(o IN LISTS owners)
       if(o IN_LIST EIGEN_ONLY_LAYERS)

@@ -34,9 +34,8 @@ TEST(PlatformAgreement, ChairYamlMatchesThePlatformDerivedFromTheModel) {
 
 TEST(PlatformAgreement, RuntimeDefaultsAreTheNumbersOfChairYaml) {
   const auto d = wheeltwin::runtime::parse_config("", "(defaults)").loop.platform;
-  const auto f =
-      wheeltwin::runtime::load_config(WHEELTWIN_SOURCE_DIR "/chair/config/chair.yaml")
-          .loop.platform;
+  const auto f = wheeltwin::runtime::load_config(WHEELTWIN_SOURCE_DIR "/chair/config/chair.yaml")
+                     .loop.platform;
   EXPECT_WITHIN(d.m_kg, f.m_kg, absolute(0.0));
   EXPECT_WITHIN(d.m_w_kg, f.m_w_kg, absolute(0.0));
   EXPECT_WITHIN(d.I_kgm2, f.I_kgm2, absolute(0.0));
