@@ -126,10 +126,13 @@ ProbeRun run_probe(scenario::Scenario s, bool chair, double loads_from_s,
   s.sensors.model = chair ? scenario::SensorModel::kChair : scenario::SensorModel::kIdeal;
   const model::ChairModel nominal = model::load_chair_model(s.model);
   const model::ChairModel plant = run::load_plant(s);
+  EXPECT_GT(nominal.platform.h_cg_m, 0.3);
+  EXPECT_GT(nominal.platform.wheelbase_m, 0.3);
   control::ControlLoop loop;
   control::LoopConfig config = run::loop_config(s, plant, nominal.platform);
   config.ekf.slide_slip_mps = slide_slip_mps;
   EXPECT_EQ(loop.configure(config, s.controller.type, control::GainSet{}), control::Status::kOk);
+  EXPECT_NE(loop.ekf(), nullptr);
   if (!loop.ekf()) return out;
   sim::Simulation simulation(plant, wheeltwin::contact::make_contact_model(s.road, plant),
                              sim::PhysicsSettings{});
@@ -149,33 +152,11 @@ ProbeRun run_probe(scenario::Scenario s, bool chair, double loads_from_s,
 
 // T5.1 with the EKF alongside on the ideal or the chair sensors: the bounds
 void t51_estimates_within_bounds(bool chair) {
-  scenario::Scenario s =
-      scenario::load_scenario(kRoot / "scenarios/lugre/T5.1_slip_circle_theta2.yaml");
-  s.controller.estimator = control::EstimatorKind::kEkf;
   // the filter's sensor settings come from the sensor block: they match the readings below
-  s.sensors.model = chair ? scenario::SensorModel::kChair : scenario::SensorModel::kIdeal;
-  const model::ChairModel nominal = model::load_chair_model(s.model);
-  const model::ChairModel plant = run::load_plant(s);
-  ASSERT_GT(nominal.platform.h_cg_m, 0.3);
-  ASSERT_GT(nominal.platform.wheelbase_m, 0.3);
-  control::ControlLoop loop;
-  ASSERT_EQ(loop.configure(run::loop_config(s, plant, nominal.platform), s.controller.type,
-                           control::GainSet{}),
-            control::Status::kOk);
-  ASSERT_NE(loop.ekf(), nullptr);
-  sim::Simulation simulation(plant, wheeltwin::contact::make_contact_model(s.road, plant),
-                             sim::PhysicsSettings{});
-  if (chair) simulation.configure_sensors(s.sensors, s.seed);
-  ASSERT_TRUE(
-      simulation.reset(s.initial_pose.x_m, s.initial_pose.y_m, s.initial_pose.heading_rad).ok);
-  const auto reference = run::make_reference(s);
-  EkfProbe probe(simulation, loop, 8.0, chair);
-  NullSink sink;
-  const sim::TwinResult r =
-      sim::run_twin(simulation, probe, *reference,
-                    sim::TwinSchedule{s.duration_s, s.controller.rate_hz, 100.0}, sink);
+  const ProbeRun r = run_probe(
+      scenario::load_scenario(kRoot / "scenarios/lugre/T5.1_slip_circle_theta2.yaml"), chair, 8.0);
   ASSERT_FALSE(r.diverged);
-  const Errors& e = probe.err;
+  const Errors& e = r.err;
   const double v_rms = std::sqrt(e.v_sum2 / e.n), w_rms = std::sqrt(e.w_sum2 / e.n);
   const double outer = e.load_outer_sum / e.n_loads, inner = e.load_inner_sum / e.n_loads;
   const double true_outer = e.true_outer_sum / e.n_loads, true_inner = e.true_inner_sum / e.n_loads;
