@@ -41,6 +41,7 @@ void SlipBodyStep::reset() noexcept {
   xi1_.setZero();
   xi2_.setZero();
   d_hat_Nm_.setZero();
+  wheel_rest_radps2_.setZero();
   w_prev_radps_.setZero();
   rest_prev_Nm_.setZero();
   applied_prev_Nm_.setZero();
@@ -104,6 +105,9 @@ Status SlipBodyStep::update(const PlantState& state, const Reference& ref, doubl
   x_[S::kBristleR] = state.bristle_m.x();
   x_[S::kBristleL] = state.bristle_m.y();
 
+  // the model's wheel acceleration at zero torque, shared by the wheel step and the observer
+  wheel_rest_radps2_ = model_.wheel_rest(x_, theta_);
+
   // wheel observer: the torque the model missed over the last period, low-passed
   if (compensate_) {
     const double I_w = model_.platform().I_w_kgm2;
@@ -114,7 +118,7 @@ Status SlipBodyStep::update(const PlantState& state, const Reference& ref, doubl
       d_hat_Nm_ += (1.0 - std::exp(-2.0 * M_PI * kWheelObserverHz * dt_s)) * (raw - d_hat_Nm_);
     }
     w_prev_radps_ = w;
-    rest_prev_Nm_ = I_w * model_.wheel_rest(x_, theta_);
+    rest_prev_Nm_ = I_w * wheel_rest_radps2_;
   }
 
   // step 1: kinematics
@@ -189,8 +193,7 @@ Status BacksteppingSlipLaw::compute(const PlantState& state, const Reference& re
   // step 3: wheels, gamma = -M3' z1 - K2 z2
   const Eigen::Vector2d gamma = -body_.coupling() - k_wheel_.cwiseProduct(body_.z2());
   const models::SlipModel& m = body_.model();
-  const Eigen::Vector2d wheel_acc =
-      -m.wheel_rest(body_.x(), body_.theta()) + body_.w_d_dot() + gamma;
+  const Eigen::Vector2d wheel_acc = -body_.wheel_rest_radps2() + body_.w_d_dot() + gamma;
   *torque_Nm = m.platform().I_w_kgm2 * wheel_acc - body_.wheel_disturbance_Nm();
   torque_Nm_ = *torque_Nm;
   return Status::kOk;

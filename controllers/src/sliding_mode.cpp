@@ -41,8 +41,8 @@ Status SlidingModeLaw::compute_with(const RobustBoundGains* robust, const PlantS
   const Eigen::Vector2d& s = body_.z2();
   const Eigen::Vector2d switching = -robust_term(s, rho_, phi_);
   const models::SlipModel& m = body_.model();
-  const Eigen::Vector2d wheel_acc = -m.wheel_rest(body_.x(), body_.theta()) + body_.w_d_dot() -
-                                    switching - k_wheel_.cwiseProduct(s);
+  const Eigen::Vector2d wheel_acc =
+      -body_.wheel_rest_radps2() + body_.w_d_dot() - switching - k_wheel_.cwiseProduct(s);
   *torque_Nm = m.platform().I_w_kgm2 * wheel_acc - body_.wheel_disturbance_Nm();
   torque_Nm_ = *torque_Nm;
   return Status::kOk;

@@ -89,6 +89,8 @@ class SlipBodyStep {
   const models::SlipModel& model() const noexcept { return model_; }
   const models::SlipModel::State& x() const noexcept { return x_; }
   const Eigen::Vector2d& theta() const noexcept { return theta_; }
+  /// The model's wheel accelerations at zero torque at the last update [rad/s^2].
+  const Eigen::Vector2d& wheel_rest_radps2() const noexcept { return wheel_rest_radps2_; }
   /// True when the traction limit clamped w_d in the last update().
   bool traction_limited() const noexcept { return traction_limited_; }
   /// V = V1 + z1'z1/2 + z2'z2/2.
@@ -104,6 +106,7 @@ class SlipBodyStep {
   KinematicStep kin_step_{};
   models::SlipModel::State x_ = models::SlipModel::State::Zero();
   Eigen::Vector2d theta_ = Eigen::Vector2d::Ones();
+  Eigen::Vector2d wheel_rest_radps2_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d w_d_ = Eigen::Vector2d::Zero(), w_d_prev_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d w_d_dot_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d z2_ = Eigen::Vector2d::Zero(), coupling_ = Eigen::Vector2d::Zero();
